@@ -1,0 +1,128 @@
+cmake_minimum_required(VERSION 3.25)
+project(anthesis VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ANTHESIS_WERROR "Treat warnings as errors" ON)
+option(ANTHESIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANTHESIS_BUILD_APP "Build the app, the headless renderer, tests and benchmarks"
+       ${PROJECT_IS_TOP_LEVEL})
+
+# ---- the simulation library: header-only ------------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(anthesis_sim INTERFACE)
+add_library(anthesis::sim ALIAS anthesis_sim)
+target_include_directories(anthesis_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(anthesis_sim INTERFACE Eigen3::Eigen)
+target_compile_features(anthesis_sim INTERFACE cxx_std_20)
+
+if(NOT ANTHESIS_BUILD_APP)
+    return()
+endif()
+
+# ---- every dependency, found up front (scripts/install-deps.sh installs them) -----------
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(OpenSubdiv 3.5 REQUIRED MODULE)  # cmake/FindOpenSubdiv.cmake: see why there
+find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GIF 5 REQUIRED)
+find_package(ccd REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+    "Dear ImGui backend sources (shipped by libimgui-dev)")
+foreach(f imgui_impl_glfw.cpp imgui_impl_opengl3.cpp)
+    if(NOT EXISTS ${IMGUI_BACKENDS_DIR}/${f})
+        message(FATAL_ERROR
+            "Dear ImGui backend source ${IMGUI_BACKENDS_DIR}/${f} is missing. libimgui-dev ships "
+            "it under /usr/share/doc; images that drop /usr/share/doc lose it. Reinstall "
+            "libimgui-dev with /usr/share/doc kept, or set -DIMGUI_BACKENDS_DIR=.")
+    endif()
+endforeach()
+
+# ---- warnings and sanitizers for our own targets -----------------------------------------
+add_library(anthesis_warnings INTERFACE)
+target_compile_options(anthesis_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused
+                       -Woverloaded-virtual -Wnull-dereference -Wimplicit-fallthrough)
+if(ANTHESIS_WERROR)
+    target_compile_options(anthesis_warnings INTERFACE -Werror)
+endif()
+if(ANTHESIS_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- embedded assets ---------------------------------------------------------------------
+include(cmake/embed.cmake)
+set(ANTHESIS_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_assets.cpp)
+anthesis_embed(${ANTHESIS_EMBEDDED}
+    anthesis_default_preset ${CMAKE_CURRENT_SOURCE_DIR}/assets/presets/default.json
+    anthesis_shader_petal_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/petal.vert
+    anthesis_shader_petal_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/petal.frag
+    anthesis_shader_overlay_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.vert
+    anthesis_shader_overlay_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.frag)
+add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
+
+# ---- presets and exporters (files live here, not in the library) --------------------------
+add_library(anthesis_io STATIC src/io/atomic_file.cpp src/io/preset.cpp src/io/exporters.cpp)
+target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
+                      PRIVATE anthesis_assets PkgConfig::STB anthesis_warnings)
+
+# ---- the renderer: GL calls, but linked to no GL library ----------------------------------
+add_library(anthesis_render STATIC src/render/renderer.cpp src/render/camera.cpp)
+target_include_directories(anthesis_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(anthesis_render SYSTEM PUBLIC ${OPENGL_INCLUDE_DIR})
+target_link_libraries(anthesis_render PUBLIC anthesis::sim glm::glm
+                      PRIVATE anthesis_assets anthesis_warnings)
+
+# ---- headless: the renderer in an OSMesa context ------------------------------------------
+add_library(anthesis_offscreen STATIC src/cli/offscreen.cpp)
+target_link_libraries(anthesis_offscreen PUBLIC anthesis_render anthesis_io PkgConfig::OSMESA
+                      PRIVATE anthesis_warnings)
+
+add_executable(anthesis-render src/cli/main.cpp)
+target_link_libraries(anthesis-render PRIVATE anthesis_offscreen CLI11::CLI11 anthesis_warnings)
+
+# ---- the app: GLFW window, Dear ImGui panel --------------------------------------------
+add_library(anthesis_imgui_backends STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+            ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+target_include_directories(anthesis_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS}
+                           ${IMGUI_INCLUDE_DIRS}/backends)
+target_link_libraries(anthesis_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+
+add_executable(anthesis src/app/main.cpp src/app/panel.cpp)
+target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
+                      OpenGL::OpenGL glfw CLI11::CLI11 anthesis_warnings)
+
+# ---- tests -------------------------------------------------------------------------------
+include(CTest)
+include(Catch)
+add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forward_difference.cpp
+               tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp)
+target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2
+                      OpenSubdiv::osdCPU anthesis_warnings)
+catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# ---- benchmarks --------------------------------------------------------------------------
+add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp)
+target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_link_libraries(anthesis-bench PRIVATE anthesis::sim benchmark::benchmark
+                      OpenSubdiv::osdCPU anthesis_warnings)
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,23 @@
+# Finds OpenSubdiv's CPU library and defines OpenSubdiv::osdCPU.
+#
+# Debian 12's libosd-dev ships an OpenSubdivConfig.cmake that references static libraries
+# the package does not contain (libosdCPU.a), so find_package(OpenSubdiv CONFIG) fails
+# there; this module finds the shared library and headers directly.
+find_path(OpenSubdiv_INCLUDE_DIR opensubdiv/version.h)
+find_library(OpenSubdiv_osdCPU_LIBRARY osdCPU)
+if(OpenSubdiv_INCLUDE_DIR AND EXISTS "${OpenSubdiv_INCLUDE_DIR}/opensubdiv/version.h")
+    file(STRINGS "${OpenSubdiv_INCLUDE_DIR}/opensubdiv/version.h" _osd_version
+         REGEX "#define OPENSUBDIV_VERSION v[0-9_]+")
+    string(REGEX REPLACE ".*v([0-9]+)_([0-9]+)_([0-9]+).*" "\\1.\\2.\\3" OpenSubdiv_VERSION
+           "${_osd_version}")
+endif()
+include(FindPackageHandleStandardArgs)
+find_package_handle_standard_args(OpenSubdiv
+    REQUIRED_VARS OpenSubdiv_osdCPU_LIBRARY OpenSubdiv_INCLUDE_DIR
+    VERSION_VAR OpenSubdiv_VERSION)
+if(OpenSubdiv_FOUND AND NOT TARGET OpenSubdiv::osdCPU)
+    add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
+    set_target_properties(OpenSubdiv::osdCPU PROPERTIES
+        IMPORTED_LOCATION "${OpenSubdiv_osdCPU_LIBRARY}"
+        INTERFACE_INCLUDE_DIRECTORIES "${OpenSubdiv_INCLUDE_DIR}")
+endif()

@@ -1,0 +1,7 @@
+// Umbrella header of the Anthesis simulation library (header-only, no OpenGL, no files).
+#pragma once
+
+#include "anthesis/bezier_patch.hpp"
+#include "anthesis/flower.hpp"
+#include "anthesis/forward_difference.hpp"
+#include "anthesis/parameters.hpp"

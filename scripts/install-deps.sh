@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that Anthesis needs to build, test, benchmark and run.
+# Idempotent: packages already installed are skipped, and apt-get runs only when
+# something is missing. Uses sudo when not run as root.
+set -euo pipefail
+
+packages=(
+    # toolchain
+    build-essential cmake pkg-config clang-format
+    # simulation library
+    libeigen3-dev
+    # app: window, GUI, maths
+    libglfw3-dev libglm-dev libimgui-dev libgl-dev
+    # headless rendering and image/GIF output
+    libosmesa6-dev libstb-dev libgif-dev
+    # presets and state files, command line
+    nlohmann-json3-dev libcli11-dev
+    # independent surface evaluator (tests, benchmarks), convex-hull tests (collision)
+    libosd-dev libccd-dev
+    # tests and benchmarks
+    catch2 libbenchmark-dev
+    # running and looking at the app without a monitor
+    xvfb x11-apps imagemagick
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+    exit 0
+fi
+
+sudo=()
+if [[ $(id -u) -ne 0 ]]; then
+    sudo=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+"${sudo[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+
+# Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev
+# ships under /usr/share/doc; images that drop /usr/share/doc lose them.
+if [[ ! -f /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_glfw.cpp ]]; then
+    echo "install-deps: /usr/share/doc/libimgui-dev/examples/backends is missing;" \
+        "reinstall libimgui-dev with /usr/share/doc kept (check /etc/dpkg/dpkg.cfg.d for path-exclude)" >&2
+    exit 1
+fi

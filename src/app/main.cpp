@@ -1,0 +1,213 @@
+// anthesis: the interactive app. A GLFW window with the shared renderer and a Dear ImGui
+// panel; the geometry comes from the same library calls anthesis-render makes.
+#include "app/app_state.hpp"
+#include "app/panel.hpp"
+#include "io/preset.hpp"
+#include "render/gl.hpp"
+#include "render/view_setup.hpp"
+
+#include <GLFW/glfw3.h>
+#include <CLI/CLI.hpp>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string g_glfw_error;
+double g_scroll = 0.0;
+
+struct KeyEvents {
+    bool frame = false, toggle_net = false, toggle_points = false, quit = false;
+} g_keys;
+
+void on_glfw_error(int, const char* description) { g_glfw_error = description; }
+
+void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
+
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) {
+        return;
+    }
+    if (key == GLFW_KEY_F) {
+        g_keys.frame = true;
+    } else if (key == GLFW_KEY_B) {
+        g_keys.toggle_net = true;
+    } else if (key == GLFW_KEY_C) {
+        g_keys.toggle_points = true;
+    } else if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {
+        g_keys.quit = true;
+    }
+}
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App cli{"anthesis: grows a flower from bud to bloom, live"};
+    std::string preset_path;
+    std::vector<std::string> overrides;
+    cli.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
+    cli.add_option("--set", overrides, "override one preset field, KEY=VALUE (repeatable)")
+        ->take_all();
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "anthesis: %s (see --help)\n", e.what());
+        return 2;
+    }
+
+    anthesis::app::AppState state;
+    try {
+        state.params = anthesis::io::load_preset(preset_path, overrides);
+    } catch (const anthesis::io::PresetError& e) {
+        std::fprintf(stderr, "anthesis: %s\n", e.what());
+        return 2;
+    }
+    state.defaults = state.params;
+    state.options = anthesis::render::options_from(state.params.render);
+
+    glfwSetErrorCallback(on_glfw_error);
+    if (glfwInit() == GLFW_FALSE) {
+        std::fprintf(stderr,
+                     "anthesis: no display to open a window on (%s); for pictures without a "
+                     "display use anthesis-render, e.g. anthesis-render --png petal.png\n",
+                     g_glfw_error.empty() ? "GLFW cannot start" : g_glfw_error.c_str());
+        return 2;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    GLFWwindow* window = glfwCreateWindow(1280, 800, "Anthesis", nullptr, nullptr);
+    if (window == nullptr) {
+        std::fprintf(stderr, "anthesis: cannot open an OpenGL 3.3 core window (%s)\n",
+                     g_glfw_error.c_str());
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    // Our callbacks first: the ImGui backend chains to them.
+    glfwSetScrollCallback(window, on_scroll);
+    glfwSetKeyCallback(window, on_key);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // the panel layout is not worth a file yet
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    anthesis::render::Renderer renderer;
+    try {
+        renderer.init();
+    } catch (const anthesis::render::RenderError& e) {
+        std::fprintf(stderr, "anthesis: %s\n", e.what());
+        return 1;
+    }
+
+    anthesis::Flower flower = anthesis::make_flower(state.params);
+    state.camera = anthesis::render::default_camera(flower);
+
+    double last_x = 0, last_y = 0;
+    glfwGetCursorPos(window, &last_x, &last_y);
+    auto window_start = Clock::now();
+    int frames_in_window = 0;
+
+    while (glfwWindowShouldClose(window) == GLFW_FALSE && !g_keys.quit) {
+        glfwPollEvents();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+
+        const ImGuiIO& io = ImGui::GetIO();
+        double x = 0, y = 0;
+        glfwGetCursorPos(window, &x, &y);
+        const float dx = static_cast<float>(x - last_x), dy = static_cast<float>(y - last_y);
+        last_x = x;
+        last_y = y;
+        int fb_width = 0, fb_height = 0;
+        glfwGetFramebufferSize(window, &fb_width, &fb_height);
+        if (!io.WantCaptureMouse) {
+            const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+            const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+            const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                               glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+            if (right || (left && shift)) {
+                state.camera.pan(dx, dy, static_cast<float>(fb_height));
+            } else if (left) {
+                state.camera.orbit(dx, dy);
+            }
+            if (g_scroll != 0.0) {
+                state.camera.zoom(static_cast<float>(g_scroll));
+            }
+        }
+        g_scroll = 0.0;
+        if (g_keys.toggle_net) {
+            state.params.render.control_net = !state.params.render.control_net;
+            state.options.control_net = state.params.render.control_net;
+        }
+        if (g_keys.toggle_points) {
+            state.params.render.control_points = !state.params.render.control_points;
+            state.options.control_points = state.params.render.control_points;
+        }
+        if (g_keys.frame) {
+            state.frame_requested = true;
+        }
+        g_keys.frame = g_keys.toggle_net = g_keys.toggle_points = false;
+
+        anthesis::app::draw_panel(state);
+
+        if (state.geometry_dirty) {
+            const auto t0 = Clock::now();
+            flower = anthesis::make_flower(state.params);
+            const anthesis::FlowerMesh mesh =
+                anthesis::tessellate(flower, state.params.render.tessellation);
+            state.tessellate_ms = ms_since(t0);
+            state.vertex_count = mesh.vertex_count();
+            state.triangle_count = mesh.indices.size() / 3;
+            renderer.set_flower(flower, mesh);
+            state.geometry_dirty = false;
+        }
+        if (state.frame_requested) {
+            state.camera.frame(flower.bounds());
+            state.frame_requested = false;
+        }
+
+        ImGui::Render();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glEnable(GL_MULTISAMPLE);
+        renderer.draw(state.camera, fb_width, fb_height, state.options);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window);
+
+        ++frames_in_window;
+        const double window_ms = ms_since(window_start);
+        if (window_ms >= 500.0) {
+            state.frame_ms = window_ms / frames_in_window;
+            frames_in_window = 0;
+            window_start = Clock::now();
+        }
+    }
+
+    renderer.shutdown();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 0;
+}

@@ -1,0 +1,98 @@
+#include "io/exporters.hpp"
+
+#include "io/atomic_file.hpp"
+
+#include <nlohmann/json.hpp>
+#include <stb/stb_image_write.h>
+
+#include <cstdio>
+
+namespace anthesis::io {
+
+namespace {
+
+void append_line(std::string& out, const char* format, double a, double b, double c) {
+    char line[128];
+    const int n = std::snprintf(line, sizeof line, format, a, b, c);
+    out.append(line, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+std::string obj_text(const Flower& flower, const FlowerMesh& mesh) {
+    std::string out;
+    out.reserve(mesh.vertex_count() * 64 + mesh.indices.size() * 12);
+    out += "# Anthesis: " + std::to_string(flower.petals.size()) + " petal(s), frame " +
+           std::to_string(flower.frame) + ", " + std::to_string(mesh.steps) +
+           " forward-differencing steps per side; units: cm, z up\n";
+    for (std::size_t k = 0; k < flower.petals.size(); ++k) {
+        const std::size_t v0 = mesh.petal_first_vertex[k];
+        const std::size_t v1 =
+            k + 1 < flower.petals.size() ? mesh.petal_first_vertex[k + 1] : mesh.vertex_count();
+        const std::size_t i0 = mesh.petal_first_index[k];
+        const std::size_t i1 =
+            k + 1 < flower.petals.size() ? mesh.petal_first_index[k + 1] : mesh.indices.size();
+        out += "g petal_" + std::to_string(flower.petals[k].index) + "\n";
+        for (std::size_t v = v0; v < v1; ++v) {
+            const float* p = mesh.vertices.data() + v * kFloatsPerVertex;
+            append_line(out, "v %.7g %.7g %.7g\n", p[0], p[1], p[2]);
+        }
+        for (std::size_t v = v0; v < v1; ++v) {
+            const float* p = mesh.vertices.data() + v * kFloatsPerVertex;
+            append_line(out, "vn %.6g %.6g %.6g\n", p[3], p[4], p[5]);
+        }
+        for (std::size_t v = v0; v < v1; ++v) {
+            const float* p = mesh.vertices.data() + v * kFloatsPerVertex;
+            char line[64];
+            const int n = std::snprintf(line, sizeof line, "vt %.6g %.6g\n", p[7], p[6]);
+            out.append(line, static_cast<std::size_t>(n));
+        }
+        for (std::size_t i = i0; i < i1; i += 3) {
+            char line[128];
+            const unsigned a = mesh.indices[i] + 1, b = mesh.indices[i + 1] + 1,
+                           c = mesh.indices[i + 2] + 1;
+            const int n = std::snprintf(line, sizeof line, "f %u/%u/%u %u/%u/%u %u/%u/%u\n", a, a,
+                                        a, b, b, b, c, c, c);
+            out.append(line, static_cast<std::size_t>(n));
+        }
+    }
+    return out;
+}
+
+std::string state_text(const Flower& flower) {
+    nlohmann::json petals = nlohmann::json::array();
+    for (const PetalState& petal : flower.petals) {
+        nlohmann::json cps = nlohmann::json::array();
+        for (const Vec3& q : petal.patch.p) {
+            cps.push_back({q.x(), q.y(), q.z()});
+        }
+        petals.push_back({{"index", petal.index},
+                          {"base_angle_deg", petal.base_angle_deg},
+                          {"control_points", cps}});
+    }
+    const nlohmann::json doc{{"frame", flower.frame}, {"time", flower.time}, {"petals", petals}};
+    return doc.dump(1) + "\n";
+}
+
+void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh) {
+    write_file_atomically(path, obj_text(flower, mesh));
+}
+
+void write_state(const std::string& path, const Flower& flower) {
+    write_file_atomically(path, state_text(flower));
+}
+
+void write_png(const std::string& path, const Image& image) {
+    std::string bytes;
+    auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                    static_cast<std::size_t>(size));
+    };
+    if (stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(),
+                               image.width * 4) == 0) {
+        throw IoError(path + ": cannot encode PNG");
+    }
+    write_file_atomically(path, bytes);
+}
+
+}  // namespace anthesis::io

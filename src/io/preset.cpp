@@ -1,0 +1,253 @@
+#include "io/preset.hpp"
+
+#include "anthesis/forward_difference.hpp"
+#include "io/atomic_file.hpp"
+
+#include <cmath>
+#include <set>
+
+extern "C" const char anthesis_default_preset[];
+
+namespace anthesis::io {
+
+using nlohmann::json;
+
+namespace {
+
+std::string shown(const json& v) {
+    std::string text = v.dump();
+    if (text.size() > 60) {
+        text = text.substr(0, 57) + "...";
+    }
+    return text;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& key,
+                       const std::string& expected, const json& got) {
+    throw PresetError(source + ": '" + key + "': expected " + expected + ", got " + shown(got));
+}
+
+std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+}
+
+// The fields of one JSON object: each read marks a key as known, and finish() reports any
+// key that nobody read (a typo, or a field from another program).
+class Fields {
+public:
+    Fields(const json& object, std::string path, const std::string& source)
+        : object_(object), path_(std::move(path)), source_(source) {
+        if (!object_.is_object()) {
+            fail(source_, path_.empty() ? "(top level)" : path_, "an object", object_);
+        }
+    }
+
+    const json& require(const std::string& key) {
+        seen_.insert(key);
+        auto it = object_.find(key);
+        if (it == object_.end()) {
+            throw PresetError(source_ + ": '" + join(path_, key) + "': required field is missing");
+        }
+        return *it;
+    }
+
+    const json* optional(const std::string& key) {
+        seen_.insert(key);
+        auto it = object_.find(key);
+        return it == object_.end() ? nullptr : &*it;
+    }
+
+    std::string key(const std::string& name) const { return join(path_, name); }
+
+    void finish() const {
+        for (auto it = object_.begin(); it != object_.end(); ++it) {
+            if (seen_.count(it.key()) == 0) {
+                std::string known;
+                for (const std::string& k : seen_) {
+                    known += (known.empty() ? "" : ", ") + k;
+                }
+                throw PresetError(source_ + ": '" + join(path_, it.key()) +
+                                  "': unknown key (known here: " + known + ")");
+            }
+        }
+    }
+
+private:
+    const json& object_;
+    std::string path_;
+    const std::string& source_;
+    std::set<std::string> seen_;
+};
+
+double read_number(const json& v, const std::string& key, const std::string& source) {
+    if (!v.is_number()) {
+        fail(source, key, "a number", v);
+    }
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) {
+        fail(source, key, "a finite number", v);
+    }
+    return x;
+}
+
+int read_int(const json& v, const std::string& key, const std::string& source, int lo, int hi) {
+    const std::string expected =
+        "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+    if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) ==
+                                                               v.get<double>())) {
+        fail(source, key, expected, v);
+    }
+    const double x = v.get<double>();
+    if (x < lo || x > hi) {
+        fail(source, key, expected, v);
+    }
+    return static_cast<int>(x);
+}
+
+bool read_bool(const json& v, const std::string& key, const std::string& source) {
+    if (!v.is_boolean()) {
+        fail(source, key, "true or false", v);
+    }
+    return v.get<bool>();
+}
+
+Vec3 read_vec3(const json& v, const std::string& key, const std::string& source) {
+    if (!v.is_array() || v.size() != 3) {
+        fail(source, key, "[x, y, z]", v);
+    }
+    Vec3 out;
+    for (int k = 0; k < 3; ++k) {
+        out[k] = read_number(v[static_cast<std::size_t>(k)], key + "[" + std::to_string(k) + "]",
+                             source);
+    }
+    return out;
+}
+
+}  // namespace
+
+const std::string& default_preset_text() {
+    static const std::string text(anthesis_default_preset);
+    return text;
+}
+
+json parse_json(const std::string& text, const std::string& source) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann's message ends with the byte offset and what it found there.
+        std::string what = e.what();
+        const auto colon = what.find("parse error");
+        throw PresetError(source + ": not valid JSON (" +
+                          (colon == std::string::npos ? what : what.substr(colon)) + ")");
+    }
+}
+
+void apply_override(json& doc, const std::string& assignment, const std::string& source) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw PresetError("--set '" + assignment + "': expected KEY=VALUE, e.g. render.tessellation=64");
+    }
+    const std::string key = assignment.substr(0, eq);
+    const std::string text = assignment.substr(eq + 1);
+    json* node = &doc;
+    std::string walked;
+    std::size_t start = 0;
+    while (true) {
+        const auto dot = key.find('.', start);
+        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+        walked = join(walked, part);
+        if (!node->is_object() || !node->contains(part)) {
+            throw PresetError(source + ": --set '" + key + "': no such key ('" + walked +
+                              "' is not in the preset)");
+        }
+        node = &(*node)[part];
+        if (dot == std::string::npos) {
+            break;
+        }
+        start = dot + 1;
+    }
+    json value;
+    try {
+        value = json::parse(text);
+    } catch (const json::parse_error&) {
+        value = text;  // a bare word: a string value
+    }
+    *node = value;
+}
+
+Parameters parameters_from_json(const json& doc, const std::string& source) {
+    Parameters params;
+    Fields top(doc, "", source);
+    const json& version = top.require("version");
+    if (!version.is_number_integer() || version.get<long long>() != kPresetVersion) {
+        fail(source, "version", std::to_string(kPresetVersion), version);
+    }
+
+    {
+        const json& petals_json = top.require("petals");
+        Fields petals(petals_json, "petals", source);
+        const json& cps = petals.require("control_points");
+        const std::string key = petals.key("control_points");
+        if (!cps.is_array() || cps.size() != 16) {
+            fail(source, key, "16 control points [x, y, z], row by row from the base", cps);
+        }
+        for (std::size_t k = 0; k < 16; ++k) {
+            params.petal.control_points.p[k] =
+                read_vec3(cps[k], key + "[" + std::to_string(k) + "]", source);
+        }
+        petals.finish();
+    }
+
+    if (const json* render_json = top.optional("render")) {
+        Fields render(*render_json, "render", source);
+        if (const json* v = render.optional("tessellation")) {
+            params.render.tessellation =
+                read_int(*v, render.key("tessellation"), source, kMinSteps, kMaxSteps);
+        }
+        if (const json* v = render.optional("control_net")) {
+            params.render.control_net = read_bool(*v, render.key("control_net"), source);
+        }
+        if (const json* v = render.optional("control_points")) {
+            params.render.control_points = read_bool(*v, render.key("control_points"), source);
+        }
+        render.finish();
+    }
+    top.finish();
+    return params;
+}
+
+json parameters_to_json(const Parameters& params) {
+    json cps = json::array();
+    for (const Vec3& q : params.petal.control_points.p) {
+        cps.push_back({q.x(), q.y(), q.z()});
+    }
+    return json{{"version", kPresetVersion},
+                {"petals", {{"control_points", cps}}},
+                {"render",
+                 {{"tessellation", params.render.tessellation},
+                  {"control_net", params.render.control_net},
+                  {"control_points", params.render.control_points}}}};
+}
+
+Parameters load_preset(const std::string& path, const std::vector<std::string>& overrides) {
+    std::string source = path.empty() ? "built-in default preset" : path;
+    std::string text;
+    if (path.empty()) {
+        text = default_preset_text();
+    } else {
+        try {
+            text = read_file(path);
+        } catch (const IoError& e) {
+            throw PresetError(e.what());
+        }
+    }
+    json doc = parse_json(text, source);
+    // Check the file itself first, so an error names the file and not an override.
+    parameters_from_json(doc, source);
+    for (const std::string& assignment : overrides) {
+        apply_override(doc, assignment, source);
+    }
+    return parameters_from_json(doc, overrides.empty() ? source : source + " with --set");
+}
+
+}  // namespace anthesis::io

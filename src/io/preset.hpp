@@ -1,0 +1,43 @@
+// Presets: JSON files holding every parameter (DESIGN.md "Preset and state files").
+//
+// Loading is strict: a wrong type, a missing field, a value out of range, a non-finite
+// number or an unknown key is an error whose message names the file, the key and what
+// was expected. Nothing is applied unless the whole preset is valid.
+#pragma once
+
+#include "anthesis/parameters.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace anthesis::io {
+
+inline constexpr int kPresetVersion = 1;
+
+struct PresetError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// The built-in default preset (assets/presets/default.json, compiled in).
+const std::string& default_preset_text();
+
+// Parses preset text; `source` names it in error messages (a path, or "built-in default").
+nlohmann::json parse_json(const std::string& text, const std::string& source);
+
+// Applies one "--set key.path=value" override to a preset document. The value is read
+// as JSON when it parses (numbers, true/false, arrays) and as a string otherwise. The key
+// must already exist in the document, so typing errors are reported, not silently added.
+void apply_override(nlohmann::json& doc, const std::string& assignment, const std::string& source);
+
+// Validates the whole document and converts it; throws PresetError.
+Parameters parameters_from_json(const nlohmann::json& doc, const std::string& source);
+
+nlohmann::json parameters_to_json(const Parameters& params);
+
+// Reads, overrides and validates in one go: `path` empty means the built-in default.
+Parameters load_preset(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace anthesis::io

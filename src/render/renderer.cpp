@@ -1,0 +1,231 @@
+#include "render/renderer.hpp"
+
+#include "render/gl.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+extern "C" const char anthesis_shader_petal_vert[];
+extern "C" const char anthesis_shader_petal_frag[];
+extern "C" const char anthesis_shader_overlay_vert[];
+extern "C" const char anthesis_shader_overlay_frag[];
+
+namespace anthesis::render {
+
+namespace {
+
+GLuint compile(GLenum kind, const char* source, const char* name) {
+    const GLuint shader = glCreateShader(kind);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok == 0) {
+        GLint length = 0;
+        glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetShaderInfoLog(shader, length, nullptr, log.data());
+        glDeleteShader(shader);
+        throw RenderError(std::string("shader ") + name + " does not compile: " + log);
+    }
+    return shader;
+}
+
+GLuint link(const char* vert, const char* frag, const char* name) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vert, name);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, name);
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok == 0) {
+        GLint length = 0;
+        glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(program, length, nullptr, log.data());
+        glDeleteProgram(program);
+        throw RenderError(std::string("shader program ") + name + " does not link: " + log);
+    }
+    return program;
+}
+
+GLint uniform(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+
+void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
+    glUniform3fv(uniform(program, name), 1, glm::value_ptr(v));
+}
+
+void append_point(std::vector<float>& out, const Vec3& p) {
+    out.push_back(static_cast<float>(p.x()));
+    out.push_back(static_cast<float>(p.y()));
+    out.push_back(static_cast<float>(p.z()));
+}
+
+}  // namespace
+
+Renderer::~Renderer() = default;
+
+void Renderer::init() {
+    if (petal_program_ != 0) {
+        return;
+    }
+    const GLubyte* version = glGetString(GL_VERSION);
+    if (version == nullptr) {
+        throw RenderError("no current OpenGL context");
+    }
+    petal_program_ = link(anthesis_shader_petal_vert, anthesis_shader_petal_frag, "petal");
+    overlay_program_ =
+        link(anthesis_shader_overlay_vert, anthesis_shader_overlay_frag, "overlay");
+
+    glGenVertexArrays(1, &mesh_vao_);
+    glGenBuffers(1, &mesh_vbo_);
+    glGenBuffers(1, &mesh_ebo_);
+    glBindVertexArray(mesh_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ebo_);
+    const GLsizei stride = kFloatsPerVertex * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
+
+    for (auto [vao, vbo] : {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_}}) {
+        glGenVertexArrays(1, vao);
+        glGenBuffers(1, vbo);
+        glBindVertexArray(*vao);
+        glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    }
+    glBindVertexArray(0);
+
+    // Wide lines are optional in core profiles; take what the implementation offers.
+    GLfloat range[2] = {1.0f, 1.0f};
+    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+    line_width_ = std::clamp(1.5f, range[0], range[1]);
+    while (glGetError() != GL_NO_ERROR) {
+    }
+}
+
+void Renderer::shutdown() {
+    if (petal_program_ == 0) {
+        return;
+    }
+    glDeleteProgram(petal_program_);
+    glDeleteProgram(overlay_program_);
+    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_};
+    const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, net_vbo_, points_vbo_};
+    glDeleteVertexArrays(3, arrays);
+    glDeleteBuffers(4, buffers);
+    petal_program_ = overlay_program_ = 0;
+}
+
+void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
+    glBindVertexArray(mesh_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                 mesh.vertices.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_DYNAMIC_DRAW);
+    index_count_ = static_cast<int>(mesh.indices.size());
+
+    std::vector<float> net, points;
+    for (const PetalState& petal : flower.petals) {
+        const BezierPatch& p = petal.patch;
+        for (int a = 0; a < 4; ++a) {
+            for (int b = 0; b < 3; ++b) {
+                append_point(net, p(a, b));  // along a row
+                append_point(net, p(a, b + 1));
+                append_point(net, p(b, a));  // along a column
+                append_point(net, p(b + 1, a));
+            }
+        }
+        for (const Vec3& q : p.p) {
+            append_point(points, q);
+        }
+    }
+    glBindVertexArray(net_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, net_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(net.size() * sizeof(float)), net.data(),
+                 GL_DYNAMIC_DRAW);
+    net_vertex_count_ = static_cast<int>(net.size() / 3);
+    glBindVertexArray(points_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, points_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
+                 points.data(), GL_DYNAMIC_DRAW);
+    point_count_ = static_cast<int>(points.size() / 3);
+    glBindVertexArray(0);
+}
+
+void Renderer::draw(const Camera& camera, int width, int height, const RenderOptions& options) {
+    glViewport(0, 0, width, height);
+    glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // petals are two-sided
+    glDisable(GL_BLEND);
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+    const glm::mat4 view_projection = camera.projection(aspect) * camera.view();
+    const glm::vec3 eye = camera.eye();
+
+    if (options.surface && index_count_ > 0) {
+        glUseProgram(petal_program_);
+        glUniformMatrix4fv(uniform(petal_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(view_projection));
+        set_vec3(petal_program_, "u_eye", eye);
+        // Key light above and to the side of the viewer, fill from the other side, so the
+        // side facing the camera is always lit whichever way the petal faces.
+        const glm::vec3 forward = glm::normalize(camera.target - eye);
+        const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
+        set_vec3(petal_program_, "u_key_dir", -forward + 0.6f * right + glm::vec3(0, 0, 0.9f));
+        set_vec3(petal_program_, "u_fill_dir", -forward - 0.8f * right + glm::vec3(0, 0, -0.2f));
+        set_vec3(petal_program_, "u_base_colour", options.base_colour);
+        set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
+        glBindVertexArray(mesh_vao_);
+        glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+
+    if (options.control_net || options.control_points) {
+        // The control structure is drawn over the surface: it is there to be understood.
+        glDisable(GL_DEPTH_TEST);
+        glUseProgram(overlay_program_);
+        glUniformMatrix4fv(uniform(overlay_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(view_projection));
+        if (options.control_net && net_vertex_count_ > 0) {
+            glLineWidth(line_width_);
+            set_vec3(overlay_program_, "u_colour", options.net_colour);
+            glUniform1i(uniform(overlay_program_, "u_round"), 0);
+            glUniform1f(uniform(overlay_program_, "u_point_size"), 1.0f);
+            glBindVertexArray(net_vao_);
+            glDrawArrays(GL_LINES, 0, net_vertex_count_);
+        }
+        if (options.control_points && point_count_ > 0) {
+            glEnable(GL_PROGRAM_POINT_SIZE);
+            set_vec3(overlay_program_, "u_colour", options.point_colour);
+            glUniform1i(uniform(overlay_program_, "u_round"), 1);
+            glUniform1f(uniform(overlay_program_, "u_point_size"), options.point_size);
+            glBindVertexArray(points_vao_);
+            glDrawArrays(GL_POINTS, 0, point_count_);
+        }
+        glEnable(GL_DEPTH_TEST);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+}  // namespace anthesis::render

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Command-line behaviour of both executables: outputs, exit codes, one-line errors.
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+passes=0
+check() { # description, condition...
+    local what=$1
+    shift
+    if "$@"; then
+        passes=$((passes + 1))
+    else
+        echo "FAILED: $what" >&2
+        fails=$((fails + 1))
+    fi
+}
+
+"$bin/anthesis-render" --png "$tmp/petal.png" --size 200x150 --obj "$tmp/petal.obj" \
+    --state "$tmp/state.json"
+check "render exits 0" test $? -eq 0
+check "PNG written" test -s "$tmp/petal.png"
+check "PNG signature" bash -c "head -c 8 '$tmp/petal.png' | od -An -tx1 | grep -q '89 50 4e 47 0d 0a 1a 0a'"
+check "OBJ has groups" grep -q "^g petal_0" "$tmp/petal.obj"
+check "state has petals" grep -q '"control_points"' "$tmp/state.json"
+
+err=$("$bin/anthesis-render" --png "$tmp/bad.png" --set render.tessellation=0 2>&1 >/dev/null)
+rc=$?
+check "bad --set exits 2" test $rc -eq 2
+check "bad --set names the key" grep -q "'render.tessellation': expected an integer in 1..512" <<<"$err"
+check "bad --set writes nothing" test ! -e "$tmp/bad.png"
+check "one line" test "$(wc -l <<<"$err")" -eq 1
+
+printf '{"version": 1, "petals": {"control_points": [[0,0' >"$tmp/cut.json"
+err=$("$bin/anthesis-render" --preset "$tmp/cut.json" --png "$tmp/x.png" 2>&1)
+check "truncated preset exits 2" test $? -eq 2
+check "truncated preset named" grep -q "cut.json: not valid JSON" <<<"$err"
+
+err=$("$bin/anthesis-render" --png "$tmp/x.png" --size 20000x10 2>&1)
+check "bad size exits 2" test $? -eq 2
+check "bad size message" grep -q "expected WxH" <<<"$err"
+
+err=$("$bin/anthesis-render" --png "$tmp/missing-dir/x.png" 2>&1)
+check "unwritable output exits 2" test $? -eq 2
+check "unwritable output named" grep -q "missing-dir/x.png: cannot write" <<<"$err"
+
+err=$("$bin/anthesis-render" 2>&1)
+check "no output exits 2" test $? -eq 2
+check "no output says what to give" grep -q "nothing to write" <<<"$err"
+
+err=$(env -u DISPLAY -u WAYLAND_DISPLAY "$bin/anthesis" 2>&1)
+rc=$?
+check "app without display exits 2" test $rc -eq 2
+check "app without display names anthesis-render" grep -q "anthesis-render" <<<"$err"
+check "app without display: one line" test "$(wc -l <<<"$err")" -eq 1
+
+echo "cli: $passes passed, $fails failed"
+test $fails -eq 0

@@ -1,0 +1,78 @@
+#include "io/atomic_file.hpp"
+#include "io/exporters.hpp"
+#include "io/preset.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("anthesis-tests-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+}  // namespace
+
+TEST_CASE("exporters: OBJ has every vertex, normal and triangle, grouped per petal") {
+    const anthesis::Flower flower = anthesis::make_flower(anthesis::io::load_preset(""));
+    const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, 8);
+    const std::string obj = anthesis::io::obj_text(flower, mesh);
+    std::istringstream in(obj);
+    std::string line;
+    int v = 0, vn = 0, f = 0, g = 0;
+    while (std::getline(in, line)) {
+        v += line.rfind("v ", 0) == 0;
+        vn += line.rfind("vn ", 0) == 0;
+        f += line.rfind("f ", 0) == 0;
+        g += line == "g petal_0";
+    }
+    CHECK(v == 81);
+    CHECK(vn == 81);
+    CHECK(f == 128);
+    CHECK(g == 1);
+}
+
+TEST_CASE("exporters: state file carries the control points in world coordinates") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    const anthesis::Flower flower = anthesis::make_flower(params);
+    const auto doc = nlohmann::json::parse(anthesis::io::state_text(flower));
+    CHECK(doc["frame"] == 0);
+    REQUIRE(doc["petals"].size() == 1);
+    const auto& cps = doc["petals"][0]["control_points"];
+    REQUIRE(cps.size() == 16);
+    CHECK(cps[13][2].get<double>() == params.petal.control_points(3, 1).z());
+    CHECK(doc["petals"][0]["base_angle_deg"] == 0.0);
+}
+
+TEST_CASE("exporters: a failed write leaves the previous file intact") {
+    const fs::path target = scratch("keep.txt");
+    anthesis::io::write_file_atomically(target.string(), "first");
+    CHECK(anthesis::io::read_file(target.string()) == "first");
+    anthesis::io::write_file_atomically(target.string(), "second");
+    CHECK(anthesis::io::read_file(target.string()) == "second");
+
+    // A folder that does not exist: an error naming the file, nothing left behind.
+    const fs::path missing = scratch("no-such-dir") / "out.png";
+    CHECK_THROWS_WITH(anthesis::io::write_file_atomically(missing.string(), "x"),
+                      Catch::StartsWith(missing.string() + ": cannot write"));
+    CHECK(!fs::exists(missing.parent_path()));
+
+    // A target that cannot be replaced (a non-empty folder): the old content stays.
+    const fs::path dir = scratch("busy");
+    fs::create_directories(dir / "inside");
+    CHECK_THROWS(anthesis::io::write_file_atomically(dir.string(), "x"));
+    CHECK(fs::is_directory(dir / "inside"));
+    for (const auto& entry : fs::directory_iterator(dir.parent_path())) {
+        CHECK(entry.path().string().find(".tmp-") == std::string::npos);
+    }
+    fs::remove_all(target.parent_path());
+}

@@ -1,0 +1,152 @@
+#include "anthesis/forward_difference.hpp"
+#include "support/assert_near.hpp"
+#include "support/patches.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using anthesis::BezierPatch;
+using anthesis::Vec3;
+
+namespace {
+
+double angle_between(const Vec3& a, const Vec3& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+TEST_CASE("forward_difference: surface equals direct evaluation at 4, 64 and 512 steps") {
+    std::mt19937_64 rng(21);
+    for (int steps : {4, 64, 512}) {
+        const int patches = steps == 512 ? 4 : 24;
+        for (int k = 0; k < patches; ++k) {
+            // Far from the origin too: error must scale with the patch, not its position.
+            const BezierPatch p = anthesis::testing::random_patch(
+                rng, k % 2 == 0 ? Vec3::Zero() : Vec3(2.0, -3.0, 1.5));
+            const double diameter = p.diameter();
+            const auto samples = anthesis::tessellate_double(p, steps, steps);
+            std::vector<float> vbo(anthesis::vertex_count(steps, steps) *
+                                   anthesis::kFloatsPerVertex);
+            anthesis::tessellate(p, steps, steps, vbo.data());
+            double max_double = 0, max_float = 0, max_angle = 0;
+            for (int i = 0; i <= steps; ++i) {
+                for (int j = 0; j <= steps; ++j) {
+                    const double s = static_cast<double>(i) / steps;
+                    const double t = static_cast<double>(j) / steps;
+                    const std::size_t idx = static_cast<std::size_t>(i) * (steps + 1) + j;
+                    const Vec3 direct = p.evaluate(s, t);
+                    max_double = std::max(max_double, (samples.positions[idx] - direct).norm());
+                    const float* v = vbo.data() + idx * anthesis::kFloatsPerVertex;
+                    max_float = std::max(max_float, (Vec3(v[0], v[1], v[2]) - direct).norm());
+                    // Normals, away from degenerate spots (where |ds × dt| is tiny).
+                    const Vec3 cross = p.derivative_s(s, t).cross(p.derivative_t(s, t));
+                    if (cross.norm() > 1e-3 * diameter * diameter) {
+                        max_angle = std::max(
+                            max_angle, angle_between(samples.normals[idx], cross.normalized()));
+                        max_angle = std::max(
+                            max_angle,
+                            angle_between(Vec3(v[3], v[4], v[5]).cast<double>(), cross.normalized()));
+                    }
+                    REQUIRE(v[6] == Approx(s).margin(1e-7));
+                    REQUIRE(v[7] == Approx(t).margin(1e-7));
+                }
+            }
+            INFO("steps " << steps << ", patch " << k << ", diameter " << diameter);
+            CHECK(max_double <= 1e-12 * diameter);
+            CHECK(max_float <= 2e-6 * diameter);
+            CHECK(max_angle <= 1e-5);
+        }
+    }
+}
+
+TEST_CASE("forward_difference: error does not grow with the step count") {
+    std::mt19937_64 rng(22);
+    const BezierPatch p = anthesis::testing::random_patch(rng, Vec3(5, 5, 5));
+    auto max_error = [&](int steps) {
+        const auto samples = anthesis::tessellate_double(p, 1, steps);
+        double e = 0;
+        for (int j = 0; j <= steps; ++j) {
+            e = std::max(e, (samples.positions[static_cast<std::size_t>(steps + 1 + j)] -
+                             p.evaluate(1.0, static_cast<double>(j) / steps))
+                                .norm());
+        }
+        return e;
+    };
+    // Restarting the tables every kRestart samples bounds the error by a constant.
+    CHECK(max_error(512) <= 64 * std::numeric_limits<double>::epsilon() * 20.0);
+}
+
+TEST_CASE("forward_difference: curve equals de Casteljau, tangents its derivative") {
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int steps : {1, 3, 64, 512}) {
+        std::array<Vec3, 4> c;
+        for (Vec3& q : c) {
+            q = Vec3(u(rng), u(rng), u(rng));
+        }
+        std::vector<Vec3> pos, tan;
+        anthesis::forward_difference_curve(c, steps, pos, &tan);
+        REQUIRE(pos.size() == static_cast<std::size_t>(steps + 1));
+        for (int i = 0; i <= steps; ++i) {
+            const double t = static_cast<double>(i) / steps;
+            anthesis::testing::assert_near(pos[static_cast<std::size_t>(i)],
+                                           BezierPatch::de_casteljau_curve(c, t), 1e-13,
+                                           "curve point");
+            const Vec3 d = 3 * ((1 - t) * (1 - t) * (c[1] - c[0]) +
+                                2 * (1 - t) * t * (c[2] - c[1]) + t * t * (c[3] - c[2]));
+            anthesis::testing::assert_near(tan[static_cast<std::size_t>(i)], d, 1e-12,
+                                           "curve tangent");
+        }
+    }
+}
+
+TEST_CASE("forward_difference: merged base row gives finite unit normals") {
+    const BezierPatch p = anthesis::testing::lanceolate_base_patch();
+    const auto samples = anthesis::tessellate_double(p, 16, 16);
+    for (const Vec3& n : samples.normals) {
+        REQUIRE(std::isfinite(n.x()));
+        REQUIRE(std::isfinite(n.y()));
+        REQUIRE(std::isfinite(n.z()));
+        REQUIRE(n.norm() == Approx(1.0).epsilon(1e-9));
+    }
+    // At the merged base the normal is the limit of its neighbours one row up.
+    for (int j = 0; j <= 16; ++j) {
+        CHECK(angle_between(samples.normals[static_cast<std::size_t>(j)],
+                            samples.normals[static_cast<std::size_t>(17 + j)]) < 0.35);
+    }
+}
+
+TEST_CASE("forward_difference: step counts outside 1..512 are refused") {
+    const BezierPatch p = anthesis::testing::lanceolate_base_patch();
+    CHECK_THROWS_WITH(anthesis::tessellate(p, 0, 4), Catch::Contains("1..512"));
+    CHECK_THROWS_AS(anthesis::tessellate(p, 4, 513), std::out_of_range);
+    const auto mesh = anthesis::tessellate(p, 1, 1);
+    CHECK(mesh.vertex_count() == 4);
+    CHECK(mesh.indices.size() == 6);
+}
+
+TEST_CASE("forward_difference: triangles wind counter-clockwise about the normal") {
+    std::mt19937_64 rng(24);
+    const BezierPatch p = anthesis::testing::random_patch(rng);
+    const auto mesh = anthesis::tessellate(p, 32, 32);
+    int agree = 0, total = 0;
+    for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {
+        auto at = [&](std::uint32_t i) {
+            const float* v = mesh.vertices.data() + i * anthesis::kFloatsPerVertex;
+            return Vec3(v[0], v[1], v[2]);
+        };
+        const float* n = mesh.vertices.data() + mesh.indices[k] * anthesis::kFloatsPerVertex + 3;
+        const Vec3 a = at(mesh.indices[k]), b = at(mesh.indices[k + 1]),
+                   c = at(mesh.indices[k + 2]);
+        const Vec3 face = (b - a).cross(c - a);
+        if (face.norm() > 1e-9) {
+            ++total;
+            agree += face.dot(Vec3(n[0], n[1], n[2])) > 0 ? 1 : 0;
+        }
+    }
+    CHECK(agree >= total * 99 / 100);
+}

@@ -1,0 +1,121 @@
+// Render tests through OSMesa: the same Renderer the app uses, drawn offscreen.
+#include "cli/offscreen.hpp"
+#include "io/preset.hpp"
+#include "render/view_setup.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+namespace {
+
+struct Counts {
+    int background = 0;
+    int petal = 0;   // warm petal colours: red channel dominant
+    int net = 0;     // the control net's cyan
+    int marker = 0;  // the control points' yellow
+};
+
+bool near(const std::uint8_t* px, int r, int g, int b, int tol) {
+    return std::abs(px[0] - r) <= tol && std::abs(px[1] - g) <= tol && std::abs(px[2] - b) <= tol;
+}
+
+Counts classify(const anthesis::io::Image& image, const anthesis::render::RenderOptions& o) {
+    const int br = static_cast<int>(o.background.r * 255 + 0.5f),
+              bg = static_cast<int>(o.background.g * 255 + 0.5f),
+              bb = static_cast<int>(o.background.b * 255 + 0.5f);
+    Counts c;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* px = image.pixel(x, y);
+            if (near(px, br, bg, bb, 2)) {
+                ++c.background;
+            } else if (px[2] > px[0] + 60 && px[1] > px[0] + 40) {
+                ++c.net;
+            } else if (px[0] > 200 && px[1] > 150 && px[2] < 90) {
+                ++c.marker;
+            } else if (px[0] >= px[1] && px[0] >= px[2] && px[0] > 60) {
+                ++c.petal;
+            }
+        }
+    }
+    return c;
+}
+
+struct Scene {
+    anthesis::Parameters params = anthesis::io::load_preset("");
+    anthesis::Flower flower = anthesis::make_flower(params);
+    anthesis::FlowerMesh mesh = anthesis::tessellate(flower, params.render.tessellation);
+    anthesis::render::Camera camera = anthesis::render::default_camera(flower);
+};
+
+}  // namespace
+
+TEST_CASE("render: the default petal fills a plausible share of the frame") {
+    Scene scene;
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(scene.flower, scene.mesh);
+    const anthesis::render::RenderOptions options;
+    const auto image = context.render(scene.camera, options, 320, 240);
+    REQUIRE(image.width == 320);
+    REQUIRE(image.rgba.size() == 320u * 240u * 4u);
+    const Counts c = classify(image, options);
+    const double total = 320.0 * 240.0;
+    INFO("petal " << c.petal << ", background " << c.background << ", net " << c.net);
+    CHECK(c.petal / total > 0.08);
+    CHECK(c.petal / total < 0.7);
+    CHECK(c.net == 0);
+    // The corners are background.
+    const anthesis::io::Image& im = image;
+    for (auto [x, y] : {std::pair{0, 0}, {319, 0}, {0, 239}, {319, 239}}) {
+        CHECK(near(im.pixel(x, y), 33, 36, 43, 2));
+    }
+    // The petal's colour runs from base to tip: its top half is pinker (less green) than
+    // its bottom half.
+    double g_top = 0, g_bottom = 0;
+    int n_top = 0, n_bottom = 0;
+    for (int y = 0; y < 240; ++y) {
+        for (int x = 0; x < 320; ++x) {
+            const auto* px = im.pixel(x, y);
+            if (near(px, 33, 36, 43, 2)) {
+                continue;
+            }
+            const double ratio = static_cast<double>(px[1]) / std::max<int>(px[0], 1);
+            (y < 120 ? g_top : g_bottom) += ratio;
+            (y < 120 ? n_top : n_bottom) += 1;
+        }
+    }
+    REQUIRE(n_top > 0);
+    REQUIRE(n_bottom > 0);
+    CHECK(g_top / n_top < g_bottom / n_bottom - 0.1);
+}
+
+TEST_CASE("render: turning on the control net adds line pixels, markers add points") {
+    Scene scene;
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(scene.flower, scene.mesh);
+    anthesis::render::RenderOptions options;
+    const Counts plain = classify(context.render(scene.camera, options, 320, 240), options);
+    options.control_net = true;
+    const Counts with_net = classify(context.render(scene.camera, options, 320, 240), options);
+    options.control_net = false;
+    options.control_points = true;
+    const Counts with_points = classify(context.render(scene.camera, options, 320, 240), options);
+    INFO("net pixels " << with_net.net << ", marker pixels " << with_points.marker);
+    CHECK(plain.net == 0);
+    CHECK(with_net.net > 300);
+    CHECK(with_points.marker > plain.marker + 200);
+}
+
+TEST_CASE("render: the same context renders several sizes; bad sizes are refused") {
+    Scene scene;
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(scene.flower, scene.mesh);
+    const anthesis::render::RenderOptions options;
+    const auto small = context.render(scene.camera, options, 64, 48);
+    const auto large = context.render(scene.camera, options, 200, 150);
+    CHECK(small.width == 64);
+    CHECK(large.height == 150);
+    CHECK_THROWS_WITH(context.render(scene.camera, options, 0, 10),
+                      Catch::Contains("outside 1x1"));
+}
