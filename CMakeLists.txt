@@ -103,7 +103,7 @@ target_link_libraries(anthesis-render PRIVATE anthesis_offscreen CLI11::CLI11 an
 add_library(anthesis_imgui_backends STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
             ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
 target_include_directories(anthesis_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS}
-                           ${IMGUI_INCLUDE_DIRS}/backends)
+                           ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(anthesis_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 
 add_executable(anthesis src/app/main.cpp src/app/panel.cpp)

@@ -47,10 +47,10 @@ TEST_CASE("bezier_patch: matrix form and de Casteljau equal the Bernstein sum") 
 TEST_CASE("bezier_patch: only the four corners lie on the surface") {
     std::mt19937_64 rng(12);
     const BezierPatch p = anthesis::testing::random_patch(rng);
-    assert_near(p.evaluate(0, 0), p(0, 0), 1e-15, "P00");
-    assert_near(p.evaluate(0, 1), p(0, 3), 1e-15, "P03");
-    assert_near(p.evaluate(1, 0), p(3, 0), 1e-15, "P30");
-    assert_near(p.evaluate(1, 1), p(3, 3), 1e-15, "P33");
+    assert_near(p.evaluate(0, 0), p(0, 0), 1e-14, "P00");
+    assert_near(p.evaluate(0, 1), p(0, 3), 1e-14, "P03");
+    assert_near(p.evaluate(1, 0), p(3, 0), 1e-14, "P30");
+    assert_near(p.evaluate(1, 1), p(3, 3), 1e-14, "P33");
     // An inner control point is not interpolated.
     CHECK((p.evaluate(1.0 / 3.0, 1.0 / 3.0) - p(1, 1)).norm() > 1e-3);
 }

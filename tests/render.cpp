@@ -107,7 +107,7 @@ TEST_CASE("render: turning on the control net adds line pixels, markers add poin
     CHECK(with_points.marker > plain.marker + 200);
 }
 
-TEST_CASE("render: the same context renders several sizes; bad sizes are refused") {
+TEST_CASE("render: the same context renders several sizes and refuses bad ones") {
     Scene scene;
     anthesis::render::OffscreenContext context;
     context.renderer().set_flower(scene.flower, scene.mesh);
