@@ -65,6 +65,9 @@ if(ANTHESIS_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
+    # GCC 12's flow analysis under the sanitizers reports false "maybe uninitialized"
+    # warnings inside libstdc++ (<regex>, std::function); the release build keeps them.
+    target_compile_options(anthesis_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 # ---- embedded assets ---------------------------------------------------------------------
@@ -105,6 +108,11 @@ add_library(anthesis_imgui_backends STATIC ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw
 target_include_directories(anthesis_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIRS}
                            ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(anthesis_imgui_backends PUBLIC PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+if(ANTHESIS_SANITIZE)
+    # ImGui 1.86's GL loader fills a 54-member union through its 53-entry pointer view:
+    # in bounds of the union, but UBSan's bounds check flags it. Not our code to change.
+    target_compile_options(anthesis_imgui_backends PRIVATE -fno-sanitize=bounds)
+endif()
 
 add_executable(anthesis src/app/main.cpp src/app/panel.cpp)
 target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
@@ -126,3 +134,6 @@ target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/te
 target_link_libraries(anthesis-bench PRIVATE anthesis::sim benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
+add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)

@@ -45,7 +45,7 @@ bench: deps build
 	$(BUILD)/anthesis-bench $(BENCH_ARGS)
 
 format:
-	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+	clang-format -i $$(find include src tests bench -name '*.cpp' -o -name '*.hpp')
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)

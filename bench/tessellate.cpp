@@ -55,9 +55,9 @@ void grid(int steps, float* out, const BezierPatch& patch, Evaluate&& evaluate) 
 void set_counters(benchmark::State& state, int steps) {
     const double vertices = static_cast<double>(anthesis::vertex_count(steps, steps));
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * vertices));
-    state.counters["ns_per_vertex"] = benchmark::Counter(
-        vertices * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                             benchmark::Counter::kInvert);
+    state.counters["ns_per_vertex"] =
+        benchmark::Counter(vertices * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
+                                                benchmark::Counter::kInvert);
 }
 
 std::vector<float> buffer_for(int steps) {
@@ -160,7 +160,8 @@ const bool registered = [] {
         {"memory_write", memory_write}};
     for (int steps : {16, 64, 256}) {
         for (const auto& [name, fn] : methods) {
-            const std::string label = std::string("tessellate/") + name + "/" + std::to_string(steps);
+            const std::string label =
+                std::string("tessellate/") + name + "/" + std::to_string(steps);
             benchmark::RegisterBenchmark(label.c_str(), fn, steps);
         }
     }

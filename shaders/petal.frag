@@ -34,6 +34,8 @@ void main() {
     float through = max(dot(-n, key), 0.0) * 0.22;  // translucency
     vec3 h = normalize(key + v);
     float specular = pow(max(dot(n, h), 0.0), 40.0) * 0.12;
-    vec3 colour = albedo * (0.22 + diffuse + through) + vec3(specular);
+    // Grazing angles darken a little, which shows the petal's cup.
+    float facing = 0.6 + 0.4 * max(dot(n, v), 0.0);
+    vec3 colour = albedo * (0.18 + diffuse + through) * facing + vec3(specular);
     frag_colour = vec4(pow(clamp(colour, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
 }

@@ -100,13 +100,12 @@ TEST_CASE("bezier_patch: split at 0.5 reproduces the original") {
         for (int n = 0; n < 10; ++n) {
             const double a = u(rng), b = u(rng);
             assert_near(lo.evaluate(a, b), p.evaluate(a * s0, b), 1e-13, "split_s low");
-            assert_near(hi.evaluate(a, b), p.evaluate(s0 + a * (1 - s0), b), 1e-13,
-                        "split_s high");
+            assert_near(hi.evaluate(a, b), p.evaluate(s0 + a * (1 - s0), b), 1e-13, "split_s high");
             assert_near(left.evaluate(a, b), p.evaluate(a, b * t0), 1e-13, "split_t low");
             assert_near(right.evaluate(a, b), p.evaluate(a, t0 + b * (1 - t0)), 1e-13,
                         "split_t high");
-            assert_near(quads[3].evaluate(a, b),
-                        p.evaluate(s0 + a * (1 - s0), t0 + b * (1 - t0)), 1e-13, "split quad 3");
+            assert_near(quads[3].evaluate(a, b), p.evaluate(s0 + a * (1 - s0), t0 + b * (1 - t0)),
+                        1e-13, "split quad 3");
             assert_near(quads[1].evaluate(a, b), p.evaluate(a * s0, t0 + b * (1 - t0)), 1e-13,
                         "split quad 1");
         }

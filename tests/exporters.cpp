@@ -1,14 +1,14 @@
-#include "io/atomic_file.hpp"
 #include "io/exporters.hpp"
+#include "io/atomic_file.hpp"
 #include "io/preset.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 

@@ -47,9 +47,9 @@ TEST_CASE("forward_difference: surface equals direct evaluation at 4, 64 and 512
                     if (cross.norm() > 1e-3 * diameter * diameter) {
                         max_angle = std::max(
                             max_angle, angle_between(samples.normals[idx], cross.normalized()));
-                        max_angle = std::max(
-                            max_angle,
-                            angle_between(Vec3(v[3], v[4], v[5]).cast<double>(), cross.normalized()));
+                        max_angle =
+                            std::max(max_angle, angle_between(Vec3(v[3], v[4], v[5]).cast<double>(),
+                                                              cross.normalized()));
                     }
                     REQUIRE(v[6] == Approx(s).margin(1e-7));
                     REQUIRE(v[7] == Approx(t).margin(1e-7));

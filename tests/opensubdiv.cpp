@@ -36,7 +36,8 @@ TEST_CASE("opensubdiv: forward differencing agrees with OpenSubdiv on a 64-step 
     for (int i = 0; i <= 64; ++i) {
         for (int j = 0; j <= 64; ++j) {
             const Vec3 q = osd.evaluate(i / 64.0, j / 64.0);
-            worst = std::max(worst, (q - samples.positions[static_cast<std::size_t>(i * 65 + j)]).norm());
+            worst = std::max(worst,
+                             (q - samples.positions[static_cast<std::size_t>(i * 65 + j)]).norm());
         }
     }
     CHECK(worst <= 1e-5);

@@ -43,12 +43,13 @@ TEST_CASE("preset: the built-in default loads and round-trips") {
 TEST_CASE("preset: bad input names the file, the key and what was expected") {
     json doc = default_doc();
     doc["render"]["tessellation"] = 0;
-    CHECK(error_of(doc) == "test.json: 'render.tessellation': expected an integer in 1..512, got 0");
+    CHECK(error_of(doc) ==
+          "test.json: 'render.tessellation': expected an integer in 1..512, got 0");
 
     doc = default_doc();
     doc["render"]["tessellation"] = "many";
-    CHECK_THAT(error_of(doc), Catch::Contains("'render.tessellation'") &&
-                                  Catch::Contains("\"many\""));
+    CHECK_THAT(error_of(doc),
+               Catch::Contains("'render.tessellation'") && Catch::Contains("\"many\""));
 
     doc = default_doc();
     doc["petals"]["control_points"][5][1] = "x";
@@ -87,8 +88,8 @@ TEST_CASE("preset: truncated, binary and missing files are refused clearly") {
 }
 
 TEST_CASE("preset: --set overrides one field by its path") {
-    const auto p = anthesis::io::load_preset("", {"render.tessellation=64",
-                                                  "render.control_net=true"});
+    const auto p =
+        anthesis::io::load_preset("", {"render.tessellation=64", "render.control_net=true"});
     CHECK(p.render.tessellation == 64);
     CHECK(p.render.control_net);
     CHECK_THROWS_WITH(anthesis::io::load_preset("", {"render.tesselation=64"}),

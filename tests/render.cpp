@@ -116,6 +116,5 @@ TEST_CASE("render: the same context renders several sizes and refuses bad ones")
     const auto large = context.render(scene.camera, options, 200, 150);
     CHECK(small.width == 64);
     CHECK(large.height == 150);
-    CHECK_THROWS_WITH(context.render(scene.camera, options, 0, 10),
-                      Catch::Contains("outside 1x1"));
+    CHECK_THROWS_WITH(context.render(scene.camera, options, 0, 10), Catch::Contains("outside 1x1"));
 }

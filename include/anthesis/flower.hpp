@@ -46,8 +46,8 @@ inline Flower make_flower(const Parameters& params) {
 // each petal's vertices and triangles start, so exporters can write one group per petal.
 struct FlowerMesh {
     int steps = 0;
-    std::vector<float> vertices;          // kFloatsPerVertex per vertex
-    std::vector<std::uint32_t> indices;   // triangles
+    std::vector<float> vertices;         // kFloatsPerVertex per vertex
+    std::vector<std::uint32_t> indices;  // triangles
     std::vector<std::size_t> petal_first_vertex;
     std::vector<std::size_t> petal_first_index;
 
@@ -65,8 +65,7 @@ inline FlowerMesh tessellate(const Flower& flower, int steps) {
         mesh.petal_first_index.push_back(mesh.indices.size());
         tessellate(flower.petals[k].patch, steps, steps,
                    mesh.vertices.data() + k * per_petal * kFloatsPerVertex);
-        append_grid_indices(steps, steps, static_cast<std::uint32_t>(k * per_petal),
-                            mesh.indices);
+        append_grid_indices(steps, steps, static_cast<std::uint32_t>(k * per_petal), mesh.indices);
     }
     return mesh;
 }

@@ -82,8 +82,8 @@ inline void forward_difference_curve(const std::array<Vec3, 4>& control, int ste
         const double u0 = i0 * delta;
         for (int k = 0; k < 3; ++k) {
             for (int r = 0; r < 4; ++r) {
-                a[r] = b(r, 0) * control[0][k] + b(r, 1) * control[1][k] +
-                       b(r, 2) * control[2][k] + b(r, 3) * control[3][k];
+                a[r] = b(r, 0) * control[0][k] + b(r, 1) * control[1][k] + b(r, 2) * control[2][k] +
+                       b(r, 3) * control[3][k];
             }
             pos[k].start(a[0], a[1], a[2], a[3], u0, delta);
             tan[k].start(0.0, 3.0 * a[0], 2.0 * a[1], a[2], u0, delta);
@@ -202,8 +202,8 @@ inline void append_grid_indices(int steps_s, int steps_t, std::uint32_t base,
 struct PatchMesh {
     int steps_s = 0;
     int steps_t = 0;
-    std::vector<float> vertices;          // kFloatsPerVertex per vertex
-    std::vector<std::uint32_t> indices;   // triangles
+    std::vector<float> vertices;         // kFloatsPerVertex per vertex
+    std::vector<std::uint32_t> indices;  // triangles
 
     std::size_t vertex_count() const { return vertices.size() / kFloatsPerVertex; }
 };

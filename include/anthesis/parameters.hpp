@@ -13,9 +13,9 @@ struct PetalParams {
 };
 
 struct RenderParams {
-    int tessellation = 32;         // forward-differencing steps per side, 1..512
-    bool control_net = false;      // the thesis's "Bicubic patch": the control net as lines
-    bool control_points = false;   // the thesis's "show control points": markers
+    int tessellation = 32;        // forward-differencing steps per side, 1..512
+    bool control_net = false;     // the thesis's "Bicubic patch": the control net as lines
+    bool control_points = false;  // the thesis's "show control points": markers
 };
 
 struct Parameters {

@@ -7,11 +7,12 @@
 #include "render/view_setup.hpp"
 
 #include <GLFW/glfw3.h>
-#include <CLI/CLI.hpp>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -28,9 +29,13 @@ struct KeyEvents {
     bool frame = false, toggle_net = false, toggle_points = false, quit = false;
 } g_keys;
 
-void on_glfw_error(int, const char* description) { g_glfw_error = description; }
+void on_glfw_error(int, const char* description) {
+    g_glfw_error = description;
+}
 
-void on_scroll(GLFWwindow*, double, double dy) { g_scroll += dy; }
+void on_scroll(GLFWwindow*, double, double dy) {
+    g_scroll += dy;
+}
 
 void on_key(GLFWwindow*, int key, int, int action, int mods) {
     if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) {
@@ -170,6 +175,9 @@ int main(int argc, char** argv) {
         g_keys.frame = g_keys.toggle_net = g_keys.toggle_points = false;
 
         anthesis::app::draw_panel(state);
+        // Centre the petal in the part of the window right of the panel.
+        state.camera.lens_shift_x =
+            fb_width > 0 ? std::min(state.panel_width, 0.5f * fb_width) / fb_width : 0.0f;
 
         if (state.geometry_dirty) {
             const auto t0 = Clock::now();

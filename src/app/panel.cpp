@@ -37,15 +37,19 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
         for (int i = 3; i >= 0; --i) {  // tip at the top, as the petal stands
             ImGui::TableNextRow();
             ImGui::TableSetColumnIndex(0);
-            ImGui::Text(i == 0 ? "base" : (i == 3 ? "tip" : "i=%d"), i);
+            if (i == 0 || i == 3) {
+                ImGui::TextUnformatted(i == 0 ? "base" : "tip");
+            } else {
+                ImGui::Text("i=%d", i);
+            }
             for (int j = 0; j < 4; ++j) {
                 ImGui::TableSetColumnIndex(j + 1);
                 ImGui::PushID(i * 4 + j);
                 ImGui::SetNextItemWidth(-1.0f);
                 double& value = patch(i, j)[axis];
                 const double lo = -100.0, hi = 100.0;
-                if (ImGui::DragScalar("##v", ImGuiDataType_Double, &value, 0.01f, &lo, &hi,
-                                      "%.3f", ImGuiSliderFlags_AlwaysClamp)) {
+                if (ImGui::DragScalar("##v", ImGuiDataType_Double, &value, 0.01f, &lo, &hi, "%.3f",
+                                      ImGuiSliderFlags_AlwaysClamp)) {
                     changed = true;
                 }
                 if (ImGui::IsItemHovered()) {
@@ -66,7 +70,11 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
 void draw_panel(AppState& state) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Anthesis");
+    if (!ImGui::Begin("Anthesis")) {  // collapsed: nothing to draw, nothing covered
+        state.panel_width = 0.0f;
+        ImGui::End();
+        return;
+    }
 
     ImGui::Text("Frame %.2f ms (%.0f fps)", state.frame_ms,
                 state.frame_ms > 0 ? 1000.0 / state.frame_ms : 0.0);
@@ -80,22 +88,25 @@ void draw_panel(AppState& state) {
         if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
             state.options.control_net = state.params.render.control_net;
         }
-        tooltip("Show the patch's control net: lines joining the 16 control points by rows "
-                "and columns (thesis app. A, \"Bicubic patch\"). Key: B");
+        tooltip(
+            "Show the patch's control net: lines joining the 16 control points by rows "
+            "and columns (thesis app. A, \"Bicubic patch\"). Key: B");
         ImGui::SameLine();
         if (ImGui::Checkbox("Show control points", &state.params.render.control_points)) {
             state.options.control_points = state.params.render.control_points;
         }
-        tooltip("Mark the 16 control points, the masses of the petal (thesis app. A, \"show "
-                "control points\"). Key: C");
+        tooltip(
+            "Mark the 16 control points, the masses of the petal (thesis app. A, \"show "
+            "control points\"). Key: C");
         int steps = state.params.render.tessellation;
         if (ImGui::SliderInt("Tessellation", &steps, kMinSteps, kMaxSteps, "%d steps",
                              ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
             state.params.render.tessellation = steps;
             state.geometry_dirty = true;
         }
-        tooltip("Forward-differencing steps per side of each patch, 1 to 512 (thesis app. "
-                "A.2). More steps: a smoother surface and more vertices.");
+        tooltip(
+            "Forward-differencing steps per side of each patch, 1 to 512 (thesis app. "
+            "A.2). More steps: a smoother surface and more vertices.");
         if (ImGui::Button("Frame petal (F)")) {
             state.frame_requested = true;
         }
@@ -103,8 +114,9 @@ void draw_panel(AppState& state) {
     }
 
     if (ImGui::CollapsingHeader("Control points (cm)", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::TextWrapped("The bud petal's 16 control points, one matrix per axis: x across "
-                           "the width, y the depth (curvature), z along the length.");
+        ImGui::TextWrapped(
+            "The bud petal's 16 control points, one matrix per axis: x across "
+            "the width, y the depth (curvature), z along the length.");
         BezierPatch& patch = state.params.petal.control_points;
         bool changed = control_point_table("x (width)", 0, patch);
         changed |= control_point_table("y (depth)", 1, patch);
@@ -124,6 +136,7 @@ void draw_panel(AppState& state) {
         ImGui::BulletText("Wheel: zoom   F: frame the petal");
         ImGui::BulletText("B: control net   C: control points   Ctrl+Q: quit");
     }
+    state.panel_width = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
     ImGui::End();
 }
 

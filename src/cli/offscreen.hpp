@@ -14,7 +14,7 @@ namespace anthesis::render {
 inline constexpr int kMaxImageSide = 8192;
 
 class OffscreenContext {
-public:
+  public:
     // Creates the context; throws RenderError when OSMesa cannot give a 3.3 core context.
     OffscreenContext();
     ~OffscreenContext();
@@ -27,7 +27,7 @@ public:
     // Draws the renderer's current geometry at width × height and reads the pixels back.
     io::Image render(const Camera& camera, const RenderOptions& options, int width, int height);
 
-private:
+  private:
     void make_current(int width, int height);
     void ensure_framebuffers(int width, int height);
 

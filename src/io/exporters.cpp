@@ -2,8 +2,8 @@
 
 #include "io/atomic_file.hpp"
 
-#include <nlohmann/json.hpp>
 #include <stb/stb_image_write.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 
@@ -86,7 +86,7 @@ void write_png(const std::string& path, const Image& image) {
     std::string bytes;
     auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                                    static_cast<std::size_t>(size));
+                                                   static_cast<std::size_t>(size));
     };
     if (stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(),
                                image.width * 4) == 0) {

@@ -34,7 +34,7 @@ std::string join(const std::string& path, const std::string& key) {
 // The fields of one JSON object: each read marks a key as known, and finish() reports any
 // key that nobody read (a typo, or a field from another program).
 class Fields {
-public:
+  public:
     Fields(const json& object, std::string path, const std::string& source)
         : object_(object), path_(std::move(path)), source_(source) {
         if (!object_.is_object()) {
@@ -72,7 +72,7 @@ public:
         }
     }
 
-private:
+  private:
     const json& object_;
     std::string path_;
     const std::string& source_;
@@ -91,10 +91,9 @@ double read_number(const json& v, const std::string& key, const std::string& sou
 }
 
 int read_int(const json& v, const std::string& key, const std::string& source, int lo, int hi) {
-    const std::string expected =
-        "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
-    if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) ==
-                                                               v.get<double>())) {
+    const std::string expected = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+    if (!v.is_number_integer() &&
+        !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>())) {
         fail(source, key, expected, v);
     }
     const double x = v.get<double>();
@@ -145,7 +144,8 @@ json parse_json(const std::string& text, const std::string& source) {
 void apply_override(json& doc, const std::string& assignment, const std::string& source) {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos || eq == 0) {
-        throw PresetError("--set '" + assignment + "': expected KEY=VALUE, e.g. render.tessellation=64");
+        throw PresetError("--set '" + assignment +
+                          "': expected KEY=VALUE, e.g. render.tessellation=64");
     }
     const std::string key = assignment.substr(0, eq);
     const std::string text = assignment.substr(eq + 1);

@@ -14,12 +14,15 @@ glm::vec3 Camera::eye() const {
     return target + distance * dir;
 }
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 0, 1)); }
+glm::mat4 Camera::view() const {
+    return glm::lookAt(eye(), target, glm::vec3(0, 0, 1));
+}
 
 glm::mat4 Camera::projection(float aspect) const {
     const float near_plane = std::max(1e-3f, distance * 0.01f);
     const float far_plane = distance * 100.0f;
-    return glm::perspective(glm::radians(fov_deg), aspect, near_plane, far_plane);
+    const glm::mat4 shift = glm::translate(glm::mat4(1.0f), glm::vec3(lens_shift_x, 0.0f, 0.0f));
+    return shift * glm::perspective(glm::radians(fov_deg), aspect, near_plane, far_plane);
 }
 
 void Camera::frame(const Box3& box) {
@@ -27,8 +30,8 @@ void Camera::frame(const Box3& box) {
         return;
     }
     const Vec3 c = box.center();
-    target = glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()),
-                       static_cast<float>(c.z()));
+    target =
+        glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
     const float radius = std::max(1e-3f, static_cast<float>(box.diagonal().norm() * 0.5));
     distance = 1.15f * radius / std::sin(glm::radians(fov_deg) * 0.5f);
 }

@@ -10,10 +10,13 @@ namespace anthesis::render {
 
 struct Camera {
     glm::vec3 target{0.0f, 0.0f, 0.0f};
-    float distance = 10.0f;     // from target to eye, cm
-    float yaw_deg = 70.0f;      // about +z, 0 = eye on +x, 90 = eye on +y
-    float pitch_deg = 18.0f;    // above the x–y plane
-    float fov_deg = 35.0f;      // vertical field of view
+    float distance = 10.0f;   // from target to eye, cm
+    float yaw_deg = 55.0f;    // about +z, 0 = eye on +x, 90 = eye on +y
+    float pitch_deg = 24.0f;  // above the x–y plane
+    float fov_deg = 35.0f;    // vertical field of view
+    // Horizontal shift of the image centre in normalised device units (−1..1), so the
+    // target sits in the middle of the part of the window a side panel leaves free.
+    float lens_shift_x = 0.0f;
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

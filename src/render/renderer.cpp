@@ -56,7 +56,9 @@ GLuint link(const char* vert, const char* frag, const char* name) {
     return program;
 }
 
-GLint uniform(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
+GLint uniform(GLuint program, const char* name) {
+    return glGetUniformLocation(program, name);
+}
 
 void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
     glUniform3fv(uniform(program, name), 1, glm::value_ptr(v));
@@ -81,8 +83,7 @@ void Renderer::init() {
         throw RenderError("no current OpenGL context");
     }
     petal_program_ = link(anthesis_shader_petal_vert, anthesis_shader_petal_frag, "petal");
-    overlay_program_ =
-        link(anthesis_shader_overlay_vert, anthesis_shader_overlay_frag, "overlay");
+    overlay_program_ = link(anthesis_shader_overlay_vert, anthesis_shader_overlay_frag, "overlay");
 
     glGenVertexArrays(1, &mesh_vao_);
     glGenBuffers(1, &mesh_vbo_);
@@ -100,7 +101,8 @@ void Renderer::init() {
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(6 * sizeof(float)));
 
-    for (auto [vao, vbo] : {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_}}) {
+    for (auto [vao, vbo] :
+         {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_}}) {
         glGenVertexArrays(1, vao);
         glGenBuffers(1, vbo);
         glBindVertexArray(*vao);
@@ -192,8 +194,9 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         // side facing the camera is always lit whichever way the petal faces.
         const glm::vec3 forward = glm::normalize(camera.target - eye);
         const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
-        set_vec3(petal_program_, "u_key_dir", -forward + 0.6f * right + glm::vec3(0, 0, 0.9f));
-        set_vec3(petal_program_, "u_fill_dir", -forward - 0.8f * right + glm::vec3(0, 0, -0.2f));
+        set_vec3(petal_program_, "u_key_dir",
+                 -0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f));
+        set_vec3(petal_program_, "u_fill_dir", -forward - 0.7f * right + glm::vec3(0, 0, -0.3f));
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
         glBindVertexArray(mesh_vao_);

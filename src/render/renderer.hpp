@@ -17,19 +17,19 @@ struct RenderError : std::runtime_error {
 };
 
 struct RenderOptions {
-    bool surface = true;           // the petals themselves
-    bool control_net = false;      // the thesis's "Bicubic patch": the control net as lines
-    bool control_points = false;   // the thesis's "show control points": markers
+    bool surface = true;          // the petals themselves
+    bool control_net = false;     // the thesis's "Bicubic patch": the control net as lines
+    bool control_points = false;  // the thesis's "show control points": markers
     glm::vec3 background{0.13f, 0.14f, 0.17f};   // sRGB
     glm::vec3 base_colour{0.93f, 0.88f, 0.55f};  // petal colour at its base (s = 0)
     glm::vec3 tip_colour{0.92f, 0.38f, 0.55f};   // petal colour at its tip (s = 1)
     glm::vec3 net_colour{0.30f, 0.85f, 1.00f};
     glm::vec3 point_colour{1.00f, 0.80f, 0.15f};
-    float point_size = 9.0f;       // marker diameter, pixels
+    float point_size = 9.0f;  // marker diameter, pixels
 };
 
 class Renderer {
-public:
+  public:
     Renderer() = default;
     ~Renderer();
     Renderer(const Renderer&) = delete;
@@ -47,7 +47,7 @@ public:
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
 
-private:
+  private:
     unsigned petal_program_ = 0;
     unsigned overlay_program_ = 0;
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;

@@ -35,9 +35,9 @@ inline std::array<Vec3, 16> bezier_to_bspline(const BezierPatch& patch) {
     }
     std::array<Vec3, 16> out;
     for (int j = 0; j < 4; ++j) {
-        auto d = convert(rows[static_cast<std::size_t>(j)], rows[static_cast<std::size_t>(4 + j)],
-                         rows[static_cast<std::size_t>(8 + j)],
-                         rows[static_cast<std::size_t>(12 + j)]);
+        auto d =
+            convert(rows[static_cast<std::size_t>(j)], rows[static_cast<std::size_t>(4 + j)],
+                    rows[static_cast<std::size_t>(8 + j)], rows[static_cast<std::size_t>(12 + j)]);
         for (int i = 0; i < 4; ++i) {
             out[static_cast<std::size_t>(i * 4 + j)] = d[static_cast<std::size_t>(i)];
         }
@@ -46,7 +46,7 @@ inline std::array<Vec3, 16> bezier_to_bspline(const BezierPatch& patch) {
 }
 
 class OpenSubdivPatch {
-public:
+  public:
     explicit OpenSubdivPatch(const BezierPatch& patch) {
         using namespace OpenSubdiv;
         int verts_per_face[9];
@@ -68,8 +68,7 @@ public:
         Sdc::Options sdc;
         sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
         using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-        refiner_.reset(
-            Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
+        refiner_.reset(Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
         if (!refiner_) {
             throw std::runtime_error("OpenSubdiv: cannot build the 4x4 control mesh");
         }
@@ -105,7 +104,7 @@ public:
         return p;
     }
 
-private:
+  private:
     std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> refiner_;
     OpenSubdiv::Bfr::Surface<double> surface_;
     std::vector<double> patch_points_;
