@@ -42,21 +42,27 @@ Counts classify(const anthesis::io::Image& image, const anthesis::render::Render
     return c;
 }
 
+// The default preset, uploaded to a fresh offscreen context, seen by the default camera.
 struct Scene {
     anthesis::Parameters params = anthesis::io::load_preset("");
     anthesis::Flower flower = anthesis::make_flower(params);
     anthesis::FlowerMesh mesh = anthesis::tessellate(flower, params.render.tessellation);
     anthesis::render::Camera camera = anthesis::render::default_camera(flower);
+    anthesis::render::OffscreenContext context;
+
+    Scene() { context.renderer().set_flower(flower, mesh); }
+
+    anthesis::io::Image render(const anthesis::render::RenderOptions& options, int w, int h) {
+        return context.render(camera, options, w, h);
+    }
 };
 
 }  // namespace
 
 TEST_CASE("render: the default petal fills a plausible share of the frame") {
     Scene scene;
-    anthesis::render::OffscreenContext context;
-    context.renderer().set_flower(scene.flower, scene.mesh);
     const anthesis::render::RenderOptions options;
-    const auto image = context.render(scene.camera, options, 320, 240);
+    const auto image = scene.render(options, 320, 240);
     REQUIRE(image.width == 320);
     REQUIRE(image.rgba.size() == 320u * 240u * 4u);
     const Counts c = classify(image, options);
@@ -92,15 +98,13 @@ TEST_CASE("render: the default petal fills a plausible share of the frame") {
 
 TEST_CASE("render: turning on the control net adds line pixels, markers add points") {
     Scene scene;
-    anthesis::render::OffscreenContext context;
-    context.renderer().set_flower(scene.flower, scene.mesh);
     anthesis::render::RenderOptions options;
-    const Counts plain = classify(context.render(scene.camera, options, 320, 240), options);
+    const Counts plain = classify(scene.render(options, 320, 240), options);
     options.control_net = true;
-    const Counts with_net = classify(context.render(scene.camera, options, 320, 240), options);
+    const Counts with_net = classify(scene.render(options, 320, 240), options);
     options.control_net = false;
     options.control_points = true;
-    const Counts with_points = classify(context.render(scene.camera, options, 320, 240), options);
+    const Counts with_points = classify(scene.render(options, 320, 240), options);
     INFO("net pixels " << with_net.net << ", marker pixels " << with_points.marker);
     CHECK(plain.net == 0);
     CHECK(with_net.net > 300);
@@ -109,12 +113,10 @@ TEST_CASE("render: turning on the control net adds line pixels, markers add poin
 
 TEST_CASE("render: the same context renders several sizes and refuses bad ones") {
     Scene scene;
-    anthesis::render::OffscreenContext context;
-    context.renderer().set_flower(scene.flower, scene.mesh);
     const anthesis::render::RenderOptions options;
-    const auto small = context.render(scene.camera, options, 64, 48);
-    const auto large = context.render(scene.camera, options, 200, 150);
+    const auto small = scene.render(options, 64, 48);
+    const auto large = scene.render(options, 200, 150);
     CHECK(small.width == 64);
     CHECK(large.height == 150);
-    CHECK_THROWS_WITH(context.render(scene.camera, options, 0, 10), Catch::Contains("outside 1x1"));
+    CHECK_THROWS_WITH(scene.render(options, 0, 10), Catch::Contains("outside 1x1"));
 }

@@ -64,6 +64,13 @@ inline std::size_t vertex_count(int steps_s, int steps_t) {
     return static_cast<std::size_t>(steps_s + 1) * static_cast<std::size_t>(steps_t + 1);
 }
 
+// vertex_count after checking both step counts; `what` names the caller in the error.
+inline std::size_t checked_vertex_count(int steps_s, int steps_t, const char* what) {
+    check_steps(steps_s, what);
+    check_steps(steps_t, what);
+    return vertex_count(steps_s, steps_t);
+}
+
 // Samples a cubic Bezier curve at steps + 1 evenly spaced parameters by forward
 // differencing; positions and (unnormalised) tangents.
 inline void forward_difference_curve(const std::array<Vec3, 4>& control, int steps,
@@ -108,8 +115,7 @@ inline void forward_difference_curve(const std::array<Vec3, 4>& control, int ste
 // with index = i·(steps_t + 1) + j. Shared by the float VBO path and the double path.
 template <class Sink>
 void forward_difference_surface(const BezierPatch& patch, int steps_s, int steps_t, Sink&& sink) {
-    check_steps(steps_s, "forward_difference_surface (s)");
-    check_steps(steps_t, "forward_difference_surface (t)");
+    checked_vertex_count(steps_s, steps_t, "forward_difference_surface");
     const auto c = patch.power_coefficients();
     const double ds_step = 1.0 / steps_s, dt_step = 1.0 / steps_t;
     const double tiny = patch.degenerate_threshold();
@@ -209,12 +215,8 @@ struct PatchMesh {
 };
 
 inline PatchMesh tessellate(const BezierPatch& patch, int steps_s, int steps_t) {
-    PatchMesh mesh;
-    mesh.steps_s = steps_s;
-    mesh.steps_t = steps_t;
-    check_steps(steps_s, "tessellate (s)");
-    check_steps(steps_t, "tessellate (t)");
-    mesh.vertices.resize(anthesis::vertex_count(steps_s, steps_t) * kFloatsPerVertex);
+    PatchMesh mesh{steps_s, steps_t, {}, {}};
+    mesh.vertices.resize(checked_vertex_count(steps_s, steps_t, "tessellate") * kFloatsPerVertex);
     tessellate(patch, steps_s, steps_t, mesh.vertices.data());
     append_grid_indices(steps_s, steps_t, 0, mesh.indices);
     return mesh;
@@ -229,12 +231,8 @@ struct SurfaceSamples {
 };
 
 inline SurfaceSamples tessellate_double(const BezierPatch& patch, int steps_s, int steps_t) {
-    SurfaceSamples out;
-    out.steps_s = steps_s;
-    out.steps_t = steps_t;
-    check_steps(steps_s, "tessellate_double (s)");
-    check_steps(steps_t, "tessellate_double (t)");
-    out.positions.resize(vertex_count(steps_s, steps_t));
+    SurfaceSamples out{steps_s, steps_t, {}, {}};
+    out.positions.resize(checked_vertex_count(steps_s, steps_t, "tessellate_double"));
     out.normals.resize(out.positions.size());
     forward_difference_surface(
         patch, steps_s, steps_t,

@@ -2,7 +2,7 @@
 // panel; the geometry comes from the same library calls anthesis-render makes.
 #include "app/app_state.hpp"
 #include "app/panel.hpp"
-#include "io/preset.hpp"
+#include "io/command_line.hpp"
 #include "render/gl.hpp"
 #include "render/view_setup.hpp"
 
@@ -10,7 +10,6 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
-#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -60,25 +59,16 @@ double ms_since(Clock::time_point start) {
 
 int main(int argc, char** argv) {
     CLI::App cli{"anthesis: grows a flower from bud to bloom, live"};
-    std::string preset_path;
-    std::vector<std::string> overrides;
-    cli.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
-    cli.add_option("--set", overrides, "override one preset field, KEY=VALUE (repeatable)")
-        ->take_all();
-    try {
-        cli.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return cli.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "anthesis: %s (see --help)\n", e.what());
-        return 2;
+    anthesis::io::ModelOptions model;
+    model.add_to(cli);
+    if (auto status = anthesis::io::parse_command_line(cli, argc, argv, "anthesis")) {
+        return *status;
     }
 
     anthesis::app::AppState state;
-    try {
-        state.params = anthesis::io::load_preset(preset_path, overrides);
-    } catch (const anthesis::io::PresetError& e) {
-        std::fprintf(stderr, "anthesis: %s\n", e.what());
+    if (auto loaded = model.load("anthesis")) {
+        state.params = *loaded;
+    } else {
         return 2;
     }
     state.defaults = state.params;

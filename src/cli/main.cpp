@@ -2,8 +2,8 @@
 #include "anthesis/anthesis.hpp"
 #include "cli/offscreen.hpp"
 #include "io/atomic_file.hpp"
+#include "io/command_line.hpp"
 #include "io/exporters.hpp"
-#include "io/preset.hpp"
 #include "render/view_setup.hpp"
 
 #include <CLI/CLI.hpp>
@@ -45,23 +45,15 @@ std::string parse_size(const std::string& text, Size& size) {
 
 int main(int argc, char** argv) {
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
-    std::string preset_path;
-    std::vector<std::string> overrides;
+    anthesis::io::ModelOptions model;
+    model.add_to(app);
     std::string png_path, obj_path, state_path, size_text;
-    app.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
-    app.add_option("--set", overrides, "override one preset field, KEY=VALUE (repeatable)")
-        ->take_all();
     app.add_option("--png", png_path, "write the rendered image as PNG");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ");
     app.add_option("--state", state_path, "write the frame's state file (JSON)");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "anthesis-render: %s (see --help)\n", e.what());
-        return 2;
+    if (auto status = anthesis::io::parse_command_line(app, argc, argv, "anthesis-render")) {
+        return *status;
     }
 
     Size size;
@@ -79,13 +71,11 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    anthesis::Parameters params;
-    try {
-        params = anthesis::io::load_preset(preset_path, overrides);
-    } catch (const anthesis::io::PresetError& e) {
-        std::fprintf(stderr, "anthesis-render: %s\n", e.what());
+    const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
+    if (!loaded) {
         return 2;
     }
+    const anthesis::Parameters& params = *loaded;
 
     const anthesis::Flower flower = anthesis::make_flower(params);
     const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, params.render.tessellation);

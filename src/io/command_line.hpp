@@ -1,0 +1,52 @@
+// The model options both front ends take (--preset, --set), parsed the same way, so the
+// app and anthesis-render build the same flower from the same command line.
+#pragma once
+
+#include "io/preset.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace anthesis::io {
+
+struct ModelOptions {
+    std::string preset_path;             // empty: the built-in default
+    std::vector<std::string> overrides;  // "key.path=value"
+
+    void add_to(CLI::App& app) {
+        app.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
+        app.add_option("--set", overrides, "override one preset field, KEY=VALUE (repeatable)")
+            ->take_all();
+    }
+
+    // The parameters, or nullopt after printing one line naming what is wrong.
+    std::optional<Parameters> load(const char* program) const {
+        try {
+            return load_preset(preset_path, overrides);
+        } catch (const PresetError& e) {
+            std::fprintf(stderr, "%s: %s\n", program, e.what());
+            return std::nullopt;
+        }
+    }
+};
+
+// Parses argv; returns an exit status to leave with (0 for --help, 2 for bad usage), or
+// nullopt to carry on.
+inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
+                                             const char* program) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "%s: %s (see --help)\n", program, e.what());
+        return 2;
+    }
+    return std::nullopt;
+}
+
+}  // namespace anthesis::io
