@@ -1,5 +1,5 @@
 // tessellate/<method>/<steps>: one patch to interleaved float positions + unit normals
-// (the VBO layout), at 16, 64 and 256 steps per side. The counter ns_per_vertex is the
+// (the VBO layout), at 16, 64 and 256 steps per side. The counter time_per_vertex is the
 // figure reported in docs/BENCHMARKS.md.
 #include "anthesis/forward_difference.hpp"
 #include "support/opensubdiv_patch.hpp"
@@ -26,7 +26,7 @@ inline void write_vertex(float* v, const Vec3& p, const Vec3& ds, const Vec3& dt
                          double t, const BezierPatch& patch, double tiny2) {
     Vec3 n = ds.cross(dt);
     const double len2 = n.squaredNorm();
-    n = len2 > tiny2 ? Vec3(n / std::sqrt(len2)) : patch.normal(s, t);
+    n = len2 > tiny2 ? Vec3(n / std::sqrt(len2)) : patch.normal(s, t);  // as the library does
     v[0] = static_cast<float>(p.x());
     v[1] = static_cast<float>(p.y());
     v[2] = static_cast<float>(p.z());

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -71,17 +72,35 @@ TEST_CASE("bezier_patch: partial derivatives match central differences") {
     }
 }
 
-TEST_CASE("bezier_patch: normal is finite and continuous at a merged base row") {
-    const BezierPatch p = anthesis::testing::lanceolate_base_patch();
-    // At s = 0 the whole base row is one point, so dP/dt = 0 there.
+TEST_CASE("bezier_patch: normal is the limit from inside at merged rows and columns") {
+    auto angle = [](const Vec3& a, const Vec3& b) {
+        return std::atan2(a.cross(b).norm(), a.dot(b));
+    };
+    BezierPatch p = anthesis::testing::lanceolate_base_patch();
+    // Also merge the tip row (a pointed, lanceolate tip) ...
+    for (int j = 0; j < 4; ++j) {
+        p(3, j) = Vec3(0.0, 0.2, 3.4);
+    }
+    // At s = 0 and s = 1 the whole row is one point, so dP/dt = 0 there.
     REQUIRE(p.derivative_t(0.0, 0.5).norm() < 1e-14);
+    REQUIRE(p.derivative_t(1.0, 0.3).norm() < 1e-14);
     for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        const Vec3 n0 = p.normal(0.0, t);
-        REQUIRE(std::isfinite(n0.x()));
-        REQUIRE(n0.norm() == Approx(1.0).epsilon(1e-12));
-        // The limit: the normal just inside the patch points the same way.
-        const Vec3 inside = p.normal(1e-3, t);
-        CHECK(std::acos(std::clamp(n0.dot(inside), -1.0, 1.0)) < 0.02);
+        for (auto [edge, inside] : {std::pair{0.0, 1e-6}, std::pair{1.0, 1.0 - 1e-6}}) {
+            const Vec3 n = p.normal(edge, t);
+            INFO("s = " << edge << ", t = " << t);
+            REQUIRE(std::isfinite(n.x()));
+            REQUIRE(n.norm() == Approx(1.0).epsilon(1e-12));
+            CHECK(angle(n, p.normal(inside, std::clamp(t, 1e-6, 1 - 1e-6))) < 1e-4);
+        }
+    }
+    // ... and a patch whose first column collapses to one point (dP/ds = 0 along t = 0).
+    BezierPatch q = anthesis::testing::lanceolate_base_patch();
+    for (int i = 0; i < 4; ++i) {
+        q(i, 0) = Vec3(-1.0, 0.3, 1.5);
+    }
+    REQUIRE(q.derivative_s(0.5, 0.0).norm() < 1e-14);
+    for (double s : {0.2, 0.5, 0.8}) {
+        CHECK(angle(q.normal(s, 0.0), q.normal(s, 1e-6)) < 1e-4);
     }
     // A fully degenerate patch (all points equal) still gives a unit vector.
     BezierPatch point;

@@ -113,10 +113,13 @@ TEST_CASE("forward_difference: merged base row gives finite unit normals") {
         REQUIRE(std::isfinite(n.z()));
         REQUIRE(n.norm() == Approx(1.0).epsilon(1e-9));
     }
-    // At the merged base the normal is the limit of its neighbours one row up.
+    // At the merged base the normal is the limit from inside the patch, the same one the
+    // patch itself gives there.
     for (int j = 0; j <= 16; ++j) {
+        const double t = j / 16.0;
+        CHECK(angle_between(samples.normals[static_cast<std::size_t>(j)], p.normal(0.0, t)) < 1e-9);
         CHECK(angle_between(samples.normals[static_cast<std::size_t>(j)],
-                            samples.normals[static_cast<std::size_t>(17 + j)]) < 0.35);
+                            p.normal(1e-6, std::clamp(t, 1e-6, 1 - 1e-6))) < 1e-4);
     }
 }
 

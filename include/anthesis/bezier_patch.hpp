@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace anthesis {
@@ -110,26 +111,58 @@ struct BezierPatch {
         return {sv * c[0] * tv, sv * c[1] * tv, sv * c[2] * tv};
     }
 
+    // ∂²P/∂s∂t, which gives the normal where one first derivative vanishes.
+    Vec3 derivative_st(double s, double t) const {
+        const Eigen::RowVector4d sv(3 * s * s, 2 * s, 1.0, 0.0);
+        const Eigen::Vector4d tv(3 * t * t, 2 * t, 1.0, 0.0);
+        const auto c = power_coefficients();
+        return {sv * c[0] * tv, sv * c[1] * tv, sv * c[2] * tv};
+    }
+
     // Unit normal ∂P/∂s × ∂P/∂t. Where the cross product vanishes — a merged row of
     // control points (the lanceolate base or tip), or a collapsed column — the normal is
     // the limit taken from inside the patch, so it stays finite and continuous.
     Vec3 normal(double s, double t) const {
         const double tiny = degenerate_threshold();
-        Vec3 n = derivative_s(s, t).cross(derivative_t(s, t));
-        double len = n.norm();
-        // Step towards the patch centre until the cross product is well defined; a
-        // relative step of 1e-4 changes the normal's direction by O(1e-4) rad at most.
-        double h = 1e-6;
-        while (!(len > tiny) && h <= 0.5) {
+        const Vec3 ds = derivative_s(s, t), dt = derivative_t(s, t);
+        const Vec3 n = ds.cross(dt);
+        const double len = n.norm();
+        if (len > tiny) {
+            return n / len;
+        }
+        if (auto limit = limit_normal(s, t, ds, dt, derivative_st(s, t), tiny)) {
+            return *limit;
+        }
+        // Both derivatives vanish or are parallel (a pinched corner): step towards the
+        // patch centre until the cross product is defined; the direction changes by
+        // O(step) rad.
+        for (double h = 1e-6; h <= 0.5; h *= 10.0) {
             const double s2 = s + (0.5 - s) * h, t2 = t + (0.5 - t) * h;
-            n = derivative_s(s2, t2).cross(derivative_t(s2, t2));
-            len = n.norm();
-            h *= 10.0;
+            const Vec3 m = derivative_s(s2, t2).cross(derivative_t(s2, t2));
+            if (m.norm() > tiny) {
+                return m.normalized();
+            }
         }
-        if (!(len > tiny)) {
-            return Vec3::UnitZ();  // the whole patch is degenerate (a point or a curve)
+        return Vec3::UnitZ();  // the whole patch is degenerate (a point or a curve)
+    }
+
+    // The limit normal where ∂P/∂t ≡ 0 along a row (a merged row: ∂P/∂t ≈ (s − s0)·∂²P/∂s∂t
+    // nearby) or ∂P/∂s ≡ 0 along a column; the sign is that of the normal just inside the
+    // patch. Empty when neither case gives a defined direction.
+    static std::optional<Vec3> limit_normal(double s, double t, const Vec3& ds, const Vec3& dt,
+                                            const Vec3& dst, double tiny) {
+        if (dt.norm() <= ds.norm()) {
+            const Vec3 n = ds.cross(dst) * (s < 0.5 ? 1.0 : -1.0);
+            if (n.norm() > tiny) {
+                return n.normalized();
+            }
+        } else {
+            const Vec3 n = dst.cross(dt) * (t < 0.5 ? 1.0 : -1.0);
+            if (n.norm() > tiny) {
+                return n.normalized();
+            }
         }
-        return n / len;
+        return std::nullopt;
     }
 
     // |∂s × ∂t| below this is treated as degenerate.

@@ -155,8 +155,16 @@ void forward_difference_surface(const BezierPatch& patch, int steps_s, int steps
                     n[1] *= inv;
                     n[2] *= inv;
                 } else {
-                    // A merged row or column: the limit normal from inside the patch.
-                    const Vec3 m = patch.normal(s, j * dt_step);
+                    // A merged row or column: the limit normal from inside the patch, from
+                    // the mixed derivative ∂²P/∂s∂t of this row's ∂P/∂s cubic.
+                    const double t = j * dt_step;
+                    Vec3 dst;
+                    for (int k = 0; k < 3; ++k) {
+                        dst[k] = (3.0 * row_s[k][0] * t + 2.0 * row_s[k][1]) * t + row_s[k][2];
+                    }
+                    const auto limit = BezierPatch::limit_normal(s, t, Vec3(a[0], a[1], a[2]),
+                                                                 Vec3(b[0], b[1], b[2]), dst, tiny);
+                    const Vec3 m = limit ? *limit : patch.normal(s, t);
                     n[0] = m.x();
                     n[1] = m.y();
                     n[2] = m.z();
