@@ -55,9 +55,9 @@ void grid(int steps, float* out, const BezierPatch& patch, Evaluate&& evaluate) 
 void set_counters(benchmark::State& state, int steps) {
     const double vertices = static_cast<double>(anthesis::vertex_count(steps, steps));
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * vertices));
-    state.counters["ns_per_vertex"] =
-        benchmark::Counter(vertices * 1e-9, benchmark::Counter::kIsIterationInvariantRate |
-                                                benchmark::Counter::kInvert);
+    // Seconds per vertex, printed with an SI prefix: "8.5n" is 8.5 ns.
+    state.counters["time_per_vertex"] = benchmark::Counter(
+        vertices, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 std::vector<float> buffer_for(int steps) {
