@@ -1,0 +1,23 @@
+#!/usr/bin/env python3
+"""Turns `anthesis-bench --benchmark_format=json` output (with repetitions) into the
+Markdown table of docs/BENCHMARKS.md: median time per vertex and the ratio to forward
+differencing at the same step count, all from the same run."""
+import json
+import sys
+
+data = json.load(open(sys.argv[1]) if len(sys.argv) > 1 else sys.stdin)
+ctx = data["context"]
+print(f"Run {ctx['date']}, {ctx['num_cpus']} CPUs at {ctx.get('mhz_per_cpu')} MHz.\n")
+medians = {}
+for b in data["benchmarks"]:
+    if b.get("aggregate_name", "median") == "median" and "time_per_vertex" in b:
+        medians[b["run_name"]] = b["time_per_vertex"] * 1e9
+print("| benchmark | ns per vertex (median) | × forward_difference |")
+print("|---|---:|---:|")
+methods = ["forward_difference", "direct", "de_casteljau", "opensubdiv", "memory_write"]
+for steps in (16, 64, 256):
+    base = medians.get(f"tessellate/forward_difference/{steps}")
+    for m in methods:
+        v = medians.get(f"tessellate/{m}/{steps}")
+        if v is not None and base:
+            print(f"| `tessellate/{m}/{steps}` | {v:.2f} | {v / base:.2f} |")
