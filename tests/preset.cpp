@@ -4,6 +4,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
 using anthesis::io::PresetError;
 using nlohmann::json;
 
@@ -85,6 +91,23 @@ TEST_CASE("preset: truncated, binary and missing files are refused clearly") {
                       Catch::StartsWith("b.json: not valid JSON"));
     CHECK_THROWS_WITH(anthesis::io::load_preset("/nonexistent/preset.json"),
                       Catch::StartsWith("/nonexistent/preset.json: cannot read"));
+}
+
+TEST_CASE("preset: --set reaches fields the file leaves to their defaults") {
+    json doc = default_doc();
+    doc.erase("render");
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("anthesis-no-render-" + std::to_string(::getpid()) + ".json"))
+                                 .string();
+    {
+        std::ofstream out(path);
+        out << doc.dump();
+    }
+    const auto plain = anthesis::io::load_preset(path);
+    CHECK(plain.render.tessellation == anthesis::RenderParams{}.tessellation);
+    const auto p = anthesis::io::load_preset(path, {"render.tessellation=7"});
+    CHECK(p.render.tessellation == 7);
+    std::remove(path.c_str());
 }
 
 TEST_CASE("preset: --set overrides one field by its path") {

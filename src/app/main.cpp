@@ -86,7 +86,10 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_SAMPLES, 4);
-    GLFWwindow* window = glfwCreateWindow(1280, 800, "Anthesis", nullptr, nullptr);
+    const std::string title =
+        "Anthesis - " +
+        (model.preset_path.empty() ? std::string("default preset") : model.preset_path);
+    GLFWwindow* window = glfwCreateWindow(1280, 800, title.c_str(), nullptr, nullptr);
     if (window == nullptr) {
         std::fprintf(stderr, "anthesis: cannot open an OpenGL 3.3 core window (%s)\n",
                      g_glfw_error.c_str());

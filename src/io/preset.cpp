@@ -241,13 +241,18 @@ Parameters load_preset(const std::string& path, const std::vector<std::string>& 
             throw PresetError(e.what());
         }
     }
-    json doc = parse_json(text, source);
     // Check the file itself first, so an error names the file and not an override.
-    parameters_from_json(doc, source);
+    const Parameters from_file = parameters_from_json(parse_json(text, source), source);
+    if (overrides.empty()) {
+        return from_file;
+    }
+    // Overrides apply to the complete document (every field, defaults filled in), so any
+    // known key can be set even where the file leaves it out, and unknown keys are refused.
+    json doc = parameters_to_json(from_file);
     for (const std::string& assignment : overrides) {
         apply_override(doc, assignment, source);
     }
-    return parameters_from_json(doc, overrides.empty() ? source : source + " with --set");
+    return parameters_from_json(doc, source + " with --set");
 }
 
 }  // namespace anthesis::io
