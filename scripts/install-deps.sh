@@ -20,7 +20,7 @@ packages=(
     # tests and benchmarks
     catch2 libbenchmark-dev
     # running and looking at the app without a monitor
-    xvfb x11-apps imagemagick
+    xvfb xauth x11-apps imagemagick libgl1-mesa-dri
 )
 
 missing=()
