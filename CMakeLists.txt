@@ -25,7 +25,7 @@ endif()
 
 # ---- every dependency, found up front (scripts/install-deps.sh installs them) -----------
 set(OpenGL_GL_PREFERENCE GLVND)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL)
+find_package(OpenGL REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -116,7 +116,7 @@ endif()
 
 add_executable(anthesis src/app/main.cpp src/app/panel.cpp)
 target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
-                      OpenGL::OpenGL glfw CLI11::CLI11 anthesis_warnings)
+                      OpenGL::GL glfw CLI11::CLI11 anthesis_warnings)
 
 # ---- tests -------------------------------------------------------------------------------
 include(CTest)
