@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace anthesis::app {
@@ -47,9 +48,12 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
                 ImGui::PushID(i * 4 + j);
                 ImGui::SetNextItemWidth(-1.0f);
                 double& value = patch(i, j)[axis];
+                double edited = value;
                 const double lo = -100.0, hi = 100.0;
-                if (ImGui::DragScalar("##v", ImGuiDataType_Double, &value, 0.01f, &lo, &hi, "%.3f",
-                                      ImGuiSliderFlags_AlwaysClamp)) {
+                if (ImGui::DragScalar("##v", ImGuiDataType_Double, &edited, 0.01f, &lo, &hi, "%.3f",
+                                      ImGuiSliderFlags_AlwaysClamp) &&
+                    std::isfinite(edited)) {  // a typed "nan" or "inf" is ignored
+                    value = edited;
                     changed = true;
                 }
                 if (ImGui::IsItemHovered()) {
