@@ -4,4 +4,5 @@
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/forward_difference.hpp"
+#include "anthesis/growth_function.hpp"
 #include "anthesis/parameters.hpp"
