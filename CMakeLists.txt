@@ -123,7 +123,7 @@ include(CTest)
 include(Catch)
 add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forward_difference.cpp
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
-               tests/growth_function.cpp)
+               tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2
                       OpenSubdiv::osdCPU anthesis_warnings)

@@ -1,4 +1,5 @@
 #include "io/exporters.hpp"
+#include "anthesis/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/preset.hpp"
 
@@ -24,6 +25,7 @@ fs::path scratch(const std::string& name) {
 
 TEST_CASE("exporters: OBJ has every vertex, normal and triangle, grouped per petal") {
     const anthesis::Flower flower = anthesis::make_flower(anthesis::io::load_preset(""));
+    REQUIRE(flower.petals.size() == 5);
     const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, 8);
     const std::string obj = anthesis::io::obj_text(flower, mesh);
     std::istringstream in(obj);
@@ -33,24 +35,30 @@ TEST_CASE("exporters: OBJ has every vertex, normal and triangle, grouped per pet
         v += line.rfind("v ", 0) == 0;
         vn += line.rfind("vn ", 0) == 0;
         f += line.rfind("f ", 0) == 0;
-        g += line == "g petal_0";
+        g += line.rfind("g petal_", 0) == 0;
     }
-    CHECK(v == 81);
-    CHECK(vn == 81);
-    CHECK(f == 128);
-    CHECK(g == 1);
+    CHECK(v == 5 * 81);
+    CHECK(vn == 5 * 81);
+    CHECK(f == 5 * 128);
+    CHECK(g == 5);
 }
 
-TEST_CASE("exporters: state file carries the control points in world coordinates") {
+TEST_CASE("exporters: state file carries seeds, petals in world coordinates and progress") {
     const anthesis::Parameters params = anthesis::io::load_preset("");
-    const anthesis::Flower flower = anthesis::make_flower(params);
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& flower = sim.frame(100);
     const auto doc = nlohmann::json::parse(anthesis::io::state_text(flower));
-    CHECK(doc["frame"] == 0);
-    REQUIRE(doc["petals"].size() == 1);
-    const auto& cps = doc["petals"][0]["control_points"];
+    CHECK(doc["frame"] == 100);
+    CHECK(doc["time"].get<double>() == Approx(100 * params.animation.interval));
+    REQUIRE(doc["seeds"].size() == static_cast<std::size_t>(params.centre.seeds));
+    CHECK(doc["seeds"][7]["radius"].get<double>() == flower.seeds[7].radius);
+    REQUIRE(doc["petals"].size() == 5);
+    const auto& cps = doc["petals"][3]["control_points"];
     REQUIRE(cps.size() == 16);
-    CHECK(cps[13][2].get<double>() == params.petal.control_points(3, 1).z());
-    CHECK(doc["petals"][0]["base_angle_deg"] == 0.0);
+    CHECK(cps[13][2].get<double>() == flower.petals[3].patch(3, 1).z());
+    CHECK(doc["petals"][3]["progress"]["length"].get<double>() == flower.petals[3].progress[0]);
+    CHECK(doc["petals"][3]["progress"]["opening"].get<double>() > 0.0);
+    CHECK(doc["petals"][0]["base_angle_deg"].get<double>() == flower.petals[0].base_angle_deg);
 }
 
 TEST_CASE("exporters: a failed write leaves the previous file intact") {

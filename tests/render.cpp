@@ -1,4 +1,5 @@
 // Render tests through OSMesa: the same Renderer the app uses, drawn offscreen.
+#include "anthesis/simulation.hpp"
 #include "cli/offscreen.hpp"
 #include "io/preset.hpp"
 #include "render/view_setup.hpp"

@@ -5,4 +5,8 @@
 #include "anthesis/flower.hpp"
 #include "anthesis/forward_difference.hpp"
 #include "anthesis/growth_function.hpp"
+#include "anthesis/kinematic_growth.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/petal_shape.hpp"
+#include "anthesis/phyllotaxis.hpp"
+#include "anthesis/simulation.hpp"

@@ -1,46 +1,49 @@
 // The flower as the simulation hands it to the renderer and the exporters: its petals as
-// Bezier patches in world coordinates. For now one petal, the preset's bud petal, with its
-// base at the origin; phyllotactic placement of many petals builds on this.
+// Bezier patches in world coordinates and its seeds as spheres, at one frame.
 #pragma once
 
 #include "anthesis/forward_difference.hpp"
-#include "anthesis/parameters.hpp"
 
+#include <array>
 #include <vector>
 
 namespace anthesis {
 
 struct PetalState {
-    int index = 0;
+    int index = 0;                // phyllotactic order, which is also the priority order
     double base_angle_deg = 0.0;  // the base's angle about the flower axis (+z)
     BezierPatch patch;            // world coordinates, row 0 at the base
+    // Per channel (length, width, curvature, opening, mass): how far from initial to final
+    // the channel has grown, 0..1, and its current value.
+    std::array<double, 5> progress{};
+    std::array<double, 5> value{};
+};
+
+struct Seed {
+    Vec3 position;  // cm
+    double radius = 0.0;
 };
 
 struct Flower {
     int frame = 0;
     double time = 0.0;
     std::vector<PetalState> petals;
+    std::vector<Seed> seeds;  // k = 1..N, phyllotactic order
 
-    // The control points' box of every petal: by the convex-hull property it holds the
-    // whole flower.
+    // What the flower occupies: the petals' control points (by the convex-hull property
+    // the surfaces lie inside) and the seeds' spheres.
     Box3 bounds() const {
         Box3 box;
         for (const PetalState& petal : petals) {
             box.extend(petal.patch.bounds());
         }
+        for (const Seed& seed : seeds) {
+            box.extend(Vec3(seed.position - Vec3::Constant(seed.radius)));
+            box.extend(Vec3(seed.position + Vec3::Constant(seed.radius)));
+        }
         return box;
     }
 };
-
-inline Flower make_flower(const Parameters& params) {
-    Flower flower;
-    PetalState petal;
-    petal.index = 0;
-    petal.base_angle_deg = 0.0;
-    petal.patch = params.petal.control_points;
-    flower.petals.push_back(petal);
-    return flower;
-}
 
 // Every petal tessellated into one vertex and index buffer (one draw call), with where
 // each petal's vertices and triangles start, so exporters can write one group per petal.

@@ -1,5 +1,6 @@
 #include "io/exporters.hpp"
 
+#include "anthesis/parameters.hpp"
 #include "io/atomic_file.hpp"
 
 #include <stb/stb_image_write.h>
@@ -60,17 +61,31 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh) {
 }
 
 std::string state_text(const Flower& flower) {
+    nlohmann::json seeds = nlohmann::json::array();
+    for (const Seed& seed : flower.seeds) {
+        seeds.push_back({{"position", {seed.position.x(), seed.position.y(), seed.position.z()}},
+                         {"radius", seed.radius}});
+    }
     nlohmann::json petals = nlohmann::json::array();
     for (const PetalState& petal : flower.petals) {
         nlohmann::json cps = nlohmann::json::array();
         for (const Vec3& q : petal.patch.p) {
             cps.push_back({q.x(), q.y(), q.z()});
         }
+        nlohmann::json progress = nlohmann::json::object();
+        nlohmann::json value = nlohmann::json::object();
+        for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
+            progress[std::string(kPetalChannelNames[c])] = petal.progress[c];
+            value[std::string(kPetalChannelNames[c])] = petal.value[c];
+        }
         petals.push_back({{"index", petal.index},
                           {"base_angle_deg", petal.base_angle_deg},
-                          {"control_points", cps}});
+                          {"control_points", cps},
+                          {"progress", progress},
+                          {"value", value}});
     }
-    const nlohmann::json doc{{"frame", flower.frame}, {"time", flower.time}, {"petals", petals}};
+    const nlohmann::json doc{
+        {"frame", flower.frame}, {"time", flower.time}, {"seeds", seeds}, {"petals", petals}};
     return doc.dump(1) + "\n";
 }
 

@@ -3,7 +3,9 @@
 #include "anthesis/forward_difference.hpp"
 #include "io/atomic_file.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 extern "C" const char anthesis_default_preset[];
@@ -175,6 +177,59 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
     *node = value;
 }
 
+namespace {
+
+double read_in(const json& v, const std::string& key, const std::string& source, double lo,
+               double hi, bool open_low = false) {
+    const double x = read_number(v, key, source);
+    if (x < lo || x > hi || (open_low && x == lo)) {
+        char range[96];
+        std::snprintf(range, sizeof range, "a number in %s%g, %g]", open_low ? "(" : "[", lo, hi);
+        fail(source, key, range, v);
+    }
+    return x;
+}
+
+// Limits of one channel's initial and final values.
+struct ChannelLimits {
+    double lo, hi;
+    bool initial_positive;  // factors: the bud is the initial value, so it must be > 0
+};
+
+void read_channel(Fields& parent, const std::string& name, const std::string& source,
+                  const ChannelLimits& limits, ChannelParams& out) {
+    const json* v = parent.optional(name);
+    if (v == nullptr) {
+        return;
+    }
+    Fields f(*v, parent.key(name), source);
+    out.initial =
+        read_in(f.require("initial"), f.key("initial"), source,
+                limits.initial_positive ? 0.0 : limits.lo, limits.hi, limits.initial_positive);
+    out.final_value = read_in(f.require("final"), f.key("final"), source, limits.lo, limits.hi);
+    out.rate = read_in(f.require("rate"), f.key("rate"), source, 0.0, 100.0);
+    f.finish();
+}
+
+constexpr std::array<ChannelLimits, 5> kPetalLimits{{
+    {0.0, 10.0, true},      // length factor
+    {0.0, 10.0, true},      // width factor
+    {-10.0, 10.0, true},    // curvature factor (negative bends the cup the other way)
+    {-90.0, 180.0, false},  // opening, degrees
+    {0.0, 1000.0, false},   // mass, g
+}};
+constexpr std::array<ChannelLimits, 3> kCentreLimits{{
+    {0.0, 10.0, true},   // spacing D, cm
+    {-1.0, 1.0, false},  // cone height per seed, cm
+    {0.0, 5.0, true},    // seed radius, cm
+}};
+
+json channel_json(const ChannelParams& c) {
+    return {{"initial", c.initial}, {"final", c.final_value}, {"rate", c.rate}};
+}
+
+}  // namespace
+
 Parameters parameters_from_json(const json& doc, const std::string& source) {
     Parameters params;
     Fields top(doc, "", source);
@@ -182,20 +237,81 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (!version.is_number_integer() || version.get<long long>() != kPresetVersion) {
         fail(source, "version", std::to_string(kPresetVersion), version);
     }
+    if (const json* v = top.optional("seed")) {
+        if (!v->is_number_integer() || v->get<long long>() < 0) {
+            fail(source, "seed", "a non-negative integer", *v);
+        }
+        params.seed = v->get<std::uint64_t>();
+    }
+
+    if (const json* anim_json = top.optional("animation")) {
+        Fields anim(*anim_json, "animation", source);
+        if (const json* v = anim.optional("frames")) {
+            params.animation.frames = read_int(*v, anim.key("frames"), source, 1, 100000);
+        }
+        if (const json* v = anim.optional("interval")) {
+            params.animation.interval =
+                read_in(*v, anim.key("interval"), source, 0.0, 3600.0, true);
+        }
+        anim.finish();
+    }
 
     {
         const json& petals_json = top.require("petals");
         Fields petals(petals_json, "petals", source);
-        const json& cps = petals.require("control_points");
-        const std::string key = petals.key("control_points");
-        if (!cps.is_array() || cps.size() != 16) {
-            fail(source, key, "16 control points [x, y, z], row by row from the base", cps);
+        if (const json* v = petals.optional("count")) {
+            params.petal.count = read_int(*v, petals.key("count"), source, 1, 89);
         }
-        for (std::size_t k = 0; k < 16; ++k) {
-            params.petal.control_points.p[k] =
-                read_vec3(cps[k], key + "[" + std::to_string(k) + "]", source);
+        if (const json* v = petals.optional("shape")) {
+            std::string names;
+            for (const auto& [shape, name] : kPetalShapeNames) {
+                names += (names.empty() ? "" : ", ") + std::string(name);
+            }
+            if (!v->is_string() || !shape_from_name(v->get<std::string>())) {
+                fail(source, petals.key("shape"), "one of " + names, *v);
+            }
+            params.petal.shape = *shape_from_name(v->get<std::string>());
+        }
+        params.petal.control_points = petal_shape(params.petal.shape);
+        if (const json* cps = petals.optional("control_points")) {
+            const std::string key = petals.key("control_points");
+            if (!cps->is_array() || cps->size() != 16) {
+                fail(source, key, "16 control points [x, y, z], row by row from the base", *cps);
+            }
+            for (std::size_t k = 0; k < 16; ++k) {
+                params.petal.control_points.p[k] =
+                    read_vec3((*cps)[k], key + "[" + std::to_string(k) + "]", source);
+            }
+        } else if (params.petal.shape == PetalShape::User) {
+            throw PresetError(
+                source + ": '" + petals.key("control_points") +
+                "': required field is missing (shape 'user' has no points of its own)");
+        }
+        if (const json* growth_json = petals.optional("growth")) {
+            Fields growth(*growth_json, petals.key("growth"), source);
+            for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
+                read_channel(growth, std::string(kPetalChannelNames[c]), source, kPetalLimits[c],
+                             params.petal.growth.channels[c]);
+            }
+            growth.finish();
         }
         petals.finish();
+    }
+
+    if (const json* centre_json = top.optional("centre")) {
+        Fields centre(*centre_json, "centre", source);
+        if (const json* v = centre.optional("seeds")) {
+            params.centre.seeds = read_int(*v, centre.key("seeds"), source, 0, 5000);
+        }
+        if (const json* growth_json = centre.optional("growth")) {
+            Fields growth(*growth_json, centre.key("growth"), source);
+            for (std::size_t c = 0; c < kCentreChannelNames.size(); ++c) {
+                read_channel(growth, std::string(kCentreChannelNames[c]), source, kCentreLimits[c],
+                             params.centre.channels[c]);
+            }
+            growth.finish();
+        }
+        centre.finish();
     }
 
     if (const json* render_json = top.optional("render")) {
@@ -221,8 +337,26 @@ json parameters_to_json(const Parameters& params) {
     for (const Vec3& q : params.petal.control_points.p) {
         cps.push_back({q.x(), q.y(), q.z()});
     }
+    json petal_growth = json::object();
+    for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
+        petal_growth[std::string(kPetalChannelNames[c])] =
+            channel_json(params.petal.growth.channels[c]);
+    }
+    json centre_growth = json::object();
+    for (std::size_t c = 0; c < kCentreChannelNames.size(); ++c) {
+        centre_growth[std::string(kCentreChannelNames[c])] =
+            channel_json(params.centre.channels[c]);
+    }
     return json{{"version", kPresetVersion},
-                {"petals", {{"control_points", cps}}},
+                {"seed", params.seed},
+                {"animation",
+                 {{"frames", params.animation.frames}, {"interval", params.animation.interval}}},
+                {"petals",
+                 {{"count", params.petal.count},
+                  {"shape", std::string(shape_name(params.petal.shape))},
+                  {"control_points", cps},
+                  {"growth", petal_growth}}},
+                {"centre", {{"seeds", params.centre.seeds}, {"growth", centre_growth}}},
                 {"render",
                  {{"tessellation", params.render.tessellation},
                   {"control_net", params.render.control_net},

@@ -1,0 +1,180 @@
+#include "anthesis/simulation.hpp"
+#include "io/preset.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+
+using anthesis::Flower;
+using anthesis::Parameters;
+using anthesis::PetalChannel;
+using anthesis::Simulation;
+using anthesis::Vec3;
+
+namespace {
+
+Parameters default_params() {
+    return anthesis::io::load_preset("");
+}
+
+double max_radius(const Flower& f) {
+    double r = 0;
+    for (const auto& petal : f.petals) {
+        for (const Vec3& q : petal.patch.p) {
+            r = std::max(r, std::hypot(q.x(), q.y()));
+        }
+    }
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("kinematic_growth: the tip row follows the length channel") {
+    Parameters p = default_params();
+    p.petal.growth[PetalChannel::Opening] = {0.0, 0.0, 0.0};  // stay upright
+    const anthesis::FlowerGrowth growth(p);
+    const anthesis::GrowthFunction length(1.0, 1.6, 1.2);
+    double tip = 0;
+    for (const Vec3& q : p.petal.control_points.p) {
+        tip = std::max(tip, q.z());
+    }
+    for (double t : {0.0, 2.0, 5.0, 8.0, 12.0}) {
+        const Flower f = anthesis::grow_kinematic(p, growth, t);
+        for (const auto& petal : f.petals) {
+            const double base_z = petal.patch(0, 0).z();
+            for (int j = 0; j < 4; ++j) {
+                const double expected =
+                    p.petal.control_points(3, j).z() + (length.at(t).value - 1.0) * tip;
+                INFO("t " << t << ", petal " << petal.index << ", column " << j);
+                CHECK(petal.patch(3, j).z() - base_z == Approx(expected).epsilon(1e-12));
+                // Row 1 moves a third as far as the tip row.
+                CHECK(petal.patch(1, j).z() - base_z ==
+                      Approx(p.petal.control_points(1, j).z() +
+                             (length.at(t).value - 1.0) * tip / 3.0)
+                          .epsilon(1e-12));
+            }
+            CHECK(petal.progress[0] == Approx(length.progress(t)));
+        }
+    }
+}
+
+TEST_CASE("kinematic_growth: the base row stays on the receptacle") {
+    const Parameters p = default_params();
+    Simulation sim(p);
+    for (int frame : {0, 60, 120, 239}) {
+        const Flower& f = sim.frame(frame);
+        const double spacing = anthesis::GrowthFunction(0.05, 0.11, 1.1).at(f.time).value;
+        const double ring = spacing * std::sqrt(p.centre.seeds + 1.0);
+        for (const auto& petal : f.petals) {
+            const double r = ring * (1.0 - anthesis::kPetalInset * petal.index / p.petal.count);
+            for (int j = 0; j < 4; ++j) {
+                const Vec3& b = petal.patch(0, j);
+                CHECK(std::hypot(b.x(), b.y()) == Approx(r).epsilon(1e-12));
+                CHECK(b.z() == Approx(anthesis::kPetalLift * petal.index).margin(1e-12));
+            }
+        }
+    }
+}
+
+TEST_CASE("kinematic_growth: open petals reach farther from the axis than in the bud") {
+    Simulation sim(default_params());
+    const double bud = max_radius(sim.frame(0));
+    const double open = max_radius(sim.frame(239));
+    CHECK(open > 1.8 * bud);
+    // In the bud the petals lean in over the centre: their tips are closer to the axis
+    // than their widest points.
+    const auto& petal = sim.frame(0).petals[0];
+    const Vec3 tip = petal.patch(3, 1);
+    const Vec3 base = petal.patch(0, 0);
+    CHECK(std::hypot(tip.x(), tip.y()) < std::hypot(base.x(), base.y()) + 0.5);
+}
+
+TEST_CASE("kinematic_growth: no two petals share a base angle") {
+    for (int n : {2, 3, 5, 7, 8, 13, 21, 34}) {
+        Parameters p = default_params();
+        p.petal.count = n;
+        const Flower f = anthesis::make_flower(p);
+        REQUIRE(f.petals.size() == static_cast<std::size_t>(n));
+        std::set<long long> angles;
+        for (const auto& petal : f.petals) {
+            angles.insert(std::llround(petal.base_angle_deg * 1e4));
+        }
+        CHECK(angles.size() == static_cast<std::size_t>(n));
+    }
+}
+
+TEST_CASE("kinematic_growth: the centre grows with its own channels") {
+    Simulation sim(default_params());
+    const Flower& bud = sim.frame(0);
+    const Flower& open = sim.frame(239);
+    REQUIRE(bud.seeds.size() == 150);
+    CHECK(bud.seeds[0].radius == Approx(0.035));
+    CHECK(open.seeds[0].radius > 0.07);
+    // r / √k is the spacing D; the centre seed is the highest (the cone).
+    const double d = std::hypot(open.seeds[99].position.x(), open.seeds[99].position.y()) / 10.0;
+    CHECK(std::hypot(open.seeds[24].position.x(), open.seeds[24].position.y()) / 5.0 ==
+          Approx(d).epsilon(1e-12));
+    CHECK(open.seeds[0].position.z() > open.seeds[149].position.z());
+}
+
+TEST_CASE("simulation: the timeline scrubs both ways and keeps computed frames") {
+    Simulation sim(default_params());
+    const Flower late = sim.frame(200);
+    CHECK(sim.computed_frames() == 201);
+    const Flower early = sim.frame(10);
+    CHECK(sim.computed_frames() == 201);  // going back recomputes nothing
+    Simulation fresh(default_params());
+    CHECK(fresh.frame(10).petals[2].patch.p == early.petals[2].patch.p);
+    CHECK(fresh.frame(200).petals[4].patch.p == late.petals[4].patch.p);
+    CHECK(sim.frame(100000).frame == 239);  // clamped to the animation
+}
+
+TEST_CASE("simulation: a growth change at frame k re-computes from k and keeps the past") {
+    Simulation sim(default_params());
+    sim.frame(239);
+    const Flower before_k = sim.frame(99);
+    const Flower at_k = sim.frame(100);
+    Parameters p = sim.parameters();
+    p.petal.growth[PetalChannel::Length].final_value = 2.4;  // grow longer from frame 100
+    p.petal.growth[PetalChannel::Length].rate = 1.5;
+    CHECK(sim.update(p, 100) == 100);
+    CHECK(sim.computed_frames() == 100);
+    CHECK(sim.frame(99).petals[0].patch.p == before_k.petals[0].patch.p);
+    // Continuous at k: the value at frame 100 is where the old function was.
+    CHECK(sim.frame(100).petals[0].value[0] == Approx(at_k.petals[0].value[0]).epsilon(1e-9));
+    CHECK(sim.frame(239).petals[0].value[0] > 2.2);
+
+    // Structural changes (petal count) recompute from the start.
+    p.petal.count = 8;
+    CHECK(sim.update(p, 150) == 0);
+    CHECK(sim.computed_frames() == 0);
+    CHECK(sim.frame(0).petals.size() == 8);
+}
+
+TEST_CASE("petal_shape: the thesis's shapes") {
+    using anthesis::PetalShape;
+    const auto lanceolate = anthesis::petal_shape(PetalShape::Lanceolate);
+    for (int j = 1; j < 4; ++j) {
+        CHECK(lanceolate(3, j) == lanceolate(3, 0));  // merged tip: pointed
+        CHECK(lanceolate(0, j) == lanceolate(0, 0));  // merged base
+    }
+    const auto ovate = anthesis::petal_shape(PetalShape::Ovate);
+    CHECK(ovate(3, 0) != ovate(3, 1));  // a rounded tip of four points
+    const auto asym = anthesis::petal_shape(PetalShape::Asymmetrical);
+    CHECK(asym(3, 2) == ovate(3, 3));
+    CHECK(asym(3, 3) == ovate(3, 2));
+    // The diamond: the base and the heart's notch are the corners P00 and P33, and the
+    // notch lies below the lobes' tops.
+    const auto cordate = anthesis::petal_shape(PetalShape::Cordate);
+    CHECK(cordate(0, 0).norm() == 0.0);
+    CHECK(cordate.evaluate(1.0, 1.0).z() < cordate.evaluate(0.8, 1.0).z());
+    const auto w = anthesis::growth_weights(PetalShape::Cordate);
+    CHECK(w[0] == 0.0);
+    CHECK(w[15] == 1.0);
+    const auto spatulate = anthesis::petal_shape(PetalShape::Spatulate);
+    CHECK(spatulate(2, 3).x() > 3 * spatulate(1, 3).x());  // narrow claw, broad blade
+    for (const auto& [shape, name] : anthesis::kPetalShapeNames) {
+        CHECK(anthesis::shape_from_name(name) == shape);
+    }
+}
