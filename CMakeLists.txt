@@ -78,7 +78,9 @@ anthesis_embed(${ANTHESIS_EMBEDDED}
     anthesis_shader_petal_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/petal.vert
     anthesis_shader_petal_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/petal.frag
     anthesis_shader_overlay_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.vert
-    anthesis_shader_overlay_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.frag)
+    anthesis_shader_overlay_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.frag
+    anthesis_shader_seed_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/seed.vert
+    anthesis_shader_seed_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/seed.frag)
 add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------

@@ -55,5 +55,32 @@ check "app without display exits 2" test $rc -eq 2
 check "app without display names anthesis-render" grep -q "anthesis-render" <<<"$err"
 check "app without display: one line" test "$(wc -l <<<"$err")" -eq 1
 
+mkdir -p "$tmp/seq"
+"$bin/anthesis-render" --frames 3:7 --png "$tmp/seq/f_%03d.png" --state "$tmp/seq/s_%03d.json" --size 64x48
+check "sequence exits 0" test $? -eq 0
+check "five PNG frames" test "$(ls "$tmp/seq"/f_*.png | wc -l)" -eq 5
+check "frames numbered by the pattern" test -s "$tmp/seq/f_007.png" -a -s "$tmp/seq/s_003.json"
+check "state has seeds and progress" grep -q '"progress"' "$tmp/seq/s_005.json"
+check "state has the frame number" grep -q '"frame": 5' "$tmp/seq/s_005.json"
+
+err=$("$bin/anthesis-render" --frames 0:9 --png "$tmp/one.png" 2>&1)
+check "sequence without a frame number exits 2" test $? -eq 2
+check "sequence without a frame number says so" grep -q "several frames need a frame number" <<<"$err"
+check "nothing written for a bad pattern" test ! -e "$tmp/one.png"
+
+err=$("$bin/anthesis-render" --frame 240 --png "$tmp/late.png" 2>&1)
+check "frame past the end exits 2" test $? -eq 2
+check "frame past the end names the last frame" grep -q "last frame 239" <<<"$err"
+
+err=$("$bin/anthesis-render" --frames 9:3 --png "$tmp/x%d.png" 2>&1)
+check "reversed range exits 2" test $? -eq 2
+
+err=$("$bin/anthesis-render" --state "$tmp/s.json" --set petals.shape=round 2>&1)
+check "unknown shape exits 2" test $? -eq 2
+check "unknown shape lists the shapes" grep -q "one of user, ovate, lanceolate" <<<"$err"
+
+"$bin/anthesis-render" --state "$tmp/s13.json" --set petals.count=13 --seed 7
+check "13 petals" test "$(grep -c '"base_angle_deg"' "$tmp/s13.json")" -eq 13
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

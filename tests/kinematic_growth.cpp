@@ -109,8 +109,8 @@ TEST_CASE("kinematic_growth: the centre grows with its own channels") {
     const Flower& bud = sim.frame(0);
     const Flower& open = sim.frame(239);
     REQUIRE(bud.seeds.size() == 150);
-    CHECK(bud.seeds[0].radius == Approx(0.035));
-    CHECK(open.seeds[0].radius > 0.07);
+    CHECK(bud.seeds[0].radius == Approx(0.04));
+    CHECK(open.seeds[0].radius > 0.085);
     // r / √k is the spacing D; the centre seed is the highest (the cone).
     const double d = std::hypot(open.seeds[99].position.x(), open.seeds[99].position.y()) / 10.0;
     CHECK(std::hypot(open.seeds[24].position.x(), open.seeds[24].position.y()) / 5.0 ==

@@ -121,3 +121,53 @@ TEST_CASE("render: the same context renders several sizes and refuses bad ones")
     CHECK(large.height == 150);
     CHECK_THROWS_WITH(scene.render(options, 0, 10), Catch::Contains("outside 1x1"));
 }
+
+namespace {
+
+// Columns that hold anything but background: the silhouette's width in pixels.
+int silhouette_width(const anthesis::io::Image& image) {
+    int width = 0;
+    for (int x = 0; x < image.width; ++x) {
+        for (int y = 0; y < image.height; ++y) {
+            if (!near(image.pixel(x, y), 33, 36, 43, 2)) {
+                ++width;
+                break;
+            }
+        }
+    }
+    return width;
+}
+
+// Seed pixels: the head's golden brown, darker and less red than the petals.
+int seed_pixels(const anthesis::io::Image& image) {
+    int n = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* px = image.pixel(x, y);
+            n += px[0] > 80 && px[0] < 215 && px[1] > 40 && px[1] < 0.8 * px[0] &&
+                 px[2] < 0.45 * px[0];
+        }
+    }
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("render: the bud is narrower than the open flower, whose seeds show") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    anthesis::render::OffscreenContext context;
+    const anthesis::render::RenderOptions options;
+    auto draw = [&](int frame) {
+        const anthesis::Flower& f = sim.frame(frame);
+        context.renderer().set_flower(f, anthesis::tessellate(f, 16));
+        return context.render(camera, options, 320, 240);
+    };
+    const auto bud = draw(0);
+    const auto open = draw(239);
+    const int bud_width = silhouette_width(bud), open_width = silhouette_width(open);
+    INFO("bud " << bud_width << " px wide, open " << open_width << " px");
+    CHECK(open_width > 3 * bud_width);
+    CHECK(seed_pixels(open) > 150);
+    CHECK(seed_pixels(open) > 4 * seed_pixels(bud));
+}

@@ -60,7 +60,7 @@ struct CentreParams {
     std::array<ChannelParams, 3> channels{{
         {0.05, 0.11, 1.1},     // spacing D, cm
         {0.0005, 0.002, 1.1},  // cone height h per seed, cm
-        {0.035, 0.075, 1.1},   // seed radius, cm
+        {0.04, 0.09, 1.1},     // seed radius, cm
     }};
     ChannelParams& operator[](CentreChannel c) { return channels[static_cast<std::size_t>(c)]; }
     const ChannelParams& operator[](CentreChannel c) const {

@@ -4,12 +4,16 @@
 #include "io/atomic_file.hpp"
 #include "io/command_line.hpp"
 #include "io/exporters.hpp"
+#include "io/frame_pattern.hpp"
 #include "render/view_setup.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <regex>
 #include <string>
 #include <vector>
@@ -41,62 +45,126 @@ std::string parse_size(const std::string& text, Size& size) {
     return "";
 }
 
+// "A:B" or a single frame; "" when valid, else a message.
+std::string parse_frames(const std::string& text, int& first, int& last) {
+    static const std::regex range(R"(^([0-9]{1,6}):([0-9]{1,6})$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, range)) {
+        return "--frames '" + text + "': expected A:B, e.g. 0:239";
+    }
+    first = std::stoi(m[1].str());
+    last = std::stoi(m[2].str());
+    if (first > last) {
+        return "--frames '" + text + "': the first frame is after the last";
+    }
+    return "";
+}
+
+bool is_terminal() {
+    return ::isatty(2) == 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
     anthesis::io::ModelOptions model;
     model.add_to(app);
-    std::string png_path, obj_path, state_path, size_text;
-    app.add_option("--png", png_path, "write the rendered image as PNG");
+    std::string png_path, obj_path, state_path, size_text, frames_text;
+    int single_frame = -1;
+    app.add_option("--png", png_path,
+                   "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
-    app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ");
-    app.add_option("--state", state_path, "write the frame's state file (JSON)");
+    app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
+    app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
+    auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
+    app.add_option("--frame", single_frame, "one frame (default 0, the bud)")->excludes(frames_opt);
     if (auto status = anthesis::io::parse_command_line(app, argc, argv, "anthesis-render")) {
         return *status;
     }
+    auto fail = [](const std::string& message) {
+        std::fprintf(stderr, "anthesis-render: %s\n", message.c_str());
+        return 2;
+    };
 
     Size size;
     if (!size_text.empty()) {
         const std::string error = parse_size(size_text, size);
         if (!error.empty()) {
-            std::fprintf(stderr, "anthesis-render: %s\n", error.c_str());
-            return 2;
+            return fail(error);
         }
     }
     if (png_path.empty() && obj_path.empty() && state_path.empty()) {
-        std::fprintf(stderr,
-                     "anthesis-render: nothing to write: give --png FILE, --obj FILE or "
-                     "--state FILE (see --help)\n");
-        return 2;
+        return fail("nothing to write: give --png FILE, --obj FILE or --state FILE (see --help)");
     }
-
     const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
     if (!loaded) {
         return 2;
     }
     const anthesis::Parameters& params = *loaded;
 
-    const anthesis::Flower flower = anthesis::make_flower(params);
-    const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, params.render.tessellation);
+    int first = 0, last = 0;
+    if (!frames_text.empty()) {
+        const std::string error = parse_frames(frames_text, first, last);
+        if (!error.empty()) {
+            return fail(error);
+        }
+    } else if (single_frame >= 0) {
+        first = last = single_frame;
+    } else if (app.count("--frame") > 0) {
+        return fail("--frame " + std::to_string(single_frame) + ": expected a frame number >= 0");
+    }
+    if (last >= params.animation.frames) {
+        return fail("frame " + std::to_string(last) + " is past the animation's last frame " +
+                    std::to_string(params.animation.frames - 1) +
+                    " (set animation.frames to have more)");
+    }
+    const bool several = last > first;
+    for (const auto& [option, pattern] :
+         {std::pair{"--png", png_path}, std::pair{"--obj", obj_path},
+          std::pair{"--state", state_path}}) {
+        if (!pattern.empty()) {
+            const std::string error = anthesis::io::check_frame_pattern(option, pattern, several);
+            if (!error.empty()) {
+                return fail(error);
+            }
+        }
+    }
+
+    anthesis::Simulation sim(params);
+    const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    const anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
     try {
+        std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty()) {
-            anthesis::render::OffscreenContext context;
-            context.renderer().set_flower(flower, mesh);
-            const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
-            const anthesis::io::Image image = context.render(
-                camera, anthesis::render::options_from(params.render), size.width, size.height);
-            anthesis::io::write_png(png_path, image);
+            context = std::make_unique<anthesis::render::OffscreenContext>();
         }
-        if (!obj_path.empty()) {
-            anthesis::io::write_obj(obj_path, flower, mesh);
+        const bool progress = several && is_terminal();
+        for (int frame = first; frame <= last; ++frame) {
+            const anthesis::Flower& flower = sim.frame(frame);
+            const anthesis::FlowerMesh mesh =
+                anthesis::tessellate(flower, params.render.tessellation);
+            if (context) {
+                context->renderer().set_flower(flower, mesh);
+                anthesis::io::write_png(anthesis::io::frame_path(png_path, frame),
+                                        context->render(camera, options, size.width, size.height));
+            }
+            if (!obj_path.empty()) {
+                anthesis::io::write_obj(anthesis::io::frame_path(obj_path, frame), flower, mesh);
+            }
+            if (!state_path.empty()) {
+                anthesis::io::write_state(anthesis::io::frame_path(state_path, frame), flower);
+            }
+            if (progress) {
+                std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,
+                             frame - first + 1, last - first + 1);
+            }
         }
-        if (!state_path.empty()) {
-            anthesis::io::write_state(state_path, flower);
+        if (progress) {
+            std::fprintf(stderr, "\n");
         }
     } catch (const anthesis::io::IoError& e) {
-        std::fprintf(stderr, "anthesis-render: %s\n", e.what());
-        return 2;
+        return fail(e.what());
     } catch (const anthesis::render::RenderError& e) {
         std::fprintf(stderr, "anthesis-render: rendering failed: %s\n", e.what());
         return 1;

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -16,17 +17,24 @@ namespace anthesis::io {
 struct ModelOptions {
     std::string preset_path;             // empty: the built-in default
     std::vector<std::string> overrides;  // "key.path=value"
+    std::optional<std::uint64_t> seed;   // --seed: overrides the preset's seed
 
     void add_to(CLI::App& app) {
         app.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
         app.add_option("--set", overrides, "override one preset field, KEY=VALUE (repeatable)")
             ->take_all();
+        app.add_option("--seed", seed,
+                       "random seed, a non-negative integer (overrides the preset's)");
     }
 
     // The parameters, or nullopt after printing one line naming what is wrong.
     std::optional<Parameters> load(const char* program) const {
         try {
-            return load_preset(preset_path, overrides);
+            std::vector<std::string> all = overrides;
+            if (seed) {
+                all.push_back("seed=" + std::to_string(*seed));
+            }
+            return load_preset(preset_path, all);
         } catch (const PresetError& e) {
             std::fprintf(stderr, "%s: %s\n", program, e.what());
             return std::nullopt;

@@ -33,7 +33,7 @@ void Camera::frame(const Box3& box) {
     target =
         glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
     const float radius = std::max(1e-3f, static_cast<float>(box.diagonal().norm() * 0.5));
-    distance = 0.95f * radius / std::sin(glm::radians(fov_deg) * 0.5f);
+    distance = 0.85f * radius / std::sin(glm::radians(fov_deg) * 0.5f);
 }
 
 void Camera::orbit(float dx_pixels, float dy_pixels) {

@@ -12,7 +12,7 @@ struct Camera {
     glm::vec3 target{0.0f, 0.0f, 0.0f};
     float distance = 10.0f;   // from target to eye, cm
     float yaw_deg = 55.0f;    // about +z, 0 = eye on +x, 90 = eye on +y
-    float pitch_deg = 24.0f;  // above the x–y plane
+    float pitch_deg = 32.0f;  // above the x–y plane
     float fov_deg = 35.0f;    // vertical field of view
     // Horizontal shift of the image centre in normalised device units (−1..1), so the
     // target sits in the middle of the part of the window a side panel leaves free.

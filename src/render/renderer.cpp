@@ -5,6 +5,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@ extern "C" const char anthesis_shader_petal_vert[];
 extern "C" const char anthesis_shader_petal_frag[];
 extern "C" const char anthesis_shader_overlay_vert[];
 extern "C" const char anthesis_shader_overlay_frag[];
+extern "C" const char anthesis_shader_seed_vert[];
+extern "C" const char anthesis_shader_seed_frag[];
 
 namespace anthesis::render {
 
@@ -70,6 +73,22 @@ void append_point(std::vector<float>& out, const Vec3& p) {
     out.push_back(static_cast<float>(p.z()));
 }
 
+// A unit UV sphere: positions (which are also the normals) and triangle indices.
+void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
+                 std::vector<std::uint32_t>& indices) {
+    const float pi = 3.14159265358979f;
+    for (int i = 0; i <= stacks; ++i) {
+        const float phi = pi * static_cast<float>(i) / static_cast<float>(stacks);
+        for (int j = 0; j <= slices; ++j) {
+            const float theta = 2.0f * pi * static_cast<float>(j) / static_cast<float>(slices);
+            vertices.push_back(std::sin(phi) * std::cos(theta));
+            vertices.push_back(std::sin(phi) * std::sin(theta));
+            vertices.push_back(std::cos(phi));
+        }
+    }
+    anthesis::append_grid_indices(stacks, slices, 0, indices);
+}
+
 }  // namespace
 
 Renderer::~Renderer() = default;
@@ -110,6 +129,30 @@ void Renderer::init() {
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     }
+    // Seeds: one sphere mesh, drawn once per seed with a per-instance centre and radius.
+    seed_program_ = link(anthesis_shader_seed_vert, anthesis_shader_seed_frag, "seed");
+    std::vector<float> sphere;
+    std::vector<std::uint32_t> sphere_indices;
+    unit_sphere(14, 9, sphere, sphere_indices);
+    sphere_index_count_ = static_cast<int>(sphere_indices.size());
+    glGenVertexArrays(1, &seed_vao_);
+    glGenBuffers(1, &sphere_vbo_);
+    glGenBuffers(1, &sphere_ebo_);
+    glGenBuffers(1, &seed_instances_);
+    glBindVertexArray(seed_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, sphere_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sphere.size() * sizeof(float)),
+                 sphere.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphere_ebo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(sphere_indices.size() * sizeof(std::uint32_t)),
+                 sphere_indices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, seed_instances_);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    glVertexAttribDivisor(1, 1);
     glBindVertexArray(0);
 
     // Wide lines are optional in core profiles; take what the implementation offers.
@@ -126,10 +169,12 @@ void Renderer::shutdown() {
     }
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
-    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_};
-    const GLuint buffers[] = {mesh_vbo_, mesh_ebo_, net_vbo_, points_vbo_};
-    glDeleteVertexArrays(3, arrays);
-    glDeleteBuffers(4, buffers);
+    glDeleteProgram(seed_program_);
+    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_, seed_vao_};
+    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,   net_vbo_,       points_vbo_,
+                              sphere_vbo_, sphere_ebo_, seed_instances_};
+    glDeleteVertexArrays(4, arrays);
+    glDeleteBuffers(7, buffers);
     petal_program_ = overlay_program_ = 0;
 }
 
@@ -168,6 +213,18 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
                  points.data(), GL_DYNAMIC_DRAW);
     point_count_ = static_cast<int>(points.size() / 3);
+
+    std::vector<float> seeds;
+    seeds.reserve(flower.seeds.size() * 4);
+    for (const Seed& seed : flower.seeds) {
+        append_point(seeds, seed.position);
+        seeds.push_back(static_cast<float>(seed.radius));
+    }
+    glBindVertexArray(seed_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, seed_instances_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(seeds.size() * sizeof(float)),
+                 seeds.data(), GL_DYNAMIC_DRAW);
+    seed_count_ = static_cast<int>(flower.seeds.size());
     glBindVertexArray(0);
 }
 
@@ -185,18 +242,33 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
     const glm::mat4 view_projection = camera.projection(aspect) * camera.view();
     const glm::vec3 eye = camera.eye();
 
+    // Key light above and to the side of the viewer, fill from the other side, so the side
+    // facing the camera is always lit whichever way a petal faces.
+    const glm::vec3 forward = glm::normalize(camera.target - eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
+    const glm::vec3 key = -0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f);
+    const glm::vec3 fill = -forward - 0.7f * right + glm::vec3(0, 0, -0.3f);
+
+    if (options.surface && seed_count_ > 0) {
+        glUseProgram(seed_program_);
+        glUniformMatrix4fv(uniform(seed_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(view_projection));
+        set_vec3(seed_program_, "u_eye", eye);
+        set_vec3(seed_program_, "u_key_dir", key);
+        set_vec3(seed_program_, "u_fill_dir", fill);
+        set_vec3(seed_program_, "u_seed_colour", options.seed_colour);
+        glBindVertexArray(seed_vao_);
+        glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr,
+                                seed_count_);
+    }
+
     if (options.surface && index_count_ > 0) {
         glUseProgram(petal_program_);
         glUniformMatrix4fv(uniform(petal_program_, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(view_projection));
         set_vec3(petal_program_, "u_eye", eye);
-        // Key light above and to the side of the viewer, fill from the other side, so the
-        // side facing the camera is always lit whichever way the petal faces.
-        const glm::vec3 forward = glm::normalize(camera.target - eye);
-        const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
-        set_vec3(petal_program_, "u_key_dir",
-                 -0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f));
-        set_vec3(petal_program_, "u_fill_dir", -forward - 0.7f * right + glm::vec3(0, 0, -0.3f));
+        set_vec3(petal_program_, "u_key_dir", key);
+        set_vec3(petal_program_, "u_fill_dir", fill);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
         glBindVertexArray(mesh_vao_);

@@ -25,7 +25,8 @@ struct RenderOptions {
     glm::vec3 tip_colour{0.92f, 0.38f, 0.55f};   // petal colour at its tip (s = 1)
     glm::vec3 net_colour{0.30f, 0.85f, 1.00f};
     glm::vec3 point_colour{1.00f, 0.80f, 0.15f};
-    float point_size = 9.0f;  // marker diameter, pixels
+    glm::vec3 seed_colour{0.62f, 0.42f, 0.10f};  // the seed head's golden brown
+    float point_size = 9.0f;                     // marker diameter, pixels
 };
 
 class Renderer {
@@ -53,6 +54,10 @@ class Renderer {
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
     unsigned net_vao_ = 0, net_vbo_ = 0;
     unsigned points_vao_ = 0, points_vbo_ = 0;
+    unsigned seed_program_ = 0;
+    unsigned seed_vao_ = 0, sphere_vbo_ = 0, sphere_ebo_ = 0, seed_instances_ = 0;
+    int sphere_index_count_ = 0;
+    int seed_count_ = 0;
     int index_count_ = 0;
     int net_vertex_count_ = 0;
     int point_count_ = 0;
