@@ -127,6 +127,8 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(anthesis-tests PRIVATE
+                           ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
 target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2
                       OpenSubdiv::osdCPU anthesis_warnings)
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

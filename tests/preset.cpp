@@ -124,3 +124,55 @@ TEST_CASE("preset: --set overrides one field by its path") {
     CHECK_THROWS_WITH(anthesis::io::load_preset("", {"render.tessellation=nan"}),
                       Catch::Contains("\"nan\""));
 }
+
+TEST_CASE("preset: every shipped preset loads") {
+    int n = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(ANTHESIS_PRESET_DIR)) {
+        if (entry.path().extension() != ".json") {
+            continue;
+        }
+        INFO(entry.path());
+        const anthesis::Parameters p = anthesis::io::load_preset(entry.path().string());
+        CHECK(p.petal.count >= 1);
+        ++n;
+    }
+    CHECK(n >= 6);
+    // The figure presets carry the thesis's rates.
+    const auto fig411 =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/fig-4-11.json");
+    CHECK(fig411.petal.growth[anthesis::PetalChannel::Length].rate == 0.8);
+    CHECK(fig411.petal.growth[anthesis::PetalChannel::Width].rate == 0.6);
+    CHECK(fig411.petal.growth[anthesis::PetalChannel::Curvature].rate == 0.2);
+    const auto fig412 =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/fig-4-12.json");
+    CHECK(fig412.petal.growth[anthesis::PetalChannel::Length].rate == 0.0);
+    CHECK(fig412.petal.growth[anthesis::PetalChannel::Width].rate == 1.0);
+    CHECK(fig412.petal.growth[anthesis::PetalChannel::Curvature].rate == 0.1);
+    const auto daisy =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/daisy-13.json");
+    CHECK(daisy.petal.count == 13);
+    CHECK(daisy.petal.shape == anthesis::PetalShape::Lanceolate);
+}
+
+TEST_CASE("preset: growth channels are checked against their ranges") {
+    json doc = default_doc();
+    doc["petals"]["growth"]["length"]["initial"] = 0;
+    CHECK(error_of(doc) ==
+          "test.json: 'petals.growth.length.initial': expected a number in (0, 10], got 0");
+    doc = default_doc();
+    doc["petals"]["growth"]["opening"].erase("rate");
+    CHECK(error_of(doc) == "test.json: 'petals.growth.opening.rate': required field is missing");
+    doc = default_doc();
+    doc["centre"]["seeds"] = -1;
+    CHECK_THAT(error_of(doc),
+               Catch::StartsWith("test.json: 'centre.seeds': expected an integer in 0..5000"));
+    doc = default_doc();
+    doc["petals"]["shape"] = "user";
+    doc["petals"].erase("control_points");
+    CHECK_THAT(error_of(doc),
+               Catch::Contains("'petals.control_points': required field is missing"));
+    doc = default_doc();
+    doc["animation"]["interval"] = 0;
+    CHECK_THAT(error_of(doc),
+               Catch::Contains("'animation.interval': expected a number in (0, 3600]"));
+}

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace anthesis {
@@ -81,7 +82,8 @@ struct RenderParams {
 };
 
 struct Parameters {
-    std::uint64_t seed = 1;  // every random choice comes from this
+    std::string description;  // one line for people: what the preset shows
+    std::uint64_t seed = 1;   // every random choice comes from this
     AnimationParams animation;
     PetalParams petal;
     CentreParams centre;

@@ -71,14 +71,14 @@ int main(int argc, char** argv) {
     anthesis::io::ModelOptions model;
     model.add_to(app);
     std::string png_path, obj_path, state_path, size_text, frames_text;
-    int single_frame = -1;
+    std::string single_frame;
     app.add_option("--png", png_path,
                    "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
     app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
-    app.add_option("--frame", single_frame, "one frame (default 0, the bud)")->excludes(frames_opt);
+    app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")->excludes(frames_opt);
     if (auto status = anthesis::io::parse_command_line(app, argc, argv, "anthesis-render")) {
         return *status;
     }
@@ -109,10 +109,14 @@ int main(int argc, char** argv) {
         if (!error.empty()) {
             return fail(error);
         }
-    } else if (single_frame >= 0) {
-        first = last = single_frame;
-    } else if (app.count("--frame") > 0) {
-        return fail("--frame " + std::to_string(single_frame) + ": expected a frame number >= 0");
+    } else if (single_frame == "last") {
+        first = last = params.animation.frames - 1;
+    } else if (!single_frame.empty()) {
+        static const std::regex number(R"(^[0-9]{1,6}$)");
+        if (!std::regex_match(single_frame, number)) {
+            return fail("--frame '" + single_frame + "': expected a frame number or 'last'");
+        }
+        first = last = std::stoi(single_frame);
     }
     if (last >= params.animation.frames) {
         return fail("frame " + std::to_string(last) + " is past the animation's last frame " +

@@ -237,6 +237,12 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (!version.is_number_integer() || version.get<long long>() != kPresetVersion) {
         fail(source, "version", std::to_string(kPresetVersion), version);
     }
+    if (const json* v = top.optional("description")) {
+        if (!v->is_string()) {
+            fail(source, "description", "a string", *v);
+        }
+        params.description = v->get<std::string>();
+    }
     if (const json* v = top.optional("seed")) {
         if (!v->is_number_integer() || v->get<long long>() < 0) {
             fail(source, "seed", "a non-negative integer", *v);
@@ -348,6 +354,7 @@ json parameters_to_json(const Parameters& params) {
             channel_json(params.centre.channels[c]);
     }
     return json{{"version", kPresetVersion},
+                {"description", params.description},
                 {"seed", params.seed},
                 {"animation",
                  {{"frames", params.animation.frames}, {"interval", params.animation.interval}}},
