@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
     app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
-    app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")->excludes(frames_opt);
+    app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")
+        ->excludes(frames_opt);
     if (auto status = anthesis::io::parse_command_line(app, argc, argv, "anthesis-render")) {
         return *status;
     }
