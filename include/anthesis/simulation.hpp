@@ -18,6 +18,8 @@ class Simulation {
     const Parameters& parameters() const { return params_; }
     int frame_count() const { return params_.animation.frames; }
     double time_of(int frame) const { return frame * params_.animation.interval; }
+    // The growth functions as they stand, with every change made so far.
+    const FlowerGrowth& growth() const { return growth_; }
     // Frames whose state is kept.
     int computed_frames() const { return static_cast<int>(frames_.size()); }
 

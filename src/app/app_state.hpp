@@ -5,24 +5,74 @@
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
+#include <memory>
 #include <string>
 
 namespace anthesis::app {
 
 struct AppState {
-    Parameters params;    // what the preset holds; the panel edits it live
+    Parameters params;    // what the panel edits live; the simulation follows it
     Parameters defaults;  // the preset the app started from, for "Reset"
+    std::unique_ptr<Simulation> sim;
     render::RenderOptions options;
     render::Camera camera;
+
+    // The timeline.
+    int frame = 0;
+    bool playing = false;
+    bool loop = true;
+    double play_clock = 0.0;  // wall seconds since the last frame advance
+
     bool geometry_dirty = true;  // re-tessellate and upload before the next draw
     bool frame_requested = false;
     float panel_width = 0.0f;  // pixels the panel covers at the window's left
+    int curve_channel = 0;     // which petal channel the growth curves show
 
     // Read-outs.
     double frame_ms = 0.0;       // whole frame, averaged
     double tessellate_ms = 0.0;  // the last re-tessellation on the CPU
     std::size_t vertex_count = 0;
     std::size_t triangle_count = 0;
+
+    explicit AppState(const Parameters& p)
+        : params(p), defaults(p), sim(std::make_unique<Simulation>(p)) {}
+
+    // Hands the edited parameters to the simulation, effective from the current frame.
+    void commit() {
+        sim->update(params, frame);
+        frame = std::clamp(frame, 0, sim->frame_count() - 1);
+        geometry_dirty = true;
+    }
+
+    void set_frame(int k) {
+        k = std::clamp(k, 0, sim->frame_count() - 1);
+        if (k != frame) {
+            frame = k;
+            geometry_dirty = true;
+        }
+    }
+
+    // Advances the animation by wall time: one frame per animation interval.
+    void advance(double wall_seconds) {
+        if (!playing) {
+            play_clock = 0.0;
+            return;
+        }
+        play_clock += wall_seconds;
+        const double interval = params.animation.interval;
+        while (play_clock >= interval) {
+            play_clock -= interval;
+            if (frame + 1 < sim->frame_count()) {
+                set_frame(frame + 1);
+            } else if (loop) {
+                set_frame(0);
+            } else {
+                playing = false;
+                play_clock = 0.0;
+                break;
+            }
+        }
+    }
 };
 
 }  // namespace anthesis::app

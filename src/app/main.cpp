@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ double g_scroll = 0.0;
 
 struct KeyEvents {
     bool frame = false, toggle_net = false, toggle_points = false, quit = false;
+    bool play = false, home = false, end = false;
+    int step = 0;  // frames to step: ←/→
 } g_keys;
 
 void on_glfw_error(int, const char* description) {
@@ -37,7 +40,14 @@ void on_scroll(GLFWwindow*, double, double dy) {
 }
 
 void on_key(GLFWwindow*, int key, int, int action, int mods) {
-    if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) {
+    if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) {
+        return;
+    }
+    if (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {  // steps repeat while held
+        g_keys.step += key == GLFW_KEY_LEFT ? -1 : 1;
+        return;
+    }
+    if (action != GLFW_PRESS) {
         return;
     }
     if (key == GLFW_KEY_F) {
@@ -48,6 +58,12 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         g_keys.toggle_points = true;
     } else if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {
         g_keys.quit = true;
+    } else if (key == GLFW_KEY_SPACE) {
+        g_keys.play = true;
+    } else if (key == GLFW_KEY_HOME) {
+        g_keys.home = true;
+    } else if (key == GLFW_KEY_END) {
+        g_keys.end = true;
     }
 }
 
@@ -65,13 +81,11 @@ int main(int argc, char** argv) {
         return *status;
     }
 
-    anthesis::app::AppState state;
-    if (auto loaded = model.load("anthesis")) {
-        state.params = *loaded;
-    } else {
+    const std::optional<anthesis::Parameters> loaded = model.load("anthesis");
+    if (!loaded) {
         return 2;
     }
-    state.defaults = state.params;
+    anthesis::app::AppState state(*loaded);
     state.options = anthesis::render::options_from(state.params.render);
 
     glfwSetErrorCallback(on_glfw_error);
@@ -117,12 +131,12 @@ int main(int argc, char** argv) {
         return 1;
     }
 
-    anthesis::Flower flower = anthesis::make_flower(state.params);
-    state.camera = anthesis::render::default_camera(flower);
+    state.camera = anthesis::render::default_camera(*state.sim);
 
     double last_x = 0, last_y = 0;
     glfwGetCursorPos(window, &last_x, &last_y);
     auto window_start = Clock::now();
+    auto last_frame = Clock::now();
     int frames_in_window = 0;
 
     while (glfwWindowShouldClose(window) == GLFW_FALSE && !g_keys.quit) {
@@ -165,7 +179,20 @@ int main(int argc, char** argv) {
         if (g_keys.frame) {
             state.frame_requested = true;
         }
-        g_keys.frame = g_keys.toggle_net = g_keys.toggle_points = false;
+        if (g_keys.play) {
+            state.playing = !state.playing;
+        }
+        state.set_frame(state.frame + g_keys.step);
+        if (g_keys.home) {
+            state.set_frame(0);
+        }
+        if (g_keys.end) {
+            state.set_frame(state.sim->frame_count() - 1);
+        }
+        g_keys = KeyEvents{};
+        const auto now = Clock::now();
+        state.advance(std::chrono::duration<double>(now - last_frame).count());
+        last_frame = now;
 
         anthesis::app::draw_panel(state);
         // Centre the petal in the part of the window right of the panel.
@@ -174,7 +201,7 @@ int main(int argc, char** argv) {
 
         if (state.geometry_dirty) {
             const auto t0 = Clock::now();
-            flower = anthesis::make_flower(state.params);
+            const anthesis::Flower& flower = state.sim->frame(state.frame);
             const anthesis::FlowerMesh mesh =
                 anthesis::tessellate(flower, state.params.render.tessellation);
             state.tessellate_ms = ms_since(t0);
@@ -184,7 +211,7 @@ int main(int argc, char** argv) {
             state.geometry_dirty = false;
         }
         if (state.frame_requested) {
-            state.camera.frame(flower.bounds());
+            state.camera.frame(state.sim->frame(state.frame).bounds());
             state.frame_requested = false;
         }
 

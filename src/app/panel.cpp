@@ -2,8 +2,11 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace anthesis::app {
 
@@ -69,11 +72,217 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
     return changed;
 }
 
+// One row per growth channel with the thesis's "initial", "final" and "constant".
+struct ChannelRow {
+    const char* name;
+    const char* unit;
+    const char* help;
+    double lo, hi;  // the preset's range for initial and final
+};
+
+bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channels, int n) {
+    bool changed = false;
+    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame;
+    if (ImGui::BeginTable(id, 4, flags)) {
+        ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthFixed, 78.0f);
+        ImGui::TableSetupColumn("initial");
+        ImGui::TableSetupColumn("final");
+        ImGui::TableSetupColumn("constant");
+        ImGui::TableHeadersRow();
+        for (int r = 0; r < n; ++r) {
+            const ChannelRow& row = rows[r];
+            ChannelParams& ch = channels[r];
+            ImGui::PushID(r);
+            ImGui::TableNextRow();
+            ImGui::TableSetColumnIndex(0);
+            ImGui::TextUnformatted(row.name);
+            if (ImGui::IsItemHovered()) {
+                ImGui::SetTooltip("%s (%s)", row.help, row.unit);
+            }
+            double* fields[3] = {&ch.initial, &ch.final_value, &ch.rate};
+            const char* what[3] = {"initial value (the bud)", "final value (the open flower)",
+                                   "growth constant l of dz/dt = l*dz*(1 - dz/dz_max), per s"};
+            for (int c = 0; c < 3; ++c) {
+                ImGui::TableSetColumnIndex(c + 1);
+                ImGui::PushID(c);
+                ImGui::SetNextItemWidth(-1.0f);
+                double edited = *fields[c];
+                const double lo = c == 2 ? 0.0 : row.lo, hi = c == 2 ? 20.0 : row.hi;
+                const double speed = (hi - lo) * 0.002;
+                if (ImGui::DragScalar("##v", ImGuiDataType_Double, &edited,
+                                      static_cast<float>(speed), &lo, &hi, "%.3g",
+                                      ImGuiSliderFlags_AlwaysClamp) &&
+                    std::isfinite(edited) && !(c == 0 && row.lo == 0.0 && edited <= 0.0)) {
+                    *fields[c] = edited;
+                    changed = true;
+                }
+                if (ImGui::IsItemHovered()) {
+                    ImGui::SetTooltip("%s: %s%s", row.name, what[c],
+                                      c == 2 ? "" : (std::string(", ") + row.unit).c_str());
+                }
+                ImGui::PopID();
+            }
+            ImGui::PopID();
+        }
+        ImGui::EndTable();
+    }
+    return changed;
+}
+
+constexpr ChannelRow kPetalRows[5] = {
+    {"length", "factor of the bud's length", "How long the petal grows", 0.0, 10.0},
+    {"width", "factor of the bud's width", "How wide the petal grows", 0.0, 10.0},
+    {"curvature", "factor of the bud's depth", "How cupped the petal is; below 1 it flattens",
+     -10.0, 10.0},
+    {"open", "degrees at the base hinge",
+     "The flower's opening: negative leans petals over the centre, 90 lies flat", -90.0, 180.0},
+    {"mass", "grams", "The petal's mass, which grows to its maximum", 0.0, 1000.0},
+};
+
+constexpr ChannelRow kCentreRows[3] = {
+    {"spacing D", "cm", "Seed spacing: seed k sits at r = D*sqrt(k)", 0.0, 10.0},
+    {"cone h", "cm per seed", "Cone height: the centre rises h per seed above the rim", -1.0, 1.0},
+    {"seed radius", "cm", "Radius of each seed sphere", 0.0, 5.0},
+};
+
+void timeline(AppState& state) {
+    Simulation& sim = *state.sim;
+    const int last = sim.frame_count() - 1;
+    if (ImGui::Button("|<")) {
+        state.set_frame(0);
+    }
+    tooltip("First frame: the bud (Home)");
+    ImGui::SameLine();
+    if (ImGui::Button("<")) {
+        state.set_frame(state.frame - 1);
+    }
+    tooltip("One frame back (Left arrow)");
+    ImGui::SameLine();
+    if (ImGui::Button(state.playing ? "Pause" : "Play", ImVec2(60, 0))) {
+        state.playing = !state.playing;
+        if (state.playing && state.frame == last && !state.loop) {
+            state.set_frame(0);
+        }
+    }
+    tooltip("Play the animation at its own pace, one frame per time interval (Space)");
+    ImGui::SameLine();
+    if (ImGui::Button(">")) {
+        state.set_frame(state.frame + 1);
+    }
+    tooltip("One frame on (Right arrow)");
+    ImGui::SameLine();
+    if (ImGui::Button(">|")) {
+        state.set_frame(last);
+    }
+    tooltip("Last frame: the open flower (End)");
+    ImGui::SameLine();
+    ImGui::Checkbox("Loop", &state.loop);
+    tooltip("Start again from the bud after the last frame");
+    int frame = state.frame;
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d")) {
+        state.set_frame(frame);
+    }
+    tooltip("Scrub through the animation; computed frames are kept, so going back is free");
+    ImGui::Text("t = %.2f s of %.2f s, %d of %d frames computed", sim.time_of(state.frame),
+                sim.time_of(last), sim.computed_frames(), sim.frame_count());
+    int frames = state.params.animation.frames;
+    ImGui::SetNextItemWidth(120.0f);
+    if (ImGui::InputInt("Frames", &frames, 10, 100)) {
+        state.params.animation.frames = std::clamp(frames, 1, 100000);
+        state.commit();
+    }
+    tooltip("Number of animation frames (thesis: \"Animation frames\"), 1 to 100000");
+    double interval = state.params.animation.interval;
+    ImGui::SetNextItemWidth(120.0f);
+    if (ImGui::InputDouble("Time interval (s)", &interval, 0.01, 0.1, "%.3f") &&
+        std::isfinite(interval) && interval > 0.0 && interval <= 3600.0) {
+        state.params.animation.interval = interval;
+        state.commit();
+    }
+    tooltip("Seconds of growth between two frames; also the playback pace");
+}
+
+// The thesis's "graphical representation of the growth function" (ch. 5): value, rate and
+// change rate of one channel over the animation, next to Prusinkiewicz's cubic with the
+// same end values, the current frame marked.
+void growth_curves(AppState& state) {
+    const char* names[5] = {"length", "width", "curvature", "open", "mass"};
+    ImGui::SetNextItemWidth(140.0f);
+    ImGui::Combo("Channel", &state.curve_channel, names, 5);
+    tooltip("Which petal growth channel to draw");
+    const std::size_t c = static_cast<std::size_t>(state.curve_channel);
+    const GrowthFunction& thesis = state.sim->growth().petal[c];
+    const ChannelParams& ch = state.params.petal.growth.channels[c];
+    const int n = std::max(2, std::min(state.sim->frame_count(), 400));
+    const double duration = state.sim->time_of(state.sim->frame_count() - 1);
+    // The cubic ends when the thesis curve is 99% of the way: both finish together.
+    double T = duration;
+    for (int k = 0; k < n; ++k) {
+        const double t = duration * k / (n - 1);
+        if (thesis.progress(t) >= 0.99) {
+            T = std::max(t, 1e-3);
+            break;
+        }
+    }
+    const CubicGrowth cubic(ch.initial, ch.final_value, std::max(T, 1e-3));
+    std::vector<float> curves[6];
+    for (auto& v : curves) {
+        v.resize(static_cast<std::size_t>(n));
+    }
+    for (int k = 0; k < n; ++k) {
+        const double t = duration * k / (n - 1);
+        const GrowthSample a = thesis.at(t), b = cubic.at(t);
+        const std::size_t i = static_cast<std::size_t>(k);
+        curves[0][i] = static_cast<float>(a.value);
+        curves[1][i] = static_cast<float>(a.rate);
+        curves[2][i] = static_cast<float>(a.change_rate);
+        curves[3][i] = static_cast<float>(b.value);
+        curves[4][i] = static_cast<float>(b.rate);
+        curves[5][i] = static_cast<float>(b.change_rate);
+    }
+    const float marker =
+        duration > 0 ? static_cast<float>(state.sim->time_of(state.frame) / duration) : 0.0f;
+    const char* rows[3] = {"value", "rate", "change rate"};
+    const float width = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+    ImGui::TextUnformatted("thesis (eq. 5.10)");
+    ImGui::SameLine(width + ImGui::GetStyle().ItemSpacing.x + ImGui::GetStyle().WindowPadding.x);
+    ImGui::TextUnformatted("Prusinkiewicz (eq. 5.7)");
+    for (int r = 0; r < 3; ++r) {
+        for (int side = 0; side < 2; ++side) {
+            const std::vector<float>& v = curves[side * 3 + r];
+            // Both sides of a row share one scale, so the curves compare.
+            const auto [lo_a, hi_a] = std::minmax_element(curves[r].begin(), curves[r].end());
+            const auto [lo_b, hi_b] =
+                std::minmax_element(curves[3 + r].begin(), curves[3 + r].end());
+            float lo = std::min(*lo_a, *lo_b), hi = std::max(*hi_a, *hi_b);
+            if (hi - lo < 1e-9f) {
+                hi = lo + 1.0f;
+            }
+            ImGui::PushID(r * 2 + side);
+            if (side == 1) {
+                ImGui::SameLine();
+            }
+            ImGui::PlotLines("##curve", v.data(), n, 0, side == 0 ? rows[r] : nullptr, lo, hi,
+                             ImVec2(width, 48.0f));
+            const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+            const float x = a.x + marker * (b.x - a.x);
+            ImGui::GetWindowDrawList()->AddLine(ImVec2(x, a.y), ImVec2(x, b.y),
+                                                IM_COL32(255, 200, 60, 220), 1.5f);
+            ImGui::PopID();
+        }
+    }
+    tooltip(
+        "The change rate (second derivative) is what becomes the growth force. The cubic's "
+        "is largest at both ends and jumps at its end; the thesis curve's is smooth.");
+}
+
 }  // namespace
 
 void draw_panel(AppState& state) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(430, ImGui::GetIO().DisplaySize.y - 20.0f),
+                             ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Anthesis")) {  // collapsed: nothing to draw, nothing covered
         state.panel_width = 0.0f;
         ImGui::End();
@@ -87,6 +296,66 @@ void draw_panel(AppState& state) {
                 state.vertex_count, state.triangle_count);
     tooltip("CPU time of the last forward-differencing pass over the petal.");
     ImGui::Separator();
+
+    if (ImGui::CollapsingHeader("Animation frames", ImGuiTreeNodeFlags_DefaultOpen)) {
+        timeline(state);
+    }
+
+    if (ImGui::CollapsingHeader("Petal growth rates", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (channel_table("petal_growth", kPetalRows, state.params.petal.growth.channels.data(),
+                          5)) {
+            state.commit();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Petal options", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int petals = state.params.petal.count;
+        if (ImGui::SliderInt("Petals", &petals, 1, 89)) {
+            state.params.petal.count = std::clamp(petals, 1, 89);
+            state.commit();
+        }
+        tooltip("Number of petals, placed by phyllotaxis after the last seed (1 to 89)");
+        if (!is_fibonacci(state.params.petal.count)) {
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                               "%d is not a Fibonacci number: petals are spaced by the golden "
+                               "angle and the flower will be asymmetrical.",
+                               state.params.petal.count);
+        } else {
+            ImGui::TextDisabled("divergence %.2f deg between successive petals",
+                                petal_divergence_deg(state.params.petal.count));
+        }
+        int seeds = state.params.centre.seeds;
+        if (ImGui::SliderInt("Seeds", &seeds, 0, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
+            state.params.centre.seeds = std::clamp(seeds, 0, 5000);
+            state.commit();
+        }
+        tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");
+        int shape = static_cast<int>(state.params.petal.shape);
+        const char* shapes[6];
+        for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
+            shapes[k] = kPetalShapeNames[k].second.data();
+        }
+        if (ImGui::Combo("Shape", &shape, shapes, 6)) {
+            state.params.petal.shape = static_cast<PetalShape>(shape);
+            if (state.params.petal.shape != PetalShape::User) {
+                state.params.petal.control_points = petal_shape(state.params.petal.shape);
+            }
+            state.commit();
+        }
+        tooltip(
+            "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
+            "points; 'user' keeps what the matrix editor holds.");
+    }
+
+    if (ImGui::CollapsingHeader("Flower centre growth")) {
+        if (channel_table("centre_growth", kCentreRows, state.params.centre.channels.data(), 3)) {
+            state.commit();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Growth curves")) {
+        growth_curves(state);
+    }
 
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
         if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
@@ -106,18 +375,18 @@ void draw_panel(AppState& state) {
         if (ImGui::SliderInt("Tessellation", &steps, kMinSteps, kMaxSteps, "%d steps",
                              ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
             state.params.render.tessellation = steps;
-            state.geometry_dirty = true;
+            state.geometry_dirty = true;  // drawing only: the simulation is unchanged
         }
         tooltip(
             "Forward-differencing steps per side of each patch, 1 to 512 (thesis app. "
             "A.2). More steps: a smoother surface and more vertices.");
-        if (ImGui::Button("Frame petal (F)")) {
+        if (ImGui::Button("Frame flower (F)")) {
             state.frame_requested = true;
         }
-        tooltip("Point the camera at the petal and fit it in the view.");
+        tooltip("Point the camera at the whole flower and fit it in the view.");
     }
 
-    if (ImGui::CollapsingHeader("Control points (cm)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader("Control points (cm)")) {
         ImGui::TextWrapped(
             "The bud petal's 16 control points, one matrix per axis: x across "
             "the width, y the depth (curvature), z along the length.");
@@ -126,18 +395,21 @@ void draw_panel(AppState& state) {
         changed |= control_point_table("y (depth)", 1, patch);
         changed |= control_point_table("z (length)", 2, patch);
         if (changed) {
-            state.geometry_dirty = true;
+            state.params.petal.shape = PetalShape::User;  // edited by hand now
+            state.commit();
         }
         if (ImGui::Button("Reset to preset")) {
-            state.params.petal = state.defaults.petal;
-            state.geometry_dirty = true;
+            state.params.petal.control_points = state.defaults.petal.control_points;
+            state.params.petal.shape = state.defaults.petal.shape;
+            state.commit();
         }
         tooltip("Put back the control points of the preset the app started with.");
     }
 
     if (ImGui::CollapsingHeader("Controls")) {
         ImGui::BulletText("Left drag: orbit   Right or Shift+left drag: pan");
-        ImGui::BulletText("Wheel: zoom   F: frame the petal");
+        ImGui::BulletText("Wheel: zoom   F: frame the flower");
+        ImGui::BulletText("Space: play/pause   Left/Right: step   Home/End: bud/open");
         ImGui::BulletText("B: control net   C: control points   Ctrl+Q: quit");
     }
     state.panel_width = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
