@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
     CLI::App cli{"anthesis: grows a flower from bud to bloom, live"};
     anthesis::io::ModelOptions model;
     model.add_to(cli);
+    std::string start_frame;
+    cli.add_option("--frame", start_frame, "frame to start at: a number, or 'last' (default 0)");
     if (auto status = anthesis::io::parse_command_line(cli, argc, argv, "anthesis")) {
         return *status;
     }
@@ -86,6 +88,15 @@ int main(int argc, char** argv) {
         return 2;
     }
     anthesis::app::AppState state(*loaded);
+    if (!start_frame.empty()) {
+        std::string error;
+        const int frame = anthesis::io::parse_frame(start_frame, loaded->animation.frames, error);
+        if (!error.empty()) {
+            std::fprintf(stderr, "anthesis: %s\n", error.c_str());
+            return 2;
+        }
+        state.set_frame(frame);
+    }
     state.options = anthesis::render::options_from(state.params.render);
 
     glfwSetErrorCallback(on_glfw_error);

@@ -110,14 +110,12 @@ int main(int argc, char** argv) {
         if (!error.empty()) {
             return fail(error);
         }
-    } else if (single_frame == "last") {
-        first = last = params.animation.frames - 1;
     } else if (!single_frame.empty()) {
-        static const std::regex number(R"(^[0-9]{1,6}$)");
-        if (!std::regex_match(single_frame, number)) {
-            return fail("--frame '" + single_frame + "': expected a frame number or 'last'");
+        std::string error;
+        first = last = anthesis::io::parse_frame(single_frame, params.animation.frames, error);
+        if (!error.empty()) {
+            return fail(error);
         }
-        first = last = std::stoi(single_frame);
     }
     if (last >= params.animation.frames) {
         return fail("frame " + std::to_string(last) + " is past the animation's last frame " +

@@ -42,6 +42,26 @@ struct ModelOptions {
     }
 };
 
+// A frame given as a number or "last" for an animation of `frames` frames; returns the
+// frame, or a message in `error`.
+inline int parse_frame(const std::string& text, int frames, std::string& error) {
+    if (text == "last") {
+        return frames - 1;
+    }
+    const bool digits = !text.empty() && text.size() <= 6 &&
+                        text.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits) {
+        error = "--frame '" + text + "': expected a frame number or 'last'";
+        return 0;
+    }
+    const int frame = std::stoi(text);
+    if (frame >= frames) {
+        error = "frame " + text + " is past the animation's last frame " +
+                std::to_string(frames - 1) + " (set animation.frames to have more)";
+    }
+    return frame;
+}
+
 // Parses argv; returns an exit status to leave with (0 for --help, 2 for bad usage), or
 // nullopt to carry on.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
