@@ -7,7 +7,7 @@
 #include "anthesis/kinematic_growth.hpp"
 
 #include <algorithm>
-#include <vector>
+#include <deque>
 
 namespace anthesis {
 
@@ -24,7 +24,7 @@ class Simulation {
     int computed_frames() const { return static_cast<int>(frames_.size()); }
 
     // The flower at frame k (clamped to the animation), computing and keeping any frames
-    // up to it that are not yet known.
+    // up to it that are not yet known. The reference stays valid while frames are added.
     const Flower& frame(int k) {
         k = std::clamp(k, 0, frame_count() - 1);
         while (computed_frames() <= k) {
@@ -83,7 +83,9 @@ class Simulation {
 
     Parameters params_;
     FlowerGrowth growth_;
-    std::vector<Flower> frames_;
+    // A deque: appending frames never moves those already computed, so a reference that
+    // frame() returned stays valid until an update() drops that frame.
+    std::deque<Flower> frames_;
 };
 
 }  // namespace anthesis
