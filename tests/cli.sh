@@ -82,5 +82,12 @@ check "unknown shape lists the shapes" grep -q "one of user, ovate, lanceolate" 
 "$bin/anthesis-render" --state "$tmp/s13.json" --set petals.count=13 --seed 7
 check "13 petals" test "$(grep -c '"base_angle_deg"' "$tmp/s13.json")" -eq 13
 
+"$bin/anthesis-render" --frames 0:239 --gif "$tmp/grow.gif" --size 80x60
+check "GIF exits 0" test $? -eq 0
+check "GIF signature" bash -c "head -c 6 '$tmp/grow.gif' | grep -q GIF89a"
+err=$("$bin/anthesis-render" --frames 0:9 --gif "$tmp/no-dir/grow.gif" 2>&1)
+check "unwritable GIF exits 2" test $? -eq 2
+check "unwritable GIF named" grep -q "no-dir/grow.gif: cannot write" <<<"$err"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -1,13 +1,17 @@
 #include "io/exporters.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/atomic_file.hpp"
+#include "io/gif_writer.hpp"
 #include "io/preset.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <gif_lib.h>
 #include <unistd.h>
+
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -83,4 +87,53 @@ TEST_CASE("exporters: a failed write leaves the previous file intact") {
         CHECK(entry.path().string().find(".tmp-") == std::string::npos);
     }
     fs::remove_all(target.parent_path());
+}
+
+TEST_CASE("exporters: the GIF reads back with its frame count, size and delays") {
+    const fs::path path = scratch("grow.gif");
+    {
+        anthesis::io::GifWriter gif(path.string(), 40, 30, 0.05);
+        for (int k = 0; k < 6; ++k) {
+            anthesis::io::Image image{40, 30, std::vector<std::uint8_t>(40 * 30 * 4)};
+            for (int y = 0; y < 30; ++y) {
+                for (int x = 0; x < 40; ++x) {  // a gradient that moves with the frame
+                    std::uint8_t* px = image.rgba.data() + (y * 40 + x) * 4;
+                    px[0] = static_cast<std::uint8_t>(x * 6);
+                    px[1] = static_cast<std::uint8_t>(y * 8);
+                    px[2] = static_cast<std::uint8_t>(k * 40);
+                    px[3] = 255;
+                }
+            }
+            gif.add(image);
+        }
+        CHECK(!fs::exists(path));  // nothing in place until finished
+        gif.finish();
+    }
+    int error = 0;
+    GifFileType* in = DGifOpenFileName(path.string().c_str(), &error);
+    REQUIRE(in != nullptr);
+    REQUIRE(DGifSlurp(in) == GIF_OK);
+    CHECK(in->ImageCount == 6);
+    CHECK(in->SWidth == 40);
+    CHECK(in->SHeight == 30);
+    for (int k = 0; k < in->ImageCount; ++k) {
+        GraphicsControlBlock gcb;
+        REQUIRE(DGifSavedExtensionToGCB(in, k, &gcb) == GIF_OK);
+        CHECK(gcb.DelayTime == 5);  // 0.05 s
+    }
+    // The palette keeps the gradient: the decoded top-right pixel is close to (234, 0, 200).
+    const SavedImage& last = in->SavedImages[5];
+    const ColorMapObject* map = last.ImageDesc.ColorMap ? last.ImageDesc.ColorMap : in->SColorMap;
+    const GifColorType c = map->Colors[last.RasterBits[39]];
+    CHECK(std::abs(c.Red - 234) <= 20);  // median cut on 5-bit channels
+    CHECK(std::abs(c.Blue - 200) <= 20);
+    DGifCloseFile(in, &error);
+
+    // Abandoned before finish: no file, no temporary left.
+    const fs::path dropped = scratch("dropped.gif");
+    { anthesis::io::GifWriter gif(dropped.string(), 8, 8, 0.1); }
+    CHECK(!fs::exists(dropped));
+    for (const auto& entry : fs::directory_iterator(dropped.parent_path())) {
+        CHECK(entry.path().string().find(".tmp-") == std::string::npos);
+    }
 }

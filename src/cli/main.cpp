@@ -5,6 +5,7 @@
 #include "io/command_line.hpp"
 #include "io/exporters.hpp"
 #include "io/frame_pattern.hpp"
+#include "io/gif_writer.hpp"
 #include "render/view_setup.hpp"
 
 #include <CLI/CLI.hpp>
@@ -70,13 +71,14 @@ int main(int argc, char** argv) {
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
     anthesis::io::ModelOptions model;
     model.add_to(app);
-    std::string png_path, obj_path, state_path, size_text, frames_text;
+    std::string png_path, obj_path, state_path, gif_path, size_text, frames_text;
     std::string single_frame;
     app.add_option("--png", png_path,
                    "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
     app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
+    app.add_option("--gif", gif_path, "write the frames as one animated GIF (FILE)");
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
     app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")
         ->excludes(frames_opt);
@@ -95,8 +97,8 @@ int main(int argc, char** argv) {
             return fail(error);
         }
     }
-    if (png_path.empty() && obj_path.empty() && state_path.empty()) {
-        return fail("nothing to write: give --png FILE, --obj FILE or --state FILE (see --help)");
+    if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty()) {
+        return fail("nothing to write: give --png, --gif, --obj or --state (see --help)");
     }
     const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
     if (!loaded) {
@@ -139,8 +141,13 @@ int main(int argc, char** argv) {
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
-        if (!png_path.empty()) {
+        if (!png_path.empty() || !gif_path.empty()) {
             context = std::make_unique<anthesis::render::OffscreenContext>();
+        }
+        std::unique_ptr<anthesis::io::GifWriter> gif;
+        if (!gif_path.empty()) {
+            gif = std::make_unique<anthesis::io::GifWriter>(gif_path, size.width, size.height,
+                                                            params.animation.interval);
         }
         const bool progress = several && is_terminal();
         for (int frame = first; frame <= last; ++frame) {
@@ -149,8 +156,14 @@ int main(int argc, char** argv) {
                 anthesis::tessellate(flower, params.render.tessellation);
             if (context) {
                 context->renderer().set_flower(flower, mesh);
-                anthesis::io::write_png(anthesis::io::frame_path(png_path, frame),
-                                        context->render(camera, options, size.width, size.height));
+                const anthesis::io::Image image =
+                    context->render(camera, options, size.width, size.height);
+                if (!png_path.empty()) {
+                    anthesis::io::write_png(anthesis::io::frame_path(png_path, frame), image);
+                }
+                if (gif) {
+                    gif->add(image);
+                }
             }
             if (!obj_path.empty()) {
                 anthesis::io::write_obj(anthesis::io::frame_path(obj_path, frame), flower, mesh);
@@ -162,6 +175,9 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,
                              frame - first + 1, last - first + 1);
             }
+        }
+        if (gif) {
+            gif->finish();
         }
         if (progress) {
             std::fprintf(stderr, "\n");
