@@ -1,4 +1,6 @@
 #include "io/preset.hpp"
+#include "anthesis/simulation.hpp"
+#include "io/atomic_file.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -9,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 using anthesis::io::PresetError;
 using nlohmann::json;
@@ -175,4 +178,138 @@ TEST_CASE("preset: growth channels are checked against their ranges") {
     doc["animation"]["interval"] = 0;
     CHECK_THAT(error_of(doc),
                Catch::Contains("'animation.interval': expected a number in (0, 3600]"));
+}
+
+namespace {
+
+std::string scratch_path(const std::string& name) {
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("anthesis-preset-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return (dir / name).string();
+}
+
+}  // namespace
+
+TEST_CASE("preset: save, load, and every frame is identical") {
+    anthesis::Parameters p =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/rudbeckia.json");
+    p.petal.control_points(2, 1).y() = -0.123456789012345;  // a value JSON must keep exactly
+    p.seed = 987654321;
+    const std::string path = scratch_path("round-trip.json");
+    anthesis::io::save_preset(path, p);
+    const anthesis::Parameters q = anthesis::io::load_preset(path);
+    anthesis::Simulation a(p), b(q);
+    REQUIRE(a.frame_count() == b.frame_count());
+    for (int k = 0; k < a.frame_count(); ++k) {
+        const auto& fa = a.frame(k);
+        const auto& fb = b.frame(k);
+        REQUIRE(fa.petals.size() == fb.petals.size());
+        for (std::size_t i = 0; i < fa.petals.size(); ++i) {
+            REQUIRE(fa.petals[i].patch.p == fb.petals[i].patch.p);
+        }
+        REQUIRE(fa.seeds.size() == fb.seeds.size());
+        for (std::size_t i = 0; i < fa.seeds.size(); ++i) {
+            REQUIRE(fa.seeds[i].position == fb.seeds[i].position);
+        }
+    }
+    CHECK(q.seed == 987654321u);
+    CHECK(q.description == p.description);
+}
+
+TEST_CASE("preset: a failed save leaves the old file byte-identical") {
+    const std::string path = scratch_path("keep.json");
+    anthesis::io::save_preset(path, anthesis::io::load_preset(""));
+    const std::string before = anthesis::io::read_file(path);
+    const auto dir = std::filesystem::path(path).parent_path();
+    // An unwritable folder (root ignores permissions, so make the target a folder's child
+    // that cannot be created instead when running as root).
+    std::filesystem::permissions(
+        dir, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    anthesis::Parameters changed = anthesis::io::load_preset("");
+    changed.petal.count = 13;
+    bool failed = false;
+    try {
+        anthesis::io::save_preset(path, changed);
+    } catch (const anthesis::io::IoError& e) {
+        failed = true;
+        CHECK_THAT(e.what(), Catch::StartsWith(path + ": cannot write"));
+    }
+    std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+    if (!failed) {  // running as root: permissions do not stop us; use a missing folder
+        CHECK_THROWS_WITH(anthesis::io::save_preset(path + ".d/x.json", changed),
+                          Catch::Contains("cannot write"));
+        anthesis::io::write_file_atomically(path, before);
+    }
+    CHECK(anthesis::io::read_file(path) == before);
+}
+
+TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
+    struct Case {
+        const char* what;
+        std::function<void(json&)> spoil;
+        const char* message;
+    };
+    const std::vector<Case> cases = {
+        {"top level not an object", [](json& d) { d = json::array(); },
+         "'(top level)': expected an object"},
+        {"version missing", [](json& d) { d.erase("version"); },
+         "'version': required field is missing"},
+        {"version 2", [](json& d) { d["version"] = 2; }, "'version': expected 1, got 2"},
+        {"unknown top-level key", [](json& d) { d["colour"] = "red"; }, "'colour': unknown key"},
+        {"negative seed", [](json& d) { d["seed"] = -4; },
+         "'seed': expected a non-negative integer"},
+        {"seed a string", [](json& d) { d["seed"] = "x"; },
+         "'seed': expected a non-negative integer"},
+        {"zero frames", [](json& d) { d["animation"]["frames"] = 0; },
+         "'animation.frames': expected an integer in 1..100000, got 0"},
+        {"fractional frames", [](json& d) { d["animation"]["frames"] = 2.5; },
+         "'animation.frames': expected an integer"},
+        {"negative interval", [](json& d) { d["animation"]["interval"] = -1; },
+         "'animation.interval': expected a number in (0, 3600]"},
+        {"petals missing", [](json& d) { d.erase("petals"); },
+         "'petals': required field is missing"},
+        {"too many petals", [](json& d) { d["petals"]["count"] = 90; },
+         "'petals.count': expected an integer in 1..89, got 90"},
+        {"unknown shape", [](json& d) { d["petals"]["shape"] = "round"; },
+         "'petals.shape': expected one of"},
+        {"15 control points", [](json& d) { d["petals"]["control_points"].erase(0); },
+         "'petals.control_points': expected 16"},
+        {"a 2D control point",
+         [](json& d) {
+             d["petals"]["control_points"][3] = {1, 2};
+         },
+         "'petals.control_points[3]': expected [x, y, z]"},
+        {"a string coordinate", [](json& d) { d["petals"]["control_points"][3][2] = "1"; },
+         "'petals.control_points[3][2]': expected a number"},
+        {"huge coordinate", [](json& d) { d["petals"]["control_points"][3][2] = 1e308 * 10; },
+         "'petals.control_points[3][2]'"},
+        {"unknown channel",
+         [](json& d) { d["petals"]["growth"]["height"] = d["petals"]["growth"]["length"]; },
+         "'petals.growth.height': unknown key"},
+        {"rate negative", [](json& d) { d["petals"]["growth"]["width"]["rate"] = -0.5; },
+         "'petals.growth.width.rate': expected a number in [0, 100]"},
+        {"opening out of range", [](json& d) { d["petals"]["growth"]["opening"]["final"] = 400; },
+         "'petals.growth.opening.final': expected a number in [-90, 180]"},
+        {"channel without final", [](json& d) { d["petals"]["growth"]["mass"].erase("final"); },
+         "'petals.growth.mass.final': required field is missing"},
+        {"seed radius zero", [](json& d) { d["centre"]["growth"]["seed_radius"]["initial"] = 0; },
+         "'centre.growth.seed_radius.initial': expected a number in (0, 5]"},
+        {"too many seeds", [](json& d) { d["centre"]["seeds"] = 6000; },
+         "'centre.seeds': expected an integer in 0..5000"},
+        {"tessellation 0", [](json& d) { d["render"]["tessellation"] = 0; },
+         "'render.tessellation': expected an integer in 1..512"},
+        {"control_net a string", [](json& d) { d["render"]["control_net"] = "yes"; },
+         "'render.control_net': expected true or false"},
+        {"description a number", [](json& d) { d["description"] = 5; },
+         "'description': expected a string"},
+    };
+    for (const Case& c : cases) {
+        json doc = default_doc();
+        c.spoil(doc);
+        INFO(c.what);
+        const std::string message = error_of(doc);
+        CHECK_THAT(message, Catch::StartsWith("test.json: ") && Catch::Contains(c.message));
+    }
+    CHECK(cases.size() >= 20);
 }

@@ -370,6 +370,10 @@ json parameters_to_json(const Parameters& params) {
                   {"control_points", params.render.control_points}}}};
 }
 
+void save_preset(const std::string& path, const Parameters& params) {
+    write_file_atomically(path, parameters_to_json(params).dump(2) + "\n");
+}
+
 Parameters load_preset(const std::string& path, const std::vector<std::string>& overrides) {
     std::string source = path.empty() ? "built-in default preset" : path;
     std::string text;

@@ -37,6 +37,10 @@ Parameters parameters_from_json(const nlohmann::json& doc, const std::string& so
 
 nlohmann::json parameters_to_json(const Parameters& params);
 
+// Writes every parameter as a preset (atomically: a failed save leaves the old file as it
+// was); throws IoError naming the file and the reason.
+void save_preset(const std::string& path, const Parameters& params);
+
 // Reads, overrides and validates in one go: `path` empty means the built-in default.
 Parameters load_preset(const std::string& path, const std::vector<std::string>& overrides = {});
 
