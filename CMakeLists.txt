@@ -91,10 +91,11 @@ target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_j
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
 
 # ---- the renderer: GL calls, but linked to no GL library ----------------------------------
-add_library(anthesis_render STATIC src/render/renderer.cpp src/render/camera.cpp)
+add_library(anthesis_render STATIC src/render/renderer.cpp src/render/camera.cpp
+            src/render/image_target.cpp)
 target_include_directories(anthesis_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(anthesis_render SYSTEM PUBLIC ${OPENGL_INCLUDE_DIR})
-target_link_libraries(anthesis_render PUBLIC anthesis::sim glm::glm
+target_link_libraries(anthesis_render PUBLIC anthesis::sim anthesis_io glm::glm
                       PRIVATE anthesis_assets anthesis_warnings)
 
 # ---- headless: the renderer in an OSMesa context ------------------------------------------

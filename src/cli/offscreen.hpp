@@ -3,6 +3,7 @@
 #pragma once
 
 #include "io/exporters.hpp"
+#include "render/image_target.hpp"
 #include "render/renderer.hpp"
 
 #include <cstdint>
@@ -10,8 +11,6 @@
 #include <vector>
 
 namespace anthesis::render {
-
-inline constexpr int kMaxImageSide = 8192;
 
 class OffscreenContext {
   public:
@@ -29,7 +28,6 @@ class OffscreenContext {
 
   private:
     void make_current(int width, int height);
-    void ensure_framebuffers(int width, int height);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;
