@@ -2,6 +2,8 @@
 #pragma once
 
 #include "anthesis/anthesis.hpp"
+#include "app/settings.hpp"
+#include "io/gif_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
@@ -9,6 +11,18 @@
 #include <string>
 
 namespace anthesis::app {
+
+// A long piece of work done a frame at a time, so the window stays live: it shows its
+// progress and can be cancelled.
+struct Job {
+    enum class Kind { GenerateFrames, Gif, PngSequence };
+    Kind kind = Kind::GenerateFrames;
+    std::string path;  // the GIF file, or the PNG pattern
+    int next = 0;      // the next frame to do
+    int last = 0;
+    int width = 640, height = 480;
+    std::unique_ptr<io::GifWriter> gif;
+};
 
 struct AppState {
     Parameters params;    // what the panel edits live; the simulation follows it
@@ -24,9 +38,31 @@ struct AppState {
     double play_clock = 0.0;  // wall seconds since the last frame advance
 
     bool geometry_dirty = true;  // re-tessellate and upload before the next draw
-    bool frame_requested = false;
+    bool frame_requested = false;         // F: fit the current frame
+    bool camera_reset_requested = false;  // a new flower: frame its whole animation
     float panel_width = 0.0f;  // pixels the panel covers at the window's left
     int curve_channel = 0;     // which petal channel the growth curves show
+
+    // Files: the preset being edited (empty: the built-in default), recent ones, the path
+    // typed in the open/save dialogs, and the last message (an error is shown in red).
+    std::string preset_path;
+    RecentFiles recent{config_dir() / "recent.txt"};
+    std::string path_input;
+    std::string message;
+    bool message_is_error = false;
+    bool open_dialog = false, save_dialog = false;  // requested this frame
+    bool save_requested = false, screenshot_requested = false;
+
+    // Exports.
+    std::string gif_path = "anthesis.gif";
+    std::string png_pattern = "frames/f_%04d.png";
+    int export_width = 640, export_height = 480;
+    std::unique_ptr<Job> job;
+
+    void say(const std::string& text, bool error = false) {
+        message = text;
+        message_is_error = error;
+    }
 
     // Read-outs.
     double frame_ms = 0.0;       // whole frame, averaged
@@ -36,6 +72,18 @@ struct AppState {
 
     explicit AppState(const Parameters& p)
         : params(p), defaults(p), sim(std::make_unique<Simulation>(p)) {}
+
+    // Replaces everything with a loaded preset.
+    void load(const Parameters& p, const std::string& path) {
+        params = p;
+        defaults = p;
+        sim = std::make_unique<Simulation>(p);
+        frame = 0;
+        playing = false;
+        preset_path = path;
+        geometry_dirty = true;
+        camera_reset_requested = true;
+    }
 
     // Hands the edited parameters to the simulation, effective from the current frame.
     void commit() {

@@ -1,9 +1,13 @@
 // anthesis: the interactive app. A GLFW window with the shared renderer and a Dear ImGui
 // panel; the geometry comes from the same library calls anthesis-render makes.
+#include "app/actions.hpp"
 #include "app/app_state.hpp"
 #include "app/panel.hpp"
 #include "io/command_line.hpp"
+#include "io/exporters.hpp"
+#include "io/frame_pattern.hpp"
 #include "render/gl.hpp"
+#include "render/image_target.hpp"
 #include "render/view_setup.hpp"
 
 #include <GLFW/glfw3.h>
@@ -14,6 +18,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +34,7 @@ double g_scroll = 0.0;
 struct KeyEvents {
     bool frame = false, toggle_net = false, toggle_points = false, quit = false;
     bool play = false, home = false, end = false;
+    bool save = false, open = false, screenshot = false;
     int step = 0;  // frames to step: ←/→
 } g_keys;
 
@@ -37,6 +44,68 @@ void on_glfw_error(int, const char* description) {
 
 void on_scroll(GLFWwindow*, double, double dy) {
     g_scroll += dy;
+}
+
+std::string g_dropped;  // a file dropped on the window, opened on the next frame
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    if (count > 0) {
+        g_dropped = paths[0];
+    }
+}
+
+// One step of a long job: a frame rendered and written, or a few frames computed.
+void step_job(anthesis::app::AppState& state, anthesis::render::Renderer& renderer,
+              anthesis::render::ImageTarget& target, const anthesis::render::Camera& camera) {
+    using Kind = anthesis::app::Job::Kind;
+    anthesis::app::Job& job = *state.job;
+    try {
+        if (job.kind == Kind::GenerateFrames) {
+            for (int k = 0; k < 8 && job.next <= job.last; ++k, ++job.next) {
+                state.sim->frame(job.next);
+            }
+        } else {
+            const anthesis::Flower& flower = state.sim->frame(job.next);
+            renderer.set_flower(flower,
+                                anthesis::tessellate(flower, state.params.render.tessellation));
+            const anthesis::io::Image image =
+                target.render(renderer, camera, state.options, job.width, job.height);
+            if (job.kind == Kind::Gif) {
+                if (!job.gif) {
+                    job.gif = std::make_unique<anthesis::io::GifWriter>(
+                        job.path, job.width, job.height, state.params.animation.interval);
+                }
+                job.gif->add(image);
+            } else {
+                const std::string path = anthesis::io::frame_path(job.path, job.next);
+                const auto folder = std::filesystem::path(path).parent_path();
+                if (!folder.empty()) {
+                    std::filesystem::create_directories(folder);
+                }
+                anthesis::io::write_png(path, image);
+            }
+            ++job.next;
+            state.geometry_dirty = true;  // the view shows the current frame again
+        }
+        if (job.next > job.last) {
+            if (job.gif) {
+                job.gif->finish();
+            }
+            const Kind kind = job.kind;
+            const std::string path = job.path;
+            state.job.reset();
+            if (kind == Kind::GenerateFrames) {
+                state.say("All frames generated; playing them one by one");
+                state.set_frame(0);
+                state.playing = true;
+            } else {
+                state.say(std::string(kind == Kind::Gif ? "Wrote " : "Wrote frames ") + path);
+            }
+        }
+    } catch (const std::exception& e) {
+        state.job.reset();
+        state.say(e.what(), true);
+    }
 }
 
 void on_key(GLFWwindow*, int key, int, int action, int mods) {
@@ -50,6 +119,10 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) {
         return;
     }
+    if ((mods & GLFW_MOD_CONTROL) != 0 && key != GLFW_KEY_Q && key != GLFW_KEY_S &&
+        key != GLFW_KEY_O) {
+        return;
+    }
     if (key == GLFW_KEY_F) {
         g_keys.frame = true;
     } else if (key == GLFW_KEY_B) {
@@ -58,6 +131,12 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         g_keys.toggle_points = true;
     } else if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {
         g_keys.quit = true;
+    } else if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL) != 0) {
+        g_keys.save = true;
+    } else if (key == GLFW_KEY_O && (mods & GLFW_MOD_CONTROL) != 0) {
+        g_keys.open = true;
+    } else if (key == GLFW_KEY_P) {
+        g_keys.screenshot = true;
     } else if (key == GLFW_KEY_SPACE) {
         g_keys.play = true;
     } else if (key == GLFW_KEY_HOME) {
@@ -88,6 +167,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     anthesis::app::AppState state(*loaded);
+    state.preset_path = model.preset_path;
+    if (!model.preset_path.empty()) {
+        state.recent.add(model.preset_path);
+    }
     if (!start_frame.empty()) {
         std::string error;
         const int frame = anthesis::io::parse_frame(start_frame, loaded->animation.frames, error);
@@ -126,15 +209,19 @@ int main(int argc, char** argv) {
     // Our callbacks first: the ImGui backend chains to them.
     glfwSetScrollCallback(window, on_scroll);
     glfwSetKeyCallback(window, on_key);
+    glfwSetDropCallback(window, on_drop);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // the panel layout is not worth a file yet
+    // The panel layout persists between runs.
+    static const std::string ini_path = (anthesis::app::config_dir() / "imgui.ini").string();
+    ImGui::GetIO().IniFilename = ini_path.c_str();
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     anthesis::render::Renderer renderer;
+    anthesis::render::ImageTarget target;
     try {
         renderer.init();
     } catch (const anthesis::render::RenderError& e) {
@@ -200,12 +287,37 @@ int main(int argc, char** argv) {
         if (g_keys.end) {
             state.set_frame(state.sim->frame_count() - 1);
         }
+        if (g_keys.save) {
+            state.save_requested = true;
+        }
+        if (g_keys.open) {
+            state.open_dialog = true;
+        }
+        if (g_keys.screenshot) {
+            state.screenshot_requested = true;
+        }
         g_keys = KeyEvents{};
+        if (!g_dropped.empty()) {
+            anthesis::app::open_preset(state, g_dropped);
+            g_dropped.clear();
+        }
         const auto now = Clock::now();
         state.advance(std::chrono::duration<double>(now - last_frame).count());
         last_frame = now;
 
         anthesis::app::draw_panel(state);
+        anthesis::app::draw_dialogs(state);
+        if (state.save_requested) {
+            state.save_requested = false;
+            if (state.preset_path.empty()) {
+                state.save_dialog = true;  // the default has no file: ask for a name
+            } else {
+                anthesis::app::save_preset_to(state, state.preset_path);
+            }
+        }
+        if (state.job) {
+            step_job(state, renderer, target, anthesis::render::default_camera(*state.sim));
+        }
         // Centre the petal in the part of the window right of the panel.
         state.camera.lens_shift_x =
             fb_width > 0 ? std::min(state.panel_width, 0.5f * fb_width) / fb_width : 0.0f;
@@ -221,6 +333,10 @@ int main(int argc, char** argv) {
             renderer.set_flower(flower, mesh);
             state.geometry_dirty = false;
         }
+        if (state.camera_reset_requested) {
+            state.camera = anthesis::render::default_camera(*state.sim);
+            state.camera_reset_requested = false;
+        }
         if (state.frame_requested) {
             state.camera.frame(state.sim->frame(state.frame).bounds());
             state.frame_requested = false;
@@ -230,6 +346,21 @@ int main(int argc, char** argv) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glEnable(GL_MULTISAMPLE);
         renderer.draw(state.camera, fb_width, fb_height, state.options);
+        if (state.screenshot_requested) {  // the view as it is, without the panel
+            state.screenshot_requested = false;
+            char name[96];
+            const std::time_t now_t = std::time(nullptr);
+            std::strftime(name, sizeof name, "anthesis-%Y%m%d-%H%M%S", std::localtime(&now_t));
+            const std::string path =
+                std::string(name) + "-frame" + std::to_string(state.frame) + ".png";
+            try {
+                anthesis::io::write_png(
+                    path, anthesis::render::ImageTarget::read_back(fb_width, fb_height));
+                state.say("Screenshot saved to " + path);
+            } catch (const anthesis::io::IoError& e) {
+                state.say(e.what(), true);
+            }
+        }
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         glfwSwapBuffers(window);
 
@@ -242,6 +373,7 @@ int main(int argc, char** argv) {
         }
     }
 
+    state.job.reset();
     renderer.shutdown();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

@@ -1,6 +1,10 @@
 #include "app/panel.hpp"
 
+#include "app/actions.hpp"
+#include "io/frame_pattern.hpp"
+
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -279,6 +283,83 @@ void growth_curves(AppState& state) {
 
 }  // namespace
 
+void draw_dialogs(AppState& state) {
+    if (state.open_dialog) {
+        ImGui::OpenPopup("Open preset");
+        state.path_input = state.preset_path;
+        state.open_dialog = false;
+    }
+    if (state.save_dialog) {
+        ImGui::OpenPopup("Save preset as");
+        state.path_input = state.preset_path.empty() ? "my-flower.json" : state.preset_path;
+        state.save_dialog = false;
+    }
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Open preset", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted("Preset file (JSON):");
+        ImGui::SetNextItemWidth(420.0f);
+        if (ImGui::IsWindowAppearing()) {
+            ImGui::SetKeyboardFocusHere();
+        }
+        const bool enter =
+            ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (!state.recent.paths().empty()) {
+            ImGui::TextDisabled("Recent:");
+            for (const std::string& p : state.recent.paths()) {
+                if (ImGui::Selectable(p.c_str(), p == state.path_input)) {
+                    state.path_input = p;
+                }
+            }
+        }
+        if (ImGui::Button("Open") || enter) {
+            open_preset(state, state.path_input);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::TextUnformatted("Save every parameter to (JSON):");
+        ImGui::SetNextItemWidth(420.0f);
+        if (ImGui::IsWindowAppearing()) {
+            ImGui::SetKeyboardFocusHere();
+        }
+        const bool enter =
+            ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (ImGui::Button("Save") || enter) {
+            save_preset_to(state, state.path_input);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    if (state.job) {
+        const Job& job = *state.job;
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::Begin("Working", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+        const char* what = job.kind == Job::Kind::Gif           ? "Writing the GIF"
+                           : job.kind == Job::Kind::PngSequence ? "Writing PNG frames"
+                                                                : "Generating all frames";
+        ImGui::Text("%s: frame %d of %d", what, job.next, job.last + 1);
+        ImGui::ProgressBar(static_cast<float>(job.next) / static_cast<float>(job.last + 1),
+                           ImVec2(320.0f, 0.0f));
+        if (ImGui::Button("Cancel")) {
+            state.job.reset();  // a GIF in progress removes its temporary file
+            state.say("Cancelled; nothing half-written was left");
+        }
+        ImGui::End();
+    }
+}
+
 void draw_panel(AppState& state) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(430, ImGui::GetIO().DisplaySize.y - 20.0f),
@@ -296,6 +377,97 @@ void draw_panel(AppState& state) {
                 state.vertex_count, state.triangle_count);
     tooltip("CPU time of the last forward-differencing pass over the petal.");
     ImGui::Separator();
+
+    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("Preset: %s",
+                    state.preset_path.empty() ? "built-in default" : state.preset_path.c_str());
+        if (ImGui::Button("Open... (Ctrl+O)")) {
+            state.open_dialog = true;
+        }
+        tooltip("Load a preset (JSON); you can also drop a preset file on the window");
+        ImGui::SameLine();
+        if (ImGui::Button("Save (Ctrl+S)")) {
+            state.save_requested = true;
+        }
+        tooltip("Save every parameter to the current preset file (asks for a name the first time)");
+        ImGui::SameLine();
+        if (ImGui::Button("Save as...")) {
+            state.save_dialog = true;
+        }
+        if (!state.message.empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(state.message_is_error ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
+                                                      : ImVec4(0.6f, 0.9f, 0.6f, 1.0f),
+                               "%s", state.message.c_str());
+            ImGui::PopTextWrapPos();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Render, Display, GIF")) {
+        ImGui::SetNextItemWidth(90.0f);
+        ImGui::InputInt("##w", &state.export_width, 0);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90.0f);
+        ImGui::InputInt("Image size", &state.export_height, 0);
+        state.export_width = std::clamp(state.export_width, 16, 8192);
+        state.export_height = std::clamp(state.export_height, 16, 8192);
+        tooltip("Width and height in pixels of exported images");
+        const bool busy = state.job != nullptr;
+        if (busy) {
+            ImGui::BeginDisabled();
+        }
+        if (ImGui::Button("Display")) {
+            auto job = std::make_unique<Job>();
+            job->kind = Job::Kind::GenerateFrames;
+            job->last = state.sim->frame_count() - 1;
+            state.job = std::move(job);
+        }
+        tooltip("Generate all frames, then show them one by one (the thesis's display step)");
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##gif", &state.gif_path);
+        ImGui::SameLine();
+        if (ImGui::Button("GIF")) {
+            auto job = std::make_unique<Job>();
+            job->kind = Job::Kind::Gif;
+            job->path = state.gif_path;
+            job->last = state.sim->frame_count() - 1;
+            job->width = state.export_width;
+            job->height = state.export_height;
+            state.job = std::move(job);
+        }
+        tooltip("Join all frames into an animated GIF, one frame per time interval");
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##png", &state.png_pattern);
+        ImGui::SameLine();
+        if (ImGui::Button("PNG frames")) {
+            const std::string error =
+                io::check_frame_pattern("PNG frames", state.png_pattern, true);
+            if (!error.empty()) {
+                state.say(error, true);
+            } else {
+                auto job = std::make_unique<Job>();
+                job->kind = Job::Kind::PngSequence;
+                job->path = state.png_pattern;
+                job->last = state.sim->frame_count() - 1;
+                job->width = state.export_width;
+                job->height = state.export_height;
+                state.job = std::move(job);
+            }
+        }
+        tooltip("Write every frame as a PNG; the name needs a frame number such as %04d");
+        if (busy) {
+            ImGui::EndDisabled();
+        }
+        ImGui::BeginDisabled();
+        bool collision = false;
+        ImGui::Checkbox("Enable collision detection", &collision);
+        ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+            ImGui::SetTooltip(
+                "Genetic-algorithm collision avoidance (thesis ch. 7): not built yet");
+        }
+        ImGui::TextDisabled("P saves a screenshot of the view");
+    }
 
     if (ImGui::CollapsingHeader("Animation frames", ImGuiTreeNodeFlags_DefaultOpen)) {
         timeline(state);
