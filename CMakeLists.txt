@@ -85,7 +85,7 @@ add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------
 add_library(anthesis_io STATIC src/io/atomic_file.cpp src/io/preset.cpp src/io/exporters.cpp
-            src/io/gif_writer.cpp)
+            src/io/gif_writer.cpp src/io/pov_writer.cpp)
 target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
@@ -127,11 +127,12 @@ include(CTest)
 include(Catch)
 add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forward_difference.cpp
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
-               tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp)
+               tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
+               tests/pov.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
-target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2 GIF::GIF
+target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
                       OpenSubdiv::osdCPU anthesis_warnings)
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

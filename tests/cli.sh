@@ -89,5 +89,10 @@ err=$("$bin/anthesis-render" --frames 0:9 --gif "$tmp/no-dir/grow.gif" 2>&1)
 check "unwritable GIF exits 2" test $? -eq 2
 check "unwritable GIF named" grep -q "no-dir/grow.gif: cannot write" <<<"$err"
 
+"$bin/anthesis-render" --frames 10:12 --pov "$tmp/seq/f_%02d.pov" --size 64x48
+check "POV exits 0" test $? -eq 0
+check "one POV scene per frame" test -s "$tmp/seq/f_10.pov" -a -s "$tmp/seq/f_12.pov"
+check "POV uses bicubic_patch" test "$(grep -c bicubic_patch "$tmp/seq/f_11.pov")" -eq 5
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

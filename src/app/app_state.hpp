@@ -37,11 +37,11 @@ struct AppState {
     bool loop = true;
     double play_clock = 0.0;  // wall seconds since the last frame advance
 
-    bool geometry_dirty = true;  // re-tessellate and upload before the next draw
+    bool geometry_dirty = true;           // re-tessellate and upload before the next draw
     bool frame_requested = false;         // F: fit the current frame
     bool camera_reset_requested = false;  // a new flower: frame its whole animation
-    float panel_width = 0.0f;  // pixels the panel covers at the window's left
-    int curve_channel = 0;     // which petal channel the growth curves show
+    float panel_width = 0.0f;             // pixels the panel covers at the window's left
+    int curve_channel = 0;                // which petal channel the growth curves show
 
     // Files: the preset being edited (empty: the built-in default), recent ones, the path
     // typed in the open/save dialogs, and the last message (an error is shown in red).

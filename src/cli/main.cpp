@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
     anthesis::io::ModelOptions model;
     model.add_to(app);
-    std::string png_path, obj_path, state_path, gif_path, size_text, frames_text;
+    std::string png_path, obj_path, state_path, gif_path, pov_path, size_text, frames_text;
     std::string single_frame;
     app.add_option("--png", png_path,
                    "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
@@ -79,6 +79,8 @@ int main(int argc, char** argv) {
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
     app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
     app.add_option("--gif", gif_path, "write the frames as one animated GIF (FILE)");
+    app.add_option("--pov", pov_path,
+                   "write a POV-Ray 3.7 scene per frame (PATTERN), framed for --size");
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
     app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")
         ->excludes(frames_opt);
@@ -97,8 +99,9 @@ int main(int argc, char** argv) {
             return fail(error);
         }
     }
-    if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty()) {
-        return fail("nothing to write: give --png, --gif, --obj or --state (see --help)");
+    if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty() &&
+        pov_path.empty()) {
+        return fail("nothing to write: give --png, --gif, --pov, --obj or --state (see --help)");
     }
     const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
     if (!loaded) {
@@ -127,7 +130,7 @@ int main(int argc, char** argv) {
     const bool several = last > first;
     for (const auto& [option, pattern] :
          {std::pair{"--png", png_path}, std::pair{"--obj", obj_path},
-          std::pair{"--state", state_path}}) {
+          std::pair{"--state", state_path}, std::pair{"--pov", pov_path}}) {
         if (!pattern.empty()) {
             const std::string error = anthesis::io::check_frame_pattern(option, pattern, several);
             if (!error.empty()) {
@@ -170,6 +173,12 @@ int main(int argc, char** argv) {
             }
             if (!state_path.empty()) {
                 anthesis::io::write_state(anthesis::io::frame_path(state_path, frame), flower);
+            }
+            if (!pov_path.empty()) {
+                anthesis::io::write_pov(
+                    anthesis::io::frame_path(pov_path, frame), flower,
+                    anthesis::render::pov_camera(camera, size.width, size.height),
+                    anthesis::render::pov_colours(options));
             }
             if (progress) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,

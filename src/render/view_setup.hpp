@@ -5,6 +5,7 @@
 #include "anthesis/flower.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/simulation.hpp"
+#include "io/pov_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
@@ -24,6 +25,23 @@ inline Camera default_camera(Simulation& sim) {
     Camera camera;
     camera.frame(box);
     return camera;
+}
+
+// The same view for POV-Ray: its scene is framed like the OpenGL image of that size.
+inline io::PovCamera pov_camera(const Camera& camera, int width, int height) {
+    const glm::vec3 eye = camera.eye();
+    io::PovCamera out;
+    out.eye = Vec3(eye.x, eye.y, eye.z);
+    out.target = Vec3(camera.target.x, camera.target.y, camera.target.z);
+    out.vertical_fov_deg = camera.fov_deg;
+    out.width = width;
+    out.height = height;
+    return out;
+}
+
+inline io::PovColours pov_colours(const RenderOptions& o) {
+    auto v = [](const glm::vec3& c) { return Vec3(c.r, c.g, c.b); };
+    return {v(o.background), v(o.base_colour), v(o.tip_colour), v(o.seed_colour)};
 }
 
 inline RenderOptions options_from(const RenderParams& params) {

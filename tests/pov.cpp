@@ -1,0 +1,98 @@
+// The POV-Ray export, rendered by POV-Ray itself, against the OSMesa render of the frame.
+#include "anthesis/simulation.hpp"
+#include "cli/offscreen.hpp"
+#include "io/pov_writer.hpp"
+#include "io/preset.hpp"
+#include "render/view_setup.hpp"
+
+#include <stb/stb_image.h>
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace {
+
+// Pixels that are not the background colour.
+std::vector<bool> silhouette(const std::uint8_t* rgba, int n, int channels) {
+    std::vector<bool> mask(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+        const std::uint8_t* px = rgba + static_cast<std::size_t>(k) * channels;
+        mask[static_cast<std::size_t>(k)] =
+            std::abs(px[0] - 33) + std::abs(px[1] - 36) + std::abs(px[2] - 43) > 24;
+    }
+    return mask;
+}
+
+}  // namespace
+
+TEST_CASE("pov: the scene uses bicubic_patch for every petal and spheres for seeds") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::Flower& f = sim.frame(120);
+    const auto camera = anthesis::render::default_camera(sim);
+    const std::string pov =
+        anthesis::io::pov_text(f, anthesis::render::pov_camera(camera, 320, 240),
+                               anthesis::render::pov_colours(anthesis::render::RenderOptions{}));
+    std::size_t patches = 0, spheres = 0;
+    for (std::size_t at = pov.find("bicubic_patch"); at != std::string::npos;
+         at = pov.find("bicubic_patch", at + 1)) {
+        ++patches;
+    }
+    for (std::size_t at = pov.find("sphere {"); at != std::string::npos;
+         at = pov.find("sphere {", at + 1)) {
+        ++spheres;
+    }
+    CHECK(patches == f.petals.size());
+    CHECK(spheres == f.seeds.size());
+    CHECK(pov.find("#version 3.7;") != std::string::npos);
+    CHECK(pov.find("+W320 +H240") != std::string::npos);
+}
+
+TEST_CASE("pov: POV-Ray renders the scene and its silhouette matches the OSMesa render") {
+    if (std::system("povray --version > /dev/null 2>&1") != 0) {
+        FAIL("povray is not installed (scripts/install-deps.sh installs it)");
+    }
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("anthesis-pov-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const auto camera = anthesis::render::default_camera(sim);
+    const anthesis::render::RenderOptions options;
+    const int w = 160, h = 120;
+    for (int frame : {60, 200}) {
+        const anthesis::Flower& f = sim.frame(frame);
+        char name[32];
+        std::snprintf(name, sizeof name, "f%d", frame);  // (GCC 12 misreads "f" + to_string)
+        const std::string scene = (dir / name).string() + ".pov";
+        const std::string image = (dir / name).string() + ".png";
+        anthesis::io::write_pov(scene, f, anthesis::render::pov_camera(camera, w, h),
+                                anthesis::render::pov_colours(options));
+        const std::string command = "povray +W" + std::to_string(w) + " +H" + std::to_string(h) +
+                                    " -D +A +O" + image + " " + scene + " > " + scene + ".log 2>&1";
+        INFO(command);
+        REQUIRE(std::system(command.c_str()) == 0);
+        int pw = 0, ph = 0, channels = 0;
+        std::uint8_t* pixels = stbi_load(image.c_str(), &pw, &ph, &channels, 3);
+        REQUIRE(pixels != nullptr);
+        REQUIRE(pw == w);
+        REQUIRE(ph == h);
+        const auto pov_mask = silhouette(pixels, w * h, 3);
+        stbi_image_free(pixels);
+
+        anthesis::render::OffscreenContext context;
+        context.renderer().set_flower(f, anthesis::tessellate(f, 32));
+        const anthesis::io::Image gl = context.render(camera, options, w, h);
+        const auto gl_mask = silhouette(gl.rgba.data(), w * h, 4);
+        int both = 0, either = 0;
+        for (std::size_t k = 0; k < gl_mask.size(); ++k) {
+            both += gl_mask[k] && pov_mask[k];
+            either += gl_mask[k] || pov_mask[k];
+        }
+        INFO("frame " << frame << ": overlap " << both << " of " << either << " pixels");
+        REQUIRE(either > 200);
+        CHECK(static_cast<double>(both) / either > 0.9);
+    }
+    std::filesystem::remove_all(dir);
+}
