@@ -45,6 +45,29 @@ TEST_CASE("exporters: OBJ has every vertex, normal and triangle, grouped per pet
     CHECK(vn == 5 * 81);
     CHECK(f == 5 * 128);
     CHECK(g == 5);
+
+    // With seeds: one more group, 48 triangles and 26 vertices a seed, every index valid.
+    const std::string with_seeds = anthesis::io::obj_text(flower, mesh, true);
+    std::istringstream in2(with_seeds);
+    int v2 = 0, f2 = 0, seeds_group = 0;
+    std::size_t max_index = 0;
+    while (std::getline(in2, line)) {
+        v2 += line.rfind("v ", 0) == 0;
+        seeds_group += line == "g seeds";
+        if (line.rfind("f ", 0) == 0) {
+            ++f2;
+            std::istringstream fs(line.substr(2));
+            std::string corner;
+            while (fs >> corner) {
+                max_index = std::max(max_index, std::stoul(corner.substr(0, corner.find('/'))));
+            }
+        }
+    }
+    const int n_seeds = static_cast<int>(flower.seeds.size());
+    CHECK(seeds_group == 1);
+    CHECK(v2 == 5 * 81 + 26 * n_seeds);
+    CHECK(f2 == 5 * 128 + 48 * n_seeds);
+    CHECK(max_index == static_cast<std::size_t>(v2));
 }
 
 TEST_CASE("exporters: state file carries seeds, petals in world coordinates and progress") {

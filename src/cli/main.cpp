@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
                    "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
+    bool obj_seeds = false;
+    app.add_flag("--obj-seeds", obj_seeds, "also write the seeds into the OBJ, as small spheres");
     app.add_option("--state", state_path, "write each frame's state file, JSON (PATTERN)");
     app.add_option("--gif", gif_path, "write the frames as one animated GIF (FILE)");
     app.add_option("--pov", pov_path,
@@ -169,7 +171,8 @@ int main(int argc, char** argv) {
                 }
             }
             if (!obj_path.empty()) {
-                anthesis::io::write_obj(anthesis::io::frame_path(obj_path, frame), flower, mesh);
+                anthesis::io::write_obj(anthesis::io::frame_path(obj_path, frame), flower, mesh,
+                                        obj_seeds);
             }
             if (!state_path.empty()) {
                 anthesis::io::write_state(anthesis::io::frame_path(state_path, frame), flower);

@@ -6,6 +6,8 @@
 #include <stb/stb_image_write.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 
 namespace anthesis::io {
@@ -20,7 +22,7 @@ void append_line(std::string& out, const char* format, double a, double b, doubl
 
 }  // namespace
 
-std::string obj_text(const Flower& flower, const FlowerMesh& mesh) {
+std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
     std::string out;
     out.reserve(mesh.vertex_count() * 64 + mesh.indices.size() * 12);
     out += "# Anthesis: " + std::to_string(flower.petals.size()) + " petal(s), frame " +
@@ -57,6 +59,61 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh) {
             out.append(line, static_cast<std::size_t>(n));
         }
     }
+    if (seeds && !flower.seeds.empty()) {
+        // A small UV sphere per seed (4 stacks, 8 slices: 26 vertices, 48 faces), enough for a seed
+        // a few pixels across; vertex normals point out from the seed's centre.
+        std::vector<Vec3> unit;
+        std::vector<std::array<int, 3>> faces;
+        const int stacks = 4, slices = 8;
+        unit.push_back(Vec3(0, 0, 1));
+        for (int i = 1; i < stacks; ++i) {
+            const double phi = 3.14159265358979323846 * i / stacks;
+            for (int j = 0; j < slices; ++j) {
+                const double theta = 2 * 3.14159265358979323846 * j / slices;
+                unit.push_back(Vec3(std::sin(phi) * std::cos(theta),
+                                    std::sin(phi) * std::sin(theta), std::cos(phi)));
+            }
+        }
+        unit.push_back(Vec3(0, 0, -1));
+        const int south = static_cast<int>(unit.size()) - 1;
+        for (int j = 0; j < slices; ++j) {
+            const int a = 1 + j, b = 1 + (j + 1) % slices;
+            faces.push_back({0, a, b});
+            for (int i = 0; i + 1 < stacks - 1; ++i) {
+                const int a0 = 1 + i * slices + j, b0 = 1 + i * slices + (j + 1) % slices;
+                faces.push_back({a0, a0 + slices, b0 + slices});
+                faces.push_back({a0, b0 + slices, b0});
+            }
+            const int c = 1 + (stacks - 2) * slices + j,
+                      d = 1 + (stacks - 2) * slices + (j + 1) % slices;
+            faces.push_back({c, south, d});
+        }
+        out += "g seeds\n";
+        const std::size_t first = mesh.vertex_count() + 1;
+        for (const Seed& seed : flower.seeds) {
+            for (const Vec3& u : unit) {
+                const Vec3 p = seed.position + seed.radius * u;
+                append_line(out, "v %.7g %.7g %.7g\n", p.x(), p.y(), p.z());
+            }
+        }
+        for (std::size_t k = 0; k < flower.seeds.size(); ++k) {
+            for (const Vec3& u : unit) {
+                append_line(out, "vn %.6g %.6g %.6g\n", u.x(), u.y(), u.z());
+            }
+        }
+        for (std::size_t k = 0; k < flower.seeds.size(); ++k) {
+            const std::size_t base = first + k * unit.size();
+            for (const auto& f : faces) {
+                char line[128];
+                const auto a = base + static_cast<std::size_t>(f[0]),
+                           b = base + static_cast<std::size_t>(f[1]),
+                           c = base + static_cast<std::size_t>(f[2]);
+                const int n = std::snprintf(line, sizeof line, "f %zu//%zu %zu//%zu %zu//%zu\n", a,
+                                            a, b, b, c, c);
+                out.append(line, static_cast<std::size_t>(n));
+            }
+        }
+    }
     return out;
 }
 
@@ -89,8 +146,8 @@ std::string state_text(const Flower& flower) {
     return doc.dump(1) + "\n";
 }
 
-void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh) {
-    write_file_atomically(path, obj_text(flower, mesh));
+void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh, bool seeds) {
+    write_file_atomically(path, obj_text(flower, mesh, seeds));
 }
 
 void write_state(const std::string& path, const Flower& flower) {

@@ -21,13 +21,15 @@ struct Image {
     }
 };
 
-// OBJ text: positions, normals, one group per petal ("g petal_<index>").
-std::string obj_text(const Flower& flower, const FlowerMesh& mesh);
+// OBJ text: positions, normals, (s, t) texture coordinates, one group per petal
+// ("g petal_<index>"); with `seeds`, the seeds as small spheres in a group "seeds".
+std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds = false);
 
 // DESIGN.md's state file of one frame.
 std::string state_text(const Flower& flower);
 
-void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh);
+void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh,
+               bool seeds = false);
 void write_state(const std::string& path, const Flower& flower);
 void write_png(const std::string& path, const Image& image);
 
