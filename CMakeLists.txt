@@ -120,7 +120,7 @@ endif()
 
 add_executable(anthesis src/app/main.cpp src/app/panel.cpp)
 target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
-                      OpenGL::GL glfw CLI11::CLI11 anthesis_warnings)
+                      OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB anthesis_warnings)
 
 # ---- tests -------------------------------------------------------------------------------
 include(CTest)

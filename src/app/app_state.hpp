@@ -2,6 +2,7 @@
 #pragma once
 
 #include "anthesis/anthesis.hpp"
+#include "app/povray_render.hpp"
 #include "app/settings.hpp"
 #include "io/gif_writer.hpp"
 #include "render/camera.hpp"
@@ -58,6 +59,14 @@ struct AppState {
     std::string png_pattern = "frames/f_%04d.png";
     int export_width = 640, export_height = 480;
     std::unique_ptr<Job> job;
+
+    // Render: POV-Ray on the current frame, and the image it made, shown in a window.
+    bool render_requested = false;
+    PovrayRender povray;
+    unsigned render_texture = 0;
+    int render_width = 0, render_height = 0;
+    bool show_render = false;
+    std::string render_path;
 
     void say(const std::string& text, bool error = false) {
         message = text;

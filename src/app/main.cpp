@@ -10,6 +10,9 @@
 #include "render/image_target.hpp"
 #include "render/view_setup.hpp"
 
+#include <stb/stb_image.h>
+#include "render/view_setup.hpp"
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -52,6 +55,55 @@ void on_drop(GLFWwindow*, int count, const char** paths) {
     if (count > 0) {
         g_dropped = paths[0];
     }
+}
+
+// Writes the current frame's POV-Ray scene, seen as the window sees it, and starts POV-Ray.
+void start_render(anthesis::app::AppState& state) {
+    if (state.povray.running()) {
+        return;
+    }
+    const std::string base = "anthesis-frame" + std::to_string(state.frame);
+    anthesis::render::Camera camera = state.camera;
+    camera.lens_shift_x = 0.0f;
+    try {
+        anthesis::io::write_pov(
+            base + ".pov", state.sim->frame(state.frame),
+            anthesis::render::pov_camera(camera, state.export_width, state.export_height),
+            anthesis::render::pov_colours(state.options));
+    } catch (const anthesis::io::IoError& e) {
+        state.say(e.what(), true);
+        return;
+    }
+    const std::string error =
+        state.povray.start(base + ".pov", base + ".png", state.export_width, state.export_height);
+    if (!error.empty()) {
+        state.say(error, true);
+    }
+}
+
+// Loads POV-Ray's image into a texture and opens the window that shows it.
+void show_render(anthesis::app::AppState& state) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load(state.povray.image().c_str(), &w, &h, &channels, 4);
+    if (pixels == nullptr) {
+        state.say(state.povray.image() + ": cannot read the rendered image", true);
+        return;
+    }
+    if (state.render_texture == 0) {
+        glGenTextures(1, &state.render_texture);
+    }
+    glBindTexture(GL_TEXTURE_2D, state.render_texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    stbi_image_free(pixels);
+    state.render_width = w;
+    state.render_height = h;
+    state.render_path = state.povray.image();
+    state.show_render = true;
+    state.say("POV-Ray rendered " + state.render_path);
 }
 
 // One step of a long job: a frame rendered and written, or a few frames computed.
@@ -318,6 +370,17 @@ int main(int argc, char** argv) {
         if (state.job) {
             step_job(state, renderer, target, anthesis::render::default_camera(*state.sim));
         }
+        if (state.render_requested) {
+            state.render_requested = false;
+            start_render(state);
+        }
+        if (std::string error; state.povray.finished(error)) {
+            if (error.empty()) {
+                show_render(state);
+            } else {
+                state.say(error, true);
+            }
+        }
         // Centre the petal in the part of the window right of the panel.
         state.camera.lens_shift_x =
             fb_width > 0 ? std::min(state.panel_width, 0.5f * fb_width) / fb_width : 0.0f;
@@ -374,6 +437,10 @@ int main(int argc, char** argv) {
     }
 
     state.job.reset();
+    state.povray.cancel();
+    if (state.render_texture != 0) {
+        glDeleteTextures(1, &state.render_texture);
+    }
     renderer.shutdown();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

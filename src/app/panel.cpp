@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -341,6 +342,33 @@ void draw_dialogs(AppState& state) {
         }
         ImGui::EndPopup();
     }
+    if (state.povray.running()) {
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::Begin("POV-Ray", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+        ImGui::Text("Rendering %s ...", state.povray.image().c_str());
+        ImGui::ProgressBar(-1.0f * static_cast<float>(ImGui::GetTime()), ImVec2(320.0f, 0.0f),
+                           "POV-Ray is rendering");
+        if (ImGui::Button("Cancel")) {
+            state.povray.cancel();
+            state.say("Render cancelled; no image was left");
+        }
+        ImGui::End();
+    }
+    if (state.show_render && state.render_texture != 0) {
+        ImGui::SetNextWindowSize(ImVec2(static_cast<float>(state.render_width) + 20.0f,
+                                        static_cast<float>(state.render_height) + 60.0f),
+                                 ImGuiCond_Appearing);
+        ImGui::Begin("POV-Ray render", &state.show_render);
+        ImGui::TextUnformatted(state.render_path.c_str());
+        const ImVec2 avail = ImGui::GetContentRegionAvail();
+        const float scale = std::min(avail.x / static_cast<float>(state.render_width),
+                                     avail.y / static_cast<float>(state.render_height));
+        ImGui::Image(
+            reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(state.render_texture)),
+            ImVec2(state.render_width * scale, state.render_height * scale));
+        ImGui::End();
+    }
     if (state.job) {
         const Job& job = *state.job;
         ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
@@ -416,6 +444,13 @@ void draw_panel(AppState& state) {
         if (busy) {
             ImGui::BeginDisabled();
         }
+        if (ImGui::Button("Render")) {
+            state.render_requested = true;
+        }
+        tooltip(
+            "Render the current frame with POV-Ray (its own bicubic patches) at the image "
+            "size; the scene is kept beside the image as a .pov file");
+        ImGui::SameLine();
         if (ImGui::Button("Display")) {
             auto job = std::make_unique<Job>();
             job->kind = Job::Kind::GenerateFrames;
