@@ -160,3 +160,52 @@ TEST_CASE("exporters: the GIF reads back with its frame count, size and delays")
         CHECK(entry.path().string().find(".tmp-") == std::string::npos);
     }
 }
+
+TEST_CASE("exporters: GIF gradients dither instead of banding") {
+    // 65536 colours (red across, green down) into 256: without dithering the palette's
+    // steps show as bands; with it, every 8×8 block keeps the original average colour —
+    // inside the palette's range (median cut's outermost colours are box averages, so the
+    // extreme rim of the gradient cannot be matched exactly).
+    const int n = 256;
+    anthesis::io::Image image{n, n, std::vector<std::uint8_t>(n * n * 4)};
+    for (int y = 0; y < n; ++y) {
+        for (int x = 0; x < n; ++x) {
+            std::uint8_t* px = image.rgba.data() + (y * n + x) * 4;
+            px[0] = static_cast<std::uint8_t>(x);
+            px[1] = static_cast<std::uint8_t>(y);
+            px[2] = 90;
+            px[3] = 255;
+        }
+    }
+    const fs::path path = scratch("gradient.gif");
+    {
+        anthesis::io::GifWriter gif(path.string(), n, n, 0.1);
+        gif.add(image);
+        gif.finish();
+    }
+    int error = 0;
+    GifFileType* in = DGifOpenFileName(path.string().c_str(), &error);
+    REQUIRE(in != nullptr);
+    REQUIRE(DGifSlurp(in) == GIF_OK);
+    const SavedImage& frame = in->SavedImages[0];
+    const ColorMapObject* map = frame.ImageDesc.ColorMap ? frame.ImageDesc.ColorMap : in->SColorMap;
+    double worst = 0;
+    for (int by = 16; by < n - 16; by += 8) {
+        for (int bx = 16; bx < n - 16; bx += 8) {
+            double r = 0, g = 0, r0 = 0, g0 = 0;
+            for (int y = by; y < by + 8; ++y) {
+                for (int x = bx; x < bx + 8; ++x) {
+                    const GifColorType c = map->Colors[frame.RasterBits[y * n + x]];
+                    r += c.Red;
+                    g += c.Green;
+                    r0 += x;
+                    g0 += y;
+                }
+            }
+            worst = std::max({worst, std::abs(r - r0) / 64, std::abs(g - g0) / 64});
+        }
+    }
+    DGifCloseFile(in, &error);
+    INFO("worst 8x8 block error " << worst);
+    CHECK(worst < 4.0);
+}

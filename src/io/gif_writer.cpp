@@ -9,9 +9,96 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 #include <vector>
 
 namespace anthesis::io {
+
+namespace {
+
+// Maps each pixel to the palette with Floyd–Steinberg error diffusion, so gradients that
+// fall between palette colours dither instead of banding. Nearest colours are looked up
+// through a cache on 5-bit channels.
+void dither_to_palette(const Image& image, GifColorType* palette, int colours,
+                       std::vector<GifByteType>& indices) {
+    const int w = image.width, h = image.height;
+    // The frame's commonest colour (the background, as a rule) goes into the palette
+    // exactly, so flat areas stay flat instead of dithering around a near miss.
+    {
+        std::unordered_map<std::uint32_t, int> counts;
+        std::uint32_t common = 0;
+        int most = 0;
+        for (std::size_t k = 0; k + 3 < image.rgba.size(); k += 16) {  // every 4th pixel
+            const std::uint32_t c = (static_cast<std::uint32_t>(image.rgba[k]) << 16) |
+                                    (static_cast<std::uint32_t>(image.rgba[k + 1]) << 8) |
+                                    image.rgba[k + 2];
+            if (++counts[c] > most) {
+                most = counts[c];
+                common = c;
+            }
+        }
+        const int r = static_cast<int>(common >> 16), g = static_cast<int>((common >> 8) & 255),
+                  b = static_cast<int>(common & 255);
+        int best = 0;
+        long best_d = 1L << 40;
+        for (int k = 0; k < colours; ++k) {
+            const long dr = r - palette[k].Red, dg = g - palette[k].Green, db = b - palette[k].Blue;
+            if (dr * dr + dg * dg + db * db < best_d) {
+                best_d = dr * dr + dg * dg + db * db;
+                best = k;
+            }
+        }
+        palette[best].Red = static_cast<GifByteType>(r);
+        palette[best].Green = static_cast<GifByteType>(g);
+        palette[best].Blue = static_cast<GifByteType>(b);
+    }
+    std::vector<int> cache(32 * 32 * 32, -1);
+    auto nearest = [&](int r, int g, int b) {
+        const int key = ((r >> 3) << 10) | ((g >> 3) << 5) | (b >> 3);
+        if (cache[static_cast<std::size_t>(key)] < 0) {
+            int best = 0;
+            long best_d = 1L << 40;
+            for (int k = 0; k < colours; ++k) {
+                const long dr = r - palette[k].Red, dg = g - palette[k].Green,
+                           db = b - palette[k].Blue;
+                const long d = 2 * dr * dr + 4 * dg * dg + 3 * db * db;  // eyes weigh green most
+                if (d < best_d) {
+                    best_d = d;
+                    best = k;
+                }
+            }
+            cache[static_cast<std::size_t>(key)] = best;
+        }
+        return cache[static_cast<std::size_t>(key)];
+    };
+    // Error rows for this line and the next, 3 channels, one pixel of padding each side.
+    std::vector<float> err_this(static_cast<std::size_t>(w + 2) * 3, 0.0f);
+    std::vector<float> err_next(err_this.size(), 0.0f);
+    for (int y = 0; y < h; ++y) {
+        std::fill(err_next.begin(), err_next.end(), 0.0f);
+        for (int x = 0; x < w; ++x) {
+            const std::uint8_t* px = image.pixel(x, y);
+            int c[3];
+            for (int k = 0; k < 3; ++k) {
+                const float v = px[k] + err_this[static_cast<std::size_t>(x + 1) * 3 + k];
+                c[k] = std::clamp(static_cast<int>(std::lround(v)), 0, 255);
+            }
+            const int index = nearest(c[0], c[1], c[2]);
+            indices[static_cast<std::size_t>(y) * w + x] = static_cast<GifByteType>(index);
+            const int chosen[3] = {palette[index].Red, palette[index].Green, palette[index].Blue};
+            for (int k = 0; k < 3; ++k) {
+                const float e = static_cast<float>(c[k] - chosen[k]);
+                err_this[static_cast<std::size_t>(x + 2) * 3 + k] += e * 7.0f / 16.0f;
+                err_next[static_cast<std::size_t>(x) * 3 + k] += e * 3.0f / 16.0f;
+                err_next[static_cast<std::size_t>(x + 1) * 3 + k] += e * 5.0f / 16.0f;
+                err_next[static_cast<std::size_t>(x + 2) * 3 + k] += e * 1.0f / 16.0f;
+            }
+        }
+        std::swap(err_this, err_next);
+    }
+}
+
+}  // namespace
 
 struct GifWriter::Impl {
     std::string path;
@@ -95,6 +182,7 @@ void GifWriter::add(const Image& image) {
         GifFreeMapObject(map);
         throw IoError(impl_->path + ": cannot quantise frame " + std::to_string(impl_->count));
     }
+    dither_to_palette(image, map->Colors, colours, indices);
     GraphicsControlBlock gcb{};
     gcb.DisposalMode = DISPOSE_DO_NOT;
     gcb.UserInputFlag = false;

@@ -1,6 +1,6 @@
-// Animated GIF output with giflib: frames are quantised to their own 256-colour palette
-// (giflib's median-cut GifQuantizeBuffer), so the petals' smooth gradients keep their
-// colour instead of banding against one global palette. The file is streamed to a
+// Animated GIF output with giflib: each frame gets its own 256-colour palette (giflib's
+// median-cut GifQuantizeBuffer) and is mapped to it with Floyd–Steinberg dithering, so the
+// petals' smooth gradients keep their colour instead of banding. The file is streamed to a
 // temporary name and renamed only by finish(): a failure or a cancel leaves nothing.
 #pragma once
 
