@@ -94,5 +94,15 @@ check "POV exits 0" test $? -eq 0
 check "one POV scene per frame" test -s "$tmp/seq/f_10.pov" -a -s "$tmp/seq/f_12.pov"
 check "POV uses bicubic_patch" test "$(grep -c bicubic_patch "$tmp/seq/f_11.pov")" -eq 5
 
+"$bin/anthesis-render" --frames 0:239 --gif "$tmp/cancel.gif" --size 640x480 2>"$tmp/cancel.err" &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+rc=$?
+check "Ctrl+C cancels with status 130" test $rc -eq 130
+check "a cancelled GIF leaves no file" bash -c "! ls '$tmp'/cancel.gif* >/dev/null 2>&1"
+check "the cancel is reported" grep -q "cancelled at frame" "$tmp/cancel.err"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -63,6 +64,14 @@ std::string parse_frames(const std::string& text, int& first, int& last) {
 
 bool is_terminal() {
     return ::isatty(2) == 1;
+}
+
+// Ctrl+C during a long export: the loop stops between frames, so the file being written
+// (a GIF) is dropped whole instead of being left half-written.
+volatile std::sig_atomic_t g_interrupted = 0;
+
+void on_interrupt(int) {
+    g_interrupted = 1;
 }
 
 }  // namespace
@@ -155,7 +164,15 @@ int main(int argc, char** argv) {
                                                             params.animation.interval);
         }
         const bool progress = several && is_terminal();
+        std::signal(SIGINT, on_interrupt);
+        std::signal(SIGTERM, on_interrupt);
         for (int frame = first; frame <= last; ++frame) {
+            if (g_interrupted != 0) {
+                std::fprintf(stderr,
+                             "%santhesis-render: cancelled at frame %d; no partial file left\n",
+                             progress ? "\n" : "", frame);
+                return 130;
+            }
             const anthesis::Flower& flower = sim.frame(frame);
             const anthesis::FlowerMesh mesh =
                 anthesis::tessellate(flower, params.render.tessellation);
