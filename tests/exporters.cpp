@@ -34,17 +34,19 @@ TEST_CASE("exporters: OBJ has every vertex, normal and triangle, grouped per pet
     const std::string obj = anthesis::io::obj_text(flower, mesh);
     std::istringstream in(obj);
     std::string line;
-    int v = 0, vn = 0, f = 0, g = 0;
+    int v = 0, vn = 0, f = 0, g = 0, o = 0;
     while (std::getline(in, line)) {
         v += line.rfind("v ", 0) == 0;
         vn += line.rfind("vn ", 0) == 0;
         f += line.rfind("f ", 0) == 0;
         g += line.rfind("g petal_", 0) == 0;
+        o += line.rfind("o petal_", 0) == 0;
     }
     CHECK(v == 5 * 81);
     CHECK(vn == 5 * 81);
     CHECK(f == 5 * 128);
     CHECK(g == 5);
+    CHECK(o == 5);  // Blender splits objects, not groups
 
     // With seeds: one more group, 48 triangles and 26 vertices a seed, every index valid.
     const std::string with_seeds = anthesis::io::obj_text(flower, mesh, true);

@@ -35,7 +35,8 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
         const std::size_t i0 = mesh.petal_first_index[k];
         const std::size_t i1 =
             k + 1 < flower.petals.size() ? mesh.petal_first_index[k + 1] : mesh.indices.size();
-        out += "g petal_" + std::to_string(flower.petals[k].index) + "\n";
+        const std::string name = "petal_" + std::to_string(flower.petals[k].index);
+        out += "o " + name + "\ng " + name + "\n";  // an object (Blender) and a group
         for (std::size_t v = v0; v < v1; ++v) {
             const float* p = mesh.vertices.data() + v * kFloatsPerVertex;
             append_line(out, "v %.7g %.7g %.7g\n", p[0], p[1], p[2]);
@@ -88,7 +89,7 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
                       d = 1 + (stacks - 2) * slices + (j + 1) % slices;
             faces.push_back({c, south, d});
         }
-        out += "g seeds\n";
+        out += "o seeds\ng seeds\n";
         const std::size_t first = mesh.vertex_count() + 1;
         for (const Seed& seed : flower.seeds) {
             for (const Vec3& u : unit) {
