@@ -96,7 +96,10 @@ check "POV uses bicubic_patch" test "$(grep -c bicubic_patch "$tmp/seq/f_11.pov"
 
 "$bin/anthesis-render" --frames 0:239 --gif "$tmp/cancel.gif" --size 640x480 2>"$tmp/cancel.err" &
 pid=$!
-sleep 1.5
+for i in $(seq 1 200); do  # wait until the GIF is being written, then interrupt
+    ls "$tmp"/cancel.gif.tmp-* >/dev/null 2>&1 && break
+    sleep 0.1
+done
 kill -INT $pid
 wait $pid
 rc=$?

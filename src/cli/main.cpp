@@ -77,6 +77,8 @@ void on_interrupt(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
     anthesis::io::ModelOptions model;
     model.add_to(app);
@@ -164,8 +166,6 @@ int main(int argc, char** argv) {
                                                             params.animation.interval);
         }
         const bool progress = several && is_terminal();
-        std::signal(SIGINT, on_interrupt);
-        std::signal(SIGTERM, on_interrupt);
         for (int frame = first; frame <= last; ++frame) {
             if (g_interrupted != 0) {
                 std::fprintf(stderr,
