@@ -284,6 +284,52 @@ void growth_curves(AppState& state) {
 
 }  // namespace
 
+// A modal asking for a file path (Enter accepts, Escape cancels), optionally listing the
+// recent presets to pick from.
+void path_dialog(AppState& state, const char* title, const char* prompt, const char* accept,
+                 bool show_recent, void (*action)(AppState&, const std::string&)) {
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    ImGui::TextUnformatted(prompt);
+    ImGui::SetNextItemWidth(420.0f);
+    if (ImGui::IsWindowAppearing()) {
+        ImGui::SetKeyboardFocusHere();
+    }
+    const bool enter =
+        ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (show_recent && !state.recent.paths().empty()) {
+        ImGui::TextDisabled("Recent:");
+        for (const std::string& p : state.recent.paths()) {
+            if (ImGui::Selectable(p.c_str(), p == state.path_input)) {
+                state.path_input = p;
+            }
+        }
+    }
+    if (ImGui::Button(accept) || enter) {
+        action(state, state.path_input);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+// Queues a long export or generation over the whole animation.
+void start_job(AppState& state, Job::Kind kind, const std::string& path) {
+    auto job = std::make_unique<Job>();
+    job->kind = kind;
+    job->path = path;
+    job->last = state.sim->frame_count() - 1;
+    job->width = state.export_width;
+    job->height = state.export_height;
+    state.job = std::move(job);
+}
+
 void draw_dialogs(AppState& state) {
     if (state.open_dialog) {
         ImGui::OpenPopup("Open preset");
@@ -296,52 +342,9 @@ void draw_dialogs(AppState& state) {
         state.save_dialog = false;
     }
     const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
-    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::BeginPopupModal("Open preset", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted("Preset file (JSON):");
-        ImGui::SetNextItemWidth(420.0f);
-        if (ImGui::IsWindowAppearing()) {
-            ImGui::SetKeyboardFocusHere();
-        }
-        const bool enter =
-            ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (!state.recent.paths().empty()) {
-            ImGui::TextDisabled("Recent:");
-            for (const std::string& p : state.recent.paths()) {
-                if (ImGui::Selectable(p.c_str(), p == state.path_input)) {
-                    state.path_input = p;
-                }
-            }
-        }
-        if (ImGui::Button("Open") || enter) {
-            open_preset(state, state.path_input);
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
-    }
-    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::TextUnformatted("Save every parameter to (JSON):");
-        ImGui::SetNextItemWidth(420.0f);
-        if (ImGui::IsWindowAppearing()) {
-            ImGui::SetKeyboardFocusHere();
-        }
-        const bool enter =
-            ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (ImGui::Button("Save") || enter) {
-            save_preset_to(state, state.path_input);
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
-    }
+    path_dialog(state, "Open preset", "Preset file (JSON):", "Open", true, open_preset);
+    path_dialog(state, "Save preset as", "Save every parameter to (JSON):", "Save", false,
+                save_preset_to);
     if (state.povray.running()) {
         ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
         ImGui::Begin("POV-Ray", nullptr,
@@ -452,23 +455,14 @@ void draw_panel(AppState& state) {
             "size; the scene is kept beside the image as a .pov file");
         ImGui::SameLine();
         if (ImGui::Button("Display")) {
-            auto job = std::make_unique<Job>();
-            job->kind = Job::Kind::GenerateFrames;
-            job->last = state.sim->frame_count() - 1;
-            state.job = std::move(job);
+            start_job(state, Job::Kind::GenerateFrames, "");
         }
         tooltip("Generate all frames, then show them one by one (the thesis's display step)");
         ImGui::SetNextItemWidth(220.0f);
         ImGui::InputText("##gif", &state.gif_path);
         ImGui::SameLine();
         if (ImGui::Button("GIF")) {
-            auto job = std::make_unique<Job>();
-            job->kind = Job::Kind::Gif;
-            job->path = state.gif_path;
-            job->last = state.sim->frame_count() - 1;
-            job->width = state.export_width;
-            job->height = state.export_height;
-            state.job = std::move(job);
+            start_job(state, Job::Kind::Gif, state.gif_path);
         }
         tooltip("Join all frames into an animated GIF, one frame per time interval");
         ImGui::SetNextItemWidth(220.0f);
@@ -480,13 +474,7 @@ void draw_panel(AppState& state) {
             if (!error.empty()) {
                 state.say(error, true);
             } else {
-                auto job = std::make_unique<Job>();
-                job->kind = Job::Kind::PngSequence;
-                job->path = state.png_pattern;
-                job->last = state.sim->frame_count() - 1;
-                job->width = state.export_width;
-                job->height = state.export_height;
-                state.job = std::move(job);
+                start_job(state, Job::Kind::PngSequence, state.png_pattern);
             }
         }
         tooltip("Write every frame as a PNG; the name needs a frame number such as %04d");
