@@ -1,0 +1,139 @@
+// Time integration of a PetalNet (THESIS.md ch. 6, eqs. 6.5–6.7): the linearised backward
+// Euler of Baraff & Witkin 1998,
+//     (M − h·∂f/∂v − h²·∂f/∂x)·Δv = h·(f + h·∂f/∂x·v),   v += Δv,   x += h·v,
+// one dense system over the free (unpinned) masses, solved with Eigen's LDLT; symplectic
+// explicit Euler for comparison; and Provot's (1995) limit on the deformation rate: no
+// spring ends a step longer than (1 + τ) times its rest length.
+#pragma once
+
+#include "anthesis/mass_spring.hpp"
+
+#include <Eigen/Dense>
+
+#include <array>
+
+namespace anthesis {
+
+// Every force on every mass: springs, gravity, viscous damping, external.
+inline std::array<Vec3, PetalNet::kPoints> net_forces(const PetalNet& net, const NetParams& p) {
+    std::array<Vec3, PetalNet::kPoints> f{};
+    for (int k = 0; k < PetalNet::kPoints; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        f[i] = net.mass[i] * (p.gravity - p.viscous_damping * net.v[i]) + net.external[i];
+    }
+    for (const Spring& s : net.springs) {
+        const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
+        const SpringForce sf = spring_force(s, net.x[a], net.x[b], net.v[a], net.v[b]);
+        f[a] += sf.force;
+        f[b] -= sf.force;
+    }
+    return f;
+}
+
+inline void implicit_euler_step(PetalNet& net, const NetParams& p, double h) {
+    std::array<int, PetalNet::kPoints> slot{};
+    int n = 0;
+    for (int k = 0; k < PetalNet::kPoints; ++k) {
+        slot[static_cast<std::size_t>(k)] = net.pinned[static_cast<std::size_t>(k)] ? -1 : n++;
+    }
+    if (n == 0) {
+        return;
+    }
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(3 * n);
+    const auto f = net_forces(net, p);
+    for (int k = 0; k < PetalNet::kPoints; ++k) {
+        const int r = slot[static_cast<std::size_t>(k)];
+        if (r < 0) {
+            continue;
+        }
+        const double m = net.mass[static_cast<std::size_t>(k)];
+        // M − h·∂f/∂v for the viscous term −c·m·v.
+        A.block<3, 3>(3 * r, 3 * r) +=
+            (m + h * p.viscous_damping * m) * Eigen::Matrix3d::Identity();
+        rhs.segment<3>(3 * r) += h * f[static_cast<std::size_t>(k)];
+    }
+    for (const Spring& s : net.springs) {
+        const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
+        const SpringForce sf = spring_force(s, net.x[a], net.x[b], net.v[a], net.v[b]);
+        const Eigen::Matrix3d block = -h * sf.dfdv - h * h * sf.dfdx;  // for (a, a) and (b, b)
+        const int ra = slot[a], rb = slot[b];
+        // h²·∂f/∂x·v: f_a's Jacobian times (v_a − v_b), f_b's the opposite.
+        const Vec3 dv_rel = net.v[a] - net.v[b];
+        if (ra >= 0) {
+            A.block<3, 3>(3 * ra, 3 * ra) += block;
+            rhs.segment<3>(3 * ra) += h * h * (sf.dfdx * dv_rel);
+        }
+        if (rb >= 0) {
+            A.block<3, 3>(3 * rb, 3 * rb) += block;
+            rhs.segment<3>(3 * rb) -= h * h * (sf.dfdx * dv_rel);
+        }
+        if (ra >= 0 && rb >= 0) {
+            A.block<3, 3>(3 * ra, 3 * rb) -= block;
+            A.block<3, 3>(3 * rb, 3 * ra) -= block;
+        }
+    }
+    const Eigen::VectorXd dv = A.ldlt().solve(rhs);
+    for (int k = 0; k < PetalNet::kPoints; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        const int r = slot[i];
+        if (r < 0) {
+            net.v[i].setZero();
+            continue;
+        }
+        net.v[i] += dv.segment<3>(3 * r);
+        net.x[i] += h * net.v[i];
+    }
+}
+
+// Symplectic (semi-implicit) Euler: v += h·f/m, then x += h·v. Cheap; unstable once
+// h exceeds about 2·√(m/k).
+inline void symplectic_euler_step(PetalNet& net, const NetParams& p, double h) {
+    const auto f = net_forces(net, p);
+    for (int k = 0; k < PetalNet::kPoints; ++k) {
+        const auto i = static_cast<std::size_t>(k);
+        if (net.pinned[i]) {
+            net.v[i].setZero();
+            continue;
+        }
+        net.v[i] += h * f[i] / net.mass[i];
+        net.x[i] += h * net.v[i];
+    }
+}
+
+// Provot's deformation-rate limit: a spring longer than (1 + τ)·L0 is pulled back to it,
+// both ends halfway, or the free end all the way where the other is pinned; repeated a few
+// times because fixing one spring can stretch its neighbours. Returns the largest strain
+// left.
+inline double limit_stretch(PetalNet& net, double tau, int iterations = 12) {
+    for (int it = 0; it < iterations; ++it) {
+        bool changed = false;
+        for (const Spring& s : net.springs) {
+            const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
+            const Vec3 d = net.x[b] - net.x[a];
+            const double len = d.norm(), limit = (1.0 + tau) * s.rest;
+            if (len <= limit || len < 1e-12) {
+                continue;
+            }
+            const Vec3 excess = d * (1.0 - limit / len);
+            if (net.pinned[a] && net.pinned[b]) {
+                continue;
+            }
+            if (net.pinned[a]) {
+                net.x[b] -= excess;
+            } else if (net.pinned[b]) {
+                net.x[a] += excess;
+            } else {
+                net.x[a] += 0.5 * excess;
+                net.x[b] -= 0.5 * excess;
+            }
+            changed = true;
+        }
+        if (!changed) {
+            break;
+        }
+    }
+    return net.max_strain();
+}
+
+}  // namespace anthesis

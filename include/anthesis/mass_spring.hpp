@@ -1,0 +1,143 @@
+// The petal as a mass-spring net (THESIS.md ch. 6): its 16 control points are masses joined
+// by structural, shear and flexion springs of non-zero rest length. Forces: springs (Hooke,
+// with damping along the spring), gravity, viscous damping and external forces on chosen
+// points; the base row is pinned to the receptacle. Each spring force comes with its
+// analytic Jacobians for the implicit integrator (implicit_euler.hpp).
+#pragma once
+
+#include "anthesis/bezier_patch.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace anthesis {
+
+enum class SpringType { Structural, Shear, Flexion };
+
+struct SpringTypeParams {
+    bool enabled = true;
+    double stiffness = 400.0;  // k, N/cm per cm of stretch (g·cm/s² units throughout)
+    double damping = 2.0;      // along the spring, per cm/s of stretching speed
+};
+
+struct NetParams {
+    SpringTypeParams structural{true, 400.0, 2.0};
+    SpringTypeParams shear{true, 200.0, 1.0};
+    SpringTypeParams flexion{true, 100.0, 0.5};
+    Vec3 gravity{0.0, 0.0, -981.0};  // cm/s²
+    double viscous_damping = 0.5;    // −c·v on every mass, per s (times its mass)
+};
+
+struct Spring {
+    int a = 0, b = 0;  // mass indices, i·4 + j
+    SpringType type = SpringType::Structural;
+    double rest = 0.0;  // natural length, cm
+    double stiffness = 0.0;
+    double damping = 0.0;
+};
+
+// The 16 masses of one petal, with its springs.
+struct PetalNet {
+    static constexpr int kPoints = 16;
+    std::array<Vec3, kPoints> x{};  // positions, cm
+    std::array<Vec3, kPoints> v{};  // velocities, cm/s
+    std::array<double, kPoints> mass{};
+    std::array<Vec3, kPoints>
+        external{};                      // forces pushed onto chosen points (the user, collisions)
+    std::array<bool, kPoints> pinned{};  // the base row: held on the receptacle
+    std::vector<Spring> springs;
+
+    static constexpr int index(int i, int j) { return i * 4 + j; }
+
+    // A net over a patch's control points: rest lengths from those points, the base row
+    // pinned, `petal_mass` shared evenly (THESIS.md ch. 6).
+    static PetalNet from_patch(const BezierPatch& patch, double petal_mass,
+                               const NetParams& params) {
+        PetalNet net;
+        for (int k = 0; k < kPoints; ++k) {
+            net.x[static_cast<std::size_t>(k)] = patch.p[static_cast<std::size_t>(k)];
+            net.v[static_cast<std::size_t>(k)].setZero();
+            net.mass[static_cast<std::size_t>(k)] = petal_mass / kPoints;
+            net.external[static_cast<std::size_t>(k)].setZero();
+            net.pinned[static_cast<std::size_t>(k)] = k < 4;
+        }
+        auto add = [&](int a, int b, SpringType type, const SpringTypeParams& p) {
+            if (!p.enabled) {
+                return;
+            }
+            const double rest =
+                (net.x[static_cast<std::size_t>(a)] - net.x[static_cast<std::size_t>(b)]).norm();
+            net.springs.push_back({a, b, type, rest, p.stiffness, p.damping});
+        };
+        for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 4; ++j) {
+                if (i + 1 < 4) {
+                    add(index(i, j), index(i + 1, j), SpringType::Structural, params.structural);
+                }
+                if (j + 1 < 4) {
+                    add(index(i, j), index(i, j + 1), SpringType::Structural, params.structural);
+                }
+                if (i + 1 < 4 && j + 1 < 4) {
+                    add(index(i, j), index(i + 1, j + 1), SpringType::Shear, params.shear);
+                    add(index(i + 1, j), index(i, j + 1), SpringType::Shear, params.shear);
+                }
+                if (i + 2 < 4) {
+                    add(index(i, j), index(i + 2, j), SpringType::Flexion, params.flexion);
+                }
+                if (j + 2 < 4) {
+                    add(index(i, j), index(i, j + 2), SpringType::Flexion, params.flexion);
+                }
+            }
+        }
+        return net;
+    }
+
+    // The largest spring strain |L|/L0 − 1 (the stretch read-out).
+    double max_strain() const {
+        double worst = 0.0;
+        for (const Spring& s : springs) {
+            if (s.rest > 0.0) {
+                const double len =
+                    (x[static_cast<std::size_t>(s.b)] - x[static_cast<std::size_t>(s.a)]).norm();
+                worst = std::max(worst, len / s.rest - 1.0);
+            }
+        }
+        return worst;
+    }
+};
+
+// The force on mass a from one spring (the force on b is its negative) and the 3×3
+// Jacobian blocks ∂f_a/∂x_a (= −∂f_a/∂x_b) and ∂f_a/∂v_a (= −∂f_a/∂v_b).
+struct SpringForce {
+    Vec3 force = Vec3::Zero();
+    Eigen::Matrix3d dfdx = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d dfdv = Eigen::Matrix3d::Zero();
+};
+
+// Hooke's law along L = x_b − x_a: f_a = k·(|L| − L0)·L̂ + c·((v_b − v_a)·L̂)·L̂. The
+// transverse part of ∂f/∂x, k·(1 − L0/|L|)·(I − L̂L̂ᵀ), is negative-definite's enemy when a
+// spring is compressed (|L| < L0); it is clamped at zero there, as Choi & Ko advise, so the
+// implicit system stays positive definite.
+inline SpringForce spring_force(const Spring& s, const Vec3& xa, const Vec3& xb, const Vec3& va,
+                                const Vec3& vb) {
+    SpringForce out;
+    const Vec3 d = xb - xa;
+    const double len = d.norm();
+    if (len < 1e-12) {
+        return out;
+    }
+    const Vec3 u = d / len;
+    const Eigen::Matrix3d uu = u * u.transpose();
+    const double stretch_speed = (vb - va).dot(u);
+    out.force = s.stiffness * (len - s.rest) * u + s.damping * stretch_speed * u;
+    const double transverse = std::max(0.0, 1.0 - s.rest / len);
+    // f_a depends on x_a through d = x_b − x_a, hence the minus signs.
+    out.dfdx = -s.stiffness * (uu + transverse * (Eigen::Matrix3d::Identity() - uu));
+    out.dfdv = -s.damping * uu;
+    return out;
+}
+
+}  // namespace anthesis
