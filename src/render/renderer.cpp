@@ -249,13 +249,18 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
     const glm::vec3 key = -0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f);
     const glm::vec3 fill = -forward - 0.7f * right + glm::vec3(0, 0, -0.3f);
 
-    if (options.surface && seed_count_ > 0) {
-        glUseProgram(seed_program_);
-        glUniformMatrix4fv(uniform(seed_program_, "u_view_projection"), 1, GL_FALSE,
+    // The lit programs share the view and the two lights.
+    auto use_lit = [&](GLuint program) {
+        glUseProgram(program);
+        glUniformMatrix4fv(uniform(program, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(view_projection));
-        set_vec3(seed_program_, "u_eye", eye);
-        set_vec3(seed_program_, "u_key_dir", key);
-        set_vec3(seed_program_, "u_fill_dir", fill);
+        set_vec3(program, "u_eye", eye);
+        set_vec3(program, "u_key_dir", key);
+        set_vec3(program, "u_fill_dir", fill);
+    };
+
+    if (options.surface && seed_count_ > 0) {
+        use_lit(seed_program_);
         set_vec3(seed_program_, "u_seed_colour", options.seed_colour);
         glBindVertexArray(seed_vao_);
         glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr,
@@ -263,12 +268,7 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
     }
 
     if (options.surface && index_count_ > 0) {
-        glUseProgram(petal_program_);
-        glUniformMatrix4fv(uniform(petal_program_, "u_view_projection"), 1, GL_FALSE,
-                           glm::value_ptr(view_projection));
-        set_vec3(petal_program_, "u_eye", eye);
-        set_vec3(petal_program_, "u_key_dir", key);
-        set_vec3(petal_program_, "u_fill_dir", fill);
+        use_lit(petal_program_);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
         glBindVertexArray(mesh_vao_);
