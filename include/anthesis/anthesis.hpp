@@ -9,6 +9,7 @@
 #include "anthesis/kinematic_growth.hpp"
 #include "anthesis/mass_spring.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/petal_physics.hpp"
 #include "anthesis/petal_shape.hpp"
 #include "anthesis/phyllotaxis.hpp"
 #include "anthesis/simulation.hpp"
