@@ -74,11 +74,7 @@ Renderer& OffscreenContext::renderer() {
 
 io::Image OffscreenContext::render(const Camera& camera, const RenderOptions& options, int width,
                                    int height) {
-    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-        throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                          " is outside 1x1.." + std::to_string(kMaxImageSide) + "x" +
-                          std::to_string(kMaxImageSide));
-    }
+    check_image_size(width, height);  // before OSMesa allocates a buffer of that size
     make_current(width, height);
     return impl_->target->render(renderer(), camera, options, width, height);
 }

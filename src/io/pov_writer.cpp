@@ -23,8 +23,6 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     // POV-Ray's camera angle is horizontal; ours is vertical.
     const double h_fov =
         2.0 * std::atan(std::tan(camera.vertical_fov_deg * pi / 360.0) * aspect) * 180.0 / pi;
-    const Vec3 forward = (camera.target - camera.eye).normalized();
-    const Vec3 right = forward.cross(Vec3::UnitZ()).normalized();
     const double distance = (camera.target - camera.eye).norm();
     std::string out;
     out += "// Anthesis frame " + std::to_string(flower.frame) +
@@ -41,9 +39,9 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
                   "  right <%.9g, 0, 0>\n  angle %.9g\n  look_at %s\n}\n",
                   vec(camera.eye).c_str(), -aspect, h_fov, vec(camera.target).c_str());
     out += cam;
-    // The renderer's key and fill lights, as far away as the camera is.
-    const Vec3 key = (-0.6 * forward + 1.0 * right + Vec3(0, 0, 0.8)).normalized();
-    const Vec3 fill = (-forward - 0.7 * right + Vec3(0, 0, -0.3)).normalized();
+    // The renderer's key and fill lights, far away in their directions.
+    const Vec3 key = camera.key_dir.normalized();
+    const Vec3 fill = camera.fill_dir.normalized();
     out += "light_source { " + vec(camera.target + key * distance * 10) +
            " rgb 0.9 parallel point_at " + vec(camera.target) + " }\n";
     out += "light_source { " + vec(camera.target + fill * distance * 10) +

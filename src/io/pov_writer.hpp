@@ -13,7 +13,9 @@ struct PovCamera {
     Vec3 eye;
     Vec3 target;
     double vertical_fov_deg = 35.0;
-    int width = 960;  // the image the scene is framed for
+    Vec3 key_dir{0, 0, 1};   // towards the key light (the renderer's lights_for)
+    Vec3 fill_dir{0, 0, 1};  // towards the fill light
+    int width = 960;         // the image the scene is framed for
     int height = 720;
 };
 

@@ -55,6 +55,14 @@ void ImageTarget::ensure(int width, int height) {
     height_ = height;
 }
 
+void check_image_size(int width, int height) {
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+        throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                          " is outside 1x1.." + std::to_string(kMaxImageSide) + "x" +
+                          std::to_string(kMaxImageSide));
+    }
+}
+
 io::Image ImageTarget::read_back(int width, int height) {
     io::Image image;
     image.width = width;
@@ -80,11 +88,7 @@ io::Image ImageTarget::read_back(int width, int height) {
 
 io::Image ImageTarget::render(Renderer& renderer, const Camera& camera,
                               const RenderOptions& options, int width, int height) {
-    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-        throw RenderError("image size " + std::to_string(width) + "x" + std::to_string(height) +
-                          " is outside 1x1.." + std::to_string(kMaxImageSide) + "x" +
-                          std::to_string(kMaxImageSide));
-    }
+    check_image_size(width, height);
     ensure(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     renderer.draw(camera, width, height, options);

@@ -10,6 +10,9 @@ namespace anthesis::render {
 
 inline constexpr int kMaxImageSide = 8192;
 
+// Throws RenderError unless both sides are in 1..kMaxImageSide.
+void check_image_size(int width, int height);
+
 class ImageTarget {
   public:
     ImageTarget() = default;

@@ -91,6 +91,13 @@ void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
 
 }  // namespace
 
+Lights lights_for(const Camera& camera) {
+    const glm::vec3 forward = glm::normalize(camera.target - camera.eye());
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
+    return {glm::normalize(-0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f)),
+            glm::normalize(-forward - 0.7f * right + glm::vec3(0, 0, -0.3f))};
+}
+
 Renderer::~Renderer() = default;
 
 void Renderer::init() {
@@ -242,12 +249,8 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
     const glm::mat4 view_projection = camera.projection(aspect) * camera.view();
     const glm::vec3 eye = camera.eye();
 
-    // Key light above and to the side of the viewer, fill from the other side, so the side
-    // facing the camera is always lit whichever way a petal faces.
-    const glm::vec3 forward = glm::normalize(camera.target - eye);
-    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 0, 1)));
-    const glm::vec3 key = -0.6f * forward + 1.0f * right + glm::vec3(0, 0, 0.8f);
-    const glm::vec3 fill = -forward - 0.7f * right + glm::vec3(0, 0, -0.3f);
+    const Lights lights = lights_for(camera);
+    const glm::vec3 key = lights.key, fill = lights.fill;
 
     // The lit programs share the view and the two lights.
     auto use_lit = [&](GLuint program) {

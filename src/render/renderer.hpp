@@ -29,6 +29,15 @@ struct RenderOptions {
     float point_size = 9.0f;                     // marker diameter, pixels
 };
 
+// The key light (above and to the side of the viewer) and the fill light (the other side),
+// as directions towards them, so the side facing the camera is always lit. The POV-Ray
+// export places its lights the same way.
+struct Lights {
+    glm::vec3 key;
+    glm::vec3 fill;
+};
+Lights lights_for(const Camera& camera);
+
 class Renderer {
   public:
     Renderer() = default;

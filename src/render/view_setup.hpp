@@ -34,6 +34,9 @@ inline io::PovCamera pov_camera(const Camera& camera, int width, int height) {
     out.eye = Vec3(eye.x, eye.y, eye.z);
     out.target = Vec3(camera.target.x, camera.target.y, camera.target.z);
     out.vertical_fov_deg = camera.fov_deg;
+    const Lights lights = lights_for(camera);
+    out.key_dir = Vec3(lights.key.x, lights.key.y, lights.key.z);
+    out.fill_dir = Vec3(lights.fill.x, lights.fill.y, lights.fill.z);
     out.width = width;
     out.height = height;
     return out;
