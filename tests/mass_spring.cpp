@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <random>
 
 using anthesis::NetParams;
@@ -30,33 +32,71 @@ TEST_CASE("mass_spring: the net has the thesis's springs and a pinned base") {
     CHECK(net.max_strain() == Approx(0.0).margin(1e-12));
 }
 
-TEST_CASE("mass_spring: spring Jacobians match finite differences when stretched") {
+namespace {
+
+// Central differences of the elastic spring force in x_a and of the full force in v_a,
+// against the analytic blocks, relative to the blocks' size.
+void check_jacobian(const anthesis::Spring& s, const Vec3& xa, const Vec3& xb, const Vec3& va,
+                    const Vec3& vb) {
+    const auto sf = anthesis::spring_force(s, xa, xb, va, vb);
+    anthesis::Spring elastic = s;
+    elastic.damping = 0.0;
+    const double len = (xb - xa).norm();
+    const double h = 1e-5 * std::max(len, 1e-3);
+    Eigen::Matrix3d fd_x, fd_v;
+    for (int c = 0; c < 3; ++c) {
+        Vec3 dx = Vec3::Zero();
+        dx[c] = h;
+        fd_x.col(c) = (anthesis::spring_force(elastic, xa + dx, xb, va, vb).force -
+                       anthesis::spring_force(elastic, xa - dx, xb, va, vb).force) /
+                      (2 * h);
+        fd_v.col(c) = (anthesis::spring_force(s, xa, xb, va + dx, vb).force -
+                       anthesis::spring_force(s, xa, xb, va - dx, vb).force) /
+                      (2 * h);
+    }
+    INFO("length " << len << ", rest " << s.rest);
+    CHECK((sf.dfdx - fd_x).norm() <= 1e-6 * sf.dfdx.norm());
+    CHECK((sf.dfdv - fd_v).norm() <= 1e-6 * std::max(sf.dfdv.norm(), 1e-12));
+    // What the integrator uses is negative semi-definite, stretched or compressed.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(sf.dfdx_definite);
+    CHECK(eig.eigenvalues().maxCoeff() <= 1e-9 * s.stiffness);
+}
+
+}  // namespace
+
+TEST_CASE("mass_spring: spring Jacobians match finite differences") {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int n = 0; n < 20; ++n) {
-        anthesis::Spring s{0, 1, anthesis::SpringType::Structural, 0.8, 150.0, 3.0};
         const Vec3 xa(u(rng), u(rng), u(rng));
-        Vec3 xb = xa + Vec3(u(rng), u(rng), u(rng)).normalized() * (1.0 + 0.5 * std::abs(u(rng)));
+        const Vec3 dir = Vec3(u(rng), u(rng), u(rng)).normalized();
         const Vec3 va(u(rng), u(rng), u(rng)), vb(u(rng), u(rng), u(rng));
-        const auto sf = anthesis::spring_force(s, xa, xb, va, vb);
-        const double h = 1e-6;
-        for (int c = 0; c < 3; ++c) {
-            Vec3 dx = Vec3::Zero();
-            dx[c] = h;
-            const Vec3 fd_v = (anthesis::spring_force(s, xa, xb, va + dx, vb).force -
-                               anthesis::spring_force(s, xa, xb, va - dx, vb).force) /
-                              (2 * h);
-            // The damping term's dependence on x is left out of ∂f/∂x (Baraff–Witkin do the
-            // same); compare the elastic part only.
-            anthesis::Spring elastic = s;
-            elastic.damping = 0.0;
-            const Vec3 fd_elastic = (anthesis::spring_force(elastic, xa + dx, xb, va, vb).force -
-                                     anthesis::spring_force(elastic, xa - dx, xb, va, vb).force) /
-                                    (2 * h);
-            CHECK((sf.dfdx.col(c) - fd_elastic).norm() < 1e-4);
-            CHECK((sf.dfdv.col(c) - fd_v).norm() < 1e-6);
+        const anthesis::Spring s{0, 1, anthesis::SpringType::Structural, 0.8, 150.0, 3.0};
+        SECTION("stretched") {
+            check_jacobian(s, xa, xa + dir * (0.9 + 0.5 * std::abs(u(rng))), va, vb);
+        }
+        SECTION("compressed") {
+            check_jacobian(s, xa, xa + dir * (0.1 + 0.6 * std::abs(u(rng))), va, vb);
+        }
+        SECTION("near zero length") {
+            check_jacobian(s, xa, xa + dir * 1e-4, va, vb);
+        }
+        SECTION("zero rest length, near zero length (the merged base)") {
+            anthesis::Spring merged = s;
+            merged.rest = 0.0;
+            check_jacobian(merged, xa, xa + dir * 1e-7, va, vb);
         }
     }
+}
+
+TEST_CASE(
+    "mass_spring: a compressed spring's exact Jacobian is indefinite; the clamped one is not") {
+    const anthesis::Spring s{0, 1, anthesis::SpringType::Structural, 1.0, 100.0, 0.0};
+    const auto sf =
+        anthesis::spring_force(s, Vec3::Zero(), Vec3(0.5, 0, 0), Vec3::Zero(), Vec3::Zero());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> exact(sf.dfdx), clamped(sf.dfdx_definite);
+    CHECK(exact.eigenvalues().maxCoeff() == Approx(100.0));  // k·(L0/|L| − 1) transverse
+    CHECK(clamped.eigenvalues().maxCoeff() == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("implicit_euler: a hanging mass settles where its spring balances gravity") {
@@ -127,4 +167,89 @@ TEST_CASE("implicit_euler: Provot's limit leaves no spring longer than (1 + tau)
     for (int k = 0; k < 4; ++k) {
         CHECK(net.x[k] == patch.p[k]);  // the base stays on the receptacle
     }
+}
+
+namespace {
+
+double total_energy(const PetalNet& net, const NetParams& p) {
+    double e = net.kinetic_energy() + net.elastic_energy();
+    for (int k = 0; k < 16; ++k) {
+        if (!net.pinned[k]) {
+            e -= net.mass[k] * p.gravity.dot(net.x[k]);
+        }
+    }
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("implicit_euler: stable from stiffness 1 to 1e6, steps 1e-4 to 1 s, masses 1e-3 to 10") {
+    // Corners of the range and its middle; 10,000 steps each from a jolted net under
+    // gravity. Implicit Euler stays finite with energy bounded by where it started;
+    // explicit Euler at the stiff end diverges.
+    struct Case {
+        double k, h, m;
+    };
+    std::vector<Case> cases;
+    for (double k : {1.0, 1e6}) {
+        for (double h : {1e-4, 1.0}) {
+            for (double m : {1e-3, 10.0}) {
+                cases.push_back({k, h, m});
+            }
+        }
+    }
+    cases.push_back({1e3, 1e-2, 1.0});
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    for (const Case& c : cases) {
+        NetParams p;
+        for (auto* t : {&p.structural, &p.shear, &p.flexion}) {
+            t->stiffness = c.k;
+            t->damping = 0.0;
+        }
+        p.viscous_damping = 0.0;
+        PetalNet net =
+            PetalNet::from_patch(anthesis::testing::lanceolate_base_patch(), 16 * c.m, p);
+        for (int k = 4; k < 16; ++k) {
+            net.x[k] += Vec3(u(rng), u(rng), u(rng));
+        }
+        const double e0 = total_energy(net, p);
+        double worst = e0, early = e0, late = -1e300;
+        bool finite = true;
+        for (int step = 0; step < 10000 && finite; ++step) {
+            anthesis::implicit_euler_step(net, p, c.h);
+            for (int k = 0; k < 16; ++k) {
+                finite = finite && net.x[k].allFinite() && net.v[k].allFinite();
+            }
+            const double e = total_energy(net, p);
+            worst = std::max(worst, e);
+            (step < 1000 ? early : late) = std::max(step < 1000 ? early : late, e);
+        }
+        INFO("k " << c.k << ", h " << c.h << ", m " << c.m << ": energy " << e0 << " -> max "
+                  << worst << " (first 1000 steps " << early << ", after " << late << ")");
+        CHECK(finite);
+        // Bounded: a single linearised step may overshoot a strongly non-linear jolt, but
+        // the energy never exceeds a few times its start and does not keep growing.
+        CHECK(worst <= 10 * std::abs(e0) + 1e-12);
+        CHECK(late <= early * (1 + 1e-9) + 1e-12);
+    }
+    // The stiff end with explicit Euler: k = 1e6, m = 1e-3, h = 1e-2 ≫ 2·√(m/k) ≈ 6e-5 s.
+    NetParams p;
+    for (auto* t : {&p.structural, &p.shear, &p.flexion}) {
+        t->stiffness = 1e6;
+        t->damping = 0.0;
+    }
+    p.viscous_damping = 0.0;
+    PetalNet net = PetalNet::from_patch(anthesis::testing::lanceolate_base_patch(), 16e-3, p);
+    for (int k = 4; k < 16; ++k) {
+        net.x[k] += Vec3(u(rng), u(rng), u(rng));
+    }
+    const double e0 = total_energy(net, p);
+    bool diverged = false;
+    for (int step = 0; step < 10000 && !diverged; ++step) {
+        anthesis::symplectic_euler_step(net, p, 1e-2);
+        const double e = total_energy(net, p);
+        diverged = !std::isfinite(e) || e > 1e6 * std::abs(e0);
+    }
+    CHECK(diverged);
 }

@@ -4,10 +4,18 @@
 
 #include "anthesis/forward_difference.hpp"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
 namespace anthesis {
+
+// 16 zero vectors (Eigen's vectors are not zeroed by {}).
+inline std::array<Vec3, 16> zero_points() {
+    std::array<Vec3, 16> z;
+    z.fill(Vec3::Zero());
+    return z;
+}
 
 struct PetalState {
     int index = 0;                // phyllotactic order, which is also the priority order
@@ -17,6 +25,18 @@ struct PetalState {
     // the channel has grown, 0..1, and its current value.
     std::array<double, 5> progress{};
     std::array<double, 5> value{};
+
+    // The physics model's state (zero in the kinematic model): each point's velocity
+    // (cm/s) and mass (g); the growth forces u·a_grow of the length, width, curvature and
+    // opening channels and the user's push on each point (dyn); the largest spring strain
+    // |L|/L0 − 1; and whether the petal has fallen off.
+    std::array<Vec3, 16> velocity = zero_points();
+    std::array<double, 16> mass{};
+    std::array<std::array<Vec3, 16>, 4> growth_force{zero_points(), zero_points(), zero_points(),
+                                                     zero_points()};
+    std::array<Vec3, 16> push_force = zero_points();
+    double strain = 0.0;
+    bool detached = false;
 };
 
 struct Seed {
@@ -28,7 +48,18 @@ struct Flower {
     int frame = 0;
     double time = 0.0;
     std::vector<PetalState> petals;
-    std::vector<Seed> seeds;  // k = 1..N, phyllotactic order
+    std::vector<Seed> seeds;      // k = 1..N, phyllotactic order
+    bool physics = false;         // computed by the mass-spring model (else kinematic)
+    Vec3 gravity = Vec3::Zero();  // the physics model's gravity, cm/s²
+
+    // The stretch read-out: the largest spring strain of any petal.
+    double max_strain() const {
+        double worst = 0.0;
+        for (const PetalState& p : petals) {
+            worst = std::max(worst, p.strain);
+        }
+        return worst;
+    }
 
     // What the flower occupies: the petals' control points (by the convex-hull property
     // the surfaces lie inside) and the seeds' spheres.

@@ -19,7 +19,8 @@ inline std::array<Vec3, PetalNet::kPoints> net_forces(const PetalNet& net, const
     std::array<Vec3, PetalNet::kPoints> f{};
     for (int k = 0; k < PetalNet::kPoints; ++k) {
         const auto i = static_cast<std::size_t>(k);
-        f[i] = net.mass[i] * (p.gravity - p.viscous_damping * net.v[i]) + net.external[i];
+        f[i] = net.mass[i] * (p.gravity - p.viscous_damping * net.v[i]) + net.external[i] +
+               net.goal_stiffness[i] * (net.goal[i] - net.x[i]);
     }
     for (const Spring& s : net.springs) {
         const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
@@ -47,26 +48,28 @@ inline void implicit_euler_step(PetalNet& net, const NetParams& p, double h) {
         if (r < 0) {
             continue;
         }
-        const double m = net.mass[static_cast<std::size_t>(k)];
-        // M − h·∂f/∂v for the viscous term −c·m·v.
+        const auto i = static_cast<std::size_t>(k);
+        const double m = net.mass[i], kg = net.goal_stiffness[i];
+        // M − h·∂f/∂v − h²·∂f/∂x for the viscous term −c·m·v and the goal spring −kg·x.
         A.block<3, 3>(3 * r, 3 * r) +=
-            (m + h * p.viscous_damping * m) * Eigen::Matrix3d::Identity();
-        rhs.segment<3>(3 * r) += h * f[static_cast<std::size_t>(k)];
+            (m + h * p.viscous_damping * m + h * h * kg) * Eigen::Matrix3d::Identity();
+        rhs.segment<3>(3 * r) += h * f[i] - h * h * kg * net.v[i];
     }
     for (const Spring& s : net.springs) {
         const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
         const SpringForce sf = spring_force(s, net.x[a], net.x[b], net.v[a], net.v[b]);
-        const Eigen::Matrix3d block = -h * sf.dfdv - h * h * sf.dfdx;  // for (a, a) and (b, b)
+        const Eigen::Matrix3d& dfdx = sf.dfdx_definite;
+        const Eigen::Matrix3d block = -h * sf.dfdv - h * h * dfdx;  // for (a, a) and (b, b)
         const int ra = slot[a], rb = slot[b];
         // h²·∂f/∂x·v: f_a's Jacobian times (v_a − v_b), f_b's the opposite.
         const Vec3 dv_rel = net.v[a] - net.v[b];
         if (ra >= 0) {
             A.block<3, 3>(3 * ra, 3 * ra) += block;
-            rhs.segment<3>(3 * ra) += h * h * (sf.dfdx * dv_rel);
+            rhs.segment<3>(3 * ra) += h * h * (dfdx * dv_rel);
         }
         if (rb >= 0) {
             A.block<3, 3>(3 * rb, 3 * rb) += block;
-            rhs.segment<3>(3 * rb) -= h * h * (sf.dfdx * dv_rel);
+            rhs.segment<3>(3 * rb) -= h * h * (dfdx * dv_rel);
         }
         if (ra >= 0 && rb >= 0) {
             A.block<3, 3>(3 * ra, 3 * rb) -= block;

@@ -58,80 +58,109 @@ struct FlowerGrowth {
 inline constexpr double kPetalInset = 0.04;
 inline constexpr double kPetalLift = 0.02;
 
-// The receptacle ring where the petals stand is the plane z = 0; the seed head rises from
-// it to a cone of height h·N at the centre (seed k at z = h·(N + 1 − k)), so a larger h
-// gives a cone flower such as Rudbeckia.
-inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growth, double time,
-                             int frame = 0) {
-    Flower flower;
-    flower.frame = frame;
-    flower.time = time;
+// The values of a petal's length, width, curvature and opening channels at one moment
+// (the mass channel does not shape it).
+using ShapeValues = std::array<double, 4>;
 
-    const double spacing = growth.centre[0].at(time).value;
-    const double cone = growth.centre[1].at(time).value;
-    const double seed_radius = growth.centre[2].at(time).value;
-    const int n_seeds = params.centre.seeds;
+inline ShapeValues shape_values(const FlowerGrowth& growth, double time) {
+    ShapeValues v{};
+    for (std::size_t c = 0; c < v.size(); ++c) {
+        v[c] = growth.petal[c].at(time).value;
+    }
+    return v;
+}
+
+// Where the petals stand at time t: after the last seed of a head whose spacing D has
+// grown to its value at t.
+inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const FlowerGrowth& growth,
+                                             double time) {
     SpiralParams head;
-    head.D = spacing;
+    head.D = growth.centre[0].at(time).value;
     head.h = 0.0;
-    flower.seeds.reserve(static_cast<std::size_t>(n_seeds));
-    for (int k = 1; k <= n_seeds; ++k) {
-        Vec3 p = organ_position(SpiralModel::Vogel, k, head);
-        p.z() = cone * (n_seeds + 1 - k);
-        flower.seeds.push_back({p, seed_radius});
-    }
+    return petal_bases(params.petal.count, params.centre.seeds, head, kPetalInset, kPetalLift);
+}
 
-    std::array<GrowthSample, 5> sample;
-    std::array<double, 5> progress{};
-    for (std::size_t c = 0; c < sample.size(); ++c) {
-        sample[c] = growth.petal[c].at(time);
-        progress[c] = growth.petal[c].progress(time);
-    }
+// A petal's 16 control points in world coordinates for channel values `v`: the bud petal
+// with each point grown by its row's weight in length, width and depth (`depth_scale`
+// flattens the cup further, as wilting does), then turned about its hinge at the base by
+// the opening angle — positive tips it outwards, away from the axis; negative leans it in
+// over the centre.
+inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
+                                         const ShapeValues& v, double depth_scale = 1.0) {
     const PetalGrowthParams& g = params.petal.growth;
     auto relative = [&](PetalChannel c) {  // factor now over factor in the bud, minus one
         const double initial = g[c].initial;
-        return initial == 0.0 ? 0.0 : sample[static_cast<std::size_t>(c)].value / initial - 1.0;
+        return initial == 0.0 ? 0.0 : v[static_cast<std::size_t>(c)] / initial - 1.0;
     };
     const double grow_length = relative(PetalChannel::Length);
     const double grow_width = relative(PetalChannel::Width);
     const double grow_depth = relative(PetalChannel::Curvature);
-    const double opening =
-        deg_to_rad(sample[static_cast<std::size_t>(PetalChannel::Opening)].value);
+    const double opening = deg_to_rad(v[static_cast<std::size_t>(PetalChannel::Opening)]);
 
-    // The bud petal in its own frame, and the length of its tip above the base.
     const BezierPatch& bud = params.petal.control_points;
     double tip_length = 0.0;
     for (const Vec3& q : bud.p) {
         tip_length = std::max(tip_length, q.z());
     }
     const std::array<double, 16> weights = growth_weights(params.petal.shape);
-    BezierPatch grown;
+    PetalBase open = base;
+    open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
+    open.e_dep = open.e_len.cross(open.e_wid);
+    std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
         const double w = weights[k];
         const Vec3& q = bud.p[k];
-        grown.p[k] = Vec3(q.x() * (1.0 + w * grow_width), q.y() * (1.0 + w * grow_depth),
-                          q.z() + w * grow_length * tip_length);
+        const Vec3 grown(q.x() * (1.0 + w * grow_width),
+                         q.y() * (1.0 + w * grow_depth) * depth_scale,
+                         q.z() + w * grow_length * tip_length);
+        out[k] = to_world(open, grown);
     }
+    return out;
+}
 
-    const auto bases = petal_bases(params.petal.count, n_seeds, head, kPetalInset, kPetalLift);
+// The receptacle ring where the petals stand is the plane z = 0; the seed head rises from
+// it to a cone of height h·N at the centre (seed k at z = h·(N + 1 − k)), so a larger h
+// gives a cone flower such as Rudbeckia.
+inline std::vector<Seed> seeds_at(const Parameters& params, const FlowerGrowth& growth,
+                                  double time) {
+    const double cone = growth.centre[1].at(time).value;
+    const double seed_radius = growth.centre[2].at(time).value;
+    const int n_seeds = params.centre.seeds;
+    SpiralParams head;
+    head.D = growth.centre[0].at(time).value;
+    head.h = 0.0;
+    std::vector<Seed> seeds;
+    seeds.reserve(static_cast<std::size_t>(n_seeds));
+    for (int k = 1; k <= n_seeds; ++k) {
+        Vec3 p = organ_position(SpiralModel::Vogel, k, head);
+        p.z() = cone * (n_seeds + 1 - k);
+        seeds.push_back({p, seed_radius});
+    }
+    return seeds;
+}
+
+inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growth, double time,
+                             int frame = 0) {
+    Flower flower;
+    flower.frame = frame;
+    flower.time = time;
+    flower.seeds = seeds_at(params, growth, time);
+
+    std::array<double, 5> progress{}, value{};
+    for (std::size_t c = 0; c < progress.size(); ++c) {
+        progress[c] = growth.petal[c].progress(time);
+        value[c] = growth.petal[c].at(time).value;
+    }
+    const ShapeValues shape = shape_values(growth, time);
+    const auto bases = petal_bases_at(params, growth, time);
     flower.petals.reserve(bases.size());
     for (const PetalBase& b : bases) {
-        // Opening turns the petal about its hinge (e_wid) at the base: positive angles tip
-        // it outwards, away from the axis; negative ones lean it in over the centre.
-        PetalBase open = b;
-        const Vec3 outward = -b.e_dep;
-        open.e_len = std::cos(opening) * b.e_len + std::sin(opening) * outward;
-        open.e_dep = open.e_len.cross(open.e_wid);
         PetalState petal;
         petal.index = b.index;
         petal.base_angle_deg = wrap_deg(b.angle_deg);
-        for (std::size_t k = 0; k < 16; ++k) {
-            petal.patch.p[k] = to_world(open, grown.p[k]);
-        }
+        petal.patch.p = petal_points(params, b, shape);
         petal.progress = progress;
-        for (std::size_t c = 0; c < 5; ++c) {
-            petal.value[c] = sample[c].value;
-        }
+        petal.value = value;
         flower.petals.push_back(petal);
     }
     return flower;

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace anthesis {
 
@@ -81,6 +82,75 @@ struct RenderParams {
     bool control_points = false;  // the thesis's "show control points": markers
 };
 
+// The physics model (THESIS.md ch. 6, DESIGN.md "The model"): the petal's control points
+// as masses on springs, driven by growth forces and gravity, integrated with implicit
+// Euler. Units: g, cm, s (forces in dyn = g·cm/s²).
+enum class Integrator { Implicit, Symplectic };
+inline constexpr std::array<std::pair<Integrator, std::string_view>, 2> kIntegratorNames{{
+    {Integrator::Implicit, "implicit"},
+    {Integrator::Symplectic, "symplectic"},
+}};
+
+// One type of spring (structural, shear or flexion): on or off, its stiffness and the
+// damping along it.
+struct SpringTypeParams {
+    bool enabled = true;
+    double stiffness = 400.0;  // dyn per cm of stretch, 0..1e7
+    double damping = 2.0;      // dyn per cm/s of stretching speed, 0..1e5
+    bool operator==(const SpringTypeParams&) const = default;
+};
+
+// The growth forces u·a_grow of the length, width, curvature and opening channels: which
+// act (the thesis's fig. 6.4 keeps only the length force).
+inline constexpr std::array<std::string_view, 4> kGrowthForceNames{"length", "width", "curvature",
+                                                                   "opening"};
+
+// End of the life-cycle: from `age` seconds the petal wilts — its springs soften towards
+// `stiffness` of their strength and its cup flattens towards `curvature` of its depth, both
+// at `rate` per second — and gravity makes it droop.
+struct WiltParams {
+    bool enabled = false;
+    double age = 14.0;       // s, when wilting starts
+    double rate = 0.6;       // per s
+    double stiffness = 0.1;  // what is left of the springs' stiffness, 0..1
+    double curvature = 0.3;  // what is left of the cup's depth, 0..1
+    bool operator==(const WiltParams&) const = default;
+};
+
+// At `age` (plus `stagger` per petal, in phyllotactic order) a petal detaches and falls
+// under gravity, slowed by air (`drag`, per second), to the ground plane, where it rests.
+struct FallParams {
+    bool enabled = false;
+    double age = 20.0;      // s
+    double stagger = 0.6;   // s between successive petals
+    double drag = 6.0;      // per s
+    double ground = -4.0;   // cm, the height of the ground plane
+    double friction = 0.8;  // of the sliding speed lost per contact step, 0..1
+    bool operator==(const FallParams&) const = default;
+};
+
+struct PhysicsParams {
+    bool enabled = true;  // false: the kinematic model of ch. 4.5
+    Integrator integrator = Integrator::Implicit;
+    int substeps = 4;  // integration steps per frame; time step = interval / substeps
+    SpringTypeParams structural{true, 4000.0, 20.0};
+    SpringTypeParams shear{true, 2000.0, 10.0};
+    SpringTypeParams flexion{true, 1500.0, 10.0};
+    // The points next to the base are held at their targets by this stiffness: the petal's
+    // attachment, which carries the opening angle (dyn/cm).
+    double hinge = 3000.0;
+    Vec3 gravity{0.0, 0.0, -981.0};  // cm/s²
+    double damping = 2.0;            // viscous, per s (−damping·m·v on every mass)
+    double stretch_limit = 0.1;      // Provot's τ: no spring ends longer than (1 + τ)·L0
+    // The petal's mass is shared over its 16 points with the four inner points weighing
+    // (1 + mass_bias) times the others (the thesis: "biased towards the centre").
+    double mass_bias = 0.5;
+    std::array<bool, 4> growth_forces{true, true, true, true};  // kGrowthForceNames
+    WiltParams wilt;
+    FallParams fall;
+    bool operator==(const PhysicsParams&) const = default;
+};
+
 struct Parameters {
     std::string description;  // one line for people: what the preset shows
     std::uint64_t seed = 1;   // every random choice comes from this
@@ -88,6 +158,7 @@ struct Parameters {
     PetalParams petal;
     CentreParams centre;
     RenderParams render;
+    PhysicsParams physics;
 };
 
 }  // namespace anthesis

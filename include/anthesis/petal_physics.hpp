@@ -1,67 +1,319 @@
 // Growth as forces on the mass-spring net (THESIS.md ch. 6, DESIGN.md "The model"): every
 // control point has a rest (target) position — the kinematic growth of the bud petal — and
 // the springs' rest lengths follow the distances between targets, so growth is not
-// stretching. The growth force on a mass is u·a_grow, a_grow the second derivative of its
-// target; the base row is pinned to its (moving) targets on the receptacle.
+// stretching. The growth force on a mass is u·a_grow per channel, a_grow the second time
+// derivative of its target as that channel alone grows, so each force points along its
+// channel's direction (fig. 6.3). The base is pinned to its moving targets on the
+// receptacle and the points next to it are held by the hinge, which carries the opening
+// angle. Gravity, the user's push and damping act too; at the end of the life-cycle the
+// petal wilts, droops, detaches and falls to the ground.
 #pragma once
 
 #include "anthesis/implicit_euler.hpp"
 #include "anthesis/kinematic_growth.hpp"
 
 #include <array>
+#include <cmath>
+#include <optional>
 
 namespace anthesis {
 
-// Targets of one petal's 16 points at time t, and their first and second time
-// derivatives by central differences of the closed-form kinematic growth.
-struct PetalTargets {
-    std::array<Vec3, 16> position{}, velocity{}, acceleration{};
+// How far through its life a petal is at time t: what is left of its springs' stiffness
+// and of its cup's depth, and whether it has fallen off. `order` is its phyllotactic
+// order (0 first), which staggers the falls.
+struct LifeStage {
+    double stiffness = 1.0;
+    double depth = 1.0;
+    bool detached = false;
 };
 
-inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth, int petal,
-                                  double t, double dt = 1e-3) {
-    const Flower before = grow_kinematic(params, growth, std::max(0.0, t - dt));
-    const Flower now = grow_kinematic(params, growth, t);
-    const Flower after = grow_kinematic(params, growth, t + dt);
-    const double back = t - std::max(0.0, t - dt);  // one-sided at t = 0
+inline double decline(double t, double start, double rate, double floor) {
+    return t <= start ? 1.0 : floor + (1.0 - floor) * std::exp(-rate * (t - start));
+}
+
+inline double fall_time(const PhysicsParams& p, int order) {
+    return p.fall.age + p.fall.stagger * order;
+}
+
+inline LifeStage life_stage(const PhysicsParams& p, int order, double t) {
+    LifeStage stage;
+    if (p.wilt.enabled) {
+        stage.stiffness = decline(t, p.wilt.age, p.wilt.rate, p.wilt.stiffness);
+        stage.depth = decline(t, p.wilt.age, p.wilt.rate, p.wilt.curvature);
+    }
+    stage.detached = p.fall.enabled && t >= fall_time(p, order);
+    return stage;
+}
+
+// Targets of one petal's 16 points at time t: positions, velocities, and the acceleration
+// each of the length, width, curvature and opening channels gives them on its own, by
+// central differences (one-sided at t = 0, where the accelerations are taken as zero).
+struct PetalTargets {
+    std::array<Vec3, 16> position = zero_points(), velocity = zero_points();
+    std::array<std::array<Vec3, 16>, 4> acceleration{zero_points(), zero_points(), zero_points(),
+                                                     zero_points()};
+};
+
+inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth,
+                                  std::size_t petal, double t, double dt = 1e-3) {
+    const double t0 = std::max(0.0, t - dt), t1 = t + dt;
+    const double back = t - t0;
+    const PhysicsParams& phys = params.physics;
+    const int order = static_cast<int>(petal);
+    const PetalBase base = petal_bases_at(params, growth, t)[petal];
+    const ShapeValues now = shape_values(growth, t);
+    const double depth = life_stage(phys, order, t).depth;
     PetalTargets out;
-    const auto p = static_cast<std::size_t>(petal);
+    out.position = petal_points(params, base, now, depth);
+    const auto before = petal_points(params, petal_bases_at(params, growth, t0)[petal],
+                                     shape_values(growth, t0), life_stage(phys, order, t0).depth);
+    const auto after = petal_points(params, petal_bases_at(params, growth, t1)[petal],
+                                    shape_values(growth, t1), life_stage(phys, order, t1).depth);
     for (std::size_t k = 0; k < 16; ++k) {
-        const Vec3& a = before.petals[p].patch.p[k];
-        const Vec3& b = now.petals[p].patch.p[k];
-        const Vec3& c = after.petals[p].patch.p[k];
-        out.position[k] = b;
-        out.velocity[k] = (c - a) / (dt + back);
-        out.acceleration[k] = back > 0 ? Vec3((c - 2.0 * b + a) / (dt * dt)) : Vec3::Zero();
+        out.velocity[k] = (after[k] - before[k]) / (dt + back);
+    }
+    if (back <= 0.0) {
+        return out;
+    }
+    for (std::size_t c = 0; c < 4; ++c) {
+        ShapeValues lo = now, hi = now;
+        lo[c] = growth.petal[c].at(t0).value;
+        hi[c] = growth.petal[c].at(t1).value;
+        const auto a = petal_points(params, base, lo, depth);
+        const auto b = petal_points(params, base, hi, depth);
+        for (std::size_t k = 0; k < 16; ++k) {
+            out.acceleration[c][k] = (b[k] - 2.0 * out.position[k] + a[k]) / (dt * dt);
+        }
     }
     return out;
 }
 
-// Which of the channels' growth forces act (the fig. 6.4 and 6.5 experiments switch them).
-struct GrowthForceParams {
-    bool enabled = true;
-};
-
-// One implicit step of a petal's net from t to t + h towards its growing targets.
-inline void grow_step(PetalNet& net, const NetParams& net_params, const Parameters& params,
-                      const FlowerGrowth& growth, int petal, double t, double h,
-                      const GrowthForceParams& force = {}) {
-    const PetalTargets target = petal_targets(params, growth, petal, t + h);
-    for (Spring& s : net.springs) {
-        s.rest = (target.position[static_cast<std::size_t>(s.a)] -
-                  target.position[static_cast<std::size_t>(s.b)])
-                     .norm();
-    }
-    for (std::size_t k = 0; k < 16; ++k) {
-        net.external[k] = force.enabled ? Vec3(net.mass[k] * target.acceleration[k]) : Vec3::Zero();
-    }
-    implicit_euler_step(net, net_params, h);
-    for (std::size_t k = 0; k < 16; ++k) {
-        if (net.pinned[k]) {  // the base row rides on the growing receptacle
-            net.x[k] = target.position[k];
-            net.v[k] = target.velocity[k];
+// The petal's mass shared over its points: the four inner points weigh (1 + bias) times
+// the twelve on the border. Never below 1 µg, so the implicit system stays definite.
+inline std::array<double, 16> point_masses(double petal_mass, double bias) {
+    std::array<double, 16> m{};
+    const double total_weight = 16.0 + 4.0 * bias;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const bool inner = i >= 1 && i <= 2 && j >= 1 && j <= 2;
+            m[static_cast<std::size_t>(i * 4 + j)] =
+                std::max(1e-6, petal_mass * (inner ? 1.0 + bias : 1.0) / total_weight);
         }
     }
+    return m;
+}
+
+// Which points the receptacle holds (those that do not grow: the base row, or the corner
+// P00 of a cordate petal) and which the hinge holds (the next ones out).
+struct PetalSupport {
+    std::array<bool, 16> pinned{};
+    std::array<bool, 16> hinge{};
+};
+
+inline PetalSupport petal_support(PetalShape shape) {
+    const std::array<double, 16> w = growth_weights(shape);
+    double next = 1.0;
+    for (double x : w) {
+        if (x > 0.0) {
+            next = std::min(next, x);
+        }
+    }
+    PetalSupport s;
+    for (std::size_t k = 0; k < 16; ++k) {
+        s.pinned[k] = w[k] == 0.0;
+        s.hinge[k] = w[k] == next;
+    }
+    return s;
+}
+
+// The user's intervention: a point pulled towards `target` by a spring of `stiffness`.
+struct Push {
+    int petal = 0;
+    int point = 0;
+    Vec3 target = Vec3::Zero();
+    double stiffness = 3000.0;  // dyn/cm
+};
+
+inline NetParams net_params(const PhysicsParams& p, double stiffness_scale) {
+    NetParams n;
+    n.structural = p.structural;
+    n.shear = p.shear;
+    n.flexion = p.flexion;
+    for (SpringTypeParams* s : {&n.structural, &n.shear, &n.flexion}) {
+        s->stiffness *= stiffness_scale;
+    }
+    n.gravity = p.gravity;
+    n.viscous_damping = p.damping;
+    return n;
+}
+
+// The ground plane: no point below it; a point that reaches it stops falling and loses
+// `friction` of its sliding speed.
+inline void rest_on_ground(PetalNet& net, double ground, double friction) {
+    for (std::size_t k = 0; k < 16; ++k) {
+        if (net.x[k].z() <= ground) {
+            net.x[k].z() = ground;
+            net.v[k].z() = std::max(0.0, net.v[k].z());
+            net.v[k].x() *= 1.0 - friction;
+            net.v[k].y() *= 1.0 - friction;
+        }
+    }
+}
+
+// Advances one petal's state by `steps` steps of h from time t0. `frozen` holds time (and
+// so growth) at t0: the net only answers the forces on it, as while the user drags a point
+// of a paused flower.
+inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
+                          PetalState& state, double t0, double h, int steps, const Push* push,
+                          bool frozen = false) {
+    const PhysicsParams& phys = params.physics;
+    const int order = static_cast<int>(petal);
+    const PetalSupport support = petal_support(params.petal.shape);
+    PetalNet net;
+    net.x = state.patch.p;
+    net.v = state.velocity;
+    net.springs = PetalNet::springs_of(net_params(phys, 1.0));
+    const std::size_t pushed = push != nullptr && push->petal == order
+                                   ? static_cast<std::size_t>(push->point)
+                                   : std::size_t{16};
+    std::optional<std::array<Vec3, 16>> fallen_rest;  // a fallen petal keeps its last shape
+    for (int n = 0; n < steps; ++n) {
+        const double t = frozen ? t0 : t0 + (n + 1) * h;
+        const LifeStage stage = life_stage(phys, order, t);
+        NetParams np = net_params(phys, stage.stiffness);
+        for (Spring& s : net.springs) {
+            const SpringTypeParams& type = s.type == SpringType::Structural ? np.structural
+                                           : s.type == SpringType::Shear    ? np.shear
+                                                                            : np.flexion;
+            s.stiffness = type.stiffness;
+            s.damping = type.damping;
+        }
+        net.mass = point_masses(growth.petal[4].at(t).value, phys.mass_bias);
+        for (std::size_t k = 0; k < 16; ++k) {
+            net.external[k].setZero();
+            net.goal_stiffness[k] = 0.0;
+            net.goal[k] = net.x[k];
+            net.pinned[k] = false;
+        }
+        if (stage.detached) {
+            if (!fallen_rest) {
+                fallen_rest = petal_targets(params, growth, petal, fall_time(phys, order)).position;
+            }
+            net.set_rest_lengths(*fallen_rest);
+            np.viscous_damping = phys.fall.drag;
+            state.growth_force.fill(zero_points());
+        } else {
+            const PetalTargets target = petal_targets(params, growth, petal, t);
+            net.set_rest_lengths(target.position);
+            state.growth_force.fill(zero_points());
+            for (std::size_t c = 0; c < 4; ++c) {
+                if (!phys.growth_forces[c] || frozen) {
+                    continue;
+                }
+                for (std::size_t k = 0; k < 16; ++k) {
+                    state.growth_force[c][k] = net.mass[k] * target.acceleration[c][k];
+                    net.external[k] += state.growth_force[c][k];
+                }
+            }
+            for (std::size_t k = 0; k < 16; ++k) {
+                if (support.pinned[k]) {  // the base rides on the growing receptacle
+                    net.pinned[k] = true;
+                    net.x[k] = target.position[k];
+                } else if (support.hinge[k] && phys.hinge > 0.0) {
+                    net.goal[k] = target.position[k];
+                    net.goal_stiffness[k] = phys.hinge * stage.stiffness;
+                }
+            }
+            for (std::size_t k = 0; k < 16; ++k) {
+                if (net.pinned[k]) {
+                    net.v[k] = frozen ? Vec3::Zero() : target.velocity[k];
+                }
+            }
+        }
+        if (pushed < 16 && !net.pinned[pushed]) {  // two goal springs make one between them
+            const double k0 = net.goal_stiffness[pushed], k1 = push->stiffness;
+            net.goal[pushed] = (k0 * net.goal[pushed] + k1 * push->target) / (k0 + k1);
+            net.goal_stiffness[pushed] = k0 + k1;
+        }
+        const std::array<Vec3, 16> pinned_v = net.v;
+        if (phys.integrator == Integrator::Implicit) {
+            implicit_euler_step(net, np, h);
+        } else {
+            symplectic_euler_step(net, np, h);
+        }
+        for (std::size_t k = 0; k < 16; ++k) {
+            if (net.pinned[k]) {
+                net.v[k] = pinned_v[k];
+            }
+        }
+        if (phys.stretch_limit > 0.0) {
+            limit_stretch(net, phys.stretch_limit);
+        }
+        if (phys.fall.enabled) {
+            rest_on_ground(net, phys.fall.ground, phys.fall.friction);
+        }
+        state.detached = stage.detached;
+    }
+    state.patch.p = net.x;
+    state.velocity = net.v;
+    state.mass = net.mass;
+    state.strain = net.max_strain();
+    state.push_force = zero_points();
+    if (pushed < 16) {
+        state.push_force[pushed] = push->stiffness * (push->target - net.x[pushed]);
+    }
+}
+
+// The flower at frame 0 of the physics model: the bud, at rest on its targets.
+inline Flower physics_start(const Parameters& params, const FlowerGrowth& growth) {
+    Flower flower = grow_kinematic(params, growth, 0.0, 0);
+    flower.physics = true;
+    flower.gravity = params.physics.gravity;
+    const auto masses = point_masses(growth.petal[4].at(0.0).value, params.physics.mass_bias);
+    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
+        PetalState& petal = flower.petals[p];
+        petal.velocity = petal_targets(params, growth, p, 0.0).velocity;
+        petal.mass = masses;
+    }
+    return flower;
+}
+
+// Frame `frame` at time t1 from the frame before it: `substeps` steps of the net of every
+// petal; the centre (seeds) stays kinematic.
+inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth,
+                            const Flower& previous, double t1, int frame,
+                            const Push* push = nullptr) {
+    Flower flower;
+    flower.frame = frame;
+    flower.time = t1;
+    flower.physics = true;
+    flower.gravity = params.physics.gravity;
+    flower.seeds = seeds_at(params, growth, t1);
+    flower.petals = previous.petals;
+    const int steps = std::max(1, params.physics.substeps);
+    const double h = (t1 - previous.time) / steps;
+    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
+        PetalState& petal = flower.petals[p];
+        for (std::size_t c = 0; c < 5; ++c) {
+            petal.progress[c] = growth.petal[c].progress(t1);
+            petal.value[c] = growth.petal[c].at(t1).value;
+        }
+        advance_petal(params, growth, p, petal, previous.time, h, steps, push);
+    }
+    return flower;
+}
+
+// The same frame after one frame's worth of steps with time held: the net settling under
+// the user's push (and coming back once it is released).
+inline Flower physics_relax(const Parameters& params, const FlowerGrowth& growth,
+                            const Flower& current, double frame_interval, const Push* push) {
+    Flower flower = current;
+    const int steps = std::max(1, params.physics.substeps);
+    const double h = frame_interval / steps;
+    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
+        advance_petal(params, growth, p, flower.petals[p], current.time, h, steps, push, true);
+    }
+    return flower;
 }
 
 }  // namespace anthesis

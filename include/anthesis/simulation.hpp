@@ -1,13 +1,16 @@
 // The animation: frame count and interval (the thesis's "Animation frames"), and the state
 // of every frame computed so far, so the timeline scrubs both ways without recomputing.
 // Changing a growth rate or final value at frame k re-computes from frame k, with each
-// changed growth function continuing from where it was (THESIS.md ch. 5).
+// changed growth function continuing from where it was (THESIS.md ch. 5). With physics on
+// (the default), each frame is integrated from the one before it; a change to the physics
+// parameters at frame k also re-computes from frame k.
 #pragma once
 
-#include "anthesis/kinematic_growth.hpp"
+#include "anthesis/petal_physics.hpp"
 
 #include <algorithm>
 #include <deque>
+#include <optional>
 
 namespace anthesis {
 
@@ -29,9 +32,35 @@ class Simulation {
         k = std::clamp(k, 0, frame_count() - 1);
         while (computed_frames() <= k) {
             const int next = computed_frames();
-            frames_.push_back(grow_kinematic(params_, growth_, time_of(next), next));
+            if (!params_.physics.enabled) {
+                frames_.push_back(grow_kinematic(params_, growth_, time_of(next), next));
+            } else if (next == 0) {
+                frames_.push_back(physics_start(params_, growth_));
+            } else {
+                frames_.push_back(physics_frame(params_, growth_, frames_.back(), time_of(next),
+                                                next, push_ ? &*push_ : nullptr));
+            }
         }
         return frames_[static_cast<std::size_t>(k)];
+    }
+
+    // The user's push on one control point (THESIS.md ch. 6, human intervention): frames
+    // computed from now on feel it, until it is cleared.
+    void set_push(const std::optional<Push>& push) { push_ = push; }
+    const std::optional<Push>& push() const { return push_; }
+
+    // Lets frame k's nets settle for one frame's worth of steps with time held (the flower
+    // paused while a point is dragged); frames after k are dropped, to be grown again from
+    // the new state. Does nothing in the kinematic model.
+    void relax(int k) {
+        if (!params_.physics.enabled) {
+            return;
+        }
+        const Flower& current = frame(k);
+        k = current.frame;
+        frames_[static_cast<std::size_t>(k)] = physics_relax(
+            params_, growth_, current, params_.animation.interval, push_ ? &*push_ : nullptr);
+        frames_.resize(static_cast<std::size_t>(k) + 1);
     }
 
     // New parameters, effective from frame k. Growth rates and final values change from
@@ -45,7 +74,8 @@ class Simulation {
             growth_ = FlowerGrowth(next);
             frames_.clear();
             first_changed = 0;
-        } else if (growth_.change(time_of(from_frame), params_, next)) {
+        } else if (growth_.change(time_of(from_frame), params_, next) ||
+                   params_.physics != next.physics) {
             frames_.resize(std::min(frames_.size(), static_cast<std::size_t>(from_frame)));
             first_changed = from_frame;
         }
@@ -60,7 +90,7 @@ class Simulation {
     static bool structure_differs(const Parameters& a, const Parameters& b) {
         if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
             a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
-            a.centre.seeds != b.centre.seeds) {
+            a.centre.seeds != b.centre.seeds || a.physics.enabled != b.physics.enabled) {
             return true;
         }
         for (std::size_t k = 0; k < 16; ++k) {
@@ -86,6 +116,7 @@ class Simulation {
     // A deque: appending frames never moves those already computed, so a reference that
     // frame() returned stays valid until an update() drops that frame.
     std::deque<Flower> frames_;
+    std::optional<Push> push_;
 };
 
 }  // namespace anthesis

@@ -124,26 +124,54 @@ std::string state_text(const Flower& flower) {
         seeds.push_back({{"position", {seed.position.x(), seed.position.y(), seed.position.z()}},
                          {"radius", seed.radius}});
     }
+    auto points = [](const std::array<Vec3, 16>& ps) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const Vec3& q : ps) {
+            out.push_back({q.x(), q.y(), q.z()});
+        }
+        return out;
+    };
     nlohmann::json petals = nlohmann::json::array();
     for (const PetalState& petal : flower.petals) {
-        nlohmann::json cps = nlohmann::json::array();
-        for (const Vec3& q : petal.patch.p) {
-            cps.push_back({q.x(), q.y(), q.z()});
-        }
+        const nlohmann::json cps = points(petal.patch.p);
         nlohmann::json progress = nlohmann::json::object();
         nlohmann::json value = nlohmann::json::object();
         for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
             progress[std::string(kPetalChannelNames[c])] = petal.progress[c];
             value[std::string(kPetalChannelNames[c])] = petal.value[c];
         }
-        petals.push_back({{"index", petal.index},
-                          {"base_angle_deg", petal.base_angle_deg},
-                          {"control_points", cps},
-                          {"progress", progress},
-                          {"value", value}});
+        nlohmann::json entry{{"index", petal.index},
+                             {"base_angle_deg", petal.base_angle_deg},
+                             {"control_points", cps},
+                             {"progress", progress},
+                             {"value", value}};
+        if (flower.physics) {
+            nlohmann::json forces = nlohmann::json::object();
+            for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
+                forces[std::string(kGrowthForceNames[c])] = points(petal.growth_force[c]);
+            }
+            std::array<Vec3, 16> weight = zero_points();
+            for (std::size_t k = 0; k < 16; ++k) {
+                weight[k] = petal.mass[k] * flower.gravity;
+            }
+            forces["gravity"] = points(weight);
+            forces["push"] = points(petal.push_force);
+            entry["velocities"] = points(petal.velocity);
+            entry["masses"] = petal.mass;
+            entry["forces"] = forces;
+            entry["strain"] = petal.strain;
+            entry["detached"] = petal.detached;
+        }
+        petals.push_back(entry);
     }
-    const nlohmann::json doc{
-        {"frame", flower.frame}, {"time", flower.time}, {"seeds", seeds}, {"petals", petals}};
+    nlohmann::json doc{{"frame", flower.frame},
+                       {"time", flower.time},
+                       {"model", flower.physics ? "physics" : "kinematic"},
+                       {"seeds", seeds},
+                       {"petals", petals}};
+    if (flower.physics) {
+        doc["max_strain"] = flower.max_strain();
+    }
     return doc.dump(1) + "\n";
 }
 

@@ -224,6 +224,147 @@ constexpr std::array<ChannelLimits, 3> kCentreLimits{{
     {0.0, 5.0, true},    // seed radius, cm
 }};
 
+void read_spring_type(Fields& parent, const std::string& name, const std::string& source,
+                      SpringTypeParams& out) {
+    const json* v = parent.optional(name);
+    if (v == nullptr) {
+        return;
+    }
+    Fields f(*v, parent.key(name), source);
+    if (const json* e = f.optional("enabled")) {
+        out.enabled = read_bool(*e, f.key("enabled"), source);
+    }
+    if (const json* e = f.optional("stiffness")) {
+        out.stiffness = read_in(*e, f.key("stiffness"), source, 0.0, 1e7);
+    }
+    if (const json* e = f.optional("damping")) {
+        out.damping = read_in(*e, f.key("damping"), source, 0.0, 1e5);
+    }
+    f.finish();
+}
+
+// Reads `key` into `out` if present, within [lo, hi].
+void read_number_field(Fields& f, const std::string& key, const std::string& source, double lo,
+                       double hi, double& out) {
+    if (const json* v = f.optional(key)) {
+        out = read_in(*v, f.key(key), source, lo, hi);
+    }
+}
+
+void read_bool_field(Fields& f, const std::string& key, const std::string& source, bool& out) {
+    if (const json* v = f.optional(key)) {
+        out = read_bool(*v, f.key(key), source);
+    }
+}
+
+void read_physics(const json& physics_json, const std::string& source, PhysicsParams& out) {
+    Fields f(physics_json, "physics", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    if (const json* v = f.optional("integrator")) {
+        bool found = false;
+        for (const auto& [integrator, name] : kIntegratorNames) {
+            if (v->is_string() && v->get<std::string>() == name) {
+                out.integrator = integrator;
+                found = true;
+            }
+        }
+        if (!found) {
+            fail(source, f.key("integrator"), "\"implicit\" or \"symplectic\"", *v);
+        }
+    }
+    if (const json* v = f.optional("substeps")) {
+        out.substeps = read_int(*v, f.key("substeps"), source, 1, 1000);
+    }
+    if (const json* v = f.optional("gravity")) {
+        out.gravity = read_vec3(*v, f.key("gravity"), source);
+        if (out.gravity.norm() > 1e5) {
+            fail(source, f.key("gravity"), "a vector of length at most 1e5 cm/s^2", *v);
+        }
+    }
+    read_number_field(f, "damping", source, 0.0, 1000.0, out.damping);
+    read_number_field(f, "stretch_limit", source, 0.0, 10.0, out.stretch_limit);
+    read_number_field(f, "hinge", source, 0.0, 1e7, out.hinge);
+    read_number_field(f, "mass_bias", source, 0.0, 10.0, out.mass_bias);
+    if (const json* v = f.optional("springs")) {
+        Fields springs(*v, f.key("springs"), source);
+        read_spring_type(springs, "structural", source, out.structural);
+        read_spring_type(springs, "shear", source, out.shear);
+        read_spring_type(springs, "flexion", source, out.flexion);
+        springs.finish();
+    }
+    if (const json* v = f.optional("growth_forces")) {
+        Fields forces(*v, f.key("growth_forces"), source);
+        for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
+            read_bool_field(forces, std::string(kGrowthForceNames[c]), source,
+                            out.growth_forces[c]);
+        }
+        forces.finish();
+    }
+    if (const json* v = f.optional("wilt")) {
+        Fields w(*v, f.key("wilt"), source);
+        read_bool_field(w, "enabled", source, out.wilt.enabled);
+        read_number_field(w, "age", source, 0.0, 1e6, out.wilt.age);
+        read_number_field(w, "rate", source, 0.0, 100.0, out.wilt.rate);
+        read_number_field(w, "stiffness", source, 0.0, 1.0, out.wilt.stiffness);
+        read_number_field(w, "curvature", source, 0.0, 1.0, out.wilt.curvature);
+        w.finish();
+    }
+    if (const json* v = f.optional("fall")) {
+        Fields fall(*v, f.key("fall"), source);
+        read_bool_field(fall, "enabled", source, out.fall.enabled);
+        read_number_field(fall, "age", source, 0.0, 1e6, out.fall.age);
+        read_number_field(fall, "stagger", source, 0.0, 1e4, out.fall.stagger);
+        read_number_field(fall, "drag", source, 0.0, 1000.0, out.fall.drag);
+        read_number_field(fall, "ground", source, -1000.0, 1000.0, out.fall.ground);
+        read_number_field(fall, "friction", source, 0.0, 1.0, out.fall.friction);
+        fall.finish();
+    }
+    f.finish();
+}
+
+json spring_type_json(const SpringTypeParams& s) {
+    return {{"enabled", s.enabled}, {"stiffness", s.stiffness}, {"damping", s.damping}};
+}
+
+json physics_json(const PhysicsParams& p) {
+    json forces = json::object();
+    for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
+        forces[std::string(kGrowthForceNames[c])] = p.growth_forces[c];
+    }
+    std::string integrator;
+    for (const auto& [i, name] : kIntegratorNames) {
+        if (i == p.integrator) {
+            integrator = name;
+        }
+    }
+    return {{"enabled", p.enabled},
+            {"integrator", integrator},
+            {"substeps", p.substeps},
+            {"gravity", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
+            {"damping", p.damping},
+            {"stretch_limit", p.stretch_limit},
+            {"hinge", p.hinge},
+            {"mass_bias", p.mass_bias},
+            {"springs",
+             {{"structural", spring_type_json(p.structural)},
+              {"shear", spring_type_json(p.shear)},
+              {"flexion", spring_type_json(p.flexion)}}},
+            {"growth_forces", forces},
+            {"wilt",
+             {{"enabled", p.wilt.enabled},
+              {"age", p.wilt.age},
+              {"rate", p.wilt.rate},
+              {"stiffness", p.wilt.stiffness},
+              {"curvature", p.wilt.curvature}}},
+            {"fall",
+             {{"enabled", p.fall.enabled},
+              {"age", p.fall.age},
+              {"stagger", p.fall.stagger},
+              {"drag", p.fall.drag},
+              {"ground", p.fall.ground},
+              {"friction", p.fall.friction}}}};
+}
+
 json channel_json(const ChannelParams& c) {
     return {{"initial", c.initial}, {"final", c.final_value}, {"rate", c.rate}};
 }
@@ -334,6 +475,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         }
         render.finish();
     }
+    if (const json* v = top.optional("physics")) {
+        read_physics(*v, source, params.physics);
+    }
     top.finish();
     return params;
 }
@@ -367,7 +511,8 @@ json parameters_to_json(const Parameters& params) {
                 {"render",
                  {{"tessellation", params.render.tessellation},
                   {"control_net", params.render.control_net},
-                  {"control_points", params.render.control_points}}}};
+                  {"control_points", params.render.control_points}}},
+                {"physics", physics_json(params.physics)}};
 }
 
 void save_preset(const std::string& path, const Parameters& params) {
