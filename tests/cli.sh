@@ -107,5 +107,36 @@ check "Ctrl+C cancels with status 130" test $rc -eq 130
 check "a cancelled GIF leaves no file" bash -c "! ls '$tmp'/cancel.gif* >/dev/null 2>&1"
 check "the cancel is reported" grep -q "cancelled at frame" "$tmp/cancel.err"
 
+# Physics: the state carries velocities, masses and forces; the kinematic model stays.
+"$bin/anthesis-render" --frame 60 --state "$tmp/phys.json"
+check "physics state written" test -s "$tmp/phys.json"
+check "state says physics" grep -q '"model": "physics"' "$tmp/phys.json"
+for key in velocities masses forces strain detached max_strain; do
+    check "state has $key" grep -q "\"$key\"" "$tmp/phys.json"
+done
+check "forces per channel and gravity" python3 -c "
+import json, sys
+p = json.load(open('$tmp/phys.json'))['petals'][0]
+f = p['forces']
+assert set(f) == {'length', 'width', 'curvature', 'opening', 'gravity', 'push'}, f.keys()
+assert all(len(v) == 16 for v in f.values())
+m = p['masses'][5]
+assert abs(f['gravity'][5][2] + 981.0 * m) < 1e-9 * 981 * m, (f['gravity'][5], m)
+assert len(p['velocities']) == 16
+"
+"$bin/anthesis-render" --frame 60 --state "$tmp/kin.json" --set physics.enabled=false
+check "kinematic state on request" grep -q '"model": "kinematic"' "$tmp/kin.json"
+check "kinematic state has no velocities" bash -c "! grep -q velocities '$tmp/kin.json'"
+err=$("$bin/anthesis-render" --frame 1 --state "$tmp/x.json" --set physics.integrator=rk4 2>&1)
+check "bad integrator exits 2" test $? -eq 2
+check "bad integrator named" grep -q "'physics.integrator': expected \"implicit\" or \"symplectic\"" <<<"$err"
+err=$("$bin/anthesis-render" --frames 0:30 --state "$tmp/div_%02d.json" \
+    --set physics.integrator=symplectic --set physics.springs.structural.stiffness=1000000 \
+    --set physics.substeps=1 --set physics.stretch_limit=0 2>&1)
+check "divergence exits 1" test $? -eq 1
+check "divergence explained" grep -q "the simulation diverged at frame 2" <<<"$err"
+check "frames before it written" test -s "$tmp/div_01.json"
+check "no frame after it" test ! -e "$tmp/div_02.json"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -47,6 +47,33 @@ TEST_CASE("preset: the built-in default loads and round-trips") {
         CHECK(q.petal.control_points.p[k] == p.petal.control_points.p[k]);
     }
     CHECK(q.render.tessellation == p.render.tessellation);
+    CHECK(q.physics == p.physics);
+    CHECK(p.physics.enabled);  // the default flower grows with physics
+}
+
+TEST_CASE("preset: every physics parameter round-trips and is reachable by --set") {
+    anthesis::Parameters p = anthesis::io::load_preset(
+        "", {"physics.integrator=symplectic", "physics.substeps=9", "physics.gravity=[1,2,-3]",
+             "physics.springs.flexion.enabled=false", "physics.springs.shear.damping=7",
+             "physics.growth_forces.opening=false", "physics.wilt.enabled=true",
+             "physics.wilt.age=3.5", "physics.fall.ground=-2", "physics.hinge=12",
+             "physics.mass_bias=0", "physics.stretch_limit=0.25", "physics.damping=0.1"});
+    CHECK(p.physics.integrator == anthesis::Integrator::Symplectic);
+    CHECK(p.physics.substeps == 9);
+    CHECK(p.physics.gravity == anthesis::Vec3(1, 2, -3));
+    CHECK_FALSE(p.physics.flexion.enabled);
+    CHECK(p.physics.shear.damping == 7);
+    CHECK_FALSE(p.physics.growth_forces[3]);
+    CHECK(p.physics.wilt.enabled);
+    CHECK(p.physics.wilt.age == 3.5);
+    CHECK(p.physics.fall.ground == -2);
+    CHECK(p.physics.hinge == 12);
+    CHECK(p.physics.mass_bias == 0);
+    CHECK(p.physics.stretch_limit == 0.25);
+    CHECK(p.physics.damping == 0.1);
+    const anthesis::Parameters q =
+        anthesis::io::parameters_from_json(anthesis::io::parameters_to_json(p), "round trip");
+    CHECK(q.physics == p.physics);
 }
 
 TEST_CASE("preset: bad input names the file, the key and what was expected") {
@@ -303,6 +330,34 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'render.control_net': expected true or false"},
         {"description a number", [](json& d) { d["description"] = 5; },
          "'description': expected a string"},
+        {"physics not an object", [](json& d) { d["physics"] = true; },
+         "'physics': expected an object"},
+        {"unknown integrator", [](json& d) { d["physics"]["integrator"] = "rk4"; },
+         "'physics.integrator': expected \"implicit\" or \"symplectic\", got \"rk4\""},
+        {"zero substeps", [](json& d) { d["physics"]["substeps"] = 0; },
+         "'physics.substeps': expected an integer in 1..1000, got 0"},
+        {"2D gravity",
+         [](json& d) {
+             d["physics"]["gravity"] = {0, -9.8};
+         },
+         "'physics.gravity': expected [x, y, z]"},
+        {"absurd gravity",
+         [](json& d) {
+             d["physics"]["gravity"] = {0, 0, -1e9};
+         },
+         "'physics.gravity': expected a vector of length at most 1e5"},
+        {"negative stiffness", [](json& d) { d["physics"]["springs"]["shear"]["stiffness"] = -1; },
+         "'physics.springs.shear.stiffness': expected a number in [0, 1e+07]"},
+        {"unknown spring type", [](json& d) { d["physics"]["springs"]["bend"] = json::object(); },
+         "'physics.springs.bend': unknown key"},
+        {"growth force not a bool", [](json& d) { d["physics"]["growth_forces"]["length"] = 1; },
+         "'physics.growth_forces.length': expected true or false"},
+        {"stretch limit too large", [](json& d) { d["physics"]["stretch_limit"] = 11; },
+         "'physics.stretch_limit': expected a number in [0, 10]"},
+        {"wilt stiffness above 1", [](json& d) { d["physics"]["wilt"]["stiffness"] = 1.5; },
+         "'physics.wilt.stiffness': expected a number in [0, 1]"},
+        {"fall friction negative", [](json& d) { d["physics"]["fall"]["friction"] = -0.1; },
+         "'physics.fall.friction': expected a number in [0, 1]"},
     };
     for (const Case& c : cases) {
         json doc = default_doc();

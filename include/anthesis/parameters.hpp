@@ -112,7 +112,7 @@ struct WiltParams {
     bool enabled = false;
     double age = 14.0;       // s, when wilting starts
     double rate = 0.6;       // per s
-    double stiffness = 0.1;  // what is left of the springs' stiffness, 0..1
+    double stiffness = 0.3;  // what is left of the springs' stiffness, 0..1
     double curvature = 0.3;  // what is left of the cup's depth, 0..1
     bool operator==(const WiltParams&) const = default;
 };

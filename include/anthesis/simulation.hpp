@@ -9,8 +9,10 @@
 #include "anthesis/petal_physics.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <deque>
 #include <optional>
+#include <string>
 
 namespace anthesis {
 
@@ -28,21 +30,37 @@ class Simulation {
 
     // The flower at frame k (clamped to the animation), computing and keeping any frames
     // up to it that are not yet known. The reference stays valid while frames are added.
+    // If the physics diverges (an explicit integrator at too coarse a step), computing
+    // stops there: error() says why and frame() returns the last good frame.
     const Flower& frame(int k) {
         k = std::clamp(k, 0, frame_count() - 1);
-        while (computed_frames() <= k) {
+        while (computed_frames() <= k && error_.empty()) {
             const int next = computed_frames();
             if (!params_.physics.enabled) {
                 frames_.push_back(grow_kinematic(params_, growth_, time_of(next), next));
             } else if (next == 0) {
                 frames_.push_back(physics_start(params_, growth_));
             } else {
-                frames_.push_back(physics_frame(params_, growth_, frames_.back(), time_of(next),
-                                                next, push_ ? &*push_ : nullptr));
+                Flower f = physics_frame(params_, growth_, frames_.back(), time_of(next), next,
+                                         push_ ? &*push_ : nullptr);
+                if (!bounded(f)) {
+                    char message[256];
+                    std::snprintf(message, sizeof message,
+                                  "the simulation diverged at frame %d (t = %g s): control "
+                                  "points left every bound; use the implicit integrator, more "
+                                  "substeps or softer springs",
+                                  next, time_of(next));
+                    error_ = message;
+                    break;
+                }
+                frames_.push_back(std::move(f));
             }
         }
-        return frames_[static_cast<std::size_t>(k)];
+        return frames_[static_cast<std::size_t>(std::min(k, computed_frames() - 1))];
     }
+
+    // Why frames stopped being computed; empty while all is well.
+    const std::string& error() const { return error_; }
 
     // The user's push on one control point (THESIS.md ch. 6, human intervention): frames
     // computed from now on feel it, until it is cleared.
@@ -80,6 +98,9 @@ class Simulation {
             first_changed = from_frame;
         }
         params_ = next;
+        if (first_changed < frame_count()) {
+            error_.clear();
+        }
         if (computed_frames() > frame_count()) {
             frames_.resize(static_cast<std::size_t>(frame_count()));
         }
@@ -87,6 +108,18 @@ class Simulation {
     }
 
   private:
+    // Every control point finite and within 100 m of the flower.
+    static bool bounded(const Flower& f) {
+        for (const PetalState& p : f.petals) {
+            for (const Vec3& q : p.patch.p) {
+                if (!q.allFinite() || q.norm() > 1e4) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
     static bool structure_differs(const Parameters& a, const Parameters& b) {
         if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
             a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
@@ -117,6 +150,7 @@ class Simulation {
     // frame() returned stays valid until an update() drops that frame.
     std::deque<Flower> frames_;
     std::optional<Push> push_;
+    std::string error_;
 };
 
 }  // namespace anthesis

@@ -174,6 +174,11 @@ int main(int argc, char** argv) {
                 return 130;
             }
             const anthesis::Flower& flower = sim.frame(frame);
+            if (flower.frame != frame) {  // the physics diverged before it
+                std::fprintf(stderr, "%santhesis-render: %s; frames before %d were written\n",
+                             progress ? "\n" : "", sim.error().c_str(), frame);
+                return 1;
+            }
             const anthesis::FlowerMesh mesh =
                 anthesis::tessellate(flower, params.render.tessellation);
             if (context) {
