@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -94,6 +95,10 @@ int main(int argc, char** argv) {
     app.add_option("--gif", gif_path, "write the frames as one animated GIF (FILE)");
     app.add_option("--pov", pov_path,
                    "write a POV-Ray 3.7 scene per frame (PATTERN), framed for --size");
+    std::string view_text;
+    app.add_option("--view", view_text,
+                   "camera direction YAW,PITCH in degrees (default 55,32; 0,0 looks along -x "
+                   "from the side, 0,90 from above)");
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
     app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")
         ->excludes(frames_opt);
@@ -115,6 +120,15 @@ int main(int argc, char** argv) {
     if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty() &&
         pov_path.empty()) {
         return fail("nothing to write: give --png, --gif, --pov, --obj or --state (see --help)");
+    }
+    float yaw = 0.0f, pitch = 0.0f;
+    if (!view_text.empty()) {
+        char rest = 0;
+        if (std::sscanf(view_text.c_str(), "%f,%f%c", &yaw, &pitch, &rest) != 2 ||
+            !std::isfinite(yaw) || !(pitch >= -89.0f && pitch <= 89.0f)) {
+            return fail("--view '" + view_text +
+                        "': expected YAW,PITCH in degrees, pitch in -89..89 (e.g. 0,10)");
+        }
     }
     const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
     if (!loaded) {
@@ -153,7 +167,11 @@ int main(int argc, char** argv) {
     }
 
     anthesis::Simulation sim(params);
-    const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    if (!view_text.empty()) {
+        camera.yaw_deg = yaw;
+        camera.pitch_deg = pitch;
+    }
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
