@@ -137,7 +137,7 @@ target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2 G
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # ---- benchmarks --------------------------------------------------------------------------
-add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp)
+add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp bench/physics.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(anthesis-bench PRIVATE anthesis::sim benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)

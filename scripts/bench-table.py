@@ -21,3 +21,21 @@ for steps in (16, 64, 256):
         v = medians.get(f"tessellate/{m}/{steps}")
         if v is not None and base:
             print(f"| `tessellate/{m}/{steps}` | {v:.2f} | {v / base:.2f} |")
+
+# Physics (issue "Physics"): per-step and per-frame times, each against its baseline.
+times = {}
+for b in data["benchmarks"]:
+    if b.get("aggregate_name", "median") == "median":
+        times[b["run_name"]] = b["real_time"] * {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
+if "physics/step/implicit" in times:
+    print()
+    print("| benchmark | µs (median) | × baseline | baseline |")
+    print("|---|---:|---:|---|")
+    base = times["physics/step/symplectic"]
+    for name in ("physics/step/symplectic", "physics/step/implicit"):
+        print(f"| `{name}` | {times[name]:.2f} | {times[name] / base:.2f} | symplectic step |")
+    for n in (5, 21, 89):
+        k, p = times.get(f"kinematic/frame/{n}"), times.get(f"physics/frame/{n}")
+        if k and p:
+            print(f"| `kinematic/frame/{n}` | {k:.2f} | 1.00 | kinematic frame |")
+            print(f"| `physics/frame/{n}` | {p:.2f} | {p / k:.1f} | kinematic frame |")

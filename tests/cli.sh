@@ -138,5 +138,15 @@ check "divergence explained" grep -q "the simulation diverged at frame 2" <<<"$e
 check "frames before it written" test -s "$tmp/div_01.json"
 check "no frame after it" test ! -e "$tmp/div_02.json"
 
+# --view turns the camera; a bad one is refused before anything is written.
+"$bin/anthesis-render" --frame 100 --png "$tmp/front.png" --size 160x120
+"$bin/anthesis-render" --frame 100 --png "$tmp/side.png" --size 160x120 --view 0,0
+check "--view renders" test -s "$tmp/side.png"
+check "--view changes the picture" bash -c "! cmp -s '$tmp/front.png' '$tmp/side.png'"
+err=$("$bin/anthesis-render" --frame 1 --png "$tmp/v.png" --view 10,95 2>&1)
+check "bad --view exits 2" test $? -eq 2
+check "bad --view named" grep -q "^anthesis-render: --view '10,95': expected YAW,PITCH" <<<"$err"
+check "bad --view writes nothing" test ! -e "$tmp/v.png"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0
