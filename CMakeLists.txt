@@ -145,3 +145,5 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRE
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_drag PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -20,7 +20,7 @@ packages=(
     # tests and benchmarks
     catch2 libbenchmark-dev
     # running and looking at the app without a monitor
-    xvfb xauth x11-apps imagemagick libgl1-mesa-dri
+    xvfb xauth x11-apps imagemagick libgl1-mesa-dri xdotool
     # an independent renderer of the POV-Ray export, in tests and behind the app's Render button
     povray
 )

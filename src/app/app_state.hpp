@@ -2,13 +2,16 @@
 #pragma once
 
 #include "anthesis/anthesis.hpp"
+#include "app/drag.hpp"
 #include "app/povray_render.hpp"
 #include "app/settings.hpp"
 #include "io/gif_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace anthesis::app {
@@ -73,6 +76,17 @@ struct AppState {
         message_is_error = error;
     }
 
+    // Dragging a control point: the one held, the one under the cursor (petal × 16 + point,
+    // or −1), and how many more app frames a paused flower settles after the release.
+    std::optional<Drag> drag;
+    int hover_point = -1;
+    int settle_frames = 0;
+
+    // The force arrows of the frame shown: the largest force of each kind (dyn) and the
+    // arrow length per dyn (cm), as the renderer fitted them.
+    std::array<double, render::kForceKinds> force_max{};
+    std::array<double, render::kForceKinds> force_cm_per_dyn{};
+
     // Read-outs.
     double frame_ms = 0.0;       // whole frame, averaged
     double tessellate_ms = 0.0;  // the last re-tessellation on the CPU
@@ -84,6 +98,8 @@ struct AppState {
 
     // Replaces everything with a loaded preset.
     void load(const Parameters& p, const std::string& path) {
+        drag.reset();
+        settle_frames = 0;
         params = p;
         defaults = p;
         sim = std::make_unique<Simulation>(p);

@@ -11,7 +11,6 @@
 #include "render/view_setup.hpp"
 
 #include <stb/stb_image.h>
-#include "render/view_setup.hpp"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -35,7 +34,8 @@ std::string g_glfw_error;
 double g_scroll = 0.0;
 
 struct KeyEvents {
-    bool frame = false, toggle_net = false, toggle_points = false, quit = false;
+    bool frame = false, toggle_net = false, toggle_points = false, toggle_forces = false;
+    bool quit = false;
     bool play = false, home = false, end = false;
     bool save = false, open = false, screenshot = false;
     int step = 0;  // frames to step: ←/→
@@ -181,6 +181,8 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         g_keys.toggle_net = true;
     } else if (key == GLFW_KEY_C) {
         g_keys.toggle_points = true;
+    } else if (key == GLFW_KEY_G) {
+        g_keys.toggle_forces = true;
     } else if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {
         g_keys.quit = true;
     } else if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL) != 0) {
@@ -196,6 +198,72 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
     } else if (key == GLFW_KEY_END) {
         g_keys.end = true;
     }
+}
+
+// The mouse on the view: with the control points shown, a left press on a marker (not a
+// point the receptacle holds) grabs that point and pulls it towards the cursor in the plane
+// through it facing the camera; a paused flower settles under the pull every app frame, a
+// playing one grows under it. Anywhere else the left button orbits, as before. Returns
+// whether a point is held.
+bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view, float x, float y,
+                 bool left, bool pressed, bool over_panel) {
+    using anthesis::app::Drag;
+    anthesis::Simulation& sim = *state.sim;
+    state.hover_point = -1;
+    if (state.drag) {
+        Drag& drag = *state.drag;
+        if (!left) {  // released: the point springs back (a paused flower settles)
+            sim.set_push(std::nullopt);
+            state.drag.reset();
+            state.settle_frames = state.playing ? 0 : 45;
+            return false;
+        }
+        drag.target = view.on_plane(x, y, drag.origin) + drag.grab_offset;
+        sim.set_push(anthesis::Push{drag.petal, drag.point,
+                                    anthesis::Vec3(drag.target.x, drag.target.y, drag.target.z)});
+        if (!state.playing) {
+            sim.relax(state.frame);
+            state.geometry_dirty = true;
+        }
+        return true;
+    }
+    if (over_panel || !state.params.render.control_points || (left && !pressed)) {
+        return false;
+    }
+    const anthesis::Flower& flower = sim.frame(state.frame);
+    const auto pick = anthesis::app::pick_point(flower, state.params.petal.shape, view, x, y);
+    if (!pick) {
+        return false;
+    }
+    if (!flower.physics) {
+        ImGui::BeginTooltip();
+        ImGui::TextUnformatted("Dragging a point needs the physics model (Physics > Model)");
+        ImGui::EndTooltip();
+        return false;
+    }
+    state.hover_point = pick->petal * 16 + pick->point;
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+    if (!pressed) {
+        return false;
+    }
+    Drag drag;
+    drag.petal = pick->petal;
+    drag.point = pick->point;
+    drag.origin = anthesis::app::to_glm(flower.petals[static_cast<std::size_t>(pick->petal)]
+                                            .patch.p[static_cast<std::size_t>(pick->point)]);
+    // The cursor was up to a marker's radius off the point: keep that offset, so the
+    // point does not jump when grabbed.
+    drag.grab_offset = drag.origin - view.on_plane(x, y, drag.origin);
+    drag.target = drag.origin;
+    state.drag = drag;
+    state.settle_frames = 0;
+    sim.set_push(anthesis::Push{drag.petal, drag.point,
+                                anthesis::Vec3(drag.target.x, drag.target.y, drag.target.z)});
+    // Frames already computed ahead did not feel the pull: drop them (and let this one
+    // settle under it), so the frames grown while the point is held do.
+    sim.relax(state.frame);
+    state.geometry_dirty = true;
+    return true;
 }
 
 double ms_since(Clock::time_point start) {
@@ -246,9 +314,8 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_SAMPLES, 4);
-    const std::string title =
-        "Anthesis - " +
-        (model.preset_path.empty() ? std::string("default preset") : model.preset_path);
+    std::string title = "Anthesis - " + (model.preset_path.empty() ? std::string("default preset")
+                                                                   : model.preset_path);
     GLFWwindow* window = glfwCreateWindow(1280, 800, title.c_str(), nullptr, nullptr);
     if (window == nullptr) {
         std::fprintf(stderr, "anthesis: cannot open an OpenGL 3.3 core window (%s)\n",
@@ -285,11 +352,12 @@ int main(int argc, char** argv) {
 
     double last_x = 0, last_y = 0;
     glfwGetCursorPos(window, &last_x, &last_y);
+    bool left_was_down = false;
     auto window_start = Clock::now();
     auto last_frame = Clock::now();
     int frames_in_window = 0;
 
-    while (glfwWindowShouldClose(window) == GLFW_FALSE && !g_keys.quit) {
+    while (glfwWindowShouldClose(window) == GLFW_FALSE) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -303,8 +371,26 @@ int main(int argc, char** argv) {
         last_y = y;
         int fb_width = 0, fb_height = 0;
         glfwGetFramebufferSize(window, &fb_width, &fb_height);
-        if (!io.WantCaptureMouse) {
-            const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        int win_width = 0, win_height = 0;
+        glfwGetWindowSize(window, &win_width, &win_height);
+        const bool left_down = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+        const bool left_pressed = left_down && !left_was_down;
+        left_was_down = left_down;
+        const anthesis::app::View view{state.camera, static_cast<float>(std::max(win_width, 1)),
+                                       static_cast<float>(std::max(win_height, 1))};
+        const bool dragging = drag_points(state, view, static_cast<float>(x), static_cast<float>(y),
+                                          left_down, left_pressed, io.WantCaptureMouse);
+        if (!state.drag && state.settle_frames > 0) {  // released: let it spring back
+            if (state.playing) {
+                state.settle_frames = 0;
+            } else {
+                --state.settle_frames;
+                state.sim->relax(state.frame);
+                state.geometry_dirty = true;
+            }
+        }
+        if (!io.WantCaptureMouse && !dragging) {
+            const bool left = left_down;
             const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
             const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
                                glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
@@ -325,6 +411,9 @@ int main(int argc, char** argv) {
         if (g_keys.toggle_points) {
             state.params.render.control_points = !state.params.render.control_points;
             state.options.control_points = state.params.render.control_points;
+        }
+        if (g_keys.toggle_forces) {
+            state.options.forces = !state.options.forces;
         }
         if (g_keys.frame) {
             state.frame_requested = true;
@@ -347,6 +436,9 @@ int main(int argc, char** argv) {
         }
         if (g_keys.screenshot) {
             state.screenshot_requested = true;
+        }
+        if (g_keys.quit) {  // Ctrl+Q: the flag itself is cleared with the others below
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
         }
         g_keys = KeyEvents{};
         if (!g_dropped.empty()) {
@@ -395,6 +487,36 @@ int main(int argc, char** argv) {
             state.triangle_count = mesh.indices.size() / 3;
             renderer.set_flower(flower, mesh);
             state.geometry_dirty = false;
+        }
+        for (std::size_t k = 0; k < anthesis::render::kForceKinds; ++k) {
+            const auto kind = static_cast<anthesis::render::ForceKind>(k);
+            state.force_max[k] = renderer.largest_force(kind);
+            state.force_cm_per_dyn[k] = renderer.arrow_cm_per_dyn(kind, state.options);
+        }
+        if (state.drag) {  // the held point, red, with a line to where it is pulled
+            state.options.highlight_point = state.drag->petal * 16 + state.drag->point;
+            state.options.highlight_colour = glm::vec3(1.0f, 0.25f, 0.25f);
+            state.options.show_drag_target = true;
+            state.options.drag_target = state.drag->target;
+        } else {  // the point a press would grab, white
+            state.options.highlight_point = state.hover_point;
+            state.options.highlight_colour = glm::vec3(1.0f, 1.0f, 1.0f);
+            state.options.show_drag_target = false;
+        }
+        {  // the title names the preset and carries the stretch read-out
+            std::string next =
+                "Anthesis - " +
+                (state.preset_path.empty() ? std::string("default preset") : state.preset_path);
+            const anthesis::Flower& shown = state.sim->frame(state.frame);
+            if (!state.sim->error().empty()) {
+                next += " - the simulation diverged";
+            } else if (shown.physics) {
+                next += " - " + anthesis::app::strain_text(shown, state.params.physics);
+            }
+            if (next != title) {
+                title = next;
+                glfwSetWindowTitle(window, title.c_str());
+            }
         }
         if (state.camera_reset_requested) {
             state.camera = anthesis::render::default_camera(*state.sim);

@@ -73,6 +73,31 @@ void append_point(std::vector<float>& out, const Vec3& p) {
     out.push_back(static_cast<float>(p.z()));
 }
 
+// One arrow from `at` along `force` (dyn): the shaft, and a head of four short lines round
+// its tip (a cone seen from any side). Each vertex is the mass's position and an offset in
+// dyn, which the overlay shader scales to centimetres, so the arrow scale is a uniform.
+void append_arrow(std::vector<float>& out, const Vec3& at, const Vec3& force) {
+    const double length = force.norm();
+    const Vec3 dir = force / length;
+    Vec3 across = dir.cross(Vec3::UnitZ());
+    if (across.norm() < 0.3) {
+        across = dir.cross(Vec3::UnitX());
+    }
+    across.normalize();
+    const Vec3 across2 = dir.cross(across);
+    auto vertex = [&](const Vec3& offset) {
+        append_point(out, at);
+        append_point(out, offset);
+    };
+    vertex(Vec3::Zero());
+    vertex(force);
+    const Vec3 head = 0.78 * force;
+    for (const Vec3& side : {across, Vec3(-across), across2, Vec3(-across2)}) {
+        vertex(force);
+        vertex(Vec3(head + 0.09 * length * side));
+    }
+}
+
 // A unit UV sphere: positions (which are also the normals) and triangle indices.
 void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
                  std::vector<std::uint32_t>& indices) {
@@ -136,6 +161,25 @@ void Renderer::init() {
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
     }
+    // Force arrows: each vertex a mass position (location 0) and an offset (location 1).
+    glGenVertexArrays(1, &force_vao_);
+    glGenBuffers(1, &force_vbo_);
+    glBindVertexArray(force_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, force_vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    // The drag line: two points, written when drawn.
+    glGenVertexArrays(1, &drag_vao_);
+    glGenBuffers(1, &drag_vbo_);
+    glBindVertexArray(drag_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, drag_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, 6 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+
     // Seeds: one sphere mesh, drawn once per seed with a per-instance centre and radius.
     seed_program_ = link(anthesis_shader_seed_vert, anthesis_shader_seed_frag, "seed");
     std::vector<float> sphere;
@@ -177,11 +221,11 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
-    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_, seed_vao_};
-    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,   net_vbo_,       points_vbo_,
-                              sphere_vbo_, sphere_ebo_, seed_instances_};
-    glDeleteVertexArrays(4, arrays);
-    glDeleteBuffers(7, buffers);
+    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_, seed_vao_, force_vao_, drag_vao_};
+    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,       net_vbo_,   points_vbo_, sphere_vbo_,
+                              sphere_ebo_, seed_instances_, force_vbo_, drag_vbo_};
+    glDeleteVertexArrays(6, arrays);
+    glDeleteBuffers(9, buffers);
     petal_program_ = overlay_program_ = 0;
 }
 
@@ -220,6 +264,56 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
                  points.data(), GL_DYNAMIC_DRAW);
     point_count_ = static_cast<int>(points.size() / 3);
+    points_.clear();
+    for (std::size_t k = 0; k + 2 < points.size(); k += 3) {
+        points_.emplace_back(points[k], points[k + 1], points[k + 2]);
+    }
+
+    // The forces on every mass, kind by kind, and the arrow length they are fitted to.
+    auto force_of = [&flower](const PetalState& petal, std::size_t kind, std::size_t k) -> Vec3 {
+        if (kind < 4) {
+            return petal.growth_force[kind][k];
+        }
+        if (kind == static_cast<std::size_t>(ForceKind::Gravity)) {
+            return petal.mass[k] * flower.gravity;
+        }
+        return petal.push_force[k];
+    };
+    double longest_petal = 0.0;
+    force_max_.fill(0.0);
+    for (const PetalState& petal : flower.petals) {
+        const BezierPatch& p = petal.patch;
+        const Vec3 base = 0.5 * (p(0, 1) + p(0, 2)), tip = 0.5 * (p(3, 1) + p(3, 2));
+        longest_petal = std::max(longest_petal, (tip - base).norm());
+        for (std::size_t kind = 0; kind < kForceKinds; ++kind) {
+            for (std::size_t k = 0; k < 16; ++k) {
+                const double f = force_of(petal, kind, k).norm();
+                if (std::isfinite(f)) {
+                    force_max_[kind] = std::max(force_max_[kind], f);
+                }
+            }
+        }
+    }
+    arrow_reference_ = longest_petal > 0.0 ? 0.25 * longest_petal : 1.0;
+    std::vector<float> arrows;
+    for (std::size_t kind = 0; kind < kForceKinds; ++kind) {
+        force_first_[kind] = static_cast<int>(arrows.size() / 6);
+        for (const PetalState& petal : flower.petals) {
+            for (std::size_t k = 0; k < 16; ++k) {
+                const Vec3 f = force_of(petal, kind, k);
+                const double n = f.norm();
+                // Arrows under a thousandth of the longest of their kind would be dots.
+                if (std::isfinite(n) && n > 0.0 && n >= 1e-3 * force_max_[kind]) {
+                    append_arrow(arrows, petal.patch.p[k], f);
+                }
+            }
+        }
+        force_count_[kind] = static_cast<int>(arrows.size() / 6) - force_first_[kind];
+    }
+    glBindVertexArray(force_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, force_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(arrows.size() * sizeof(float)),
+                 arrows.data(), GL_DYNAMIC_DRAW);
 
     std::vector<float> seeds;
     seeds.reserve(flower.seeds.size() * 4);
@@ -233,6 +327,21 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
                  seeds.data(), GL_DYNAMIC_DRAW);
     seed_count_ = static_cast<int>(flower.seeds.size());
     glBindVertexArray(0);
+}
+
+double Renderer::largest_force(ForceKind kind) const {
+    return force_max_[static_cast<std::size_t>(kind)];
+}
+
+double Renderer::arrow_cm_per_dyn(ForceKind kind, const RenderOptions& options) const {
+    double fitted = force_max_[static_cast<std::size_t>(kind)];
+    if (fitted <= 0.0) {
+        return 0.0;
+    }
+    if (options.forces_one_scale) {
+        fitted = *std::max_element(force_max_.begin(), force_max_.end());
+    }
+    return options.force_scale * arrow_reference_ / fitted;
 }
 
 void Renderer::draw(const Camera& camera, int width, int height, const RenderOptions& options) {
@@ -278,12 +387,15 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
     }
 
-    if (options.control_net || options.control_points) {
+    const bool drag_line = options.show_drag_target && options.highlight_point >= 0 &&
+                           options.highlight_point < point_count_;
+    if (options.control_net || options.control_points || options.forces || drag_line) {
         // The control structure is drawn over the surface: it is there to be understood.
         glDisable(GL_DEPTH_TEST);
         glUseProgram(overlay_program_);
         glUniformMatrix4fv(uniform(overlay_program_, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(view_projection));
+        glUniform1f(uniform(overlay_program_, "u_offset_scale"), 0.0f);
         if (options.control_net && net_vertex_count_ > 0) {
             glLineWidth(line_width_);
             set_vec3(overlay_program_, "u_colour", options.net_colour);
@@ -292,6 +404,23 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
             glBindVertexArray(net_vao_);
             glDrawArrays(GL_LINES, 0, net_vertex_count_);
         }
+        if (options.forces) {
+            glLineWidth(line_width_);
+            glUniform1i(uniform(overlay_program_, "u_round"), 0);
+            glUniform1f(uniform(overlay_program_, "u_point_size"), 1.0f);
+            glBindVertexArray(force_vao_);
+            for (std::size_t kind = 0; kind < kForceKinds; ++kind) {
+                if (force_count_[kind] == 0) {
+                    continue;
+                }
+                set_vec3(overlay_program_, "u_colour", options.force_colours[kind]);
+                glUniform1f(
+                    uniform(overlay_program_, "u_offset_scale"),
+                    static_cast<float>(arrow_cm_per_dyn(static_cast<ForceKind>(kind), options)));
+                glDrawArrays(GL_LINES, force_first_[kind], force_count_[kind]);
+            }
+            glUniform1f(uniform(overlay_program_, "u_offset_scale"), 0.0f);
+        }
         if (options.control_points && point_count_ > 0) {
             glEnable(GL_PROGRAM_POINT_SIZE);
             set_vec3(overlay_program_, "u_colour", options.point_colour);
@@ -299,6 +428,35 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
             glUniform1f(uniform(overlay_program_, "u_point_size"), options.point_size);
             glBindVertexArray(points_vao_);
             glDrawArrays(GL_POINTS, 0, point_count_);
+        }
+        if (drag_line) {
+            const glm::vec3 from = points_[static_cast<std::size_t>(options.highlight_point)];
+            const float line[6] = {from.x,
+                                   from.y,
+                                   from.z,
+                                   options.drag_target.x,
+                                   options.drag_target.y,
+                                   options.drag_target.z};
+            glBindVertexArray(drag_vao_);
+            glBindBuffer(GL_ARRAY_BUFFER, drag_vbo_);
+            glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof line, line);
+            glLineWidth(line_width_);
+            set_vec3(overlay_program_, "u_colour", options.highlight_colour);
+            glUniform1i(uniform(overlay_program_, "u_round"), 0);
+            glUniform1f(uniform(overlay_program_, "u_point_size"), 1.0f);
+            glDrawArrays(GL_LINES, 0, 2);
+            glEnable(GL_PROGRAM_POINT_SIZE);  // the target: a small square
+            glUniform1f(uniform(overlay_program_, "u_point_size"), 0.6f * options.point_size);
+            glDrawArrays(GL_POINTS, 1, 1);
+        }
+        if (options.control_points && options.highlight_point >= 0 &&
+            options.highlight_point < point_count_) {
+            glEnable(GL_PROGRAM_POINT_SIZE);
+            set_vec3(overlay_program_, "u_colour", options.highlight_colour);
+            glUniform1i(uniform(overlay_program_, "u_round"), 1);
+            glUniform1f(uniform(overlay_program_, "u_point_size"), 1.7f * options.point_size);
+            glBindVertexArray(points_vao_);
+            glDrawArrays(GL_POINTS, options.highlight_point, 1);
         }
         glEnable(GL_DEPTH_TEST);
     }

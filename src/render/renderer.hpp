@@ -8,13 +8,24 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <stdexcept>
+#include <vector>
 
 namespace anthesis::render {
 
 struct RenderError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
+
+// The forces "Show forces" draws as arrows at the masses, in this order: the growth forces
+// u·a_grow of the length, width, curvature and opening channels (THESIS.md fig. 6.3),
+// gravity m·g, and the user's pull on a dragged point.
+enum class ForceKind { Length, Width, Curvature, Opening, Gravity, Pull };
+inline constexpr std::size_t kForceKinds = 6;
+inline constexpr std::array<const char*, kForceKinds> kForceKindNames{
+    "length growth",  "width growth", "curvature growth",
+    "opening growth", "gravity m*g",  "your pull"};
 
 struct RenderOptions {
     bool surface = true;          // the petals themselves
@@ -27,6 +38,30 @@ struct RenderOptions {
     glm::vec3 point_colour{1.00f, 0.80f, 0.15f};
     glm::vec3 seed_colour{0.62f, 0.42f, 0.10f};  // the seed head's golden brown
     float point_size = 9.0f;                     // marker diameter, pixels
+
+    // "Show forces": arrows at every mass, one colour per ForceKind (physics frames only).
+    bool forces = false;
+    // false (default): each kind of force is scaled so that its longest arrow is a quarter
+    // of the longest petal — the growth forces are some 10^4 times weaker than gravity, so
+    // one scale would hide them; true: one scale for all kinds, fitted to the strongest
+    // force, so arrow lengths compare across kinds.
+    bool forces_one_scale = false;
+    float force_scale = 1.0f;  // multiplies the fitted arrow lengths (1 = a quarter petal)
+    std::array<glm::vec3, kForceKinds> force_colours{{
+        {1.00f, 0.27f, 0.22f},  // length: red
+        {0.30f, 0.95f, 0.35f},  // width: green
+        {0.35f, 0.60f, 1.00f},  // curvature: blue
+        {0.95f, 0.35f, 1.00f},  // opening: magenta
+        {0.96f, 0.96f, 0.96f},  // gravity: white
+        {1.00f, 0.60f, 0.05f},  // the user's pull: orange
+    }};
+    // One control point drawn larger, in highlight_colour (the point under the mouse, or
+    // the one being dragged): petal × 16 + i × 4 + j, or −1 for none. Needs control_points.
+    int highlight_point = -1;
+    glm::vec3 highlight_colour{1.0f, 1.0f, 1.0f};
+    // While a point is dragged: a line from the highlighted point to where it is pulled.
+    bool show_drag_target = false;
+    glm::vec3 drag_target{0.0f, 0.0f, 0.0f};  // world coordinates, cm
 };
 
 // The key light (above and to the side of the viewer) and the fill light (the other side),
@@ -51,8 +86,13 @@ class Renderer {
     // Frees GL objects; the context must still be current.
     void shutdown();
 
-    // Uploads the tessellated petals and their control nets.
+    // Uploads the tessellated petals, their control nets and the arrows of their forces.
     void set_flower(const Flower& flower, const FlowerMesh& mesh);
+
+    // The forces of the flower last uploaded: the largest of one kind (dyn), and how long
+    // options make its arrows (cm per dyn; 0 when there is no force of that kind).
+    double largest_force(ForceKind kind) const;
+    double arrow_cm_per_dyn(ForceKind kind, const RenderOptions& options) const;
 
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
@@ -63,6 +103,8 @@ class Renderer {
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
     unsigned net_vao_ = 0, net_vbo_ = 0;
     unsigned points_vao_ = 0, points_vbo_ = 0;
+    unsigned force_vao_ = 0, force_vbo_ = 0;  // per vertex: the mass, then the force (dyn)
+    unsigned drag_vao_ = 0, drag_vbo_ = 0;
     unsigned seed_program_ = 0;
     unsigned seed_vao_ = 0, sphere_vbo_ = 0, sphere_ebo_ = 0, seed_instances_ = 0;
     int sphere_index_count_ = 0;
@@ -70,6 +112,10 @@ class Renderer {
     int index_count_ = 0;
     int net_vertex_count_ = 0;
     int point_count_ = 0;
+    std::vector<glm::vec3> points_;  // the control points as uploaded, for the drag line
+    std::array<int, kForceKinds> force_first_{}, force_count_{};  // vertices of each kind
+    std::array<double, kForceKinds> force_max_{};                 // dyn
+    double arrow_reference_ = 1.0;  // cm: a quarter of the longest petal
     float line_width_ = 1.0f;
 };
 
