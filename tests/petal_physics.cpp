@@ -271,3 +271,24 @@ TEST_CASE("petal_physics: explicit Euler on stiff springs diverges, and the simu
     CHECK(sim.frame(sim.frame_count() - 1).frame == sim.frame_count() - 1);
     CHECK(sim.error().empty());
 }
+
+TEST_CASE("petal_physics: every bud shape opens outwards under gravity, unstretched") {
+    for (const auto& [shape, name] : anthesis::kPetalShapeNames) {
+        if (shape == anthesis::PetalShape::User) {
+            continue;
+        }
+        Parameters p = preset("default");
+        p.petal.shape = shape;
+        p.petal.control_points = anthesis::petal_shape(shape);
+        Simulation sim(p);
+        const Flower& f = sim.frame(sim.frame_count() - 1);
+        for (const auto& petal : f.petals) {
+            const Vec3 base = petal.patch.p[0];
+            const Vec3 tip = petal.patch.p[15];  // the tip (P33 also in the diamond)
+            INFO(name << " petal " << petal.index << ": base r " << base.head<2>().norm()
+                      << ", tip r " << tip.head<2>().norm());
+            CHECK(tip.head<2>().norm() > base.head<2>().norm() + 1.0);
+            CHECK(petal.strain <= p.physics.stretch_limit + 1e-3);
+        }
+    }
+}

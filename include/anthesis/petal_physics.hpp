@@ -104,7 +104,8 @@ inline std::array<double, 16> point_masses(double petal_mass, double bias) {
 }
 
 // Which points the receptacle holds (those that do not grow: the base row, or the corner
-// P00 of a cordate petal) and which the hinge holds (the next ones out).
+// P00 of a cordate petal) and which the hinge holds: those up to a third of the way to
+// the tip (row 1; in the diamond arrangement P01, P10, P02, P11, P20).
 struct PetalSupport {
     std::array<bool, 16> pinned{};
     std::array<bool, 16> hinge{};
@@ -112,16 +113,10 @@ struct PetalSupport {
 
 inline PetalSupport petal_support(PetalShape shape) {
     const std::array<double, 16> w = growth_weights(shape);
-    double next = 1.0;
-    for (double x : w) {
-        if (x > 0.0) {
-            next = std::min(next, x);
-        }
-    }
     PetalSupport s;
     for (std::size_t k = 0; k < 16; ++k) {
         s.pinned[k] = w[k] == 0.0;
-        s.hinge[k] = w[k] == next;
+        s.hinge[k] = w[k] > 0.0 && w[k] <= 1.0 / 3.0 + 1e-12;
     }
     return s;
 }
