@@ -171,3 +171,38 @@ TEST_CASE("render: the bud is narrower than the open flower, whose seeds show") 
     CHECK(seed_pixels(open) > 150);
     CHECK(seed_pixels(open) > 4 * seed_pixels(bud));
 }
+
+TEST_CASE("render: Show forces draws an arrow colour per force kind, only when asked") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& flower = sim.frame(120);
+    REQUIRE(flower.physics);
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(flower, anthesis::tessellate(flower, 16));
+    const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
+    anthesis::render::RenderOptions options;
+    options.surface = false;
+    auto count = [&](const anthesis::io::Image& image, const glm::vec3& colour) {
+        int n = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                n += near(image.pixel(x, y), static_cast<int>(colour.r * 255),
+                          static_cast<int>(colour.g * 255), static_cast<int>(colour.b * 255), 40);
+            }
+        }
+        return n;
+    };
+    const anthesis::io::Image plain = context.render(camera, options, 320, 240);
+    options.forces = true;
+    const anthesis::io::Image arrows = context.render(camera, options, 320, 240);
+    using anthesis::render::ForceKind;
+    for (ForceKind kind : {ForceKind::Length, ForceKind::Width, ForceKind::Curvature,
+                           ForceKind::Opening, ForceKind::Gravity}) {
+        const glm::vec3 c = options.force_colours[static_cast<std::size_t>(kind)];
+        INFO(anthesis::render::kForceKindNames[static_cast<std::size_t>(kind)]);
+        CHECK(count(plain, c) == 0);
+        CHECK(count(arrows, c) > 30);
+    }
+    // No pull without a drag.
+    CHECK(count(arrows, options.force_colours[static_cast<std::size_t>(ForceKind::Pull)]) < 5);
+}
