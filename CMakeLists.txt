@@ -16,7 +16,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 add_library(anthesis_sim INTERFACE)
 add_library(anthesis::sim ALIAS anthesis_sim)
 target_include_directories(anthesis_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(anthesis_sim INTERFACE Eigen3::Eigen)
+target_link_libraries(anthesis_sim INTERFACE Eigen3::Eigen ccd)
 target_compile_features(anthesis_sim INTERFACE cxx_std_20)
 
 if(NOT ANTHESIS_BUILD_APP)
@@ -35,6 +35,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GIF 5 REQUIRED)
 find_package(ccd REQUIRED)
+find_package(fcl REQUIRED)  # tests only: the exact checker is compared with FCL
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -129,11 +130,11 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
-               tests/genetic_algorithm.cpp)
+               tests/genetic_algorithm.cpp tests/collision.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
-target_link_libraries(anthesis-tests PRIVATE anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
+target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
                       OpenSubdiv::osdCPU anthesis_warnings)
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

@@ -16,7 +16,7 @@ packages=(
     # presets and state files, command line
     nlohmann-json3-dev libcli11-dev
     # independent surface evaluator (tests, benchmarks), convex-hull tests (collision)
-    libosd-dev libccd-dev
+    libosd-dev libccd-dev libfcl-dev
     # tests and benchmarks
     catch2 libbenchmark-dev
     # running and looking at the app without a monitor

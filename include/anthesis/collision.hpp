@@ -1,0 +1,485 @@
+// Petal collisions (THESIS.md §4.5.4, §6.6, DESIGN.md "Collision").
+//
+// The hierarchy: a box test on the control points, then the Bezier convex-hull property —
+// a patch lies inside the convex hull of its 16 control points — tested with libccd's GJK
+// on the point sets, then recursive de Casteljau subdivision of the larger patch towards
+// the other, and at the leaves an exact test on forward-differenced triangles. A "maybe"
+// from a hull is only confirmed by triangles, so the hierarchy has no false negatives at
+// its leaf resolution. Collisions flag the control points whose region of the surface is
+// involved (fitness S1 of ch. 7) and give a penetration direction and depth for the
+// penalty response.
+//
+// The exact checker: every triangle pair of two dense tessellations, pruned by a bounding
+// volume tree — the ground truth for tests and for the on-screen count.
+#pragma once
+
+#include "anthesis/flower.hpp"
+#include "anthesis/forward_difference.hpp"
+
+#include <ccd/ccd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace anthesis {
+
+// ---- convex hulls of point sets (libccd) ---------------------------------------------------
+
+namespace detail {
+
+struct PointSet {
+    const Vec3* points;
+    int count;
+    double margin;  // the set grown by a sphere of this radius (Minkowski sum)
+};
+
+inline void point_set_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+    const auto* set = static_cast<const PointSet*>(object);
+    const Vec3 d(dir->v[0], dir->v[1], dir->v[2]);
+    int best = 0;
+    double best_dot = set->points[0].dot(d);
+    for (int k = 1; k < set->count; ++k) {
+        const double x = set->points[k].dot(d);
+        if (x > best_dot) {
+            best_dot = x;
+            best = k;
+        }
+    }
+    Vec3 s = set->points[best];
+    const double len = d.norm();
+    if (set->margin > 0.0 && len > 0.0) {
+        s += d * (set->margin / len);
+    }
+    out->v[0] = s.x();
+    out->v[1] = s.y();
+    out->v[2] = s.z();
+}
+
+inline void point_set_centre(const void* object, ccd_vec3_t* out) {
+    const auto* set = static_cast<const PointSet*>(object);
+    Vec3 c = Vec3::Zero();
+    for (int k = 0; k < set->count; ++k) {
+        c += set->points[k];
+    }
+    c /= set->count;
+    out->v[0] = c.x();
+    out->v[1] = c.y();
+    out->v[2] = c.z();
+}
+
+inline ccd_t ccd_setup() {
+    ccd_t ccd;
+    CCD_INIT(&ccd);
+    ccd.support1 = point_set_support;
+    ccd.support2 = point_set_support;
+    ccd.center1 = point_set_centre;
+    ccd.center2 = point_set_centre;
+    ccd.max_iterations = 200;
+    ccd.epa_tolerance = 1e-6;
+    ccd.mpr_tolerance = 1e-9;
+    return ccd;
+}
+
+}  // namespace detail
+
+// Whether the convex hulls of two point sets, each grown by `margin`, overlap (GJK).
+inline bool hulls_overlap(const Vec3* a, int na, const Vec3* b, int nb, double margin = 0.0) {
+    const detail::PointSet sa{a, na, margin}, sb{b, nb, margin};
+    const ccd_t ccd = detail::ccd_setup();
+    return ccdGJKIntersect(&sa, &sb, &ccd) != 0;
+}
+
+// How deep two overlapping hulls interpenetrate and the direction that separates them
+// (moving b by depth·dir ends the overlap); depth 0 if they do not overlap (MPR).
+inline std::pair<double, Vec3> hull_penetration(const Vec3* a, int na, const Vec3* b, int nb) {
+    const detail::PointSet sa{a, na, 0.0}, sb{b, nb, 0.0};
+    const ccd_t ccd = detail::ccd_setup();
+    ccd_real_t depth = 0;
+    ccd_vec3_t dir, pos;
+    if (ccdMPRPenetration(&sa, &sb, &ccd, &depth, &dir, &pos) != 0) {
+        return {0.0, Vec3::Zero()};
+    }
+    return {depth, Vec3(dir.v[0], dir.v[1], dir.v[2])};
+}
+
+// ---- triangles ---------------------------------------------------------------------------
+
+namespace detail {
+
+// Sign of the volume of tetrahedron (a, b, c, d), with a relative tolerance.
+inline int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    const Vec3 ab = b - a, ac = c - a, ad = d - a;
+    const double v = ab.cross(ac).dot(ad);
+    const double scale = ab.norm() * ac.norm() * ad.norm();
+    if (std::abs(v) <= 1e-12 * scale) {
+        return 0;
+    }
+    return v > 0 ? 1 : -1;
+}
+
+// 2D: segment–segment and point-in-triangle, for coplanar triangles, in the plane that
+// drops axis `drop`.
+inline std::array<double, 2> flat(const Vec3& p, int drop) {
+    return drop == 0   ? std::array<double, 2>{p.y(), p.z()}
+           : drop == 1 ? std::array<double, 2>{p.x(), p.z()}
+                       : std::array<double, 2>{p.x(), p.y()};
+}
+inline double cross2(const std::array<double, 2>& o, const std::array<double, 2>& a,
+                     const std::array<double, 2>& b) {
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+inline bool segments_cross_2d(const std::array<double, 2>& p, const std::array<double, 2>& q,
+                              const std::array<double, 2>& r, const std::array<double, 2>& s) {
+    const double d1 = cross2(r, s, p), d2 = cross2(r, s, q), d3 = cross2(p, q, r),
+                 d4 = cross2(p, q, s);
+    return ((d1 >= 0) != (d2 >= 0) || d1 == 0 || d2 == 0) &&
+           ((d3 >= 0) != (d4 >= 0) || d3 == 0 || d4 == 0) &&
+           std::min(p[0], q[0]) <= std::max(r[0], s[0]) &&
+           std::min(r[0], s[0]) <= std::max(p[0], q[0]) &&
+           std::min(p[1], q[1]) <= std::max(r[1], s[1]) &&
+           std::min(r[1], s[1]) <= std::max(p[1], q[1]);
+}
+inline bool inside_2d(const std::array<double, 2>& p, const std::array<double, 2>& a,
+                      const std::array<double, 2>& b, const std::array<double, 2>& c) {
+    const double d1 = cross2(a, b, p), d2 = cross2(b, c, p), d3 = cross2(c, a, p);
+    return (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+}
+
+// Segment pq against triangle abc (not coplanar): the segment's ends on opposite sides
+// (or on) the plane, and the line through it passing inside the triangle's edges.
+inline bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
+                                  const Vec3& c) {
+    const int sp = orient3d(a, b, c, p), sq = orient3d(a, b, c, q);
+    if (sp == sq && sp != 0) {
+        return false;
+    }
+    const int e1 = orient3d(p, q, a, b), e2 = orient3d(p, q, b, c), e3 = orient3d(p, q, c, a);
+    const bool pos = e1 >= 0 && e2 >= 0 && e3 >= 0, neg = e1 <= 0 && e2 <= 0 && e3 <= 0;
+    return pos || neg;
+}
+
+}  // namespace detail
+
+// Whether two triangles intersect (touching counts). Two triangles that are not coplanar
+// meet along a segment whose ends lie on edges of one or the other, so it is enough to
+// test the six edges against the other triangle; coplanar ones are tested in their plane.
+inline bool triangles_intersect(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0,
+                                const Vec3& b1, const Vec3& b2) {
+    const bool coplanar = detail::orient3d(a0, a1, a2, b0) == 0 &&
+                          detail::orient3d(a0, a1, a2, b1) == 0 &&
+                          detail::orient3d(a0, a1, a2, b2) == 0;
+    if (coplanar) {
+        const Vec3 n = (a1 - a0).cross(a2 - a0);
+        int drop = 0;
+        n.cwiseAbs().maxCoeff(&drop);
+        const std::array<std::array<double, 2>, 3> A{detail::flat(a0, drop), detail::flat(a1, drop),
+                                                     detail::flat(a2, drop)};
+        const std::array<std::array<double, 2>, 3> B{detail::flat(b0, drop), detail::flat(b1, drop),
+                                                     detail::flat(b2, drop)};
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) {
+                if (detail::segments_cross_2d(A[i], A[(i + 1) % 3], B[j], B[(j + 1) % 3])) {
+                    return true;
+                }
+            }
+        }
+        return detail::inside_2d(A[0], B[0], B[1], B[2]) ||
+               detail::inside_2d(B[0], A[0], A[1], A[2]);
+    }
+    return detail::segment_hits_triangle(a0, a1, b0, b1, b2) ||
+           detail::segment_hits_triangle(a1, a2, b0, b1, b2) ||
+           detail::segment_hits_triangle(a2, a0, b0, b1, b2) ||
+           detail::segment_hits_triangle(b0, b1, a0, a1, a2) ||
+           detail::segment_hits_triangle(b1, b2, a0, a1, a2) ||
+           detail::segment_hits_triangle(b2, b0, a0, a1, a2);
+}
+
+// ---- the exact checker: dense tessellations and a bounding-volume tree ----------------------
+
+struct TriangleMesh {
+    std::vector<Vec3> vertices;
+    std::vector<std::array<int, 3>> triangles;
+};
+
+// A patch forward-differenced at steps × steps, two triangles per cell.
+inline TriangleMesh patch_mesh(const BezierPatch& patch, int steps) {
+    TriangleMesh mesh;
+    mesh.vertices = tessellate_double(patch, steps, steps).positions;
+    const int row = steps + 1;
+    for (int i = 0; i < steps; ++i) {
+        for (int j = 0; j < steps; ++j) {
+            const int v00 = i * row + j, v10 = v00 + row, v01 = v00 + 1, v11 = v10 + 1;
+            mesh.triangles.push_back({v00, v10, v01});
+            mesh.triangles.push_back({v10, v11, v01});
+        }
+    }
+    // Cells collapsed at a merged row (the petal's base) give zero-area triangles: drop
+    // them, they are points or segments already on their neighbours.
+    std::erase_if(mesh.triangles, [&](const std::array<int, 3>& t) {
+        const Vec3 &a = mesh.vertices[static_cast<std::size_t>(t[0])],
+                   &b = mesh.vertices[static_cast<std::size_t>(t[1])],
+                   &c = mesh.vertices[static_cast<std::size_t>(t[2])];
+        return (b - a).cross(c - a).norm() <= 1e-14 * (1.0 + (b - a).squaredNorm());
+    });
+    return mesh;
+}
+
+// An axis-aligned box tree over a mesh's triangles (median split on the longest axis).
+class TriangleTree {
+  public:
+    explicit TriangleTree(TriangleMesh mesh) : mesh_(std::move(mesh)) {
+        const int n = static_cast<int>(mesh_.triangles.size());
+        order_.reserve(static_cast<std::size_t>(n));
+        for (int k = 0; k < n; ++k) {
+            order_.push_back(k);
+        }
+        if (!order_.empty()) {
+            build(0, static_cast<int>(order_.size()));
+        }
+    }
+
+    const TriangleMesh& mesh() const { return mesh_; }
+    bool empty() const { return nodes_.empty(); }
+
+    // Whether any triangle of this mesh intersects any of the other's; counts the
+    // triangle pairs tested.
+    bool intersects(const TriangleTree& other, long* pair_tests = nullptr) const {
+        if (empty() || other.empty()) {
+            return false;
+        }
+        return descend(0, other, 0, pair_tests);
+    }
+
+  private:
+    struct Node {
+        Box3 box;
+        int first = 0, count = 0;  // leaf: triangles order_[first, first + count)
+        int left = -1, right = -1;
+    };
+
+    Box3 triangle_box(int t) const {
+        Box3 b;
+        for (int v : mesh_.triangles[static_cast<std::size_t>(t)]) {
+            b.extend(mesh_.vertices[static_cast<std::size_t>(v)]);
+        }
+        return b;
+    }
+
+    int build(int first, int count) {
+        const int index = static_cast<int>(nodes_.size());
+        nodes_.push_back({});
+        Box3 box;
+        for (int k = first; k < first + count; ++k) {
+            box.extend(triangle_box(order_[static_cast<std::size_t>(k)]));
+        }
+        nodes_[static_cast<std::size_t>(index)].box = box;
+        if (count <= 4) {
+            nodes_[static_cast<std::size_t>(index)].first = first;
+            nodes_[static_cast<std::size_t>(index)].count = count;
+            return index;
+        }
+        int axis = 0;
+        box.diagonal().maxCoeff(&axis);
+        const auto mid = order_.begin() + first + count / 2;
+        std::nth_element(order_.begin() + first, mid, order_.begin() + first + count,
+                         [&](int a, int b) {
+                             return triangle_box(a).center()[axis] < triangle_box(b).center()[axis];
+                         });
+        const int left = build(first, count / 2);
+        const int right = build(first + count / 2, count - count / 2);
+        nodes_[static_cast<std::size_t>(index)].left = left;
+        nodes_[static_cast<std::size_t>(index)].right = right;
+        return index;
+    }
+
+    bool descend(int a, const TriangleTree& other, int b, long* pair_tests) const {
+        const Node& na = nodes_[static_cast<std::size_t>(a)];
+        const Node& nb = other.nodes_[static_cast<std::size_t>(b)];
+        if (!na.box.intersects(nb.box)) {
+            return false;
+        }
+        const bool leaf_a = na.left < 0, leaf_b = nb.left < 0;
+        if (leaf_a && leaf_b) {
+            for (int i = na.first; i < na.first + na.count; ++i) {
+                const auto& ta =
+                    mesh_.triangles[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])];
+                for (int j = nb.first; j < nb.first + nb.count; ++j) {
+                    const auto& tb = other.mesh_.triangles[static_cast<std::size_t>(
+                        other.order_[static_cast<std::size_t>(j)])];
+                    if (pair_tests != nullptr) {
+                        ++*pair_tests;
+                    }
+                    if (triangles_intersect(
+                            mesh_.vertices[static_cast<std::size_t>(ta[0])],
+                            mesh_.vertices[static_cast<std::size_t>(ta[1])],
+                            mesh_.vertices[static_cast<std::size_t>(ta[2])],
+                            other.mesh_.vertices[static_cast<std::size_t>(tb[0])],
+                            other.mesh_.vertices[static_cast<std::size_t>(tb[1])],
+                            other.mesh_.vertices[static_cast<std::size_t>(tb[2])])) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+        // Open the larger box (or the one that is not a leaf).
+        const bool open_a = leaf_b || (!leaf_a && na.box.diagonal().squaredNorm() >=
+                                                      nb.box.diagonal().squaredNorm());
+        if (open_a) {
+            return descend(na.left, other, b, pair_tests) ||
+                   descend(na.right, other, b, pair_tests);
+        }
+        return descend(a, other, nb.left, pair_tests) || descend(a, other, nb.right, pair_tests);
+    }
+
+    TriangleMesh mesh_;
+    std::vector<int> order_;
+    std::vector<Node> nodes_;
+};
+
+// The exact checker: which petal pairs of a flower intersect, at `steps` per side.
+inline std::vector<std::pair<int, int>> exact_collisions(const Flower& flower, int steps = 24) {
+    std::vector<TriangleTree> trees;
+    trees.reserve(flower.petals.size());
+    for (const PetalState& p : flower.petals) {
+        trees.emplace_back(patch_mesh(p.patch, steps));
+    }
+    std::vector<std::pair<int, int>> pairs;
+    for (std::size_t a = 0; a < trees.size(); ++a) {
+        for (std::size_t b = a + 1; b < trees.size(); ++b) {
+            if (flower.petals[a].patch.bounds().intersects(flower.petals[b].patch.bounds()) &&
+                trees[a].intersects(trees[b])) {
+                pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+            }
+        }
+    }
+    return pairs;
+}
+
+// ---- the hierarchy -------------------------------------------------------------------------
+
+struct HierarchyParams {
+    int depth = 3;       // subdivisions of each patch (each halves s and t), 0..6
+    int leaf_steps = 4;  // forward-differencing steps per side of a leaf, 1..32
+};
+
+// What the hierarchy found for one pair of patches.
+struct PatchCollision {
+    bool collide = false;
+    std::array<bool, 16> points_a{}, points_b{};  // control points whose regions collide
+    double depth = 0.0;                           // the deepest leaf-hull penetration found
+    Vec3 direction = Vec3::Zero();                // moving b along it separates the deepest leaves
+    int hull_tests = 0;
+    long triangle_tests = 0;
+};
+
+namespace detail {
+
+struct SubPatch {
+    BezierPatch patch;
+    double s0 = 0, s1 = 1, t0 = 0, t1 = 1;
+    int level = 0;
+};
+
+// The control points whose region of influence (their Greville cell) meets [s0,s1]×[t0,t1].
+inline void flag_region(const SubPatch& sp, std::array<bool, 16>& flags) {
+    auto lo = [](double u) {
+        return std::clamp(static_cast<int>(std::floor(u * 3.0 + 0.5)), 0, 3);
+    };
+    auto hi = [](double u) { return std::clamp(static_cast<int>(std::ceil(u * 3.0 - 0.5)), 0, 3); };
+    for (int i = lo(sp.s0); i <= std::max(lo(sp.s0), hi(sp.s1)); ++i) {
+        for (int j = lo(sp.t0); j <= std::max(lo(sp.t0), hi(sp.t1)); ++j) {
+            flags[static_cast<std::size_t>(i * 4 + j)] = true;
+        }
+    }
+}
+
+inline std::array<SubPatch, 4> split4(const SubPatch& sp) {
+    const auto parts = sp.patch.split(0.5, 0.5);
+    const double sm = 0.5 * (sp.s0 + sp.s1), tm = 0.5 * (sp.t0 + sp.t1);
+    return {SubPatch{parts[0], sp.s0, sm, sp.t0, tm, sp.level + 1},
+            SubPatch{parts[1], sp.s0, sm, tm, sp.t1, sp.level + 1},
+            SubPatch{parts[2], sm, sp.s1, sp.t0, tm, sp.level + 1},
+            SubPatch{parts[3], sm, sp.s1, tm, sp.t1, sp.level + 1}};
+}
+
+inline bool leaves_intersect(const BezierPatch& a, const BezierPatch& b, int steps, long& tests) {
+    const TriangleMesh ma = patch_mesh(a, steps), mb = patch_mesh(b, steps);
+    for (const auto& ta : ma.triangles) {
+        Box3 box_a;
+        for (int v : ta) {
+            box_a.extend(ma.vertices[static_cast<std::size_t>(v)]);
+        }
+        for (const auto& tb : mb.triangles) {
+            Box3 box_b;
+            for (int v : tb) {
+                box_b.extend(mb.vertices[static_cast<std::size_t>(v)]);
+            }
+            if (!box_a.intersects(box_b)) {
+                continue;
+            }
+            ++tests;
+            if (triangles_intersect(ma.vertices[static_cast<std::size_t>(ta[0])],
+                                    ma.vertices[static_cast<std::size_t>(ta[1])],
+                                    ma.vertices[static_cast<std::size_t>(ta[2])],
+                                    mb.vertices[static_cast<std::size_t>(tb[0])],
+                                    mb.vertices[static_cast<std::size_t>(tb[1])],
+                                    mb.vertices[static_cast<std::size_t>(tb[2])])) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+inline void descend(const SubPatch& a, const SubPatch& b, const HierarchyParams& params,
+                    PatchCollision& out) {
+    if (!a.patch.bounds().intersects(b.patch.bounds())) {
+        return;
+    }
+    ++out.hull_tests;
+    if (!hulls_overlap(a.patch.p.data(), 16, b.patch.p.data(), 16)) {
+        return;
+    }
+    const bool leaf_a = a.level >= params.depth, leaf_b = b.level >= params.depth;
+    if (leaf_a && leaf_b) {
+        if (leaves_intersect(a.patch, b.patch, params.leaf_steps, out.triangle_tests)) {
+            out.collide = true;
+            flag_region(a, out.points_a);
+            flag_region(b, out.points_b);
+            const auto [depth, dir] = hull_penetration(a.patch.p.data(), 16, b.patch.p.data(), 16);
+            if (depth > out.depth) {
+                out.depth = depth;
+                out.direction = dir;
+            }
+        }
+        return;
+    }
+    // Subdivide the larger of the two (or the one not yet a leaf) towards the other.
+    const bool split_a = leaf_b || (!leaf_a && a.patch.diameter() >= b.patch.diameter());
+    if (split_a) {
+        for (const SubPatch& part : split4(a)) {
+            descend(part, b, params, out);
+        }
+    } else {
+        for (const SubPatch& part : split4(b)) {
+            descend(a, part, params, out);
+        }
+    }
+}
+
+}  // namespace detail
+
+// The hierarchy on one pair of patches: every colliding leaf is visited, so the flags
+// cover all the regions involved.
+inline PatchCollision patch_collision(const BezierPatch& a, const BezierPatch& b,
+                                      const HierarchyParams& params = {}) {
+    PatchCollision out;
+    detail::descend(detail::SubPatch{a}, detail::SubPatch{b}, params, out);
+    return out;
+}
+
+}  // namespace anthesis

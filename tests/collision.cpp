@@ -1,0 +1,180 @@
+#include "anthesis/collision.hpp"
+#include "support/patches.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/narrowphase/collision.h>
+
+#include <memory>
+#include <random>
+
+using anthesis::BezierPatch;
+using anthesis::Vec3;
+
+namespace {
+
+// A petal-sized patch, randomly bent, turned and placed near the origin.
+BezierPatch random_petal(std::mt19937_64& rng, double spread) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    BezierPatch p;
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(3.2 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()))
+            .toRotationMatrix();
+    const Vec3 at(spread * u(rng), spread * u(rng), spread * u(rng));
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const Vec3 local((j - 1.5) * 0.6, 0.4 * u(rng), i * 1.0 + 0.2 * u(rng));
+            p(i, j) = turn * local + at;
+        }
+    }
+    return p;
+}
+
+bool exact(const BezierPatch& a, const BezierPatch& b, int steps) {
+    const anthesis::TriangleTree ta(anthesis::patch_mesh(a, steps)),
+        tb(anthesis::patch_mesh(b, steps));
+    return ta.intersects(tb);
+}
+
+// The same triangle sets through FCL (OBBRSS trees).
+bool fcl_collide(const anthesis::TriangleMesh& a, const anthesis::TriangleMesh& b) {
+    auto model = [](const anthesis::TriangleMesh& m) {
+        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Vector3d> v;
+        std::vector<fcl::Triangle> t;
+        for (const Vec3& q : m.vertices) {
+            v.emplace_back(q.x(), q.y(), q.z());
+        }
+        for (const auto& tri : m.triangles) {
+            t.emplace_back(tri[0], tri[1], tri[2]);
+        }
+        bvh->beginModel();
+        bvh->addSubModel(v, t);
+        bvh->endModel();
+        return bvh;
+    };
+    fcl::CollisionObjectd oa(model(a)), ob(model(b));
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    fcl::collide(&oa, &ob, request, result);
+    return result.isCollision();
+}
+
+}  // namespace
+
+TEST_CASE("collision: triangle pairs, crossing, apart, touching and coplanar") {
+    const Vec3 a0(0, 0, 0), a1(1, 0, 0), a2(0, 1, 0);
+    CHECK(anthesis::triangles_intersect(a0, a1, a2, Vec3(0.2, 0.2, -1), Vec3(0.2, 0.2, 1),
+                                        Vec3(0.3, 0.9, 1)));  // pierces it
+    CHECK_FALSE(anthesis::triangles_intersect(a0, a1, a2, Vec3(0.2, 0.2, 0.1), Vec3(0.8, 0.2, 1),
+                                              Vec3(0.3, 0.9, 1)));  // above it
+    CHECK_FALSE(anthesis::triangles_intersect(a0, a1, a2, Vec3(2, 2, -1), Vec3(2, 2, 1),
+                                              Vec3(3, 2, 0)));  // beside its plane crossing
+    CHECK(anthesis::triangles_intersect(a0, a1, a2, Vec3(0.5, 0.5, 0), Vec3(2, 2, 1),
+                                        Vec3(2, 0, 1)));  // a vertex on its edge
+    CHECK(anthesis::triangles_intersect(a0, a1, a2, Vec3(0.5, -0.5, 0), Vec3(0.5, 0.5, 0),
+                                        Vec3(1.5, 0, 0)));  // coplanar, overlapping
+    CHECK_FALSE(anthesis::triangles_intersect(a0, a1, a2, Vec3(2, 0, 0), Vec3(3, 0, 0),
+                                              Vec3(2, 1, 0)));  // coplanar, apart
+    CHECK(anthesis::triangles_intersect(a0, a1, a2, Vec3(0.1, 0.1, 0), Vec3(0.2, 0.1, 0),
+                                        Vec3(0.1, 0.2, 0)));  // coplanar, inside
+}
+
+TEST_CASE("collision: hulls of point sets overlap as GJK says, with and without a margin") {
+    const std::array<Vec3, 4> a{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+    std::array<Vec3, 4> b = a;
+    for (Vec3& q : b) {
+        q += Vec3(0.2, 0.2, 0.2);
+    }
+    CHECK(anthesis::hulls_overlap(a.data(), 4, b.data(), 4));
+    for (Vec3& q : b) {
+        q += Vec3(1.5, 0, 0);
+    }
+    CHECK_FALSE(anthesis::hulls_overlap(a.data(), 4, b.data(), 4));
+    // 0.5 apart along x (b's nearest point x = 1.7 ... a's farthest at the face x + y + z = 1).
+    std::array<Vec3, 1> p{Vec3(1.3, 0, 0)};
+    CHECK_FALSE(anthesis::hulls_overlap(a.data(), 4, p.data(), 1));
+    CHECK(anthesis::hulls_overlap(a.data(), 4, p.data(), 1, 0.16));  // grown by 0.16 each
+    CHECK_FALSE(anthesis::hulls_overlap(a.data(), 4, p.data(), 1, 0.14));
+}
+
+TEST_CASE("collision: the hierarchy has no false negatives against the exact checker") {
+    // Depth 3 with 4 steps per leaf samples the same surface points as the exact checker
+    // at 32 steps, and every leaf it skips had hulls apart, which hold their surfaces.
+    std::mt19937_64 rng(21);
+    int both = 0, hierarchy_only = 0, neither = 0, missed = 0;
+    long hull_tests = 0;
+    const int pairs = 2000;
+    for (int n = 0; n < pairs; ++n) {
+        const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
+        const bool truth = exact(a, b, 32);
+        const anthesis::PatchCollision h = anthesis::patch_collision(a, b);
+        hull_tests += h.hull_tests;
+        if (truth && h.collide) {
+            ++both;
+            bool any_a = false, any_b = false;
+            for (int k = 0; k < 16; ++k) {
+                any_a = any_a || h.points_a[k];
+                any_b = any_b || h.points_b[k];
+            }
+            CHECK(any_a);  // a collision always flags points on both sides
+            CHECK(any_b);
+        } else if (truth) {
+            ++missed;
+        } else if (h.collide) {
+            ++hierarchy_only;
+        } else {
+            ++neither;
+        }
+    }
+    INFO("colliding " << both << ", missed " << missed << ", false positives " << hierarchy_only
+                      << ", clear " << neither << "; hull tests per pair "
+                      << static_cast<double>(hull_tests) / pairs);
+    CHECK(missed == 0);
+    CHECK(both > 300);  // the sample has plenty of both kinds
+    CHECK(neither > 300);
+    // At the same resolution the leaves are the exact test, so false positives are none.
+    CHECK(hierarchy_only == 0);
+}
+
+TEST_CASE("collision: the exact checker agrees with FCL on the same triangle sets") {
+    std::mt19937_64 rng(8);
+    int agree = 0, collide = 0;
+    const int pairs = 500;
+    for (int n = 0; n < pairs; ++n) {
+        const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
+        const anthesis::TriangleMesh ma = anthesis::patch_mesh(a, 16),
+                                     mb = anthesis::patch_mesh(b, 16);
+        const bool ours = anthesis::TriangleTree(ma).intersects(anthesis::TriangleTree(mb));
+        const bool theirs = fcl_collide(ma, mb);
+        agree += ours == theirs;
+        collide += ours;
+    }
+    INFO(agree << " of " << pairs << " agree; " << collide << " collide");
+    CHECK(agree == pairs);
+    CHECK(collide > 100);
+}
+
+TEST_CASE("collision: flags fall on the colliding side of the patches") {
+    // a: flat in the plane y = 0, x in [0, 1.5], z in [0, 3]. b: flat in the plane
+    // x = 1.2, crossing a only near a's edge column (j = 3) and upper rows, with b's own
+    // lower rows.
+    BezierPatch a, b;
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            a(i, j) = Vec3(j * 0.5, 0, i * 1.0);
+            b(i, j) = Vec3(1.2, -0.5 + j / 3.0, 2.0 + i * 0.5);
+        }
+    }
+    const auto h = anthesis::patch_collision(a, b);
+    REQUIRE(h.collide);
+    CHECK(h.depth > 0);
+    CHECK(h.points_a[15]);        // a's edge near the tip is involved
+    CHECK_FALSE(h.points_a[0]);   // its far base corner is not
+    CHECK_FALSE(h.points_a[12]);  // nor its far tip corner
+    for (int j = 0; j < 4; ++j) {
+        CHECK_FALSE(h.points_b[12 + j]);  // b's top row is above a
+    }
+    CHECK(h.points_b[1]);
+}
