@@ -1,4 +1,5 @@
 #include "anthesis/collision.hpp"
+#include "anthesis/kinematic_growth.hpp"
 #include "support/patches.hpp"
 
 #include <catch2/catch.hpp>
@@ -177,4 +178,33 @@ TEST_CASE("collision: flags fall on the colliding side of the patches") {
         CHECK_FALSE(h.points_b[12 + j]);  // b's top row is above a
     }
     CHECK(h.points_b[1]);
+}
+
+TEST_CASE("collision: nesting the bud in priority order leaves it free of intersections") {
+    // A narrow, upright bud (the default petal at half its width and depth): unnested,
+    // neighbouring petals cross; nested, each later petal is inside the earlier ones and
+    // the exact checker finds nothing.
+    anthesis::Parameters p;
+    p.physics.enabled = false;
+    for (Vec3& q : p.petal.control_points.p) {
+        q.x() *= 0.5;
+        q.y() *= 0.5;
+    }
+    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    for (int petals : {5, 8, 13}) {
+        p.petal.count = petals;
+        p.petal.nesting = 0.0;
+        const anthesis::FlowerGrowth loose(p);
+        INFO(petals << " petals");
+        CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0)).empty());
+        p.petal.nesting = 0.02;
+        const anthesis::FlowerGrowth nested(p);
+        REQUIRE(nested.nest.size() == static_cast<std::size_t>(petals));
+        CHECK(nested.nest[0] == 1.0);
+        for (std::size_t k = 1; k < nested.nest.size(); ++k) {
+            CHECK(nested.nest[k] <= nested.nest[k - 1] - 0.02 + 1e-12);
+            CHECK(nested.nest[k] >= 0.2);
+        }
+        CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0)).empty());
+    }
 }

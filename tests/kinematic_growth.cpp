@@ -43,15 +43,16 @@ TEST_CASE("kinematic_growth: the tip row follows the length channel") {
         const Flower f = anthesis::grow_kinematic(p, growth, t);
         for (const auto& petal : f.petals) {
             const double base_z = petal.patch(0, 0).z();
+            const double nest = growth.nest_of(petal.index);  // the bud nested
             for (int j = 0; j < 4; ++j) {
                 const double expected =
-                    p.petal.control_points(3, j).z() + (length.at(t).value - 1.0) * tip;
+                    nest * (p.petal.control_points(3, j).z() + (length.at(t).value - 1.0) * tip);
                 INFO("t " << t << ", petal " << petal.index << ", column " << j);
                 CHECK(petal.patch(3, j).z() - base_z == Approx(expected).epsilon(1e-12));
                 // Row 1 moves a third as far as the tip row.
                 CHECK(petal.patch(1, j).z() - base_z ==
-                      Approx(p.petal.control_points(1, j).z() +
-                             (length.at(t).value - 1.0) * tip / 3.0)
+                      Approx(nest * (p.petal.control_points(1, j).z() +
+                                     (length.at(t).value - 1.0) * tip / 3.0))
                           .epsilon(1e-12));
             }
             CHECK(petal.progress[0] == Approx(length.progress(t)));
@@ -67,7 +68,7 @@ TEST_CASE("kinematic_growth: the base row stays on the receptacle") {
         const double spacing = anthesis::GrowthFunction(0.05, 0.11, 1.1).at(f.time).value;
         const double ring = spacing * std::sqrt(p.centre.seeds + 1.0);
         for (const auto& petal : f.petals) {
-            const double r = ring * (1.0 - anthesis::kPetalInset * petal.index / p.petal.count);
+            const double r = ring * sim.growth().nest_of(petal.index);
             for (int j = 0; j < 4; ++j) {
                 const Vec3& b = petal.patch(0, j);
                 CHECK(std::hypot(b.x(), b.y()) == Approx(r).epsilon(1e-12));

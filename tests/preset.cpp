@@ -356,6 +356,8 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'physics.stretch_limit': expected a number in [0, 10]"},
         {"wilt stiffness above 1", [](json& d) { d["physics"]["wilt"]["stiffness"] = 1.5; },
          "'physics.wilt.stiffness': expected a number in [0, 1]"},
+        {"nesting too large", [](json& d) { d["petals"]["nesting"] = 0.8; },
+         "'petals.nesting': expected a number in [0, 0.5]"},
         {"fall friction negative", [](json& d) { d["physics"]["fall"]["friction"] = -0.1; },
          "'physics.fall.friction': expected a number in [0, 1]"},
     };

@@ -4,6 +4,7 @@
 // radius.
 #pragma once
 
+#include "anthesis/collision.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/growth_function.hpp"
 #include "anthesis/parameters.hpp"
@@ -20,18 +21,19 @@ namespace anthesis {
 struct FlowerGrowth {
     std::array<GrowthFunction, 5> petal;
     std::array<GrowthFunction, 3> centre;
+    // Per petal in priority order, the scale about the receptacle's centre that nests the
+    // bud (nest_bud); empty: every petal at 1.
+    std::vector<double> nest;
+
+    double nest_of(int index) const {
+        return index >= 0 && static_cast<std::size_t>(index) < nest.size()
+                   ? nest[static_cast<std::size_t>(index)]
+                   : 1.0;
+    }
 
     FlowerGrowth() = default;
-    explicit FlowerGrowth(const Parameters& params) {
-        for (std::size_t c = 0; c < petal.size(); ++c) {
-            const ChannelParams& ch = params.petal.growth.channels[c];
-            petal[c] = GrowthFunction(ch.initial, ch.final_value, ch.rate);
-        }
-        for (std::size_t c = 0; c < centre.size(); ++c) {
-            const ChannelParams& ch = params.centre.channels[c];
-            centre[c] = GrowthFunction(ch.initial, ch.final_value, ch.rate);
-        }
-    }
+    // The growth functions of `params`, and the bud nested (nest_bud, below).
+    explicit FlowerGrowth(const Parameters& params);
 
     // Applies new final values and rates from time t on; returns whether anything changed.
     bool change(double t, const Parameters& old_params, const Parameters& new_params) {
@@ -53,9 +55,8 @@ struct FlowerGrowth {
     }
 };
 
-// How far in (inset, a fraction of the receptacle radius over all petals) and up (lift, cm)
-// later petals sit, so overlaps agree with the priority order.
-inline constexpr double kPetalInset = 0.04;
+// How far up (cm) each later petal's base sits, so overlaps agree with the priority order;
+// how far in is the nesting (FlowerGrowth::nest).
 inline constexpr double kPetalLift = 0.02;
 
 // The values of a petal's length, width, curvature and opening channels at one moment
@@ -77,7 +78,7 @@ inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const Flo
     SpiralParams head;
     head.D = growth.centre[0].at(time).value;
     head.h = 0.0;
-    return petal_bases(params.petal.count, params.centre.seeds, head, kPetalInset, kPetalLift);
+    return petal_bases(params.petal.count, params.centre.seeds, head, 0.0, kPetalLift);
 }
 
 // A petal's 16 control points in world coordinates for channel values `v`: the bud petal
@@ -86,7 +87,8 @@ inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const Flo
 // the opening angle — positive tips it outwards, away from the axis; negative leans it in
 // over the centre.
 inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
-                                         const ShapeValues& v, double depth_scale = 1.0) {
+                                         const ShapeValues& v, double depth_scale = 1.0,
+                                         double nest = 1.0) {
     const PetalGrowthParams& g = params.petal.growth;
     auto relative = [&](PetalChannel c) {  // factor now over factor in the bud, minus one
         const double initial = g[c].initial;
@@ -106,6 +108,8 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
     PetalBase open = base;
     open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
     open.e_dep = open.e_len.cross(open.e_wid);
+    // Nested: scaled about the receptacle's centre (the origin); the lift is kept.
+    const Vec3 lift(0.0, 0.0, base.origin.z());
     std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
         const double w = weights[k];
@@ -113,7 +117,7 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
         const Vec3 grown(q.x() * (1.0 + w * grow_width),
                          q.y() * (1.0 + w * grow_depth) * depth_scale,
                          q.z() + w * grow_length * tip_length);
-        out[k] = to_world(open, grown);
+        out[k] = nest * (to_world(open, grown) - lift) + lift;
     }
     return out;
 }
@@ -158,12 +162,64 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
         PetalState petal;
         petal.index = b.index;
         petal.base_angle_deg = wrap_deg(b.angle_deg);
-        petal.patch.p = petal_points(params, b, shape);
+        petal.patch.p = petal_points(params, b, shape, 1.0, growth.nest_of(b.index));
         petal.progress = progress;
         petal.value = value;
         flower.petals.push_back(petal);
     }
     return flower;
+}
+
+// Nests the bud in priority order (THESIS.md ch. 7: the bud must start free of
+// intersections): each petal is scaled about the receptacle's centre, at least
+// `petals.nesting` smaller than the one before it and further, in steps of that size, until
+// it meets none of the earlier petals (the exact checker at 24 steps). Scales stop at 0.2;
+// a bud that cannot be nested by then is left as it is there.
+inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth& growth) {
+    const int n = params.petal.count;
+    std::vector<double> scale(static_cast<std::size_t>(std::max(0, n)), 1.0);
+    const double step = params.petal.nesting;
+    if (n <= 1 || step <= 0.0) {
+        return scale;
+    }
+    const auto bases = petal_bases_at(params, growth, 0.0);
+    const ShapeValues bud = shape_values(growth, 0.0);
+    std::vector<TriangleTree> placed;
+    std::vector<Box3> boxes;
+    constexpr double kSmallest = 0.2;
+    for (int k = 0; k < n; ++k) {
+        const auto uk = static_cast<std::size_t>(k);
+        double c = k == 0 ? 1.0 : std::max(kSmallest, scale[uk - 1] - step);
+        while (true) {
+            BezierPatch patch;
+            patch.p = petal_points(params, bases[uk], bud, 1.0, c);
+            TriangleTree tree(patch_mesh(patch, 24));
+            bool clear = true;
+            for (std::size_t e = 0; e < placed.size() && clear; ++e) {
+                clear = !(boxes[e].intersects(patch.bounds()) && tree.intersects(placed[e]));
+            }
+            if (clear || c <= kSmallest) {
+                scale[uk] = c;
+                placed.push_back(std::move(tree));
+                boxes.push_back(patch.bounds());
+                break;
+            }
+            c = std::max(kSmallest, c - step);
+        }
+    }
+    return scale;
+}
+
+inline FlowerGrowth::FlowerGrowth(const Parameters& params) {
+    for (std::size_t c = 0; c < petal.size(); ++c) {
+        const ChannelParams& ch = params.petal.growth.channels[c];
+        petal[c] = GrowthFunction(ch.initial, ch.final_value, ch.rate);
+    }
+    for (std::size_t c = 0; c < centre.size(); ++c) {
+        const ChannelParams& ch = params.centre.channels[c];
+        centre[c] = GrowthFunction(ch.initial, ch.final_value, ch.rate);
+    }
+    nest = nest_bud(params, *this);
 }
 
 // The bud: the flower at time 0.

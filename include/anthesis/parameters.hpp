@@ -45,6 +45,12 @@ struct PetalGrowthParams {
 struct PetalParams {
     int count = 5;                         // petals, placed by phyllotaxis, 1..89
     PetalShape shape = PetalShape::Ovate;  // the shape the control points came from
+    // The bud is nested in priority order: each later petal is scaled about the
+    // receptacle's centre at least this much smaller than the one before it, and further in
+    // steps of this size until it meets none of the earlier ones. 0 (no nesting)..0.5.
+    // It needs a bud that can nest (narrow petals that do not lean over the axis); the
+    // collision presets use it.
+    double nesting = 0.0;
     // The bud petal's 16 control points, row by row from the base, in centimetres, in the
     // petal's frame: x across the width, y the depth (towards the axis), z along the length.
     BezierPatch control_points = petal_shape(PetalShape::Ovate);

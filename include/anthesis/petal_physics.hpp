@@ -64,11 +64,14 @@ inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& 
     const ShapeValues now = shape_values(growth, t);
     const double depth = life_stage(phys, order, t).depth;
     PetalTargets out;
-    out.position = petal_points(params, base, now, depth);
-    const auto before = petal_points(params, petal_bases_at(params, growth, t0)[petal],
-                                     shape_values(growth, t0), life_stage(phys, order, t0).depth);
-    const auto after = petal_points(params, petal_bases_at(params, growth, t1)[petal],
-                                    shape_values(growth, t1), life_stage(phys, order, t1).depth);
+    const double nest = growth.nest_of(order);
+    out.position = petal_points(params, base, now, depth, nest);
+    const auto before =
+        petal_points(params, petal_bases_at(params, growth, t0)[petal], shape_values(growth, t0),
+                     life_stage(phys, order, t0).depth, nest);
+    const auto after =
+        petal_points(params, petal_bases_at(params, growth, t1)[petal], shape_values(growth, t1),
+                     life_stage(phys, order, t1).depth, nest);
     for (std::size_t k = 0; k < 16; ++k) {
         out.velocity[k] = (after[k] - before[k]) / (dt + back);
     }
@@ -79,8 +82,8 @@ inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& 
         ShapeValues lo = now, hi = now;
         lo[c] = growth.petal[c].at(t0).value;
         hi[c] = growth.petal[c].at(t1).value;
-        const auto a = petal_points(params, base, lo, depth);
-        const auto b = petal_points(params, base, hi, depth);
+        const auto a = petal_points(params, base, lo, depth, nest);
+        const auto b = petal_points(params, base, hi, depth, nest);
         for (std::size_t k = 0; k < 16; ++k) {
             out.acceleration[c][k] = (b[k] - 2.0 * out.position[k] + a[k]) / (dt * dt);
         }

@@ -123,7 +123,8 @@ class Simulation {
     static bool structure_differs(const Parameters& a, const Parameters& b) {
         if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
             a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
-            a.centre.seeds != b.centre.seeds || a.physics.enabled != b.physics.enabled) {
+            a.petal.nesting != b.petal.nesting || a.centre.seeds != b.centre.seeds ||
+            a.physics.enabled != b.physics.enabled) {
             return true;
         }
         for (std::size_t k = 0; k < 16; ++k) {

@@ -409,6 +409,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         if (const json* v = petals.optional("count")) {
             params.petal.count = read_int(*v, petals.key("count"), source, 1, 89);
         }
+        if (const json* v = petals.optional("nesting")) {
+            params.petal.nesting = read_in(*v, petals.key("nesting"), source, 0.0, 0.5);
+        }
         if (const json* v = petals.optional("shape")) {
             std::string names;
             for (const auto& [shape, name] : kPetalShapeNames) {
@@ -505,6 +508,7 @@ json parameters_to_json(const Parameters& params) {
                 {"petals",
                  {{"count", params.petal.count},
                   {"shape", std::string(shape_name(params.petal.shape))},
+                  {"nesting", params.petal.nesting},
                   {"control_points", cps},
                   {"growth", petal_growth}}},
                 {"centre", {{"seeds", params.centre.seeds}, {"growth", centre_growth}}},
