@@ -62,6 +62,14 @@ for i in $(seq 1 80); do
     kill -0 "$pid" 2>/dev/null || fail "the app exited before opening its window"
 done
 xdotool mousemove 1270 790  # off the flower: nothing highlighted
+# Wait until the flower is drawn (a sanitizer build draws a few frames a second).
+for i in $(seq 1 60); do
+    sleep 0.5
+    shot before
+    petal=$(count before 820x780+460+10 '(r > g && r >= b && r > 0.3) ? 1 : 0')
+    [ "$petal" -gt 2000 ] && break
+done
+sleep 2
 # The topmost control-point marker right of the panel: the first row of its yellow fill
 # (the marker colour, #FFCC26), and the fill's centre about 3 px below that.
 cx=""
@@ -72,7 +80,8 @@ for i in $(seq 1 40); do
         -fill black +opaque white "$tmp/mask.png"
     box=$(convert "$tmp/mask.png" -format '%@' info: 2>/dev/null)  # WxH+X+Y of the white
     top=${box##*+}
-    if [[ "$box" =~ ^[0-9]+x[0-9]+\+[0-9]+\+[0-9]+$ ]] && [ "${box%%x*}" -lt 820 ]; then
+    if [[ "$box" =~ ^[0-9]+x[0-9]+\+[0-9]+\+[0-9]+$ ]] && [ "${box%%x*}" -lt 820 ] &&
+        [ "$top" -lt 600 ]; then
         xs=$(convert "$tmp/mask.png" -crop "820x1+0+$top" +repage txt:- |
             awk -F'[,:]' '/#FFFFFF/ { print $1 }')
         first=$(echo "$xs" | head -n 1)
@@ -88,22 +97,24 @@ shot before  # settled, the cursor away
 echo "app_drag: dragging the marker at ($cx, $cy) 80 px to the right"
 
 region="120x120+$((cx - 60))+$((cy - 60))"
+# Generous pauses: a sanitizer build draws a few frames a second, and the app must see
+# the hover, the press and each move in frames of their own.
 xdotool mousemove "$cx" "$cy"
-sleep 0.6
+sleep 1.5
 xdotool mousedown 1
-sleep 0.4
+sleep 1
 for i in $(seq 1 10); do
     xdotool mousemove $((cx + 8 * i)) "$cy"
-    sleep 0.12
+    sleep 0.3
 done
-sleep 2  # the paused flower settles under the pull, app frame by app frame
+sleep 4  # the paused flower settles under the pull, app frame by app frame
 shot held
 held_diff=$(differ before held "$region")
 # The held point is drawn red (with a red line to the cursor); the markers are yellow and
 # the petals pink, so red beyond 20 px right of where the point was means it moved there.
 red=$(count held "90x50+$((cx + 20))+$((cy - 25))" '(r > 0.85 && g < 0.4 && b < 0.4) ? 1 : 0')
 xdotool mouseup 1
-sleep 4  # released: the paused flower springs back
+sleep 8  # released: the paused flower springs back
 shot after
 after_diff=$(differ before after "$region")
 kill -0 "$pid" 2>/dev/null || fail "the app is not running after the drag"
@@ -125,6 +136,17 @@ if kill -0 "$pid" 2>/dev/null; then
 fi
 wait "$pid"
 rc=$?
+# Under LeakSanitizer, Mesa's GLX driver (loaded with dlopen and gone by the time the leak
+# report is written, so only "<unknown module>" is left of it) is reported at exit. That is
+# not ours: accept it when every leaked frame is in an unknown module and nothing else
+# went wrong.
+if [ $rc -ne 0 ] && grep -q "LeakSanitizer: detected memory leaks" "$tmp/app.log" &&
+    ! grep -q -E "ERROR: AddressSanitizer|runtime error" "$tmp/app.log" &&
+    ! grep -E "^ +#[0-9]+ 0x" "$tmp/app.log" | grep -v -E "__interceptor_|<unknown module>" |
+    grep -q .; then
+    echo "app_drag: exit $rc from leaks in unloaded driver modules only (Mesa), accepted"
+    rc=0
+fi
 [ $rc -eq 0 ] || { echo "FAILED: the app exited with $rc" >&2; fails=$((fails + 1)); }
 echo "app_drag: $((4 - fails)) passed, $fails failed"
 test $fails -eq 0

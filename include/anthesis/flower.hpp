@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace anthesis {
@@ -37,6 +39,16 @@ struct PetalState {
     std::array<Vec3, 16> push_force = zero_points();
     double strain = 0.0;
     bool detached = false;
+
+    // Collision avoidance (THESIS.md ch. 7): per point and channel (length, width,
+    // curvature, opening), how long its growth has been held, s (its clock runs that much
+    // behind the flower's); the genome chosen for the last frame (4 bits per point, 1 =
+    // grows; empty: everything grew); the control points found colliding; and the GA's
+    // best and mean fitness per generation (empty when it did not run).
+    std::array<std::array<double, 4>, 16> lag{};
+    std::vector<std::uint8_t> genome;
+    std::array<bool, 16> colliding{};
+    std::vector<double> ga_best, ga_mean;
 };
 
 struct Seed {
@@ -48,9 +60,10 @@ struct Flower {
     int frame = 0;
     double time = 0.0;
     std::vector<PetalState> petals;
-    std::vector<Seed> seeds;      // k = 1..N, phyllotactic order
-    bool physics = false;         // computed by the mass-spring model (else kinematic)
-    Vec3 gravity = Vec3::Zero();  // the physics model's gravity, cm/s²
+    std::vector<Seed> seeds;  // k = 1..N, phyllotactic order
+    bool physics = false;     // computed by the mass-spring model (else kinematic)
+    std::vector<std::pair<int, int>> collisions;  // petal pairs the hierarchy found touching
+    Vec3 gravity = Vec3::Zero();                  // the physics model's gravity, cm/s²
 
     // The stretch read-out: the largest spring strain of any petal.
     double max_strain() const {

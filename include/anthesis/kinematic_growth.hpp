@@ -86,40 +86,50 @@ inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const Flo
 // flattens the cup further, as wilting does), then turned about its hinge at the base by
 // the opening angle — positive tips it outwards, away from the axis; negative leans it in
 // over the centre.
+// Per control point, its own channel values: in the collision-avoiding model each point
+// grows on its own clock (DESIGN.md "Per-point growth state").
+using PointValues = std::array<ShapeValues, 16>;
+
 inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
-                                         const ShapeValues& v, double depth_scale = 1.0,
+                                         const PointValues& v, double depth_scale = 1.0,
                                          double nest = 1.0) {
     const PetalGrowthParams& g = params.petal.growth;
-    auto relative = [&](PetalChannel c) {  // factor now over factor in the bud, minus one
+    auto relative = [&](const ShapeValues& values, PetalChannel c) {  // now over bud, less 1
         const double initial = g[c].initial;
-        return initial == 0.0 ? 0.0 : v[static_cast<std::size_t>(c)] / initial - 1.0;
+        return initial == 0.0 ? 0.0 : values[static_cast<std::size_t>(c)] / initial - 1.0;
     };
-    const double grow_length = relative(PetalChannel::Length);
-    const double grow_width = relative(PetalChannel::Width);
-    const double grow_depth = relative(PetalChannel::Curvature);
-    const double opening = deg_to_rad(v[static_cast<std::size_t>(PetalChannel::Opening)]);
-
     const BezierPatch& bud = params.petal.control_points;
     double tip_length = 0.0;
     for (const Vec3& q : bud.p) {
         tip_length = std::max(tip_length, q.z());
     }
     const std::array<double, 16> weights = growth_weights(params.petal.shape);
-    PetalBase open = base;
-    open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
-    open.e_dep = open.e_len.cross(open.e_wid);
     // Nested: scaled about the receptacle's centre (the origin); the lift is kept.
     const Vec3 lift(0.0, 0.0, base.origin.z());
     std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
+        const ShapeValues& vk = v[k];
+        const double opening = deg_to_rad(vk[static_cast<std::size_t>(PetalChannel::Opening)]);
+        PetalBase open = base;
+        open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
+        open.e_dep = open.e_len.cross(open.e_wid);
         const double w = weights[k];
         const Vec3& q = bud.p[k];
-        const Vec3 grown(q.x() * (1.0 + w * grow_width),
-                         q.y() * (1.0 + w * grow_depth) * depth_scale,
-                         q.z() + w * grow_length * tip_length);
+        const Vec3 grown(q.x() * (1.0 + w * relative(vk, PetalChannel::Width)),
+                         q.y() * (1.0 + w * relative(vk, PetalChannel::Curvature)) * depth_scale,
+                         q.z() + w * relative(vk, PetalChannel::Length) * tip_length);
         out[k] = nest * (to_world(open, grown) - lift) + lift;
     }
     return out;
+}
+
+// Every point with the same channel values.
+inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
+                                         const ShapeValues& v, double depth_scale = 1.0,
+                                         double nest = 1.0) {
+    PointValues all;
+    all.fill(v);
+    return petal_points(params, base, all, depth_scale, nest);
 }
 
 // The receptacle ring where the petals stand is the plane z = 0; the seed head rises from

@@ -54,24 +54,48 @@ struct PetalTargets {
                                                      zero_points()};
 };
 
+using PointLag = std::array<std::array<double, 4>, 16>;
+
+// Each point's channel values at time t, its clock held back by its lag.
+inline PointValues point_values(const FlowerGrowth& growth, double t, const PointLag* lag) {
+    PointValues v;
+    bool any = false;
+    if (lag != nullptr) {
+        for (const auto& l : *lag) {
+            any = any || l[0] != 0.0 || l[1] != 0.0 || l[2] != 0.0 || l[3] != 0.0;
+        }
+    }
+    if (!any) {
+        v.fill(shape_values(growth, t));
+        return v;
+    }
+    for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t c = 0; c < 4; ++c) {
+            v[k][c] = growth.petal[c].at(std::max(0.0, t - (*lag)[k][c])).value;
+        }
+    }
+    return v;
+}
+
 inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth,
-                                  std::size_t petal, double t, double dt = 1e-3) {
+                                  std::size_t petal, double t, double dt = 1e-3,
+                                  const PointLag* lag = nullptr) {
     const double t0 = std::max(0.0, t - dt), t1 = t + dt;
     const double back = t - t0;
     const PhysicsParams& phys = params.physics;
     const int order = static_cast<int>(petal);
     const PetalBase base = petal_bases_at(params, growth, t)[petal];
-    const ShapeValues now = shape_values(growth, t);
+    const PointValues now = point_values(growth, t, lag);
     const double depth = life_stage(phys, order, t).depth;
-    PetalTargets out;
     const double nest = growth.nest_of(order);
+    PetalTargets out;
     out.position = petal_points(params, base, now, depth, nest);
-    const auto before =
-        petal_points(params, petal_bases_at(params, growth, t0)[petal], shape_values(growth, t0),
-                     life_stage(phys, order, t0).depth, nest);
-    const auto after =
-        petal_points(params, petal_bases_at(params, growth, t1)[petal], shape_values(growth, t1),
-                     life_stage(phys, order, t1).depth, nest);
+    const PointValues lo_all = point_values(growth, t0, lag),
+                      hi_all = point_values(growth, t1, lag);
+    const auto before = petal_points(params, petal_bases_at(params, growth, t0)[petal], lo_all,
+                                     life_stage(phys, order, t0).depth, nest);
+    const auto after = petal_points(params, petal_bases_at(params, growth, t1)[petal], hi_all,
+                                    life_stage(phys, order, t1).depth, nest);
     for (std::size_t k = 0; k < 16; ++k) {
         out.velocity[k] = (after[k] - before[k]) / (dt + back);
     }
@@ -79,9 +103,11 @@ inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& 
         return out;
     }
     for (std::size_t c = 0; c < 4; ++c) {
-        ShapeValues lo = now, hi = now;
-        lo[c] = growth.petal[c].at(t0).value;
-        hi[c] = growth.petal[c].at(t1).value;
+        PointValues lo = now, hi = now;
+        for (std::size_t k = 0; k < 16; ++k) {
+            lo[k][c] = lo_all[k][c];
+            hi[k][c] = hi_all[k][c];
+        }
         const auto a = petal_points(params, base, lo, depth, nest);
         const auto b = petal_points(params, base, hi, depth, nest);
         for (std::size_t k = 0; k < 16; ++k) {
@@ -161,9 +187,13 @@ inline void rest_on_ground(PetalNet& net, double ground, double friction) {
 // Advances one petal's state by `steps` steps of h from time t0. `frozen` holds time (and
 // so growth) at t0: the net only answers the forces on it, as while the user drags a point
 // of a paused flower.
+// `genome` (4 bits per point: length, width, curvature, opening; 0 holds that point's
+// growth in that channel for these steps and drops its growth force) comes from collision
+// avoidance, `extra` forces from the penalty response.
 inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
                           PetalState& state, double t0, double h, int steps, const Push* push,
-                          bool frozen = false) {
+                          bool frozen = false, const std::vector<std::uint8_t>* genome = nullptr,
+                          const std::array<Vec3, 16>* extra = nullptr) {
     const PhysicsParams& phys = params.physics;
     const int order = static_cast<int>(petal);
     const PetalSupport support = petal_support(params.petal.shape);
@@ -201,7 +231,17 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             np.viscous_damping = phys.fall.drag;
             state.growth_force.fill(zero_points());
         } else {
-            const PetalTargets target = petal_targets(params, growth, petal, t);
+            const bool gated = genome != nullptr && genome->size() == 64;
+            if (gated && !frozen) {  // held points' clocks stand still for this step
+                for (std::size_t k = 0; k < 16; ++k) {
+                    for (std::size_t c = 0; c < 4; ++c) {
+                        if ((*genome)[k * 4 + c] == 0) {
+                            state.lag[k][c] += h;
+                        }
+                    }
+                }
+            }
+            const PetalTargets target = petal_targets(params, growth, petal, t, 1e-3, &state.lag);
             net.set_rest_lengths(target.position);
             state.growth_force.fill(zero_points());
             for (std::size_t c = 0; c < 4; ++c) {
@@ -209,8 +249,16 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     continue;
                 }
                 for (std::size_t k = 0; k < 16; ++k) {
+                    if (gated && (*genome)[k * 4 + c] == 0) {
+                        continue;
+                    }
                     state.growth_force[c][k] = net.mass[k] * target.acceleration[c][k];
                     net.external[k] += state.growth_force[c][k];
+                }
+            }
+            if (extra != nullptr) {
+                for (std::size_t k = 0; k < 16; ++k) {
+                    net.external[k] += (*extra)[k];
                 }
             }
             for (std::size_t k = 0; k < 16; ++k) {
