@@ -10,9 +10,12 @@
 #include "render/renderer.hpp"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace anthesis::app {
 
@@ -87,6 +90,16 @@ struct AppState {
     std::array<double, render::kForceKinds> force_max{};
     std::array<double, render::kForceKinds> force_cm_per_dyn{};
 
+    // Collision avoidance (THESIS.md ch. 7): the petal whose GA run the panel plots (−1:
+    // the first that ran), and the exact checker's intersecting petal pairs for one frame,
+    // kept until the frame or the frames change (revision counts every change).
+    int ga_petal = -1;
+    std::uint64_t revision = 0;
+    int exact_frame = -1;
+    std::uint64_t exact_revision = 0;
+    std::vector<std::pair<int, int>> exact_pairs;
+    double exact_ms = 0.0;
+
     // Read-outs.
     double frame_ms = 0.0;       // whole frame, averaged
     double tessellate_ms = 0.0;  // the last re-tessellation on the CPU
@@ -106,6 +119,7 @@ struct AppState {
         frame = 0;
         playing = false;
         preset_path = path;
+        ++revision;
         geometry_dirty = true;
         camera_reset_requested = true;
     }
@@ -114,6 +128,7 @@ struct AppState {
     void commit() {
         sim->update(params, frame);
         frame = std::clamp(frame, 0, sim->frame_count() - 1);
+        ++revision;
         geometry_dirty = true;
     }
 

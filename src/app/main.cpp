@@ -35,6 +35,7 @@ double g_scroll = 0.0;
 
 struct KeyEvents {
     bool frame = false, toggle_net = false, toggle_points = false, toggle_forces = false;
+    bool toggle_collision = false;
     bool quit = false;
     bool play = false, home = false, end = false;
     bool save = false, open = false, screenshot = false;
@@ -183,6 +184,8 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         g_keys.toggle_points = true;
     } else if (key == GLFW_KEY_G) {
         g_keys.toggle_forces = true;
+    } else if (key == GLFW_KEY_K) {
+        g_keys.toggle_collision = true;
     } else if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) != 0) {
         g_keys.quit = true;
     } else if (key == GLFW_KEY_S && (mods & GLFW_MOD_CONTROL) != 0) {
@@ -223,6 +226,7 @@ bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view
                                     anthesis::Vec3(drag.target.x, drag.target.y, drag.target.z)});
         if (!state.playing) {
             sim.relax(state.frame);
+            ++state.revision;
             state.geometry_dirty = true;
         }
         return true;
@@ -262,6 +266,7 @@ bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view
     // Frames already computed ahead did not feel the pull: drop them (and let this one
     // settle under it), so the frames grown while the point is held do.
     sim.relax(state.frame);
+    ++state.revision;
     state.geometry_dirty = true;
     return true;
 }
@@ -386,6 +391,7 @@ int main(int argc, char** argv) {
             } else {
                 --state.settle_frames;
                 state.sim->relax(state.frame);
+                ++state.revision;
                 state.geometry_dirty = true;
             }
         }
@@ -414,6 +420,10 @@ int main(int argc, char** argv) {
         }
         if (g_keys.toggle_forces) {
             state.options.forces = !state.options.forces;
+        }
+        if (g_keys.toggle_collision) {  // K: as the checkbox does, re-simulating from here
+            state.params.collision.enabled = !state.params.collision.enabled;
+            state.commit();
         }
         if (g_keys.frame) {
             state.frame_requested = true;

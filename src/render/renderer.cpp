@@ -152,8 +152,8 @@ void Renderer::init() {
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(6 * sizeof(float)));
 
-    for (auto [vao, vbo] :
-         {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_}}) {
+    for (auto [vao, vbo] : {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_},
+                            std::pair{&colliding_vao_, &colliding_vbo_}}) {
         glGenVertexArrays(1, vao);
         glGenBuffers(1, vbo);
         glBindVertexArray(*vao);
@@ -221,11 +221,13 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
-    const GLuint arrays[] = {mesh_vao_, net_vao_, points_vao_, seed_vao_, force_vao_, drag_vao_};
-    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,       net_vbo_,   points_vbo_, sphere_vbo_,
-                              sphere_ebo_, seed_instances_, force_vbo_, drag_vbo_};
-    glDeleteVertexArrays(6, arrays);
-    glDeleteBuffers(9, buffers);
+    const GLuint arrays[] = {mesh_vao_,  net_vao_,  points_vao_,   seed_vao_,
+                             force_vao_, drag_vao_, colliding_vao_};
+    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,     net_vbo_,        points_vbo_,
+                              sphere_vbo_, sphere_ebo_,   seed_instances_, force_vbo_,
+                              drag_vbo_,   colliding_vbo_};
+    glDeleteVertexArrays(7, arrays);
+    glDeleteBuffers(10, buffers);
     petal_program_ = overlay_program_ = 0;
 }
 
@@ -239,7 +241,7 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
                  mesh.indices.data(), GL_DYNAMIC_DRAW);
     index_count_ = static_cast<int>(mesh.indices.size());
 
-    std::vector<float> net, points;
+    std::vector<float> net, points, colliding;
     for (const PetalState& petal : flower.petals) {
         const BezierPatch& p = petal.patch;
         for (int a = 0; a < 4; ++a) {
@@ -250,8 +252,11 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
                 append_point(net, p(b + 1, a));
             }
         }
-        for (const Vec3& q : p.p) {
-            append_point(points, q);
+        for (std::size_t k = 0; k < p.p.size(); ++k) {
+            append_point(points, p.p[k]);
+            if (k < petal.colliding.size() && petal.colliding[k]) {
+                append_point(colliding, p.p[k]);
+            }
         }
     }
     glBindVertexArray(net_vao_);
@@ -264,6 +269,11 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(points.size() * sizeof(float)),
                  points.data(), GL_DYNAMIC_DRAW);
     point_count_ = static_cast<int>(points.size() / 3);
+    glBindVertexArray(colliding_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, colliding_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(colliding.size() * sizeof(float)),
+                 colliding.data(), GL_DYNAMIC_DRAW);
+    colliding_count_ = static_cast<int>(colliding.size() / 3);
     points_.clear();
     for (std::size_t k = 0; k + 2 < points.size(); k += 3) {
         points_.emplace_back(points[k], points[k + 1], points[k + 2]);
@@ -428,6 +438,12 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
             glUniform1f(uniform(overlay_program_, "u_point_size"), options.point_size);
             glBindVertexArray(points_vao_);
             glDrawArrays(GL_POINTS, 0, point_count_);
+            if (options.collisions && colliding_count_ > 0) {  // colliding: red, a size up
+                set_vec3(overlay_program_, "u_colour", options.collision_colour);
+                glUniform1f(uniform(overlay_program_, "u_point_size"), 1.3f * options.point_size);
+                glBindVertexArray(colliding_vao_);
+                glDrawArrays(GL_POINTS, 0, colliding_count_);
+            }
         }
         if (drag_line) {
             const glm::vec3 from = points_[static_cast<std::size_t>(options.highlight_point)];

@@ -59,6 +59,10 @@ struct RenderOptions {
     // the one being dragged): petal × 16 + i × 4 + j, or −1 for none. Needs control_points.
     int highlight_point = -1;
     glm::vec3 highlight_colour{1.0f, 1.0f, 1.0f};
+    // Collision detection (THESIS.md ch. 7): with control_points, the markers of the points
+    // whose regions collide (PetalState::colliding) drawn over the others in this colour.
+    bool collisions = true;
+    glm::vec3 collision_colour{1.0f, 0.12f, 0.10f};
     // While a point is dragged: a line from the highlighted point to where it is pulled.
     bool show_drag_target = false;
     glm::vec3 drag_target{0.0f, 0.0f, 0.0f};  // world coordinates, cm
@@ -86,13 +90,16 @@ class Renderer {
     // Frees GL objects; the context must still be current.
     void shutdown();
 
-    // Uploads the tessellated petals, their control nets and the arrows of their forces.
+    // Uploads the tessellated petals, their control nets, the colliding control points and
+    // the arrows of their forces.
     void set_flower(const Flower& flower, const FlowerMesh& mesh);
 
     // The forces of the flower last uploaded: the largest of one kind (dyn), and how long
     // options make its arrows (cm per dyn; 0 when there is no force of that kind).
     double largest_force(ForceKind kind) const;
     double arrow_cm_per_dyn(ForceKind kind, const RenderOptions& options) const;
+    // How many control points of the flower last uploaded collide.
+    int colliding_points() const { return colliding_count_; }
 
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
@@ -103,7 +110,8 @@ class Renderer {
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
     unsigned net_vao_ = 0, net_vbo_ = 0;
     unsigned points_vao_ = 0, points_vbo_ = 0;
-    unsigned force_vao_ = 0, force_vbo_ = 0;  // per vertex: the mass, then the force (dyn)
+    unsigned colliding_vao_ = 0, colliding_vbo_ = 0;  // the colliding points' positions
+    unsigned force_vao_ = 0, force_vbo_ = 0;          // per vertex: the mass, then the force (dyn)
     unsigned drag_vao_ = 0, drag_vbo_ = 0;
     unsigned seed_program_ = 0;
     unsigned seed_vao_ = 0, sphere_vbo_ = 0, sphere_ebo_ = 0, seed_instances_ = 0;
@@ -112,6 +120,7 @@ class Renderer {
     int index_count_ = 0;
     int net_vertex_count_ = 0;
     int point_count_ = 0;
+    int colliding_count_ = 0;
     std::vector<glm::vec3> points_;  // the control points as uploaded, for the drag line
     std::array<int, kForceKinds> force_first_{}, force_count_{};  // vertices of each kind
     std::array<double, kForceKinds> force_max_{};                 // dyn
