@@ -130,7 +130,7 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
-               tests/genetic_algorithm.cpp tests/collision.cpp)
+               tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")

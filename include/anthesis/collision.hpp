@@ -364,6 +364,10 @@ inline std::vector<std::pair<int, int>> exact_collisions(const Flower& flower, i
 struct HierarchyParams {
     int depth = 3;       // subdivisions of each patch (each halves s and t), 0..6
     int leaf_steps = 4;  // forward-differencing steps per side of a leaf, 1..32
+    // > 0: patches closer than this (cm) count as colliding too — the hulls are grown by
+    // half of it each, and leaves whose grown hulls meet collide (collision avoidance keeps
+    // this much room, so the next petal's small moves do not close the gap).
+    double clearance = 0.0;
 };
 
 // What the hierarchy found for one pair of patches.
@@ -437,16 +441,23 @@ inline bool leaves_intersect(const BezierPatch& a, const BezierPatch& b, int ste
 
 inline void descend(const SubPatch& a, const SubPatch& b, const HierarchyParams& params,
                     PatchCollision& out) {
-    if (!a.patch.bounds().intersects(b.patch.bounds())) {
+    const double margin = 0.5 * params.clearance;
+    Box3 box_a = a.patch.bounds();
+    if (margin > 0.0) {
+        box_a.min().array() -= params.clearance;
+        box_a.max().array() += params.clearance;
+    }
+    if (!box_a.intersects(b.patch.bounds())) {
         return;
     }
     ++out.hull_tests;
-    if (!hulls_overlap(a.patch.p.data(), 16, b.patch.p.data(), 16)) {
+    if (!hulls_overlap(a.patch.p.data(), 16, b.patch.p.data(), 16, margin)) {
         return;
     }
     const bool leaf_a = a.level >= params.depth, leaf_b = b.level >= params.depth;
     if (leaf_a && leaf_b) {
-        if (leaves_intersect(a.patch, b.patch, params.leaf_steps, out.triangle_tests)) {
+        if (margin > 0.0 ||
+            leaves_intersect(a.patch, b.patch, params.leaf_steps, out.triangle_tests)) {
             out.collide = true;
             flag_region(a, out.points_a);
             flag_region(b, out.points_b);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/genetic_algorithm.hpp"
 #include "anthesis/petal_shape.hpp"
 
 #include <array>
@@ -157,6 +158,41 @@ struct PhysicsParams {
     bool operator==(const PhysicsParams&) const = default;
 };
 
+// Collision detection and avoidance (THESIS.md §6.6, ch. 7): each frame, petals in priority
+// order try to grow; where a petal would meet one already decided, a genetic algorithm
+// chooses which growth components (4 bits per control point) it may use, minimising
+// F = k1·S1 + k2·S2 + k3·S3; or, for comparison, penalty springs push offending points
+// apart.
+enum class CollisionResponse { GeneticAlgorithm, Penalty };
+inline constexpr std::array<std::pair<CollisionResponse, std::string_view>, 2> kResponseNames{{
+    {CollisionResponse::GeneticAlgorithm, "ga"},
+    {CollisionResponse::Penalty, "penalty"},
+}};
+
+struct CollisionParams {
+    bool enabled = false;
+    CollisionResponse response = CollisionResponse::GeneticAlgorithm;
+    int depth = 3;            // de Casteljau subdivisions of each patch in the hierarchy, 0..6
+    int leaf_steps = 4;       // forward-differencing steps per side of a leaf, 1..32
+    double clearance = 0.0;   // cm: avoidance keeps petals at least this far apart, 0..1
+    double k1 = 100.0;        // weight of S1, the colliding points
+    double k2 = 1.0;          // weight of S2, velocity matching with the adjacent petal (per cm)
+    double k3 = 0.01;         // weight of S3, flower centring (per cm)
+    double penalty = 2000.0;  // the penalty response's stiffness, dyn per cm of penetration
+    // The GA runs per petal per frame, so it is kept small: 16 genomes, at most 12
+    // generations, stopping after 4 without a better best.
+    GaParams ga{16, 12, 0.9, 1.0 / 64.0, 0.1, 4, Selection::Tournament, 2, 4};
+    bool operator==(const CollisionParams& o) const {
+        return enabled == o.enabled && response == o.response && depth == o.depth &&
+               clearance == o.clearance && leaf_steps == o.leaf_steps && k1 == o.k1 && k2 == o.k2 &&
+               k3 == o.k3 && penalty == o.penalty && ga.population == o.ga.population &&
+               ga.generations == o.ga.generations && ga.crossover == o.ga.crossover &&
+               ga.mutation == o.ga.mutation && ga.opposite == o.ga.opposite &&
+               ga.selection == o.ga.selection && ga.tournament == o.ga.tournament &&
+               ga.stall == o.ga.stall;
+    }
+};
+
 struct Parameters {
     std::string description;  // one line for people: what the preset shows
     std::uint64_t seed = 1;   // every random choice comes from this
@@ -165,6 +201,7 @@ struct Parameters {
     CentreParams centre;
     RenderParams render;
     PhysicsParams physics;
+    CollisionParams collision;
 };
 
 }  // namespace anthesis

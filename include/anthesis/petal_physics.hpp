@@ -52,6 +52,9 @@ struct PetalTargets {
     std::array<Vec3, 16> position = zero_points(), velocity = zero_points();
     std::array<std::array<Vec3, 16>, 4> acceleration{zero_points(), zero_points(), zero_points(),
                                                      zero_points()};
+    // The part of each point's velocity that each channel's growth gives it.
+    std::array<std::array<Vec3, 16>, 4> channel_velocity{zero_points(), zero_points(),
+                                                         zero_points(), zero_points()};
 };
 
 using PointLag = std::array<std::array<double, 4>, 16>;
@@ -112,6 +115,7 @@ inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& 
         const auto b = petal_points(params, base, hi, depth, nest);
         for (std::size_t k = 0; k < 16; ++k) {
             out.acceleration[c][k] = (b[k] - 2.0 * out.position[k] + a[k]) / (dt * dt);
+            out.channel_velocity[c][k] = (b[k] - a[k]) / (2.0 * dt);
         }
     }
     return out;
@@ -205,6 +209,19 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                                    ? static_cast<std::size_t>(push->point)
                                    : std::size_t{16};
     std::optional<std::array<Vec3, 16>> fallen_rest;  // a fallen petal keeps its last shape
+    // A held channel stops moving its point at once: the velocity its growth gave the point
+    // is taken away (otherwise the net's momentum would carry the point on).
+    if (genome != nullptr && genome->size() == 64 && !frozen &&
+        !life_stage(phys, order, t0).detached && t0 > 0.0) {
+        const PetalTargets now = petal_targets(params, growth, petal, t0, 1e-3, &state.lag);
+        for (std::size_t k = 0; k < 16; ++k) {
+            for (std::size_t c = 0; c < 4; ++c) {
+                if ((*genome)[k * 4 + c] == 0 && !support.pinned[k]) {
+                    net.v[k] -= now.channel_velocity[c][k];
+                }
+            }
+        }
+    }
     for (int n = 0; n < steps; ++n) {
         const double t = frozen ? t0 : t0 + (n + 1) * h;
         const LifeStage stage = life_stage(phys, order, t);
@@ -324,11 +341,10 @@ inline Flower physics_start(const Parameters& params, const FlowerGrowth& growth
     return flower;
 }
 
-// Frame `frame` at time t1 from the frame before it: `substeps` steps of the net of every
-// petal; the centre (seeds) stays kinematic.
-inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth,
-                            const Flower& previous, double t1, int frame,
-                            const Push* push = nullptr) {
+// Frame `frame` at time t1 set up from the frame before it, before any petal moves: the
+// centre (seeds, kinematic) at t1, each petal's progress and values at t1.
+inline Flower next_frame(const Parameters& params, const FlowerGrowth& growth,
+                         const Flower& previous, double t1, int frame) {
     Flower flower;
     flower.frame = frame;
     flower.time = t1;
@@ -336,15 +352,25 @@ inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth
     flower.gravity = params.physics.gravity;
     flower.seeds = seeds_at(params, growth, t1);
     flower.petals = previous.petals;
-    const int steps = std::max(1, params.physics.substeps);
-    const double h = (t1 - previous.time) / steps;
-    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
-        PetalState& petal = flower.petals[p];
+    for (PetalState& petal : flower.petals) {
         for (std::size_t c = 0; c < 5; ++c) {
             petal.progress[c] = growth.petal[c].progress(t1);
             petal.value[c] = growth.petal[c].at(t1).value;
         }
-        advance_petal(params, growth, p, petal, previous.time, h, steps, push);
+    }
+    return flower;
+}
+
+// Frame `frame` at time t1 from the frame before it: `substeps` steps of the net of every
+// petal; the centre (seeds) stays kinematic.
+inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth,
+                            const Flower& previous, double t1, int frame,
+                            const Push* push = nullptr) {
+    Flower flower = next_frame(params, growth, previous, t1, frame);
+    const int steps = std::max(1, params.physics.substeps);
+    const double h = (t1 - previous.time) / steps;
+    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
+        advance_petal(params, growth, p, flower.petals[p], previous.time, h, steps, push);
     }
     return flower;
 }

@@ -6,6 +6,7 @@
 // parameters at frame k also re-computes from frame k.
 #pragma once
 
+#include "anthesis/collision_avoidance.hpp"
 #include "anthesis/petal_physics.hpp"
 
 #include <algorithm>
@@ -36,13 +37,23 @@ class Simulation {
         k = std::clamp(k, 0, frame_count() - 1);
         while (computed_frames() <= k && error_.empty()) {
             const int next = computed_frames();
+            const Push* push = push_ ? &*push_ : nullptr;
             if (!params_.physics.enabled) {
                 frames_.push_back(grow_kinematic(params_, growth_, time_of(next), next));
+                if (params_.collision.enabled) {
+                    detect_collisions(params_.collision, frames_.back());
+                }
             } else if (next == 0) {
                 frames_.push_back(physics_start(params_, growth_));
+                if (params_.collision.enabled) {
+                    detect_collisions(params_.collision, frames_.back());
+                }
             } else {
-                Flower f = physics_frame(params_, growth_, frames_.back(), time_of(next), next,
-                                         push_ ? &*push_ : nullptr);
+                Flower f = params_.collision.enabled
+                               ? physics_frame_avoiding(params_, growth_, frames_.back(),
+                                                        time_of(next), next, push)
+                               : physics_frame(params_, growth_, frames_.back(), time_of(next),
+                                               next, push);
                 if (!bounded(f)) {
                     char message[256];
                     std::snprintf(message, sizeof message,
@@ -93,7 +104,7 @@ class Simulation {
             frames_.clear();
             first_changed = 0;
         } else if (growth_.change(time_of(from_frame), params_, next) ||
-                   params_.physics != next.physics) {
+                   params_.physics != next.physics || !(params_.collision == next.collision)) {
             frames_.resize(std::min(frames_.size(), static_cast<std::size_t>(from_frame)));
             first_changed = from_frame;
         }

@@ -140,11 +140,25 @@ std::string state_text(const Flower& flower) {
             progress[std::string(kPetalChannelNames[c])] = petal.progress[c];
             value[std::string(kPetalChannelNames[c])] = petal.value[c];
         }
-        nlohmann::json entry{{"index", petal.index},
-                             {"base_angle_deg", petal.base_angle_deg},
-                             {"control_points", cps},
-                             {"progress", progress},
-                             {"value", value}};
+        nlohmann::json colliding = nlohmann::json::array();
+        for (std::size_t k = 0; k < 16; ++k) {
+            if (petal.colliding[k]) {
+                colliding.push_back(k);
+            }
+        }
+        nlohmann::json entry{{"index", petal.index},  {"base_angle_deg", petal.base_angle_deg},
+                             {"control_points", cps}, {"progress", progress},
+                             {"value", value},        {"colliding_points", colliding}};
+        if (petal.genome.size() == 64) {
+            std::string bits;
+            for (std::uint8_t b : petal.genome) {
+                bits += b != 0 ? '1' : '0';
+            }
+            entry["genome"] = bits;  // 4 bits per point (length, width, curvature, opening)
+        }
+        if (!petal.ga_best.empty()) {
+            entry["ga"] = {{"best", petal.ga_best}, {"mean", petal.ga_mean}};
+        }
         if (flower.physics) {
             nlohmann::json forces = nlohmann::json::object();
             for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
@@ -168,7 +182,8 @@ std::string state_text(const Flower& flower) {
                        {"time", flower.time},
                        {"model", flower.physics ? "physics" : "kinematic"},
                        {"seeds", seeds},
-                       {"petals", petals}};
+                       {"petals", petals},
+                       {"collisions", flower.collisions}};
     if (flower.physics) {
         doc["max_strain"] = flower.max_strain();
     }

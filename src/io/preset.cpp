@@ -322,6 +322,97 @@ void read_physics(const json& physics_json, const std::string& source, PhysicsPa
     f.finish();
 }
 
+template <class Enum, std::size_t N>
+Enum read_enum(const json& v, const std::string& key, const std::string& source,
+               const std::array<std::pair<Enum, std::string_view>, N>& names) {
+    std::string expected;
+    for (const auto& [value, name] : names) {
+        if (v.is_string() && v.get<std::string>() == name) {
+            return value;
+        }
+        expected += (expected.empty() ? "" : " or ") + ("\"" + std::string(name) + "\"");
+    }
+    fail(source, key, expected, v);
+}
+
+template <class Enum, std::size_t N>
+std::string enum_name(Enum value, const std::array<std::pair<Enum, std::string_view>, N>& names) {
+    for (const auto& [v, name] : names) {
+        if (v == value) {
+            return std::string(name);
+        }
+    }
+    return {};
+}
+
+constexpr std::array<std::pair<Selection, std::string_view>, 2> kSelectionNames{{
+    {Selection::Tournament, "tournament"},
+    {Selection::Roulette, "roulette"},
+}};
+
+void read_collision(const json& collision_json, const std::string& source, CollisionParams& out) {
+    Fields f(collision_json, "collision", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    if (const json* v = f.optional("response")) {
+        out.response = read_enum(*v, f.key("response"), source, kResponseNames);
+    }
+    if (const json* v = f.optional("depth")) {
+        out.depth = read_int(*v, f.key("depth"), source, 0, 6);
+    }
+    if (const json* v = f.optional("leaf_steps")) {
+        out.leaf_steps = read_int(*v, f.key("leaf_steps"), source, 1, 32);
+    }
+    read_number_field(f, "clearance", source, 0.0, 1.0, out.clearance);
+    read_number_field(f, "k1", source, 0.0, 1e9, out.k1);
+    read_number_field(f, "k2", source, 0.0, 1e9, out.k2);
+    read_number_field(f, "k3", source, 0.0, 1e9, out.k3);
+    read_number_field(f, "penalty", source, 0.0, 1e8, out.penalty);
+    if (const json* v = f.optional("ga")) {
+        Fields g(*v, f.key("ga"), source);
+        if (const json* x = g.optional("population")) {
+            out.ga.population = read_int(*x, g.key("population"), source, 2, 4096);
+        }
+        if (const json* x = g.optional("generations")) {
+            out.ga.generations = read_int(*x, g.key("generations"), source, 1, 100000);
+        }
+        read_number_field(g, "crossover", source, 0.0, 1.0, out.ga.crossover);
+        read_number_field(g, "mutation", source, 0.0, 1.0, out.ga.mutation);
+        read_number_field(g, "opposite", source, 0.0, 1.0, out.ga.opposite);
+        if (const json* x = g.optional("selection")) {
+            out.ga.selection = read_enum(*x, g.key("selection"), source, kSelectionNames);
+        }
+        if (const json* x = g.optional("tournament")) {
+            out.ga.tournament = read_int(*x, g.key("tournament"), source, 1, 64);
+        }
+        if (const json* x = g.optional("stall")) {
+            out.ga.stall = read_int(*x, g.key("stall"), source, 0, 100000);
+        }
+        g.finish();
+    }
+    f.finish();
+}
+
+json collision_json(const CollisionParams& c) {
+    return {{"enabled", c.enabled},
+            {"response", enum_name(c.response, kResponseNames)},
+            {"depth", c.depth},
+            {"leaf_steps", c.leaf_steps},
+            {"clearance", c.clearance},
+            {"k1", c.k1},
+            {"k2", c.k2},
+            {"k3", c.k3},
+            {"penalty", c.penalty},
+            {"ga",
+             {{"population", c.ga.population},
+              {"generations", c.ga.generations},
+              {"crossover", c.ga.crossover},
+              {"mutation", c.ga.mutation},
+              {"opposite", c.ga.opposite},
+              {"selection", enum_name(c.ga.selection, kSelectionNames)},
+              {"tournament", c.ga.tournament},
+              {"stall", c.ga.stall}}}};
+}
+
 json spring_type_json(const SpringTypeParams& s) {
     return {{"enabled", s.enabled}, {"stiffness", s.stiffness}, {"damping", s.damping}};
 }
@@ -481,6 +572,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (const json* v = top.optional("physics")) {
         read_physics(*v, source, params.physics);
     }
+    if (const json* v = top.optional("collision")) {
+        read_collision(*v, source, params.collision);
+    }
     top.finish();
     return params;
 }
@@ -516,7 +610,8 @@ json parameters_to_json(const Parameters& params) {
                  {{"tessellation", params.render.tessellation},
                   {"control_net", params.render.control_net},
                   {"control_points", params.render.control_points}}},
-                {"physics", physics_json(params.physics)}};
+                {"physics", physics_json(params.physics)},
+                {"collision", collision_json(params.collision)}};
 }
 
 void save_preset(const std::string& path, const Parameters& params) {

@@ -1,0 +1,217 @@
+// Collision avoidance in the growing flower (THESIS.md ch. 7, DESIGN.md "The GA controls
+// growth itself"). Each frame the petals are decided one at a time in phyllotactic
+// priority order, against the petals already decided (and those still to come, where they
+// are): a petal first tries to grow everywhere; if the hierarchy (collision.hpp) finds it
+// meeting another petal, a genetic
+// algorithm chooses its genome — 4 bits per control point, 1 letting that point grow in
+// that channel (length, width, curvature, opening) for the frame, 0 holding it — to
+// minimise F = k1·S1 + k2·S2 + k3·S3 on a trial step:
+//   S1 — the control points whose regions collide;
+//   S2 — Σ |D_i − D_j|, D the distance a point moves over the frame and j the same point
+//        of the adjacent decided petal (velocity matching);
+//   S3 — Σ |V_i · V_c|, V_i the point's displacement and V_c the horizontal unit vector
+//        from the point towards the flower's axis (flower centring).
+// The penalty response instead pushes the offending points out along the separating
+// direction, with a force proportional to the penetration (for comparison).
+#pragma once
+
+#include "anthesis/collision.hpp"
+#include "anthesis/genetic_algorithm.hpp"
+#include "anthesis/petal_physics.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace anthesis {
+
+// A seed for frame `frame`, petal `petal` from the preset's seed (splitmix64), so a frame
+// re-computed alone draws the same numbers.
+inline std::uint64_t frame_seed(std::uint64_t seed, int frame, int petal) {
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(frame) * 131 +
+                                                      static_cast<std::uint64_t>(petal) + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+// What a petal's trial state meets among the other petals: those already decided this
+// frame at their new states, the others where they were (they have not moved yet, and
+// will be decided against this petal's new state in turn).
+struct TrialCollision {
+    int points = 0;  // S1: its control points whose regions collide
+    std::array<bool, 16> flags{};
+    std::vector<int> with;  // the decided petals it meets
+    double depth = 0.0;     // the deepest penetration and the direction out of it
+    Vec3 direction = Vec3::Zero();
+};
+
+inline TrialCollision collide_with_decided(const PetalState& trial,
+                                           const std::vector<PetalState>& decided,
+                                           std::size_t petal, const CollisionParams& cp) {
+    TrialCollision out;
+    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
+    const Box3 box = trial.patch.bounds();
+    for (std::size_t q = 0; q < decided.size(); ++q) {
+        if (q == petal || !box.intersects(decided[q].patch.bounds())) {
+            continue;
+        }
+        const PatchCollision pc = patch_collision(decided[q].patch, trial.patch, hp);
+        if (!pc.collide) {
+            continue;
+        }
+        out.with.push_back(static_cast<int>(q));
+        for (std::size_t k = 0; k < 16; ++k) {
+            out.flags[k] = out.flags[k] || pc.points_b[k];
+        }
+        if (pc.depth > out.depth) {
+            out.depth = pc.depth;
+            out.direction = pc.direction;
+        }
+    }
+    for (bool f : out.flags) {
+        out.points += f ? 1 : 0;
+    }
+    return out;
+}
+
+// The decided petal next to `petal` about the axis (nearest base angle), or −1.
+inline int adjacent_decided(const std::vector<PetalState>& petals, std::size_t petal) {
+    int best = -1;
+    double best_gap = 1e9;
+    for (std::size_t q = 0; q < petal; ++q) {
+        double gap =
+            std::fmod(std::abs(petals[q].base_angle_deg - petals[petal].base_angle_deg), 360.0);
+        gap = std::min(gap, 360.0 - gap);
+        if (gap < best_gap) {
+            best_gap = gap;
+            best = static_cast<int>(q);
+        }
+    }
+    return best;
+}
+
+// F = k1·S1 + k2·S2 + k3·S3 of a trial state grown from `start`.
+inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision& hit,
+                                const PetalState& start, const PetalState& trial,
+                                const PetalState* adjacent_start, const PetalState* adjacent_now) {
+    double s2 = 0.0, s3 = 0.0;
+    for (std::size_t k = 0; k < 16; ++k) {
+        const Vec3 moved = trial.patch.p[k] - start.patch.p[k];
+        if (adjacent_start != nullptr && adjacent_now != nullptr) {
+            const double other = (adjacent_now->patch.p[k] - adjacent_start->patch.p[k]).norm();
+            s2 += std::abs(moved.norm() - other);
+        }
+        const Vec3& at = start.patch.p[k];
+        const double r = std::hypot(at.x(), at.y());
+        if (r > 1e-9) {
+            s3 += std::abs(moved.dot(Vec3(-at.x() / r, -at.y() / r, 0.0)));
+        }
+    }
+    return cp.k1 * hit.points + cp.k2 * s2 + cp.k3 * s3;
+}
+
+// Grows every petal of `next` (a copy of `previous` with progress updated) over one frame
+// of `steps` steps of h, deciding the petals in priority order as described above.
+inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowth& growth,
+                                     const Flower& previous, Flower& next, double h, int steps,
+                                     const Push* push) {
+    const CollisionParams& cp = params.collision;
+    next.collisions.clear();
+    for (std::size_t p = 0; p < next.petals.size(); ++p) {
+        const PetalState start = next.petals[p];
+        auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
+            PetalState s = start;
+            advance_petal(params, growth, p, s, previous.time, h, steps, push, false, genome,
+                          extra);
+            return s;
+        };
+        PetalState chosen = grow(nullptr, nullptr);
+        chosen.genome.clear();
+        chosen.ga_best.clear();
+        chosen.ga_mean.clear();
+        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp);
+        if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
+            std::array<Vec3, 16> extra = zero_points();
+            const Vec3 dir =
+                hit.direction.norm() > 0 ? Vec3(hit.direction.normalized()) : Vec3::Zero();
+            for (std::size_t k = 0; k < 16; ++k) {
+                if (hit.flags[k]) {
+                    extra[k] = cp.penalty * hit.depth * dir;
+                }
+            }
+            chosen = grow(nullptr, &extra);
+            hit = collide_with_decided(chosen, next.petals, p, cp);
+        } else if (hit.points > 0) {
+            const int adjacent = adjacent_decided(next.petals, p);
+            const PetalState* adj_start =
+                adjacent >= 0 ? &previous.petals[static_cast<std::size_t>(adjacent)] : nullptr;
+            const PetalState* adj_now =
+                adjacent >= 0 ? &next.petals[static_cast<std::size_t>(adjacent)] : nullptr;
+            auto fitness = [&](const Genome& g) {
+                const PetalState trial = grow(&g, nullptr);
+                const TrialCollision th = collide_with_decided(trial, next.petals, p, cp);
+                return avoidance_fitness(cp, th, start, trial, adj_start, adj_now);
+            };
+            std::mt19937_64 rng(frame_seed(params.seed, next.frame, static_cast<int>(p)));
+            std::vector<Genome> seeds{Genome(64, 1)};
+            if (start.genome.size() == 64) {
+                seeds.push_back(start.genome);
+            }
+            GaParams ga = cp.ga;
+            ga.group = 4;
+            const GaResult result = run_ga(64, ga, fitness, rng, seeds);
+            chosen = grow(&result.best, nullptr);
+            chosen.genome = result.best;
+            chosen.ga_best = result.best_per_generation;
+            chosen.ga_mean = result.mean_per_generation;
+            hit = collide_with_decided(chosen, next.petals, p, cp);
+        }
+        chosen.colliding = hit.flags;
+        for (int q : hit.with) {
+            if (q < static_cast<int>(p)) {  // pairs with later petals are counted by them
+                next.collisions.emplace_back(q, static_cast<int>(p));
+            }
+        }
+        next.petals[p] = std::move(chosen);
+    }
+}
+
+// Frame `frame` at t1 from the one before it, with collision avoidance.
+inline Flower physics_frame_avoiding(const Parameters& params, const FlowerGrowth& growth,
+                                     const Flower& previous, double t1, int frame,
+                                     const Push* push = nullptr) {
+    Flower flower = next_frame(params, growth, previous, t1, frame);
+    const int steps = std::max(1, params.physics.substeps);
+    grow_avoiding_collisions(params, growth, previous, flower, (t1 - previous.time) / steps, steps,
+                             push);
+    return flower;
+}
+
+// Detection only (the kinematic model, or to report): every petal pair the hierarchy finds
+// touching, and the points involved.
+inline void detect_collisions(const CollisionParams& cp, Flower& flower) {
+    flower.collisions.clear();
+    for (auto& petal : flower.petals) {
+        petal.colliding.fill(false);
+    }
+    const HierarchyParams hp{cp.depth, cp.leaf_steps};
+    for (std::size_t a = 0; a < flower.petals.size(); ++a) {
+        for (std::size_t b = a + 1; b < flower.petals.size(); ++b) {
+            PetalState &pa = flower.petals[a], &pb = flower.petals[b];
+            if (!pa.patch.bounds().intersects(pb.patch.bounds())) {
+                continue;
+            }
+            const PatchCollision pc = patch_collision(pa.patch, pb.patch, hp);
+            if (pc.collide) {
+                flower.collisions.emplace_back(static_cast<int>(a), static_cast<int>(b));
+                for (std::size_t k = 0; k < 16; ++k) {
+                    pa.colliding[k] = pa.colliding[k] || pc.points_a[k];
+                    pb.colliding[k] = pb.colliding[k] || pc.points_b[k];
+                }
+            }
+        }
+    }
+}
+
+}  // namespace anthesis

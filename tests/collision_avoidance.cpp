@@ -1,0 +1,150 @@
+#include "anthesis/collision_avoidance.hpp"
+#include "anthesis/simulation.hpp"
+#include "io/exporters.hpp"
+#include "io/preset.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using anthesis::Flower;
+using anthesis::Parameters;
+using anthesis::Simulation;
+using anthesis::Vec3;
+
+namespace {
+
+Parameters preset(const std::string& name, const std::vector<std::string>& set = {}) {
+    return anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json", set);
+}
+
+// How far the petals have opened: the mean angle of base-to-tip from the flower's axis.
+double opening_deg(const Flower& f) {
+    double sum = 0;
+    for (const auto& p : f.petals) {
+        const Vec3 d = p.patch.p[13] - p.patch.p[0];
+        sum += std::atan2(d.head<2>().norm(), d.z()) * 180.0 / M_PI;
+    }
+    return sum / static_cast<double>(f.petals.size());
+}
+
+struct Run {
+    int colliding_frames = 0;
+    double opening = 0;
+    std::vector<Flower> frames;
+};
+
+Run run(const Parameters& p) {
+    Simulation sim(p);
+    Run r;
+    for (int f = 0; f < sim.frame_count(); ++f) {
+        const Flower& flower = sim.frame(f);
+        // The exact checker at the hierarchy's resolution (depth 3, 4-step leaves: 32 steps).
+        r.colliding_frames += anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+        r.frames.push_back(flower);
+    }
+    r.opening = opening_deg(r.frames.back());
+    return r;
+}
+
+// Mean distance of every control point from where it was in another run, over all frames.
+double deviation(const Run& a, const Run& b) {
+    double sum = 0;
+    long n = 0;
+    for (std::size_t f = 0; f < a.frames.size(); ++f) {
+        for (std::size_t q = 0; q < a.frames[f].petals.size(); ++q) {
+            for (std::size_t k = 0; k < 16; ++k) {
+                sum += (a.frames[f].petals[q].patch.p[k] - b.frames[f].petals[q].patch.p[k]).norm();
+                ++n;
+            }
+        }
+    }
+    return sum / static_cast<double>(n);
+}
+
+}  // namespace
+
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 — crossing without, none with, still open") {
+    for (int petals : {5, 8, 13}) {
+        const std::string count = "petals.count=" + std::to_string(petals);
+        const Parameters loose = preset("fig-7-4", {count});
+        const Parameters tight = preset("fig-7-5", {count});
+        REQUIRE_FALSE(loose.collision.enabled);
+        REQUIRE(tight.collision.enabled);
+        const Run without = run(loose), with = run(tight);
+        INFO(petals << " petals: intersecting in " << without.colliding_frames << " of "
+                    << without.frames.size() << " frames without, " << with.colliding_frames
+                    << " with; opening " << without.opening << " deg without, " << with.opening
+                    << " with");
+        CHECK(without.colliding_frames >= static_cast<int>(without.frames.size()) / 5);
+        CHECK(with.colliding_frames == 0);
+        CHECK(with.opening == Approx(without.opening).epsilon(0.15));
+        // The bud started clean: it is nested.
+        CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
+        // The GA did run, and its genomes held some growth.
+        int ran = 0;
+        for (const Flower& f : with.frames) {
+            for (const auto& p : f.petals) {
+                ran += p.ga_best.empty() ? 0 : 1;
+            }
+        }
+        CHECK(ran > 10);
+    }
+}
+
+TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than penalty springs") {
+    const Run intended = run(preset("fig-7-4"));
+    const Run ga = run(preset("fig-7-5"));
+    const Run penalty = run(preset("fig-7-5", {"collision.response=penalty"}));
+    const double dev_ga = deviation(ga, intended), dev_penalty = deviation(penalty, intended);
+    INFO("mean control-point deviation from the unconstrained run: GA "
+         << dev_ga << " cm, penalty " << dev_penalty << " cm; penalty leaves "
+         << penalty.colliding_frames << " frames crossing");
+    CHECK(dev_ga < dev_penalty);
+    CHECK(penalty.colliding_frames > 0);  // and pushing apart after the fact does not prevent
+    CHECK(ga.colliding_frames == 0);
+}
+
+TEST_CASE("collision_avoidance: the same seed gives the same flower, another seed another") {
+    const Parameters p = preset("fig-7-5");
+    Parameters other = p;
+    other.seed = p.seed + 1;
+    Simulation a(p), b(p), c(other);
+    bool differs = false;
+    for (int f = 0; f < a.frame_count(); ++f) {
+        REQUIRE(anthesis::io::state_text(a.frame(f)) == anthesis::io::state_text(b.frame(f)));
+        differs =
+            differs || anthesis::io::state_text(a.frame(f)) != anthesis::io::state_text(c.frame(f));
+    }
+    CHECK(differs);
+    // Each is collision-free all the same.
+    for (int f = 0; f < c.frame_count(); f += 5) {
+        CHECK(anthesis::exact_collisions(c.frame(f), 32).empty());
+    }
+}
+
+TEST_CASE("collision_avoidance: the state carries genomes, colliding points and pairs") {
+    const Parameters loose = preset("fig-7-4", {"collision.enabled=true", "physics.enabled=false"});
+    Simulation detect(loose);  // kinematic: detection only
+    int frames_with_pairs = 0;
+    for (int f = 0; f < detect.frame_count(); f += 10) {
+        const Flower& fl = detect.frame(f);
+        // The hierarchy (depth 3, 4-step leaves) samples the surfaces as the exact checker
+        // does at 32 steps, so at that resolution they find the same pairs.
+        CHECK(fl.collisions == anthesis::exact_collisions(fl, 32));
+        frames_with_pairs += fl.collisions.empty() ? 0 : 1;
+    }
+    CHECK(frames_with_pairs > 0);
+    const Parameters tight = preset("fig-7-5");
+    Simulation sim(tight);
+    bool genome = false;
+    for (int f = 0; f < sim.frame_count() && !genome; ++f) {
+        const std::string text = anthesis::io::state_text(sim.frame(f));
+        genome = text.find("\"genome\"") != std::string::npos &&
+                 text.find("\"ga\"") != std::string::npos;
+        CHECK(text.find("\"collisions\"") != std::string::npos);
+        CHECK(text.find("\"colliding_points\"") != std::string::npos);
+    }
+    CHECK(genome);
+}
