@@ -2,6 +2,7 @@
 # Command-line behaviour of both executables: outputs, exit codes, one-line errors.
 set -u
 bin=$1
+presets=$(cd "$(dirname "$0")/../assets/presets" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
@@ -147,6 +148,19 @@ err=$("$bin/anthesis-render" --frame 1 --png "$tmp/v.png" --view 10,95 2>&1)
 check "bad --view exits 2" test $? -eq 2
 check "bad --view named" grep -q "^anthesis-render: --view '10,95': expected YAW,PITCH" <<<"$err"
 check "bad --view writes nothing" test ! -e "$tmp/v.png"
+
+# Collision detection from the command line: the state gains the pairs and genomes.
+"$bin/anthesis-render" --preset "$presets/fig-7-4.json" --frame 150 --state "$tmp/loose.json" \
+    --set collision.enabled=true --set physics.enabled=false
+check "detected pairs in the state" python3 -c "
+import json
+s = json.load(open('$tmp/loose.json'))
+assert s['collisions'], s['collisions']
+assert any(p['colliding_points'] for p in s['petals'])
+"
+err=$("$bin/anthesis-render" --frame 1 --state "$tmp/x.json" --set collision.response=bounce 2>&1)
+check "bad collision response exits 2" test $? -eq 2
+check "bad collision response named" grep -q "'collision.response': expected \"ga\" or \"penalty\"" <<<"$err"
 
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -74,6 +74,21 @@ TEST_CASE("preset: every physics parameter round-trips and is reachable by --set
     const anthesis::Parameters q =
         anthesis::io::parameters_from_json(anthesis::io::parameters_to_json(p), "round trip");
     CHECK(q.physics == p.physics);
+    const anthesis::Parameters c = anthesis::io::load_preset(
+        "", {"collision.enabled=true", "collision.response=penalty", "collision.k1=7",
+             "collision.ga.population=40", "collision.ga.selection=roulette", "collision.depth=4",
+             "petals.nesting=0.05"});
+    CHECK(c.collision.enabled);
+    CHECK(c.collision.response == anthesis::CollisionResponse::Penalty);
+    CHECK(c.collision.k1 == 7);
+    CHECK(c.collision.ga.population == 40);
+    CHECK(c.collision.ga.selection == anthesis::Selection::Roulette);
+    CHECK(c.collision.depth == 4);
+    CHECK(c.petal.nesting == 0.05);
+    const anthesis::Parameters c2 =
+        anthesis::io::parameters_from_json(anthesis::io::parameters_to_json(c), "round trip");
+    CHECK(c2.collision == c.collision);
+    CHECK(c2.petal.nesting == c.petal.nesting);
 }
 
 TEST_CASE("preset: bad input names the file, the key and what was expected") {
@@ -356,6 +371,14 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'physics.stretch_limit': expected a number in [0, 10]"},
         {"wilt stiffness above 1", [](json& d) { d["physics"]["wilt"]["stiffness"] = 1.5; },
          "'physics.wilt.stiffness': expected a number in [0, 1]"},
+        {"unknown collision response", [](json& d) { d["collision"]["response"] = "bounce"; },
+         "'collision.response': expected \"ga\" or \"penalty\", got \"bounce\""},
+        {"GA population of one", [](json& d) { d["collision"]["ga"]["population"] = 1; },
+         "'collision.ga.population': expected an integer in 2..4096, got 1"},
+        {"unknown selection", [](json& d) { d["collision"]["ga"]["selection"] = "random"; },
+         "'collision.ga.selection': expected \"tournament\" or \"roulette\""},
+        {"mutation above 1", [](json& d) { d["collision"]["ga"]["mutation"] = 2; },
+         "'collision.ga.mutation': expected a number in [0, 1]"},
         {"nesting too large", [](json& d) { d["petals"]["nesting"] = 0.8; },
          "'petals.nesting': expected a number in [0, 0.5]"},
         {"fall friction negative", [](json& d) { d["physics"]["fall"]["friction"] = -0.1; },
