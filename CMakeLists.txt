@@ -139,7 +139,8 @@ target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catc
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # ---- benchmarks --------------------------------------------------------------------------
-add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp bench/physics.cpp)
+add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp bench/physics.cpp
+               bench/collision.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_link_libraries(anthesis-bench PRIVATE anthesis::sim benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
@@ -149,3 +150,5 @@ add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh $
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_drag PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)
+add_test(NAME app_ga COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_ga.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_ga PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)

@@ -26,7 +26,8 @@ for steps in (16, 64, 256):
 times = {}
 for b in data["benchmarks"]:
     if b.get("aggregate_name", "median") == "median":
-        times[b["run_name"]] = b["real_time"] * {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
+        # CPU time: steadier than wall time when the machine is shared.
+        times[b["run_name"]] = b["cpu_time"] * {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
 if "physics/step/implicit" in times:
     print()
     print("| benchmark | µs (median) | × baseline | baseline |")
@@ -39,3 +40,18 @@ if "physics/step/implicit" in times:
         if k and p:
             print(f"| `kinematic/frame/{n}` | {k:.2f} | 1.00 | kinematic frame |")
             print(f"| `physics/frame/{n}` | {p:.2f} | {p / k:.1f} | kinematic frame |")
+
+# Collision (issue "Collision"): hull test vs exact test per petal pair; frame times.
+if "collision/hull" in times:
+    print()
+    print("| benchmark | µs (median CPU) | × baseline | baseline |")
+    print("|---|---:|---:|---|")
+    hull = times["collision/hull"]
+    for name in ("collision/hull", "collision/hierarchy", "collision/exact/24"):
+        if name in times:
+            print(f"| `{name}` | {times[name]:.2f} | {times[name] / hull:.0f} | one hull test |")
+    for n in (5, 13):
+        base, avoid = times.get(f"frame/physics/{n}"), times.get(f"frame/avoiding/{n}")
+        if base and avoid:
+            print(f"| `frame/physics/{n}` | {base:.0f} | 1.0 | frame without avoidance |")
+            print(f"| `frame/avoiding/{n}` | {avoid:.0f} | {avoid / base:.1f} | frame without avoidance |")

@@ -1,0 +1,95 @@
+// collision/...: the cost of collision detection and avoidance (issue "Collision").
+// - collision/hull: one convex-hull test (GJK on 16 + 16 control points), against
+//   collision/exact/24: the exact checker on the same petal pair (two 24-step tessellations,
+//   their box trees and the triangle tests), and collision/hierarchy: hull tests,
+//   subdivision and exact leaves (depth 3, 4-step leaves).
+// - frame/avoiding/<petals> against frame/physics/<petals>: one frame of the fig. 7.5
+//   flower in the middle of its opening, with and without collision avoidance.
+#include "anthesis/collision_avoidance.hpp"
+#include "anthesis/simulation.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using anthesis::Vec3;
+
+// The fig. 7.5 flower (assets/presets/fig-7-5.json, built here so the benchmark needs no
+// files): the narrow nested bud, widening and flattening faster than it opens.
+anthesis::Parameters fig_7_5(int petals, bool avoid) {
+    anthesis::Parameters p;
+    for (Vec3& q : p.petal.control_points.p) {
+        q.x() *= 0.5;
+        q.y() *= 0.5;
+    }
+    p.petal.count = petals;
+    p.petal.nesting = 0.02;
+    p.petal.growth[anthesis::PetalChannel::Opening] = {0.0, 30.0, 0.6};
+    p.petal.growth[anthesis::PetalChannel::Width] = {1.0, 5.0, 1.1};
+    p.petal.growth[anthesis::PetalChannel::Curvature] = {1.0, 0.1, 1.0};
+    p.physics.gravity = Vec3::Zero();
+    p.collision.enabled = avoid;
+    return p;
+}
+
+// Two neighbouring petals of the crossing flower at frame 150.
+std::pair<anthesis::BezierPatch, anthesis::BezierPatch> touching_pair() {
+    anthesis::Simulation sim(fig_7_5(5, false));
+    const anthesis::Flower& f = sim.frame(150);
+    const auto pairs = anthesis::exact_collisions(f, 32);
+    const auto [a, b] = pairs.empty() ? std::pair{0, 1} : pairs.front();
+    return {f.petals[static_cast<std::size_t>(a)].patch,
+            f.petals[static_cast<std::size_t>(b)].patch};
+}
+
+void hull(benchmark::State& state) {
+    const auto [a, b] = touching_pair();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(anthesis::hulls_overlap(a.p.data(), 16, b.p.data(), 16));
+    }
+}
+
+void exact(benchmark::State& state) {
+    const auto [a, b] = touching_pair();
+    const int steps = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        const anthesis::TriangleTree ta(anthesis::patch_mesh(a, steps)),
+            tb(anthesis::patch_mesh(b, steps));
+        benchmark::DoNotOptimize(ta.intersects(tb));
+    }
+}
+
+void hierarchy(benchmark::State& state) {
+    const auto [a, b] = touching_pair();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(anthesis::patch_collision(a, b).collide);
+    }
+}
+
+void frame(benchmark::State& state, bool avoid) {
+    const int petals = static_cast<int>(state.range(0));
+    const anthesis::Parameters p = fig_7_5(petals, avoid);
+    anthesis::Simulation sim(p);
+    const anthesis::Flower previous = sim.frame(149);
+    int ga_runs = 0;
+    for (auto _ : state) {
+        const anthesis::Flower next =
+            avoid
+                ? anthesis::physics_frame_avoiding(p, sim.growth(), previous, sim.time_of(150), 150)
+                : anthesis::physics_frame(p, sim.growth(), previous, sim.time_of(150), 150);
+        for (const auto& q : next.petals) {
+            ga_runs += q.ga_best.empty() ? 0 : 1;
+        }
+        benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
+    }
+    state.counters["ga_runs_per_frame"] =
+        static_cast<double>(ga_runs) / static_cast<double>(state.iterations());
+}
+
+}  // namespace
+
+BENCHMARK(hull)->Name("collision/hull");
+BENCHMARK(exact)->Name("collision/exact")->Arg(24);
+BENCHMARK(hierarchy)->Name("collision/hierarchy");
+BENCHMARK_CAPTURE(frame, physics, false)->Name("frame/physics")->Arg(5)->Arg(13);
+BENCHMARK_CAPTURE(frame, avoiding, true)->Name("frame/avoiding")->Arg(5)->Arg(13);
