@@ -94,6 +94,7 @@ struct AppState {
     // the first that ran), and the exact checker's intersecting petal pairs for one frame,
     // kept until the frame or the frames change (revision counts every change).
     int ga_petal = -1;
+    bool show_colliding = true;  // colliding control points drawn red (with detection on)
     std::uint64_t revision = 0;
     int exact_frame = -1;
     std::uint64_t exact_revision = 0;

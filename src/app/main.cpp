@@ -503,6 +503,9 @@ int main(int argc, char** argv) {
             state.force_max[k] = renderer.largest_force(kind);
             state.force_cm_per_dyn[k] = renderer.arrow_cm_per_dyn(kind, state.options);
         }
+        // Colliding points are red only while detection is on: a frame simulated without it
+        // may carry the flags of the frame before.
+        state.options.collisions = state.show_colliding && state.params.collision.enabled;
         if (state.drag) {  // the held point, red, with a line to where it is pulled
             state.options.highlight_point = state.drag->petal * 16 + state.drag->point;
             state.options.highlight_colour = glm::vec3(1.0f, 0.25f, 0.25f);

@@ -685,11 +685,11 @@ void fitness_plot(const PetalState& petal) {
         "genome (orange) and its mean (blue) per generation; generation 0 is the initial "
         "population, which holds the all-ones genome 'grow everywhere'. Survival is elitist, "
         "so the best never rises.");
-    ImGui::TextColored(best_colour, "best %.5g -> %.5g",
+    ImGui::TextColored(best_colour, "best %.7g -> %.7g",
                        petal.ga_best.empty() ? 0.0 : petal.ga_best.front(),
                        petal.ga_best.empty() ? 0.0 : petal.ga_best.back());
     ImGui::SameLine();
-    ImGui::TextColored(mean_colour, "  mean %.5g -> %.5g",
+    ImGui::TextColored(mean_colour, "  mean %.7g -> %.7g",
                        petal.ga_mean.empty() ? 0.0 : petal.ga_mean.front(),
                        petal.ga_mean.empty() ? 0.0 : petal.ga_mean.back());
     if (flat) {
@@ -798,7 +798,7 @@ void collision_section(AppState& state) {
         tooltip(
             "Petal pairs the detection hierarchy found touching in this frame: convex hulls of "
             "control points (GJK), de Casteljau subdivision to the depth below, triangle "
-            "leaves. It is conservative, and counts pairs closer than the clearance.");
+            "leaves. It is conservative: hulls can touch where the surfaces do not.");
         if (!flower.collisions.empty()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextDisabled("  %s", pair_list(flower.collisions).c_str());
@@ -924,6 +924,10 @@ void collision_section(AppState& state) {
     }
 
     subheading("This frame");
+    if (!col.enabled) {
+        ImGui::TextDisabled("Collision detection is off: the GA does not run");
+        return;
+    }
     const Flower& shown = state.sim->frame(state.frame);
     std::vector<int> ran;
     for (std::size_t p = 0; p < shown.petals.size(); ++p) {
@@ -1293,7 +1297,7 @@ void draw_panel(AppState& state) {
             "control points\"). Key: C");
         if (state.params.render.control_points) {
             ImGui::SameLine();
-            ImGui::Checkbox("Colliding red", &state.options.collisions);
+            ImGui::Checkbox("Colliding red", &state.show_colliding);
             tooltip(
                 "Draw the markers of control points whose regions collide (collision "
                 "detection, key K) red");
