@@ -160,7 +160,7 @@ assert any(p['colliding_points'] for p in s['petals'])
 "
 err=$("$bin/anthesis-render" --frame 1 --state "$tmp/x.json" --set collision.response=bounce 2>&1)
 check "bad collision response exits 2" test $? -eq 2
-check "bad collision response named" grep -q "'collision.response': expected \"ga\" or \"penalty\"" <<<"$err"
+check "bad collision response named" grep -q "'collision.response': expected \"ga\" or \"penalty\" or \"detect\"" <<<"$err"
 
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -372,7 +372,7 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
         {"wilt stiffness above 1", [](json& d) { d["physics"]["wilt"]["stiffness"] = 1.5; },
          "'physics.wilt.stiffness': expected a number in [0, 1]"},
         {"unknown collision response", [](json& d) { d["collision"]["response"] = "bounce"; },
-         "'collision.response': expected \"ga\" or \"penalty\", got \"bounce\""},
+         "'collision.response': expected \"ga\" or \"penalty\" or \"detect\", got \"bounce\""},
         {"GA population of one", [](json& d) { d["collision"]["ga"]["population"] = 1; },
          "'collision.ga.population': expected an integer in 2..4096, got 1"},
         {"unknown selection", [](json& d) { d["collision"]["ga"]["selection"] = "random"; },

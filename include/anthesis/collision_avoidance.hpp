@@ -195,7 +195,7 @@ inline void detect_collisions(const CollisionParams& cp, Flower& flower) {
     for (auto& petal : flower.petals) {
         petal.colliding.fill(false);
     }
-    const HierarchyParams hp{cp.depth, cp.leaf_steps};
+    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
     for (std::size_t a = 0; a < flower.petals.size(); ++a) {
         for (std::size_t b = a + 1; b < flower.petals.size(); ++b) {
             PetalState &pa = flower.petals[a], &pb = flower.petals[b];

@@ -163,10 +163,12 @@ struct PhysicsParams {
 // chooses which growth components (4 bits per control point) it may use, minimising
 // F = k1·S1 + k2·S2 + k3·S3; or, for comparison, penalty springs push offending points
 // apart.
-enum class CollisionResponse { GeneticAlgorithm, Penalty };
-inline constexpr std::array<std::pair<CollisionResponse, std::string_view>, 2> kResponseNames{{
+// Detect only finds and flags collisions (to see where petals cross) without avoiding them.
+enum class CollisionResponse { GeneticAlgorithm, Penalty, Detect };
+inline constexpr std::array<std::pair<CollisionResponse, std::string_view>, 3> kResponseNames{{
     {CollisionResponse::GeneticAlgorithm, "ga"},
     {CollisionResponse::Penalty, "penalty"},
+    {CollisionResponse::Detect, "detect"},
 }};
 
 struct CollisionParams {

@@ -370,7 +370,13 @@ inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth
     const int steps = std::max(1, params.physics.substeps);
     const double h = (t1 - previous.time) / steps;
     for (std::size_t p = 0; p < flower.petals.size(); ++p) {
-        advance_petal(params, growth, p, flower.petals[p], previous.time, h, steps, push);
+        PetalState& petal = flower.petals[p];
+        // No collision avoidance here: nothing of it carries over from an earlier frame.
+        petal.genome.clear();
+        petal.ga_best.clear();
+        petal.ga_mean.clear();
+        petal.colliding.fill(false);
+        advance_petal(params, growth, p, petal, previous.time, h, steps, push);
     }
     return flower;
 }

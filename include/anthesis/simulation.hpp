@@ -49,11 +49,15 @@ class Simulation {
                     detect_collisions(params_.collision, frames_.back());
                 }
             } else {
-                Flower f = params_.collision.enabled
-                               ? physics_frame_avoiding(params_, growth_, frames_.back(),
-                                                        time_of(next), next, push)
-                               : physics_frame(params_, growth_, frames_.back(), time_of(next),
-                                               next, push);
+                const bool avoid = params_.collision.enabled &&
+                                   params_.collision.response != CollisionResponse::Detect;
+                Flower f = avoid ? physics_frame_avoiding(params_, growth_, frames_.back(),
+                                                          time_of(next), next, push)
+                                 : physics_frame(params_, growth_, frames_.back(), time_of(next),
+                                                 next, push);
+                if (params_.collision.enabled && !avoid) {
+                    detect_collisions(params_.collision, f);
+                }
                 if (!bounded(f)) {
                     char message[256];
                     std::snprintf(message, sizeof message,

@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
         camera.yaw_deg = yaw;
         camera.pitch_deg = pitch;
     }
-    const anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
+    options.collisions = params.collision.enabled;  // colliding control points in red
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
