@@ -104,13 +104,16 @@ TEST_CASE("collision: the hierarchy has no false negatives against the exact che
     // Depth 3 with 4 steps per leaf samples the same surface points as the exact checker
     // at 32 steps, and every leaf it skips had hulls apart, which hold their surfaces.
     std::mt19937_64 rng(21);
-    int both = 0, hierarchy_only = 0, neither = 0, missed = 0;
+    int both = 0, hierarchy_only = 0, neither = 0, missed = 0, hull_false = 0, hull_clear = 0;
     long hull_tests = 0;
     const int pairs = 2000;
     for (int n = 0; n < pairs; ++n) {
         const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
         const bool truth = exact(a, b, 32);
         const anthesis::PatchCollision h = anthesis::patch_collision(a, b);
+        // The top-level hull test alone: its "maybe"s that are not collisions.
+        hull_false += !truth && anthesis::hulls_overlap(a.p.data(), 16, b.p.data(), 16);
+        hull_clear += !truth;
         hull_tests += h.hull_tests;
         if (truth && h.collide) {
             ++both;
@@ -131,7 +134,9 @@ TEST_CASE("collision: the hierarchy has no false negatives against the exact che
     }
     INFO("colliding " << both << ", missed " << missed << ", false positives " << hierarchy_only
                       << ", clear " << neither << "; hull tests per pair "
-                      << static_cast<double>(hull_tests) / pairs);
+                      << static_cast<double>(hull_tests) / pairs
+                      << "; the top hull test alone says maybe for " << hull_false << " of "
+                      << hull_clear << " clear pairs");
     CHECK(missed == 0);
     CHECK(both > 300);  // the sample has plenty of both kinds
     CHECK(neither > 300);
