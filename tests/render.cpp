@@ -206,3 +206,32 @@ TEST_CASE("render: Show forces draws an arrow colour per force kind, only when a
     // No pull without a drag.
     CHECK(count(arrows, options.force_colours[static_cast<std::size_t>(ForceKind::Pull)]) < 5);
 }
+
+TEST_CASE("render: colliding regions are drawn red, only with collisions on") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    anthesis::Simulation sim(params);
+    anthesis::Flower flower = sim.frame(200);
+    for (auto& petal : flower.petals) {
+        petal.colliding[9] = petal.colliding[10] = true;  // the middle of every petal
+    }
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(flower, anthesis::tessellate(flower, 16));
+    const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
+    anthesis::render::RenderOptions options;
+    auto red = [&](const anthesis::io::Image& image) {
+        int n = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                n += near(image.pixel(x, y), 255, 31, 26, 30);
+            }
+        }
+        return n;
+    };
+    options.collisions = false;
+    const int off = red(context.render(camera, options, 320, 240));
+    options.collisions = true;
+    const int on = red(context.render(camera, options, 320, 240));
+    INFO("red pixels: " << off << " off, " << on << " on");
+    CHECK(off == 0);
+    CHECK(on > 300);
+}

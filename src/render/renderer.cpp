@@ -152,8 +152,9 @@ void Renderer::init() {
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<const void*>(6 * sizeof(float)));
 
-    for (auto [vao, vbo] : {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_},
-                            std::pair{&colliding_vao_, &colliding_vbo_}}) {
+    for (auto [vao, vbo] :
+         {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_},
+          std::pair{&colliding_vao_, &colliding_vbo_}, std::pair{&area_vao_, &area_vbo_}}) {
         glGenVertexArrays(1, vao);
         glGenBuffers(1, vbo);
         glBindVertexArray(*vao);
@@ -221,13 +222,13 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
-    const GLuint arrays[] = {mesh_vao_,  net_vao_,  points_vao_,   seed_vao_,
-                             force_vao_, drag_vao_, colliding_vao_};
-    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,     net_vbo_,        points_vbo_,
-                              sphere_vbo_, sphere_ebo_,   seed_instances_, force_vbo_,
-                              drag_vbo_,   colliding_vbo_};
-    glDeleteVertexArrays(7, arrays);
-    glDeleteBuffers(10, buffers);
+    const GLuint arrays[] = {mesh_vao_,  net_vao_,  points_vao_,    seed_vao_,
+                             force_vao_, drag_vao_, colliding_vao_, area_vao_};
+    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,      net_vbo_,        points_vbo_,
+                              sphere_vbo_, sphere_ebo_,    seed_instances_, force_vbo_,
+                              drag_vbo_,   colliding_vbo_, area_vbo_};
+    glDeleteVertexArrays(8, arrays);
+    glDeleteBuffers(11, buffers);
     petal_program_ = overlay_program_ = 0;
 }
 
@@ -274,6 +275,46 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(colliding.size() * sizeof(float)),
                  colliding.data(), GL_DYNAMIC_DRAW);
     colliding_count_ = static_cast<int>(colliding.size() / 3);
+    // The colliding areas: round each colliding point, its region of the surface (the
+    // Greville cell [i − ½, i + ½]/3 × [j − ½, j + ½]/3), cut out by de Casteljau and
+    // forward-differenced.
+    std::vector<float> areas;
+    for (const PetalState& petal : flower.petals) {
+        for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 4; ++j) {
+                if (!petal.colliding[static_cast<std::size_t>(i * 4 + j)]) {
+                    continue;
+                }
+                auto cut = [](double centre) {
+                    return std::pair{std::max(0.0, (centre - 0.5) / 3.0),
+                                     std::min(1.0, (centre + 0.5) / 3.0)};
+                };
+                const auto [s0, s1] = cut(i);
+                const auto [t0, t1] = cut(j);
+                BezierPatch region = petal.patch.split_s(s1).first;
+                region = region.split_s(s0 / s1).second;
+                region = region.split_t(t1).first;
+                region = region.split_t(t0 / t1).second;
+                const SurfaceSamples grid = tessellate_double(region, 4, 4);
+                for (int a = 0; a < 4; ++a) {
+                    for (int b = 0; b < 4; ++b) {
+                        const auto at = [&](int u, int v) {
+                            return grid.positions[static_cast<std::size_t>(u * 5 + v)];
+                        };
+                        for (const Vec3& q : {at(a, b), at(a + 1, b), at(a, b + 1), at(a + 1, b),
+                                              at(a + 1, b + 1), at(a, b + 1)}) {
+                            append_point(areas, q);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    glBindVertexArray(area_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, area_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(areas.size() * sizeof(float)),
+                 areas.data(), GL_DYNAMIC_DRAW);
+    area_vertex_count_ = static_cast<int>(areas.size() / 3);
     points_.clear();
     for (std::size_t k = 0; k + 2 < points.size(); k += 3) {
         points_.emplace_back(points[k], points[k + 1], points[k + 2]);
@@ -395,6 +436,22 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
         glBindVertexArray(mesh_vao_);
         glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+
+    if (options.surface && options.collisions && area_vertex_count_ > 0) {
+        // The colliding areas, flat red over the lit surface (pulled towards the eye so
+        // they win the depth test where they lie on it).
+        glUseProgram(overlay_program_);
+        glUniformMatrix4fv(uniform(overlay_program_, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(view_projection));
+        glUniform1f(uniform(overlay_program_, "u_offset_scale"), 0.0f);
+        glUniform1i(uniform(overlay_program_, "u_round"), 0);
+        set_vec3(overlay_program_, "u_colour", options.collision_colour);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-1.0f, -4.0f);
+        glBindVertexArray(area_vao_);
+        glDrawArrays(GL_TRIANGLES, 0, area_vertex_count_);
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
 
     const bool drag_line = options.show_drag_target && options.highlight_point >= 0 &&

@@ -59,8 +59,9 @@ struct RenderOptions {
     // the one being dragged): petal × 16 + i × 4 + j, or −1 for none. Needs control_points.
     int highlight_point = -1;
     glm::vec3 highlight_colour{1.0f, 1.0f, 1.0f};
-    // Collision detection (THESIS.md ch. 7): with control_points, the markers of the points
-    // whose regions collide (PetalState::colliding) drawn over the others in this colour.
+    // Collision detection (THESIS.md ch. 7): the regions of the surface round the points
+    // whose regions collide (PetalState::colliding) drawn in this colour, and with
+    // control_points their markers over the others.
     bool collisions = true;
     glm::vec3 collision_colour{1.0f, 0.12f, 0.10f};
     // While a point is dragged: a line from the highlighted point to where it is pulled.
@@ -111,7 +112,9 @@ class Renderer {
     unsigned net_vao_ = 0, net_vbo_ = 0;
     unsigned points_vao_ = 0, points_vbo_ = 0;
     unsigned colliding_vao_ = 0, colliding_vbo_ = 0;  // the colliding points' positions
-    unsigned force_vao_ = 0, force_vbo_ = 0;          // per vertex: the mass, then the force (dyn)
+    unsigned area_vao_ = 0, area_vbo_ = 0;            // triangles of the surface round those points
+    int area_vertex_count_ = 0;
+    unsigned force_vao_ = 0, force_vbo_ = 0;  // per vertex: the mass, then the force (dyn)
     unsigned drag_vao_ = 0, drag_vbo_ = 0;
     unsigned seed_program_ = 0;
     unsigned seed_vao_ = 0, sphere_vbo_ = 0, sphere_ebo_ = 0, seed_instances_ = 0;
