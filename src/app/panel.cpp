@@ -605,7 +605,9 @@ void update_exact_pairs(AppState& state, const Flower& flower) {
         return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    state.exact_pairs = exact_collisions(flower, 24);
+    // At 32 steps per side: the surfaces sampled as the hierarchy samples them (depth 3,
+    // 4-step leaves), the resolution at which "no collision" is claimed.
+    state.exact_pairs = exact_collisions(flower, 32);
     state.exact_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     state.exact_frame = state.frame;
