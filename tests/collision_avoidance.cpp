@@ -65,32 +65,41 @@ double deviation(const Run& a, const Run& b) {
 
 }  // namespace
 
-TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 — crossing without, none with, still open") {
-    for (int petals : {5, 8, 13}) {
-        const std::string count = "petals.count=" + std::to_string(petals);
-        const Parameters loose = preset("fig-7-4", {count});
-        const Parameters tight = preset("fig-7-5", {count});
-        REQUIRE_FALSE(loose.collision.enabled);
-        REQUIRE(tight.collision.enabled);
-        const Run without = run(loose), with = run(tight);
-        INFO(petals << " petals: intersecting in " << without.colliding_frames << " of "
-                    << without.frames.size() << " frames without, " << with.colliding_frames
-                    << " with; opening " << without.opening << " deg without, " << with.opening
-                    << " with");
-        CHECK(without.colliding_frames >= static_cast<int>(without.frames.size()) / 5);
-        CHECK(with.colliding_frames == 0);
-        CHECK(with.opening == Approx(without.opening).epsilon(0.15));
-        // The bud started clean: it is nested.
-        CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
-        // The GA did run, and its genomes held some growth.
-        int ran = 0;
-        for (const Flower& f : with.frames) {
-            for (const auto& p : f.petals) {
-                ran += p.ga_best.empty() ? 0 : 1;
-            }
+// Figs. 7.4 and 7.5 at one petal count: crossing without, none with, still open.
+void check_figs_7_4_and_7_5(int petals) {
+    const std::string count = "petals.count=" + std::to_string(petals);
+    const Parameters loose = preset("fig-7-4", {count});
+    const Parameters tight = preset("fig-7-5", {count});
+    REQUIRE_FALSE(loose.collision.enabled);
+    REQUIRE(tight.collision.enabled);
+    const Run without = run(loose), with = run(tight);
+    INFO(petals << " petals: intersecting in " << without.colliding_frames << " of "
+                << without.frames.size() << " frames without, " << with.colliding_frames
+                << " with; opening " << without.opening << " deg without, " << with.opening
+                << " with");
+    CHECK(without.colliding_frames >= static_cast<int>(without.frames.size()) / 5);
+    CHECK(with.colliding_frames == 0);
+    CHECK(with.opening == Approx(without.opening).epsilon(0.15));
+    // The bud started clean: it is nested.
+    CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
+    // The GA did run, and its genomes held some growth.
+    int ran = 0;
+    for (const Flower& f : with.frames) {
+        for (const auto& p : f.petals) {
+            ran += p.ga_best.empty() ? 0 : 1;
         }
-        CHECK(ran > 10);
     }
+    CHECK(ran > 10);
+}
+
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 5 petals") {
+    check_figs_7_4_and_7_5(5);
+}
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 8 petals") {
+    check_figs_7_4_and_7_5(8);
+}
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 13 petals") {
+    check_figs_7_4_and_7_5(13);
 }
 
 TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than penalty springs") {
