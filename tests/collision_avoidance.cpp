@@ -2,6 +2,7 @@
 #include "anthesis/simulation.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
+#include "support/presets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,12 +13,9 @@ using anthesis::Flower;
 using anthesis::Parameters;
 using anthesis::Simulation;
 using anthesis::Vec3;
+using anthesis::testing::preset;
 
 namespace {
-
-Parameters preset(const std::string& name, const std::vector<std::string>& set = {}) {
-    return anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json", set);
-}
 
 // How far the petals have opened: the mean angle of base-to-tip from the flower's axis.
 double opening_deg(const Flower& f) {

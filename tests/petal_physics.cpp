@@ -2,6 +2,7 @@
 #include "anthesis/simulation.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
+#include "support/presets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,18 +13,9 @@ using anthesis::Parameters;
 using anthesis::PetalChannel;
 using anthesis::Simulation;
 using anthesis::Vec3;
+using anthesis::testing::preset;
 
 namespace {
-
-Parameters preset(const std::string& name, const std::vector<std::string>& set = {}) {
-    return anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json", set);
-}
-
-// The petal's nets, rebuilt from a frame with its rest lengths at their targets, to read
-// each spring's strain.
-double worst_strain(const Flower& f) {
-    return f.max_strain();
-}
 
 double kinetic_energy(const Flower& f) {
     double e = 0;
@@ -78,7 +70,7 @@ TEST_CASE("petal_physics: fig. 6.5, gravity alone: the centre sags, the edges la
         const Flower& flower = sim.frame(f);
         peak = std::max(peak, kinetic_energy(flower));
         last = kinetic_energy(flower);
-        strain = std::max(strain, worst_strain(flower));
+        strain = std::max(strain, flower.max_strain());
     }
     const Flower& end = sim.frame(sim.frame_count() - 1);
     auto drop = [&](int k) {
