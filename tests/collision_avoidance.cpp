@@ -100,6 +100,22 @@ TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 13 petals") {
     check_figs_7_4_and_7_5(13);
 }
 
+TEST_CASE("collision_avoidance: the default flower, with gravity, grows clean with detection on") {
+    // Its bud is nested (petals.nesting), so pressing K in the app starts from a clean
+    // bud, and its petals are stiff enough in bending to carry their weight: what the GA
+    // holds back is growth, and gravity alone does not push one petal into another.
+    const Parameters loose = preset("default");
+    const Parameters tight = preset("default", {"collision.enabled=true"});
+    REQUIRE(loose.physics.gravity.z() < 0.0);
+    const Run without = run(loose), with = run(tight);
+    INFO("intersecting in " << without.colliding_frames << " frames without, "
+                            << with.colliding_frames << " with; opening " << without.opening
+                            << " deg without, " << with.opening << " with");
+    CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
+    CHECK(with.colliding_frames == 0);
+    CHECK(with.opening == Approx(without.opening).epsilon(0.05));
+}
+
 TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than penalty springs") {
     const Run intended = run(preset("fig-7-4"));
     const Run ga = run(preset("fig-7-5"));

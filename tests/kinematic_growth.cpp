@@ -67,14 +67,47 @@ TEST_CASE("kinematic_growth: the base row stays on the receptacle") {
         const Flower& f = sim.frame(frame);
         const double spacing = anthesis::GrowthFunction(0.05, 0.11, 1.1).at(f.time).value;
         const double ring = spacing * std::sqrt(p.centre.seeds + 1.0);
+        const anthesis::ChannelParams& opening = p.petal.growth[PetalChannel::Opening];
         for (const auto& petal : f.petals) {
-            const double r = ring * sim.growth().nest_of(petal.index);
+            // The bud's nesting fades as the petal opens (kinematic_growth.hpp nest_at).
+            const double nest = sim.growth().nest_of(petal.index);
+            const double progress =
+                (petal.value[3] - opening.initial) / (opening.final_value - opening.initial);
+            const double r = ring * (1.0 - (1.0 - nest) * (1.0 - progress));
+            if (frame == 0 && petal.index > 0) {
+                CHECK(nest < 1.0);  // the default bud is nested
+            }
             for (int j = 0; j < 4; ++j) {
                 const Vec3& b = petal.patch(0, j);
                 CHECK(std::hypot(b.x(), b.y()) == Approx(r).epsilon(1e-12));
                 CHECK(b.z() == Approx(anthesis::kPetalLift * petal.index).margin(1e-12));
             }
         }
+    }
+}
+
+TEST_CASE("kinematic_growth: the bud's nesting fades as the petal opens") {
+    using anthesis::nest_at;
+    CHECK(nest_at(0.7, 0.0, 70.0, 0.0) == Approx(0.7));    // the bud
+    CHECK(nest_at(0.7, 0.0, 70.0, 35.0) == Approx(0.85));  // half open
+    CHECK(nest_at(0.7, 0.0, 70.0, 70.0) == Approx(1.0));   // open: full size
+    CHECK(nest_at(0.7, 0.0, 70.0, 90.0) == Approx(1.0));   // beyond: clamped
+    CHECK(nest_at(0.7, 0.0, 70.0, -5.0) == Approx(0.7));
+    CHECK(nest_at(0.7, 70.0, 0.0, 35.0) == Approx(0.85));  // a closing flower
+    CHECK(nest_at(0.7, 20.0, 20.0, 20.0) == Approx(0.7));  // no opening: stays nested
+    // In the default flower the inner petals open to the outer ones' size: the last
+    // frame's petal tips all stand within 2 % of the same distance from the axis.
+    const Parameters p = default_params();
+    Simulation sim(p);
+    const Flower& bud = sim.frame(0);
+    const Flower& open = sim.frame(sim.frame_count() - 1);
+    auto tip_reach = [](const anthesis::PetalState& petal) {
+        const Vec3& tip = petal.patch(3, 1);
+        return std::hypot(tip.x(), tip.y(), tip.z());
+    };
+    CHECK(tip_reach(bud.petals.back()) < 0.9 * tip_reach(bud.petals.front()));
+    for (const auto& petal : open.petals) {
+        CHECK(tip_reach(petal) == Approx(tip_reach(open.petals.front())).epsilon(0.02));
     }
 }
 

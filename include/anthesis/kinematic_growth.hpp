@@ -11,6 +11,7 @@
 #include "anthesis/petal_shape.hpp"
 #include "anthesis/phyllotaxis.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -59,6 +60,19 @@ struct FlowerGrowth {
 // how far in is the nesting (FlowerGrowth::nest).
 inline constexpr double kPetalLift = 0.02;
 
+// The bud's nesting scale `nest` (FlowerGrowth::nest) fades as the petal opens: at an
+// opening angle `opening` between the channel's `initial` and `final` values the point is
+// scaled by 1 − (1 − nest)·(1 − progress), so the nested inner petals of the bud grow back
+// to full size as they open out of it (README, "Bud nesting fades"). A channel that does not
+// move keeps the bud's scale.
+inline double nest_at(double nest, double initial, double final, double opening) {
+    if (nest == 1.0 || final == initial) {
+        return nest;
+    }
+    const double progress = std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
+    return 1.0 - (1.0 - nest) * (1.0 - progress);
+}
+
 // The values of a petal's length, width, curvature and opening channels at one moment
 // (the mass channel does not shape it).
 using ShapeValues = std::array<double, 4>;
@@ -106,10 +120,12 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
     const std::array<double, 16> weights = growth_weights(params.petal.shape);
     // Nested: scaled about the receptacle's centre (the origin); the lift is kept.
     const Vec3 lift(0.0, 0.0, base.origin.z());
+    const ChannelParams& open_channel = g[PetalChannel::Opening];
     std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
         const ShapeValues& vk = v[k];
-        const double opening = deg_to_rad(vk[static_cast<std::size_t>(PetalChannel::Opening)]);
+        const double open_deg = vk[static_cast<std::size_t>(PetalChannel::Opening)];
+        const double opening = deg_to_rad(open_deg);
         PetalBase open = base;
         open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
         open.e_dep = open.e_len.cross(open.e_wid);
@@ -118,7 +134,9 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
         const Vec3 grown(q.x() * (1.0 + w * relative(vk, PetalChannel::Width)),
                          q.y() * (1.0 + w * relative(vk, PetalChannel::Curvature)) * depth_scale,
                          q.z() + w * relative(vk, PetalChannel::Length) * tip_length);
-        out[k] = nest * (to_world(open, grown) - lift) + lift;
+        const double scale =
+            nest_at(nest, open_channel.initial, open_channel.final_value, open_deg);
+        out[k] = scale * (to_world(open, grown) - lift) + lift;
     }
     return out;
 }

@@ -49,7 +49,8 @@ struct PetalParams {
     // The bud is nested in priority order: each later petal is scaled about the
     // receptacle's centre at least this much smaller than the one before it, and further in
     // steps of this size until it meets none of the earlier ones. 0 (no nesting)..0.5.
-    // It needs a bud that can nest (narrow petals that do not lean over the axis); the
+    // The scale fades as the petal opens (kinematic_growth.hpp nest_at). It needs a bud
+    // that can nest (narrow petals that do not lean over the axis); the default and the
     // collision presets use it.
     double nesting = 0.0;
     // The bud petal's 16 control points, row by row from the base, in centimetres, in the
