@@ -96,14 +96,8 @@ closer() {  # one mouse-wheel step towards the flower (the pointer off the panel
     xdotool click 4
     sleep 1
 }
-stop() {
-    press ctrl+q
-    for i in $(seq 1 40); do
-        kill -0 "$pid" 2>/dev/null || break
-        sleep 0.25
-    done
-    kill "$pid" 2>/dev/null || true
-    wait "$pid" 2>/dev/null || true
+stop() {  # Ctrl+Q, as a user quits
+    quit_app
     pid=""
 }
 

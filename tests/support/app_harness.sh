@@ -77,8 +77,7 @@ quit_app() {
     if kill -0 "$pid" 2>/dev/null; then
         fail "the app did not quit on Ctrl+Q"
     fi
-    wait "$pid"
-    app_rc=$?
+    wait "$pid" && app_rc=0 || app_rc=$? # (also under set -e)
     if [ $app_rc -ne 0 ] && grep -q "LeakSanitizer: detected memory leaks" "$tmp/app.log" &&
         ! grep -q -E "ERROR: AddressSanitizer|runtime error" "$tmp/app.log" &&
         ! grep -E "^ +#[0-9]+ 0x" "$tmp/app.log" | grep -v -E "__interceptor_|<unknown module>" |
