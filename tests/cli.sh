@@ -158,6 +158,29 @@ s = json.load(open('$tmp/loose.json'))
 assert s['collisions'], s['collisions']
 assert any(p['colliding_points'] for p in s['petals'])
 "
+# Exports carry the collision-free geometry: fig-7-5's OBJ and state at frame 150 are the
+# GA's flower (no pairs, genomes chosen), and every petal's OBJ object has the patch's four
+# corners where the state puts those control points (a Bezier patch passes through them).
+"$bin/anthesis-render" --preset "$presets/fig-7-5.json" --frame 150 --state "$tmp/tight.json" \
+    --obj "$tmp/tight.obj"
+check "GA flower exported clean" python3 -c "
+import json, math
+s = json.load(open('$tmp/tight.json'))
+assert s['collisions'] == [], s['collisions']
+assert any('genome' in p and '0' in p['genome'] for p in s['petals']), 'no growth held'
+objects, name = {}, None
+for line in open('$tmp/tight.obj'):
+    f = line.split()
+    if f and f[0] == 'o':
+        name = f[1]; objects[name] = []
+    elif f and f[0] == 'v':
+        objects[name].append(tuple(map(float, f[1:4])))
+for p in s['petals']:
+    verts = objects['petal_%d' % p['index']]
+    for k in (0, 3, 12, 15):
+        c = p['control_points'][k]
+        assert min(math.dist(c, v) for v in verts) < 1e-4, (p['index'], k)
+"
 err=$("$bin/anthesis-render" --frame 1 --state "$tmp/x.json" --set collision.response=bounce 2>&1)
 check "bad collision response exits 2" test $? -eq 2
 check "bad collision response named" grep -q "'collision.response': expected \"ga\" or \"penalty\" or \"detect\"" <<<"$err"
