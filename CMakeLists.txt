@@ -38,6 +38,7 @@ find_package(ccd REQUIRED)
 find_package(fcl REQUIRED)  # tests only: the exact checker is compared with FCL
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+target_link_libraries(anthesis_sim INTERFACE Threads::Threads)  # scenes run flowers in parallel
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -130,7 +131,8 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
-               tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp)
+               tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp
+               tests/obstacle.cpp tests/scene.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")

@@ -1,5 +1,6 @@
 #include "anthesis/collision.hpp"
 #include "anthesis/kinematic_growth.hpp"
+#include "support/fcl_mesh.hpp"
 #include "support/patches.hpp"
 
 #include <catch2/catch.hpp>
@@ -12,25 +13,9 @@
 
 using anthesis::BezierPatch;
 using anthesis::Vec3;
+using anthesis::testing::random_petal;
 
 namespace {
-
-// A petal-sized patch, randomly bent, turned and placed near the origin.
-BezierPatch random_petal(std::mt19937_64& rng, double spread) {
-    std::uniform_real_distribution<double> u(-1, 1);
-    BezierPatch p;
-    const Eigen::Matrix3d turn =
-        (Eigen::AngleAxisd(3.2 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()))
-            .toRotationMatrix();
-    const Vec3 at(spread * u(rng), spread * u(rng), spread * u(rng));
-    for (int i = 0; i < 4; ++i) {
-        for (int j = 0; j < 4; ++j) {
-            const Vec3 local((j - 1.5) * 0.6, 0.4 * u(rng), i * 1.0 + 0.2 * u(rng));
-            p(i, j) = turn * local + at;
-        }
-    }
-    return p;
-}
 
 bool exact(const BezierPatch& a, const BezierPatch& b, int steps) {
     const anthesis::TriangleTree ta(anthesis::patch_mesh(a, steps)),
@@ -40,22 +25,7 @@ bool exact(const BezierPatch& a, const BezierPatch& b, int steps) {
 
 // The same triangle sets through FCL (OBBRSS trees).
 bool fcl_collide(const anthesis::TriangleMesh& a, const anthesis::TriangleMesh& b) {
-    auto model = [](const anthesis::TriangleMesh& m) {
-        auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-        std::vector<fcl::Vector3d> v;
-        std::vector<fcl::Triangle> t;
-        for (const Vec3& q : m.vertices) {
-            v.emplace_back(q.x(), q.y(), q.z());
-        }
-        for (const auto& tri : m.triangles) {
-            t.emplace_back(tri[0], tri[1], tri[2]);
-        }
-        bvh->beginModel();
-        bvh->addSubModel(v, t);
-        bvh->endModel();
-        return bvh;
-    };
-    fcl::CollisionObjectd oa(model(a)), ob(model(b));
+    fcl::CollisionObjectd oa(anthesis::testing::fcl_mesh(a)), ob(anthesis::testing::fcl_mesh(b));
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     fcl::collide(&oa, &ob, request, result);

@@ -17,6 +17,7 @@
 
 #include "anthesis/collision.hpp"
 #include "anthesis/genetic_algorithm.hpp"
+#include "anthesis/obstacle.hpp"
 #include "anthesis/petal_physics.hpp"
 
 #include <cmath>
@@ -35,20 +36,86 @@ inline std::uint64_t frame_seed(std::uint64_t seed, int frame, int petal) {
     return z ^ (z >> 31);
 }
 
+// What lies around a flower in a scene (scene.hpp), in the flower's own frame: the
+// petals of other flowers (fixed while this flower is decided), obstacles and the ground.
+struct Environment {
+    std::vector<BezierPatch> patches;
+    std::vector<Box3> patch_bounds;
+    std::vector<std::pair<int, int>> patch_owner;  // (flower, petal) of each patch
+    std::vector<Obstacle> obstacles;
+    Ground ground;
+
+    void add_patch(const BezierPatch& p, int flower, int petal) {
+        patches.push_back(p);
+        patch_bounds.push_back(p.bounds());
+        patch_owner.emplace_back(flower, petal);
+    }
+    bool empty() const { return patches.empty() && obstacles.empty() && !ground.enabled; }
+};
+
 // What a petal's trial state meets among the other petals: those already decided this
 // frame at their new states, the others where they were (they have not moved yet, and
-// will be decided against this petal's new state in turn).
+// will be decided against this petal's new state in turn); and in a scene, what lies
+// around the flower.
 struct TrialCollision {
     int points = 0;  // S1: its control points whose regions collide
     std::array<bool, 16> flags{};
     std::vector<int> with;  // the decided petals it meets
-    double depth = 0.0;     // the deepest penetration and the direction out of it
+    // In a scene: the environment's patches (indices into Environment::patches) and
+    // obstacles it meets, and whether it meets the ground.
+    std::vector<int> with_patches, with_obstacles;
+    bool ground = false;
+    double depth = 0.0;  // the deepest penetration and the direction out of it
     Vec3 direction = Vec3::Zero();
+
+    void add(const PatchCollision& pc, bool flags_of_b) {
+        for (std::size_t k = 0; k < 16; ++k) {
+            flags[k] = flags[k] || (flags_of_b ? pc.points_b[k] : pc.points_a[k]);
+        }
+        if (pc.depth > depth) {
+            depth = pc.depth;
+            direction = flags_of_b ? pc.direction : Vec3(-pc.direction);
+        }
+    }
 };
+
+// Adds what `patch` meets in the environment to `out` (flags and S1 not yet counted).
+inline void collide_with_environment(const BezierPatch& patch, const Environment& env,
+                                     const HierarchyParams& hp, TrialCollision& out) {
+    const Box3 box = patch.bounds();
+    for (std::size_t q = 0; q < env.patches.size(); ++q) {
+        if (!box.intersects(env.patch_bounds[q])) {
+            continue;
+        }
+        const PatchCollision pc = patch_collision(env.patches[q], patch, hp);
+        if (pc.collide) {
+            out.with_patches.push_back(static_cast<int>(q));
+            out.add(pc, true);
+        }
+    }
+    for (std::size_t q = 0; q < env.obstacles.size(); ++q) {
+        const PatchCollision pc = patch_obstacle_collision(patch, env.obstacles[q], hp);
+        if (pc.collide) {
+            out.with_obstacles.push_back(static_cast<int>(q));
+            // points_a are the patch's here, and the direction already moves it out.
+            PatchCollision as_b = pc;
+            as_b.points_b = pc.points_a;
+            out.add(as_b, true);
+        }
+    }
+    const PatchCollision pg = patch_ground_collision(patch, env.ground, hp);
+    if (pg.collide) {
+        out.ground = true;
+        PatchCollision as_b = pg;
+        as_b.points_b = pg.points_a;
+        out.add(as_b, true);
+    }
+}
 
 inline TrialCollision collide_with_decided(const PetalState& trial,
                                            const std::vector<PetalState>& decided,
-                                           std::size_t petal, const CollisionParams& cp) {
+                                           std::size_t petal, const CollisionParams& cp,
+                                           const Environment* env = nullptr) {
     TrialCollision out;
     const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
     const Box3 box = trial.patch.bounds();
@@ -61,13 +128,10 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
             continue;
         }
         out.with.push_back(static_cast<int>(q));
-        for (std::size_t k = 0; k < 16; ++k) {
-            out.flags[k] = out.flags[k] || pc.points_b[k];
-        }
-        if (pc.depth > out.depth) {
-            out.depth = pc.depth;
-            out.direction = pc.direction;
-        }
+        out.add(pc, true);
+    }
+    if (env != nullptr) {
+        collide_with_environment(trial.patch, *env, hp, out);
     }
     for (bool f : out.flags) {
         out.points += f ? 1 : 0;
@@ -115,7 +179,7 @@ inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision&
 // of `steps` steps of h, deciding the petals in priority order as described above.
 inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowth& growth,
                                      const Flower& previous, Flower& next, double h, int steps,
-                                     const Push* push) {
+                                     const Push* push, const Environment* env = nullptr) {
     const CollisionParams& cp = params.collision;
     next.collisions.clear();
     for (std::size_t p = 0; p < next.petals.size(); ++p) {
@@ -130,18 +194,23 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         chosen.genome.clear();
         chosen.ga_best.clear();
         chosen.ga_mean.clear();
-        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp);
-        if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
+        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env);
+        // Penalty springs on the offending points, out along the separating direction.
+        auto penalty_of = [&](const TrialCollision& th) {
             std::array<Vec3, 16> extra = zero_points();
             const Vec3 dir =
-                hit.direction.norm() > 0 ? Vec3(hit.direction.normalized()) : Vec3::Zero();
+                th.direction.norm() > 0 ? Vec3(th.direction.normalized()) : Vec3::Zero();
             for (std::size_t k = 0; k < 16; ++k) {
-                if (hit.flags[k]) {
-                    extra[k] = cp.penalty * hit.depth * dir;
+                if (th.flags[k]) {
+                    extra[k] = cp.penalty * th.depth * dir;
                 }
             }
+            return extra;
+        };
+        if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
+            const std::array<Vec3, 16> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
-            hit = collide_with_decided(chosen, next.petals, p, cp);
+            hit = collide_with_decided(chosen, next.petals, p, cp, env);
         } else if (hit.points > 0) {
             const int adjacent = adjacent_decided(next.petals, p);
             const PetalState* adj_start =
@@ -150,7 +219,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 adjacent >= 0 ? &next.petals[static_cast<std::size_t>(adjacent)] : nullptr;
             auto fitness = [&](const Genome& g) {
                 const PetalState trial = grow(&g, nullptr);
-                const TrialCollision th = collide_with_decided(trial, next.petals, p, cp);
+                const TrialCollision th = collide_with_decided(trial, next.petals, p, cp, env);
                 return avoidance_fitness(cp, th, start, trial, adj_start, adj_now);
             };
             std::mt19937_64 rng(frame_seed(params.seed, next.frame, static_cast<int>(p)));
@@ -165,7 +234,22 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             chosen.genome = result.best;
             chosen.ga_best = result.best_per_generation;
             chosen.ga_mean = result.mean_per_generation;
-            hit = collide_with_decided(chosen, next.petals, p, cp);
+            hit = collide_with_decided(chosen, next.petals, p, cp, env);
+            if (hit.points > 0 && env != nullptr) {
+                // What holding growth could not stop (the net's own motion carrying a
+                // petal into a neighbouring flower): the penalty springs on top of the
+                // chosen genome, kept where they leave fewer points colliding.
+                const std::array<Vec3, 16> extra = penalty_of(hit);
+                PetalState pushed = grow(&result.best, &extra);
+                TrialCollision ph = collide_with_decided(pushed, next.petals, p, cp, env);
+                if (ph.points < hit.points) {
+                    pushed.genome = std::move(chosen.genome);
+                    pushed.ga_best = std::move(chosen.ga_best);
+                    pushed.ga_mean = std::move(chosen.ga_mean);
+                    chosen = std::move(pushed);
+                    hit = std::move(ph);
+                }
+            }
         }
         chosen.colliding = hit.flags;
         for (int q : hit.with) {
@@ -180,22 +264,30 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
 // Frame `frame` at t1 from the one before it, with collision avoidance.
 inline Flower physics_frame_avoiding(const Parameters& params, const FlowerGrowth& growth,
                                      const Flower& previous, double t1, int frame,
-                                     const Push* push = nullptr) {
+                                     const Push* push = nullptr, const Environment* env = nullptr) {
     Flower flower = next_frame(params, growth, previous, t1, frame);
     const int steps = std::max(1, params.physics.substeps);
     grow_avoiding_collisions(params, growth, previous, flower, (t1 - previous.time) / steps, steps,
-                             push);
+                             push, env);
     return flower;
 }
 
 // Detection only (the kinematic model, or to report): every petal pair the hierarchy finds
 // touching, and the points involved.
-inline void detect_collisions(const CollisionParams& cp, Flower& flower) {
+inline void detect_collisions(const CollisionParams& cp, Flower& flower,
+                              const Environment* env = nullptr) {
     flower.collisions.clear();
     for (auto& petal : flower.petals) {
         petal.colliding.fill(false);
     }
     const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
+    if (env != nullptr) {
+        for (auto& petal : flower.petals) {
+            TrialCollision hit;
+            collide_with_environment(petal.patch, *env, hp, hit);
+            petal.colliding = hit.flags;
+        }
+    }
     for (std::size_t a = 0; a < flower.petals.size(); ++a) {
         for (std::size_t b = a + 1; b < flower.petals.size(); ++b) {
             PetalState &pa = flower.petals[a], &pb = flower.petals[b];

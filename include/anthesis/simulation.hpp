@@ -122,19 +122,8 @@ class Simulation {
         return first_changed;
     }
 
-  private:
-    // Every control point finite and within 100 m of the flower.
-    static bool bounded(const Flower& f) {
-        for (const PetalState& p : f.petals) {
-            for (const Vec3& q : p.patch.p) {
-                if (!q.allFinite() || q.norm() > 1e4) {
-                    return false;
-                }
-            }
-        }
-        return true;
-    }
-
+    // Whether going from parameters a to b changes the flower from its start (the bud,
+    // the counts, initial values, the interval, the seed), not only from a later frame.
     static bool structure_differs(const Parameters& a, const Parameters& b) {
         if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
             a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
@@ -160,6 +149,19 @@ class Simulation {
         return false;
     }
 
+    // Every control point finite and within 100 m of the flower.
+    static bool bounded(const Flower& f) {
+        for (const PetalState& p : f.petals) {
+            for (const Vec3& q : p.patch.p) {
+                if (!q.allFinite() || q.norm() > 1e4) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
+  private:
     Parameters params_;
     FlowerGrowth growth_;
     // A deque: appending frames never moves those already computed, so a reference that

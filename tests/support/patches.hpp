@@ -30,4 +30,21 @@ inline BezierPatch lanceolate_base_patch() {
     return p;
 }
 
+// A petal-sized patch, randomly bent, turned and placed within `spread` of the origin.
+inline BezierPatch random_petal(std::mt19937_64& rng, double spread) {
+    std::uniform_real_distribution<double> u(-1, 1);
+    BezierPatch p;
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd(3.2 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()))
+            .toRotationMatrix();
+    const Vec3 at(spread * u(rng), spread * u(rng), spread * u(rng));
+    for (int i = 0; i < 4; ++i) {
+        for (int j = 0; j < 4; ++j) {
+            const Vec3 local((j - 1.5) * 0.6, 0.4 * u(rng), i * 1.0 + 0.2 * u(rng));
+            p(i, j) = turn * local + at;
+        }
+    }
+    return p;
+}
+
 }  // namespace anthesis::testing
