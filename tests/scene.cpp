@@ -151,3 +151,88 @@ TEST_CASE("scene: obstacles reach each flower in its own frame") {
     CHECK(env.ground.enabled);
     CHECK(env.ground.height == Approx(-0.5));
 }
+
+namespace {
+
+// Frames of a scene where the exact checker (32 steps) finds flowers meeting each other,
+// and frames where a petal enters an obstacle or the ground.
+struct SceneRun {
+    int between_flowers = 0, into_obstacles = 0;
+};
+
+SceneRun run_exact(const SceneParams& s) {
+    SceneSimulation sim(s);
+    SceneRun r;
+    for (int k = 0; k < sim.frame_count(); ++k) {
+        const auto contacts = anthesis::exact_scene_contacts(s, sim.frame(k), 32);
+        bool flowers = false, obstacles = false;
+        for (const auto& c : contacts) {
+            (c.other_flower >= 0 ? flowers : obstacles) = true;
+        }
+        r.between_flowers += flowers ? 1 : 0;
+        r.into_obstacles += obstacles ? 1 : 0;
+    }
+    REQUIRE(sim.error().empty());
+    return r;
+}
+
+SceneParams bed_3x3(bool collision) {
+    SceneParams s;
+    GardenParams g;
+    g.count = 9;
+    g.spacing = 10.0;
+    g.seed = 3;
+    s.flowers = anthesis::garden(g, default_flower());
+    s.collision = collision;
+    s.ground = {true, -1.0};
+    s.threads = 2;
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("scene: in a 3x3 bed the flowers meet without detection and never with it") {
+    const SceneRun without = run_exact(bed_3x3(false)), with = run_exact(bed_3x3(true));
+    INFO("frames with flowers intersecting: " << without.between_flowers << " of 240 without, "
+                                              << with.between_flowers << " with");
+    CHECK(without.between_flowers >= 24);
+    CHECK(with.between_flowers == 0);
+    CHECK(with.into_obstacles == 0);  // nor the ground
+}
+
+TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on its free side") {
+    SceneParams s;
+    SceneFlower f = default_flower();
+    f.params = preset("default", {"petals.count=13"});
+    s.flowers = {f};
+    anthesis::Obstacle wall;
+    wall.shape = anthesis::ObstacleShape::Box;
+    wall.centre = Vec3(3.5, 0, 2);
+    wall.half = Vec3(0.5, 8, 6);  // its face at x = 3
+    s.obstacles = {wall};
+    s.threads = 2;
+    const SceneRun without = run_exact(s);
+    s.collision = true;
+    const SceneRun with = run_exact(s);
+    INFO("frames in the wall: " << without.into_obstacles << " without, " << with.into_obstacles
+                                << " with");
+    CHECK(without.into_obstacles >= 24);
+    CHECK(with.into_obstacles == 0);
+    // Open: on the side away from the wall the petals reach as far as a free flower's.
+    SceneSimulation sim(s);
+    anthesis::Simulation alone(f.params);
+    auto reach = [](const Flower& fl, double sign) {  // of the surfaces, along ±x
+        double r = 0;
+        for (const auto& p : fl.petals) {
+            for (const Vec3& q : anthesis::patch_mesh(p.patch, 32).vertices) {
+                r = std::max(r, sign * q.x());
+            }
+        }
+        return r;
+    };
+    const Flower& last = sim.frame(sim.frame_count() - 1).flowers[0];
+    const Flower& free = alone.frame(alone.frame_count() - 1);
+    CHECK(reach(last, -1.0) == Approx(reach(free, -1.0)).epsilon(0.1));
+    CHECK(reach(last, 1.0) < 3.0);
+    CHECK(reach(free, 1.0) > 5.0);
+}

@@ -207,6 +207,40 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             }
             return extra;
         };
+        // What holding growth cannot stop — the net's own motion (its lag behind the
+        // targets, gravity) carrying points into another petal, flower or obstacle — is
+        // stopped by holding those points where the frame found them: their channels
+        // held and their positions and velocities those of the frame's start, widening
+        // the set until the petal is clear. The frame started clear, and every petal
+        // decided so far was decided against this one's start, so holding the whole
+        // petal (the last resort) is clear too: no frame ever intersects.
+        auto hold_in_place = [&](PetalState& state, TrialCollision& th) {
+            const PetalSupport support = petal_support(params.petal.shape);
+            Genome g = state.genome.size() == 64 ? state.genome : Genome(64, 1);
+            std::array<bool, 16> held{};
+            for (int pass = 0; pass <= 16 && th.points > 0; ++pass) {
+                for (std::size_t k = 0; k < 16; ++k) {
+                    held[k] = held[k] || th.flags[k] || pass == 16;  // last: all of it
+                }
+                for (std::size_t k = 0; k < 16; ++k) {
+                    for (std::size_t c = 0; c < 4 && held[k]; ++c) {
+                        g[k * 4 + c] = 0;
+                    }
+                }
+                PetalState s = grow(&g, nullptr);
+                for (std::size_t k = 0; k < 16; ++k) {
+                    if (held[k] && (!support.pinned[k] || s.detached)) {
+                        s.patch.p[k] = start.patch.p[k];
+                        s.velocity[k].setZero();
+                    }
+                }
+                s.genome = g;
+                s.ga_best = std::move(state.ga_best);
+                s.ga_mean = std::move(state.ga_mean);
+                state = std::move(s);
+                th = collide_with_decided(state, next.petals, p, cp, env);
+            }
+        };
         if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
             const std::array<Vec3, 16> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
@@ -235,20 +269,8 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             chosen.ga_best = result.best_per_generation;
             chosen.ga_mean = result.mean_per_generation;
             hit = collide_with_decided(chosen, next.petals, p, cp, env);
-            if (hit.points > 0 && env != nullptr) {
-                // What holding growth could not stop (the net's own motion carrying a
-                // petal into a neighbouring flower): the penalty springs on top of the
-                // chosen genome, kept where they leave fewer points colliding.
-                const std::array<Vec3, 16> extra = penalty_of(hit);
-                PetalState pushed = grow(&result.best, &extra);
-                TrialCollision ph = collide_with_decided(pushed, next.petals, p, cp, env);
-                if (ph.points < hit.points) {
-                    pushed.genome = std::move(chosen.genome);
-                    pushed.ga_best = std::move(chosen.ga_best);
-                    pushed.ga_mean = std::move(chosen.ga_mean);
-                    chosen = std::move(pushed);
-                    hit = std::move(ph);
-                }
+            if (hit.points > 0) {
+                hold_in_place(chosen, hit);
             }
         }
         chosen.colliding = hit.flags;

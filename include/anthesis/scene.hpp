@@ -212,9 +212,12 @@ class SceneSimulation {
             SceneFrame f = next == 0 ? start() : step(frames_.back(), next);
             for (std::size_t i = 0; i < f.flowers.size(); ++i) {
                 if (!Simulation::bounded(f.flowers[i])) {
-                    error_ = "flower " + std::to_string(i) + " diverged at frame " +
-                             std::to_string(next) +
-                             ": use the implicit integrator, more substeps or softer springs";
+                    // (appended piece by piece: GCC 12 warns falsely on "…" + to_string)
+                    error_ = "flower ";
+                    error_ += std::to_string(i);
+                    error_ += " diverged at frame ";
+                    error_ += std::to_string(next);
+                    error_ += ": use the implicit integrator, more substeps or softer springs";
                 }
             }
             if (!error_.empty()) {
