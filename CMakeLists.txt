@@ -87,7 +87,7 @@ add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------
 add_library(anthesis_io STATIC src/io/atomic_file.cpp src/io/preset.cpp src/io/exporters.cpp
-            src/io/gif_writer.cpp src/io/pov_writer.cpp)
+            src/io/gif_writer.cpp src/io/pov_writer.cpp src/io/scene.cpp src/io/obstacle_mesh.cpp)
 target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
@@ -132,10 +132,11 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
                tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp
-               tests/obstacle.cpp tests/scene.cpp)
+               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
-                           ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
+                           ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets"
+                           ANTHESIS_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
                       OpenSubdiv::osdCPU anthesis_warnings)
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -154,3 +155,5 @@ add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${C
 set_tests_properties(app_drag PROPERTIES RUN_SERIAL TRUE TIMEOUT 120 SKIP_RETURN_CODE 77)
 add_test(NAME app_ga COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_ga.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_ga PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
+add_test(NAME app_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_scene.sh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_scene PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)

@@ -45,6 +45,13 @@ label "$TMP/fig-7-4.png" "fig-7-4: $pairs petal pairs intersect (red: colliding 
 label "$TMP/fig-7-5.png" "fig-7-5: the GA holds growth, none intersect"
 montage "$TMP/fig-7-4.png" "$TMP/fig-7-5.png" -tile 2x1 -geometry +0+0 "$OUT/fig-7-4-5.png"
 
+step "scene-*.png: the 3x3 bed, the flower at the wall and the inflorescence, open"
+"$R" --scene assets/scenes/bed-3x3.json --frame last --png "$OUT/scene-bed.png" --size 480x360
+"$R" --scene assets/scenes/wall-13.json --frame last --view 215,40 --png "$OUT/scene-wall.png" \
+    --size 480x360
+"$R" --scene assets/scenes/inflorescence-21.json --frame last --png "$OUT/scene-inflorescence.png" \
+    --size 480x360
+
 if command -v povray >/dev/null; then
     step "povray-render.png: POV-Ray's render of frame 200"
     "$R" --frame 200 --pov "$TMP/f200.pov" --size 640x480

@@ -12,12 +12,6 @@ bin=$1
 
 # ---- inside Xvfb ---------------------------------------------------------------------------
 tmp=$3
-fail() {
-    echo "FAILED: $*" >&2
-    kill "$pid" 2>/dev/null
-    wait "$pid" 2>/dev/null
-    exit 1
-}
 
 "$bin/anthesis" --frame 120 --set render.control_points=true >"$tmp/app.log" 2>&1 &
 pid=$!

@@ -15,12 +15,6 @@ src=$(cd "$(dirname "$0")/.." && pwd)
 
 # ---- inside Xvfb ---------------------------------------------------------------------------
 tmp=$3
-fail() {
-    echo "FAILED: $*" >&2
-    kill "$pid" 2>/dev/null
-    wait "$pid" 2>/dev/null
-    exit 1
-}
 # The colliding markers' red (1, 0.12, 0.10); the petals are pink, the markers yellow.
 red() { count "$1" "$view" '(r > 0.85 && g < 0.25 && b < 0.25) ? 1 : 0'; }
 # Waits until the red count of a fresh shot $1 passes the test $2 (e.g. "-gt 20").

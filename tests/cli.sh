@@ -185,5 +185,98 @@ err=$("$bin/anthesis-render" --frame 1 --state "$tmp/x.json" --set collision.res
 check "bad collision response exits 2" test $? -eq 2
 check "bad collision response named" grep -q "'collision.response': expected \"ga\" or \"penalty\" or \"detect\"" <<<"$err"
 
+# Scenes: several flowers and obstacles from one file (--scene), every output on it.
+cat >"$tmp/two.json" <<'JSON'
+{
+  "version": 1,
+  "animation": { "frames": 5, "interval": 0.05 },
+  "collision": { "enabled": true },
+  "flowers": [
+    { "preset": "default", "position": [-3, 0, 0] },
+    { "preset": "default", "position": [3, 0, 0], "yaw": 40, "seed": 4 }
+  ],
+  "obstacles": [ { "shape": "sphere", "centre": [0, 4, 1], "radius": 1.5 } ]
+}
+JSON
+mkdir -p "$tmp/scene"
+"$bin/anthesis-render" --scene "$tmp/two.json" --frame last --size 160x120 \
+    --png "$tmp/scene/two.png" --obj "$tmp/scene/two.obj" --pov "$tmp/scene/two.pov" \
+    --state "$tmp/scene/two.json"
+check "scene exits 0" test $? -eq 0
+check "scene PNG written" bash -c "head -c 8 '$tmp/scene/two.png' | od -An -tx1 | grep -q '89 50 4e 47'"
+check "scene state: two flowers, placements and contacts" python3 -c "
+import json
+s = json.load(open('$tmp/scene/two.json'))
+assert s['frame'] == 4, s['frame']
+assert len(s['flowers']) == 2, len(s['flowers'])
+assert isinstance(s['contacts'], list), s['contacts']
+assert s['flowers'][1]['placement']['position'] == [3, 0, 0]
+assert s['flowers'][1]['placement']['yaw'] == 40
+assert len(s['flowers'][0]['state']['petals']) == 5
+"
+check "scene OBJ names petals by flower" grep -q "^o flower_1_petal_0$" "$tmp/scene/two.obj"
+check "scene OBJ has the obstacle" grep -q "^o obstacle_0$" "$tmp/scene/two.obj"
+check "scene OBJ has no single-flower names" bash -c "! grep -q '^o petal_' '$tmp/scene/two.obj'"
+check "scene POV has the sphere" grep -q "^// obstacle 0: sphere" "$tmp/scene/two.pov"
+check "scene POV: both flowers' petals" test "$(grep -c bicubic_patch "$tmp/scene/two.pov")" -eq 10
+"$bin/anthesis-render" --scene "$tmp/two.json" --frame last --size 160x120 \
+    --png "$tmp/scene/bare.png" --set 'obstacles=[]'
+check "scene --set empties the obstacles" test -s "$tmp/scene/bare.png"
+check "the obstacle is drawn" bash -c "! cmp -s '$tmp/scene/two.png' '$tmp/scene/bare.png'"
+"$bin/anthesis-render" --scene "$tmp/two.json" --frame last --state "$tmp/scene/short.json" \
+    --set animation.frames=3 --set 'flowers[1].yaw=10'
+check "scene --set reaches scene keys" python3 -c "
+import json
+s = json.load(open('$tmp/scene/short.json'))
+assert s['frame'] == 2 and s['flowers'][1]['placement']['yaw'] == 10, (s['frame'], s['flowers'][1])
+"
+cat >"$tmp/garden.json" <<'JSON'
+{ "version": 1, "animation": { "frames": 2 }, "garden": { "layout": "random", "count": 3 } }
+JSON
+"$bin/anthesis-render" --scene "$tmp/garden.json" --state "$tmp/scene/g1.json" --seed 1
+"$bin/anthesis-render" --scene "$tmp/garden.json" --state "$tmp/scene/g2.json" --seed 2
+check "--seed seeds the garden" python3 -c "
+import json
+a, b = (json.load(open('$tmp/scene/g%d.json' % k)) for k in (1, 2))
+assert len(a['flowers']) == 3
+assert a['flowers'][0]['placement'] != b['flowers'][0]['placement']
+"
+err=$("$bin/anthesis-render" --scene "$tmp/two.json" --state "$tmp/scene/x.json" --seed 3 2>&1)
+check "--seed without a garden exits 2" test $? -eq 2
+check "--seed without a garden says so" grep -q "^anthesis-render: --seed: .*two.json has no \"garden\"" <<<"$err"
+check "--seed without a garden writes nothing" test ! -e "$tmp/scene/x.json"
+err=$("$bin/anthesis-render" --scene "$tmp/two.json" --preset "$presets/fig-7-5.json" \
+    --state "$tmp/scene/x.json" 2>&1)
+check "--scene with --preset exits 2" test $? -eq 2
+check "--scene with --preset: one line" test "$(wc -l <<<"$err")" -eq 1
+# Bad scenes: exit 2, one line naming the file and the key, nothing written.
+bad_scene() { # name, expected message, scene JSON
+    printf '%s\n' "$3" >"$tmp/$1.json"
+    local out rc
+    out=$("$bin/anthesis-render" --scene "$tmp/$1.json" --png "$tmp/scene/$1.png" \
+        --state "$tmp/scene/$1.json" 2>&1)
+    rc=$?
+    check "$1 exits 2" test $rc -eq 2
+    check "$1 names the file and key" grep -qF "$tmp/$1.json: $2" <<<"$out"
+    check "$1: one line" test "$(wc -l <<<"$out")" -eq 1
+    check "$1 writes nothing" test ! -e "$tmp/scene/$1.png" -a ! -e "$tmp/scene/$1.json"
+}
+bad_scene unknown-key "'colour': unknown key" \
+    '{"version": 1, "colour": "red", "flowers": [{"preset": "default"}]}'
+bad_scene no-flowers "'flowers': required field is missing" \
+    '{"version": 1, "obstacles": [{"shape": "sphere", "centre": [0, 0, 0], "radius": 1}]}'
+bad_scene negative-radius "'obstacles[0].radius': expected a number in (0, 100000], got -1" \
+    '{"version": 1, "flowers": [{}], "obstacles": [{"shape": "sphere", "centre": [0, 0, 5], "radius": -1}]}'
+bad_scene missing-preset "'flowers[1].preset': $tmp/presets/nope.json: cannot read" \
+    '{"version": 1, "flowers": [{}, {"preset": "presets/nope.json"}]}'
+err=$("$bin/anthesis-render" --scene "$tmp/nowhere.json" --state "$tmp/scene/x.json" 2>&1)
+check "missing scene exits 2" test $? -eq 2
+check "missing scene named" grep -q "nowhere.json: cannot read" <<<"$err"
+err=$("$bin/anthesis-render" --scene "$tmp/two.json" --state "$tmp/scene/x.json" \
+    --set 'obstacles[0].radius=0' 2>&1)
+check "bad scene --set exits 2" test $? -eq 2
+check "bad scene --set named" grep -qF "two.json with --set: 'obstacles[0].radius': expected a number in (0, 100000], got 0" <<<"$err"
+check "bad scene --set writes nothing" test ! -e "$tmp/scene/x.json"
+
 echo "cli: $passes passed, $fails failed"
 test $fails -eq 0

@@ -235,3 +235,142 @@ TEST_CASE("render: colliding regions are drawn red, only with collisions on") {
     CHECK(off == 0);
     CHECK(on > 300);
 }
+
+namespace {
+
+// An obstacle's grey (RenderOptions::obstacle_colour, lit): the channels close together,
+// blue a little ahead of red, brighter than the background.
+bool obstacle_grey(const std::uint8_t* px) {
+    const int hi = std::max({px[0], px[1], px[2]}), lo = std::min({px[0], px[1], px[2]});
+    return hi > 60 && hi - lo <= 0.14 * hi + 6 && px[2] + 4 >= px[0] && !near(px, 33, 36, 43, 6);
+}
+
+// Where a world point lands in a width × height image, in pixels (y down).
+glm::vec2 to_pixel(const anthesis::render::Camera& camera, const anthesis::Vec3& p, int w, int h) {
+    const glm::vec4 c = camera.projection(static_cast<float>(w) / static_cast<float>(h)) *
+                        camera.view() *
+                        glm::vec4(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                  static_cast<float>(p.z()), 1.0f);
+    return {(c.x / c.w + 1.0f) * 0.5f * static_cast<float>(w),
+            (1.0f - c.y / c.w) * 0.5f * static_cast<float>(h)};
+}
+
+}  // namespace
+
+TEST_CASE("render: a sphere obstacle is a grey disc where it stands, and is framed") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    const anthesis::Flower flower = anthesis::make_flower(params);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(flower, anthesis::tessellate(flower, 16));
+    anthesis::Obstacle sphere;
+    sphere.centre = anthesis::Vec3(5.0, -1.0, 1.0);
+    sphere.radius = 1.2;
+    renderer.set_obstacles({sphere});
+    // The renderer's bounds, which cameras frame, hold the flower and the sphere.
+    CHECK(renderer.bounds().contains(sphere.bounds()));
+    CHECK(renderer.bounds().contains(flower.bounds()));
+    anthesis::render::Camera camera;
+    camera.frame(renderer.bounds());
+    const anthesis::render::RenderOptions options;
+    const int w = 320, h = 240;
+    const anthesis::io::Image image = context.render(camera, options, w, h);
+
+    // The sphere's outline: its centre and a point on its rim facing the camera, in pixels.
+    const glm::vec2 centre = to_pixel(camera, sphere.centre, w, h);
+    const glm::vec3 eye = camera.eye();
+    const anthesis::Vec3 to_eye =
+        (anthesis::Vec3(eye.x, eye.y, eye.z) - sphere.centre).normalized();
+    const anthesis::Vec3 across = to_eye.cross(anthesis::Vec3::UnitZ()).normalized();
+    const float radius =
+        glm::length(to_pixel(camera, sphere.centre + sphere.radius * across, w, h) - centre);
+    INFO("sphere at pixel " << centre.x << ", " << centre.y << ", radius " << radius << " px");
+    REQUIRE(radius > 10.0f);
+    REQUIRE(centre.x > radius);
+    REQUIRE(centre.x < w - radius);
+    int inside = 0, inside_grey = 0, outside_grey = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const float d = glm::length(glm::vec2(x + 0.5f, y + 0.5f) - centre);
+            const bool grey = obstacle_grey(image.pixel(x, y));
+            if (d < 0.9f * radius) {
+                ++inside;
+                inside_grey += grey;
+            } else if (d > 1.15f * radius) {
+                outside_grey += grey;
+            }
+        }
+    }
+    INFO(inside_grey << " of " << inside << " px inside grey, " << outside_grey << " outside");
+    CHECK(obstacle_grey(image.pixel(static_cast<int>(centre.x), static_cast<int>(centre.y))));
+    CHECK(inside_grey > 0.95 * inside);
+    CHECK(outside_grey < 0.02 * inside);
+    // The flower is still drawn beside it.
+    CHECK(classify(image, options).petal > 300);
+
+    // An empty list takes the sphere away.
+    renderer.set_obstacles({});
+    const anthesis::io::Image none = context.render(camera, options, w, h);
+    int grey_left = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            grey_left += obstacle_grey(none.pixel(x, y));
+        }
+    }
+    CHECK(grey_left < 0.02 * inside);
+}
+
+TEST_CASE("render: a box obstacle turns by its yaw; the ground is a grey square under all") {
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(anthesis::Flower{}, anthesis::FlowerMesh{});
+    anthesis::Obstacle box;
+    box.shape = anthesis::ObstacleShape::Box;
+    box.half = anthesis::Vec3(2.0, 2.0, 0.5);
+    anthesis::render::Camera camera;  // looking straight down on it
+    camera.pitch_deg = 89.0f;
+    camera.yaw_deg = 0.0f;
+    camera.distance = 20.0f;
+    const anthesis::render::RenderOptions options;
+    auto grey_width = [&](double yaw) {  // the widest row of grey, in pixels
+        box.yaw_deg = yaw;
+        renderer.set_obstacles({box});
+        const anthesis::io::Image image = context.render(camera, options, 240, 240);
+        int widest = 0;
+        for (int y = 0; y < image.height; ++y) {
+            int row = 0;
+            for (int x = 0; x < image.width; ++x) {
+                row += obstacle_grey(image.pixel(x, y));
+            }
+            widest = std::max(widest, row);
+        }
+        return widest;
+    };
+    const int square = grey_width(0.0), turned = grey_width(45.0);
+    INFO("widest grey row: " << square << " px square on, " << turned << " px at 45 deg");
+    REQUIRE(square > 20);
+    CHECK(turned == Approx(std::sqrt(2.0) * square).epsilon(0.08));
+
+    // The ground: the lit ground grey over much of the view, and none when it is off.
+    auto ground_pixels = [&](bool on) {
+        renderer.set_obstacles({});
+        anthesis::Ground ground;
+        ground.enabled = on;
+        ground.height = -1.0;
+        renderer.set_ground(ground);
+        anthesis::render::Camera side;
+        side.frame(anthesis::Box3(anthesis::Vec3(-3, -3, -1), anthesis::Vec3(3, 3, 1)));
+        const anthesis::io::Image image = context.render(side, options, 240, 180);
+        int n = 0;
+        for (int y = 0; y < image.height; ++y) {
+            for (int x = 0; x < image.width; ++x) {
+                n += obstacle_grey(image.pixel(x, y));
+            }
+        }
+        return n;
+    };
+    const int off = ground_pixels(false), on = ground_pixels(true);
+    INFO("ground grey px: " << off << " off, " << on << " on");
+    CHECK(off == 0);
+    CHECK(on > 0.3 * 240 * 180);
+}

@@ -155,9 +155,10 @@ TEST_CASE("scene: obstacles reach each flower in its own frame") {
 namespace {
 
 // Frames of a scene where the exact checker (32 steps) finds flowers meeting each other,
-// and frames where a petal enters an obstacle or the ground.
+// and frames where a petal enters an obstacle or the ground; and the last frame.
 struct SceneRun {
     int between_flowers = 0, into_obstacles = 0;
+    std::vector<Flower> last;
 };
 
 SceneRun run_exact(const SceneParams& s) {
@@ -173,6 +174,7 @@ SceneRun run_exact(const SceneParams& s) {
         r.into_obstacles += obstacles ? 1 : 0;
     }
     REQUIRE(sim.error().empty());
+    r.last = sim.frame(sim.frame_count() - 1).flowers;
     return r;
 }
 
@@ -189,18 +191,8 @@ SceneParams bed_3x3(bool collision) {
     return s;
 }
 
-}  // namespace
-
-TEST_CASE("scene: in a 3x3 bed the flowers meet without detection and never with it") {
-    const SceneRun without = run_exact(bed_3x3(false)), with = run_exact(bed_3x3(true));
-    INFO("frames with flowers intersecting: " << without.between_flowers << " of 240 without, "
-                                              << with.between_flowers << " with");
-    CHECK(without.between_flowers >= 24);
-    CHECK(with.between_flowers == 0);
-    CHECK(with.into_obstacles == 0);  // nor the ground
-}
-
-TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on its free side") {
+// A 13-petal default flower beside a wall whose face stands at x = 3.
+SceneParams wall_13(bool collision) {
     SceneParams s;
     SceneFlower f = default_flower();
     f.params = preset("default", {"petals.count=13"});
@@ -208,31 +200,52 @@ TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on 
     anthesis::Obstacle wall;
     wall.shape = anthesis::ObstacleShape::Box;
     wall.centre = Vec3(3.5, 0, 2);
-    wall.half = Vec3(0.5, 8, 6);  // its face at x = 3
+    wall.half = Vec3(0.5, 8, 6);
     s.obstacles = {wall};
+    s.collision = collision;
     s.threads = 2;
-    const SceneRun without = run_exact(s);
-    s.collision = true;
-    const SceneRun with = run_exact(s);
-    INFO("frames in the wall: " << without.into_obstacles << " without, " << with.into_obstacles
-                                << " with");
-    CHECK(without.into_obstacles >= 24);
-    CHECK(with.into_obstacles == 0);
-    // Open: on the side away from the wall the petals reach as far as a free flower's.
-    SceneSimulation sim(s);
-    anthesis::Simulation alone(f.params);
-    auto reach = [](const Flower& fl, double sign) {  // of the surfaces, along ±x
-        double r = 0;
-        for (const auto& p : fl.petals) {
-            for (const Vec3& q : anthesis::patch_mesh(p.patch, 32).vertices) {
-                r = std::max(r, sign * q.x());
-            }
+    return s;
+}
+
+// How far the petals' surfaces reach along ±x.
+double reach(const Flower& fl, double sign) {
+    double r = 0;
+    for (const auto& p : fl.petals) {
+        for (const Vec3& q : anthesis::patch_mesh(p.patch, 32).vertices) {
+            r = std::max(r, sign * q.x());
         }
-        return r;
-    };
-    const Flower& last = sim.frame(sim.frame_count() - 1).flowers[0];
+    }
+    return r;
+}
+
+}  // namespace
+
+// (Each scene's two runs are separate cases, so CTest runs them side by side.)
+TEST_CASE("scene: in a 3x3 bed the flowers meet without collision detection") {
+    const SceneRun without = run_exact(bed_3x3(false));
+    INFO("frames with flowers intersecting: " << without.between_flowers << " of 240");
+    CHECK(without.between_flowers >= 24);
+}
+
+TEST_CASE("scene: in a 3x3 bed with collision detection the flowers never meet") {
+    const SceneRun with = run_exact(bed_3x3(true));
+    CHECK(with.between_flowers == 0);
+    CHECK(with.into_obstacles == 0);  // nor the ground
+}
+
+TEST_CASE("scene: a 13-petal flower grows into a wall without collision detection") {
+    const SceneRun without = run_exact(wall_13(false));
+    INFO("frames in the wall: " << without.into_obstacles);
+    CHECK(without.into_obstacles >= 24);
+    CHECK(reach(without.last[0], 1.0) > 5.0);  // through the face at x = 3
+}
+
+TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on its free side") {
+    const SceneRun with = run_exact(wall_13(true));
+    CHECK(with.into_obstacles == 0);
+    anthesis::Simulation alone(preset("default", {"petals.count=13"}));
     const Flower& free = alone.frame(alone.frame_count() - 1);
-    CHECK(reach(last, -1.0) == Approx(reach(free, -1.0)).epsilon(0.1));
-    CHECK(reach(last, 1.0) < 3.0);
-    CHECK(reach(free, 1.0) > 5.0);
+    // Away from the wall the petals reach as far as a free flower's; at it, they stop.
+    CHECK(reach(with.last[0], -1.0) == Approx(reach(free, -1.0)).epsilon(0.1));
+    CHECK(reach(with.last[0], 1.0) < 3.0);
 }

@@ -49,6 +49,7 @@ struct SceneFlower {
 };
 
 struct SceneParams {
+    std::string description;  // what the scene shows (its file's "description")
     int frames = 240;
     double interval = 0.05;  // s between frames
     bool collision = false;  // collision detection (and, with physics, avoidance) for all
@@ -210,7 +211,8 @@ class SceneSimulation {
         while (computed_frames() <= k && error_.empty()) {
             const int next = computed_frames();
             SceneFrame f = next == 0 ? start() : step(frames_.back(), next);
-            for (std::size_t i = 0; i < f.flowers.size(); ++i) {
+            // (The bud, frame 0, is always kept: there is then a last good frame to show.)
+            for (std::size_t i = 0; next > 0 && i < f.flowers.size(); ++i) {
                 if (!Simulation::bounded(f.flowers[i])) {
                     // (appended piece by piece: GCC 12 warns falsely on "…" + to_string)
                     error_ = "flower ";

@@ -8,6 +8,7 @@
 #include "io/gif_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
+#include "render/view_setup.hpp"
 
 #include <array>
 #include <cstdint>
@@ -29,6 +30,40 @@ struct Job {
     int last = 0;
     int width = 640, height = 480;
     std::unique_ptr<io::GifWriter> gif;
+};
+
+// "1 flower", "3 flowers".
+inline std::string counted(std::size_t n, const char* noun) {
+    return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+// Moving a flower or an obstacle of a scene with the mouse (Shift + left drag): it slides
+// on the horizontal plane through where it stood when grabbed.
+struct MoveDrag {
+    bool obstacle = false;        // an obstacle (else a flower)
+    int index = 0;                // which
+    float plane_z = 0.0f;         // the horizontal plane the cursor's ray meets
+    glm::vec2 grab_offset{0.0f};  // from that point to the item's x, y
+};
+
+// Scene mode (--scene, or "Make a scene of this flower"): several flowers and obstacles
+// simulated together by SceneSimulation. The per-flower sections of the panel edit the
+// selected flower.
+struct SceneMode {
+    SceneParams params;
+    std::unique_ptr<SceneSimulation> sim;
+    std::string path;            // the scene file; empty: not saved yet
+    int selected = -1;           // the flower the per-flower sections edit; −1: none
+    int obstacle = -1;           // the obstacle selected in the panel; −1: none
+    bool move_obstacle = false;  // what a Shift + left drag moves when not over another item
+    std::optional<MoveDrag> move;
+    GardenParams garden;
+    // The frame shown, all flowers in scene coordinates (merged), kept until the frame
+    // or the scene changes.
+    Flower shown;
+    int shown_frame = -1;
+    std::uint64_t shown_revision = 0;
+    Flower job_flower;  // a frame merged for an export
 };
 
 struct AppState {
@@ -107,13 +142,146 @@ struct AppState {
     std::size_t vertex_count = 0;
     std::size_t triangle_count = 0;
 
+    // Scene mode; null: one flower (the single-flower app, as it always was).
+    std::unique_ptr<SceneMode> scene;
+    bool obstacles_dirty = true;  // upload the scene's obstacles and ground before drawing
+    bool open_scene_dialog = false, save_scene_dialog = false, add_flower_dialog = false;
+
     explicit AppState(const Parameters& p)
         : params(p), defaults(p), sim(std::make_unique<Simulation>(p)) {}
 
-    // Replaces everything with a loaded preset.
+    // ---- what the timeline and the view read, in either mode ----------------------------
+    int frame_count() const { return scene ? scene->sim->frame_count() : sim->frame_count(); }
+    double time_of(int k) const { return scene ? scene->sim->time_of(k) : sim->time_of(k); }
+    int computed_frames() const {
+        return scene ? scene->sim->computed_frames() : sim->computed_frames();
+    }
+    const std::string& sim_error() const { return scene ? scene->sim->error() : sim->error(); }
+
+    // Frame k as drawn: the flower, or every flower of the scene in scene coordinates.
+    const Flower& shown_at(int k) {
+        if (!scene) {
+            return sim->frame(k);
+        }
+        scene->job_flower = merged(scene->params, scene->sim->frame(k));
+        return scene->job_flower;
+    }
+    const Flower& shown() {
+        if (!scene) {
+            return sim->frame(frame);
+        }
+        if (scene->shown_frame != frame || scene->shown_revision != revision) {
+            scene->shown = merged(scene->params, scene->sim->frame(frame));
+            scene->shown_frame = frame;
+            scene->shown_revision = revision;
+        }
+        return scene->shown;
+    }
+    // The flower the per-flower sections show and edit, in its own frame: the one flower,
+    // or the selected flower of the scene (an empty flower when there is none).
+    const Flower& edited() {
+        static const Flower none;
+        if (!scene) {
+            return sim->frame(frame);
+        }
+        const SceneFrame& f = scene->sim->frame(frame);
+        const auto i = static_cast<std::size_t>(scene->selected);
+        return scene->selected >= 0 && i < f.flowers.size() ? f.flowers[i] : none;
+    }
+    const FlowerGrowth& edited_growth() const {
+        return scene && scene->selected >= 0
+                   ? scene->sim->growth(static_cast<std::size_t>(scene->selected))
+                   : sim->growth();
+    }
+    // Whether collision detection runs for what is shown (the scene's switch or a flower's).
+    bool detecting() const {
+        if (!scene) {
+            return params.collision.enabled;
+        }
+        bool any = scene->params.collision;
+        for (const SceneFlower& f : scene->params.flowers) {
+            any = any || f.params.collision.enabled;
+        }
+        return any;
+    }
+    render::Camera default_camera() {
+        return scene ? render::default_camera(scene->params) : render::default_camera(*sim);
+    }
+
+    // ---- scenes ------------------------------------------------------------------------
+    // Enters scene mode with a scene (from a file, or made here), at frame 0 of its own.
+    void enter_scene(SceneParams p, const std::string& path) {
+        drag.reset();
+        settle_frames = 0;
+        auto next = std::make_unique<SceneMode>();
+        next->params = std::move(p);
+        next->sim = std::make_unique<SceneSimulation>(next->params);
+        next->path = path;
+        if (scene) {
+            next->garden = scene->garden;
+        }
+        scene = std::move(next);
+        select_flower(scene->params.flowers.empty() ? -1 : 0);
+        frame = std::clamp(frame, 0, frame_count() - 1);
+        playing = false;
+        ++revision;
+        geometry_dirty = true;
+        obstacles_dirty = true;
+        camera_reset_requested = true;
+    }
+    // The scene made of the one flower as it is now: where it stands, its timeline.
+    SceneParams scene_of_flower() const {
+        SceneParams s;
+        s.frames = params.animation.frames;
+        s.interval = params.animation.interval;
+        SceneFlower f;
+        f.params = params;
+        f.preset = preset_path.empty() ? "default" : preset_path;
+        s.flowers.push_back(f);
+        return s;
+    }
+    // The per-flower sections now edit flower i of the scene (−1: none).
+    void select_flower(int i) {
+        scene->selected = i;
+        if (i < 0 || static_cast<std::size_t>(i) >= scene->params.flowers.size()) {
+            scene->selected = -1;
+            params.animation.frames = scene->params.frames;
+            params.animation.interval = scene->params.interval;
+            return;
+        }
+        // What the view shows (net, points, tessellation) stays as it is across flowers.
+        const RenderParams view = params.render;
+        params = scene->params.flowers[static_cast<std::size_t>(i)].params;
+        params.render = view;
+        params.animation.frames = scene->params.frames;
+        params.animation.interval = scene->params.interval;
+        defaults = params;
+        scene->move_obstacle = false;
+    }
+    // Hands an edited scene (placements, obstacles, flowers, switches) to the simulation,
+    // effective from the current frame.
+    void commit_scene() {
+        if (scene->selected >= static_cast<int>(scene->params.flowers.size())) {
+            select_flower(static_cast<int>(scene->params.flowers.size()) - 1);
+        }
+        if (scene->obstacle >= static_cast<int>(scene->params.obstacles.size())) {
+            scene->obstacle = static_cast<int>(scene->params.obstacles.size()) - 1;
+        }
+        scene->sim->update(scene->params, frame);
+        frame = std::clamp(frame, 0, frame_count() - 1);
+        ++revision;
+        geometry_dirty = true;
+        obstacles_dirty = true;
+    }
+
+    // Replaces everything with a loaded preset (leaving scene mode).
     void load(const Parameters& p, const std::string& path) {
         drag.reset();
         settle_frames = 0;
+        if (scene) {
+            scene.reset();
+            obstacles_dirty = true;
+        }
         params = p;
         defaults = p;
         sim = std::make_unique<Simulation>(p);
@@ -127,6 +295,15 @@ struct AppState {
 
     // Hands the edited parameters to the simulation, effective from the current frame.
     void commit() {
+        if (scene) {  // the edits are the selected flower's, the timeline the scene's
+            scene->params.frames = params.animation.frames;
+            scene->params.interval = params.animation.interval;
+            if (scene->selected >= 0) {
+                scene->params.flowers[static_cast<std::size_t>(scene->selected)].params = params;
+            }
+            commit_scene();
+            return;
+        }
         sim->update(params, frame);
         frame = std::clamp(frame, 0, sim->frame_count() - 1);
         ++revision;
@@ -134,7 +311,7 @@ struct AppState {
     }
 
     void set_frame(int k) {
-        k = std::clamp(k, 0, sim->frame_count() - 1);
+        k = std::clamp(k, 0, frame_count() - 1);
         if (k != frame) {
             frame = k;
             geometry_dirty = true;
@@ -151,7 +328,7 @@ struct AppState {
         const double interval = params.animation.interval;
         while (play_clock >= interval) {
             play_clock -= interval;
-            if (frame + 1 < sim->frame_count()) {
+            if (frame + 1 < frame_count()) {
                 set_frame(frame + 1);
             } else if (loop) {
                 set_frame(0);

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace anthesis::app {
 
@@ -37,13 +38,33 @@ struct View {
         return glm::vec2((c.x / c.w + 1.0f) * 0.5f * width, (1.0f - c.y / c.w) * 0.5f * height);
     }
 
-    // Where the ray through pixel (x, y) meets the plane through `on` facing the camera.
-    glm::vec3 on_plane(float x, float y, const glm::vec3& on) const {
+    // The ray through pixel (x, y): its points on the near and the far plane.
+    std::pair<glm::vec3, glm::vec3> ray(float x, float y) const {
         const glm::mat4 inverse = glm::inverse(view_projection());
         const float nx = 2.0f * x / width - 1.0f, ny = 1.0f - 2.0f * y / height;
         glm::vec4 a = inverse * glm::vec4(nx, ny, -1.0f, 1.0f);
         glm::vec4 b = inverse * glm::vec4(nx, ny, 1.0f, 1.0f);
-        const glm::vec3 near_point = glm::vec3(a) / a.w, far_point = glm::vec3(b) / b.w;
+        return {glm::vec3(a) / a.w, glm::vec3(b) / b.w};
+    }
+
+    // Where the ray through pixel (x, y) meets the horizontal plane at height z; nullopt
+    // when it runs (nearly) parallel to it or meets it behind the eye.
+    std::optional<glm::vec3> on_horizontal(float x, float y, float z) const {
+        const auto [near_point, far_point] = ray(x, y);
+        const glm::vec3 dir = far_point - near_point;
+        if (std::abs(dir.z) < 1e-3f * glm::length(dir)) {
+            return std::nullopt;
+        }
+        const float t = (z - near_point.z) / dir.z;
+        if (t < 0.0f) {
+            return std::nullopt;
+        }
+        return near_point + t * dir;
+    }
+
+    // Where the ray through pixel (x, y) meets the plane through `on` facing the camera.
+    glm::vec3 on_plane(float x, float y, const glm::vec3& on) const {
+        const auto [near_point, far_point] = ray(x, y);
         const glm::vec3 dir = far_point - near_point;
         const glm::vec3 normal = glm::normalize(camera.target - camera.eye());
         const float d = glm::dot(dir, normal);

@@ -68,9 +68,10 @@ void start_render(anthesis::app::AppState& state) {
     camera.lens_shift_x = 0.0f;
     try {
         anthesis::io::write_pov(
-            base + ".pov", state.sim->frame(state.frame),
+            base + ".pov", state.shown(),
             anthesis::render::pov_camera(camera, state.export_width, state.export_height),
-            anthesis::render::pov_colours(state.options));
+            anthesis::render::pov_colours(state.options),
+            state.scene ? state.scene->params.obstacles : std::vector<anthesis::Obstacle>{});
     } catch (const anthesis::io::IoError& e) {
         state.say(e.what(), true);
         return;
@@ -115,10 +116,14 @@ void step_job(anthesis::app::AppState& state, anthesis::render::Renderer& render
     try {
         if (job.kind == Kind::GenerateFrames) {
             for (int k = 0; k < 8 && job.next <= job.last; ++k, ++job.next) {
-                state.sim->frame(job.next);
+                if (state.scene) {
+                    state.scene->sim->frame(job.next);
+                } else {
+                    state.sim->frame(job.next);
+                }
             }
         } else {
-            const anthesis::Flower& flower = state.sim->frame(job.next);
+            const anthesis::Flower& flower = state.shown_at(job.next);
             renderer.set_flower(flower,
                                 anthesis::tessellate(flower, state.params.render.tessellation));
             const anthesis::io::Image image =
@@ -211,8 +216,11 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
 bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view, float x, float y,
                  bool left, bool pressed, bool over_panel) {
     using anthesis::app::Drag;
-    anthesis::Simulation& sim = *state.sim;
     state.hover_point = -1;
+    if (state.scene) {  // a scene's flowers move whole (move_items), not point by point
+        return false;
+    }
+    anthesis::Simulation& sim = *state.sim;
     if (state.drag) {
         Drag& drag = *state.drag;
         if (!left) {  // released: the point springs back (a paused flower settles)
@@ -271,6 +279,103 @@ bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view
     return true;
 }
 
+// Scene mode, Shift + left drag on the view: the press picks the flower or obstacle whose
+// centre on screen is nearest the cursor (within 60 px; else what the panel selected), and
+// the drag slides it on the horizontal plane through where it stood, re-simulating from
+// the frame shown at every step. Returns whether something is being moved.
+bool move_items(anthesis::app::AppState& state, const anthesis::app::View& view, float x, float y,
+                bool left, bool pressed, bool shift, bool over_panel) {
+    anthesis::app::SceneMode* scene = state.scene.get();
+    if (scene == nullptr) {
+        return false;
+    }
+    anthesis::SceneParams& params = scene->params;
+    if (scene->move) {
+        const anthesis::app::MoveDrag& move = *scene->move;
+        const bool gone = move.obstacle ? move.index >= static_cast<int>(params.obstacles.size())
+                                        : move.index >= static_cast<int>(params.flowers.size());
+        if (!left || gone) {
+            scene->move.reset();
+            return false;
+        }
+        const auto hit = view.on_horizontal(x, y, move.plane_z);
+        if (!hit) {
+            return true;
+        }
+        const glm::vec2 xy = glm::vec2(*hit) + move.grab_offset;
+        const auto i = static_cast<std::size_t>(move.index);
+        anthesis::Vec3& at =
+            move.obstacle ? params.obstacles[i].centre : params.flowers[i].placement.offset;
+        // To a hundredth of a millimetre, so a saved scene reads well.
+        const double x_cm = std::round(xy.x * 1000.0) / 1000.0;
+        const double y_cm = std::round(xy.y * 1000.0) / 1000.0;
+        if (x_cm != at.x() || y_cm != at.y()) {
+            at.x() = x_cm;
+            at.y() = y_cm;
+            state.commit_scene();
+        }
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+        return true;
+    }
+    if (over_panel || !pressed || !shift) {
+        return false;
+    }
+    // The item nearest the cursor on screen: a flower by its box's centre or its base.
+    const anthesis::SceneFrame& frame = scene->sim->frame(state.frame);
+    int best = -1;
+    bool best_obstacle = false;
+    float best_d = 60.0f;
+    auto consider = [&](const anthesis::Vec3& p, int index, bool obstacle) {
+        const auto at = view.project(anthesis::app::to_glm(p));
+        const float d = at ? glm::length(*at - glm::vec2(x, y)) : 1e9f;
+        if (d < best_d) {
+            best_d = d;
+            best = index;
+            best_obstacle = obstacle;
+        }
+    };
+    for (std::size_t i = 0; i < params.flowers.size() && i < frame.flowers.size(); ++i) {
+        const anthesis::Box3 box =
+            anthesis::to_world(frame.flowers[i], params.flowers[i].placement).bounds();
+        if (!box.isEmpty()) {
+            consider(box.center(), static_cast<int>(i), false);
+        }
+        consider(params.flowers[i].placement.offset, static_cast<int>(i), false);
+    }
+    for (std::size_t o = 0; o < params.obstacles.size(); ++o) {
+        consider(params.obstacles[o].centre, static_cast<int>(o), true);
+    }
+    if (best < 0) {  // nothing near: what the panel selected
+        best_obstacle = scene->move_obstacle && scene->obstacle >= 0;
+        best = best_obstacle ? scene->obstacle : scene->selected;
+    }
+    if (best < 0) {
+        return false;  // an empty scene: the drag pans as usual
+    }
+    if (best_obstacle) {
+        scene->obstacle = best;
+        scene->move_obstacle = true;
+    } else if (best != scene->selected) {
+        state.select_flower(best);
+    } else {
+        scene->move_obstacle = false;
+    }
+    const auto i = static_cast<std::size_t>(best);
+    const anthesis::Vec3 at =
+        best_obstacle ? params.obstacles[i].centre : params.flowers[i].placement.offset;
+    anthesis::app::MoveDrag move;
+    move.obstacle = best_obstacle;
+    move.index = best;
+    move.plane_z = static_cast<float>(at.z());
+    const auto hit = view.on_horizontal(x, y, move.plane_z);
+    if (hit) {
+        move.grab_offset =
+            glm::vec2(static_cast<float>(at.x()), static_cast<float>(at.y())) - glm::vec2(*hit);
+    }
+    scene->move = move;
+    return true;
+}
+
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -283,11 +388,21 @@ int main(int argc, char** argv) {
     model.add_to(cli);
     std::string start_frame;
     cli.add_option("--frame", start_frame, "frame to start at: a number, or 'last' (default 0)");
+    std::string scene_path;
+    cli.add_option("--scene", scene_path,
+                   "scene JSON file: several flowers and obstacles (--set then applies to the "
+                   "scene file's keys)");
     if (auto status = anthesis::io::parse_command_line(cli, argc, argv, "anthesis")) {
         return *status;
     }
 
-    const std::optional<anthesis::Parameters> loaded = model.load("anthesis");
+    // With a scene, --set is the scene's; the preset (if any) is only the flower the app
+    // falls back on when the scene cannot be read.
+    anthesis::io::ModelOptions flower_model = model;
+    if (!scene_path.empty()) {
+        flower_model.overrides.clear();
+    }
+    const std::optional<anthesis::Parameters> loaded = flower_model.load("anthesis");
     if (!loaded) {
         return 2;
     }
@@ -296,9 +411,16 @@ int main(int argc, char** argv) {
     if (!model.preset_path.empty()) {
         state.recent.add(model.preset_path);
     }
+    if (!scene_path.empty()) {
+        // A scene that cannot be read is reported in the panel; the flower stays.
+        anthesis::app::open_scene(state, scene_path, model.overrides);
+        if (!state.scene) {
+            std::fprintf(stderr, "anthesis: %s\n", state.message.c_str());
+        }
+    }
     if (!start_frame.empty()) {
         std::string error;
-        const int frame = anthesis::io::parse_frame(start_frame, loaded->animation.frames, error);
+        const int frame = anthesis::io::parse_frame(start_frame, state.frame_count(), error);
         if (!error.empty()) {
             std::fprintf(stderr, "anthesis: %s\n", error.c_str());
             return 2;
@@ -353,7 +475,8 @@ int main(int argc, char** argv) {
         return 1;
     }
 
-    state.camera = anthesis::render::default_camera(*state.sim);
+    state.camera = state.default_camera();
+    state.camera_reset_requested = false;
 
     double last_x = 0, last_y = 0;
     glfwGetCursorPos(window, &last_x, &last_y);
@@ -383,9 +506,14 @@ int main(int argc, char** argv) {
         left_was_down = left_down;
         const anthesis::app::View view{state.camera, static_cast<float>(std::max(win_width, 1)),
                                        static_cast<float>(std::max(win_height, 1))};
+        const bool shift_down = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                                glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
         const bool dragging = drag_points(state, view, static_cast<float>(x), static_cast<float>(y),
-                                          left_down, left_pressed, io.WantCaptureMouse);
-        if (!state.drag && state.settle_frames > 0) {  // released: let it spring back
+                                          left_down, left_pressed, io.WantCaptureMouse) ||
+                              move_items(state, view, static_cast<float>(x), static_cast<float>(y),
+                                         left_down, left_pressed, shift_down, io.WantCaptureMouse);
+        if (!state.drag && state.settle_frames > 0 &&
+            !state.scene) {  // released: let it spring back
             if (state.playing) {
                 state.settle_frames = 0;
             } else {
@@ -398,9 +526,7 @@ int main(int argc, char** argv) {
         if (!io.WantCaptureMouse && !dragging) {
             const bool left = left_down;
             const bool right = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-            const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                               glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
-            if (right || (left && shift)) {
+            if (right || (left && shift_down)) {
                 state.camera.pan(dx, dy, static_cast<float>(fb_height));
             } else if (left) {
                 state.camera.orbit(dx, dy);
@@ -422,8 +548,13 @@ int main(int argc, char** argv) {
             state.options.forces = !state.options.forces;
         }
         if (g_keys.toggle_collision) {  // K: as the checkbox does, re-simulating from here
-            state.params.collision.enabled = !state.params.collision.enabled;
-            state.commit();
+            if (state.scene) {          // the scene's switch, for every flower
+                state.scene->params.collision = !state.scene->params.collision;
+                state.commit_scene();
+            } else {
+                state.params.collision.enabled = !state.params.collision.enabled;
+                state.commit();
+            }
         }
         if (g_keys.frame) {
             state.frame_requested = true;
@@ -436,7 +567,7 @@ int main(int argc, char** argv) {
             state.set_frame(0);
         }
         if (g_keys.end) {
-            state.set_frame(state.sim->frame_count() - 1);
+            state.set_frame(state.frame_count() - 1);
         }
         if (g_keys.save) {
             state.save_requested = true;
@@ -452,7 +583,7 @@ int main(int argc, char** argv) {
         }
         g_keys = KeyEvents{};
         if (!g_dropped.empty()) {
-            anthesis::app::open_preset(state, g_dropped);
+            anthesis::app::open_dropped(state, g_dropped);
             g_dropped.clear();
         }
         const auto now = Clock::now();
@@ -463,14 +594,20 @@ int main(int argc, char** argv) {
         anthesis::app::draw_dialogs(state);
         if (state.save_requested) {
             state.save_requested = false;
-            if (state.preset_path.empty()) {
+            if (state.scene) {  // a scene saves the scene
+                if (state.scene->path.empty()) {
+                    state.save_scene_dialog = true;
+                } else {
+                    anthesis::app::save_scene_to(state, state.scene->path);
+                }
+            } else if (state.preset_path.empty()) {
                 state.save_dialog = true;  // the default has no file: ask for a name
             } else {
                 anthesis::app::save_preset_to(state, state.preset_path);
             }
         }
         if (state.job) {
-            step_job(state, renderer, target, anthesis::render::default_camera(*state.sim));
+            step_job(state, renderer, target, state.default_camera());
         }
         if (state.render_requested) {
             state.render_requested = false;
@@ -487,9 +624,15 @@ int main(int argc, char** argv) {
         state.camera.lens_shift_x =
             fb_width > 0 ? std::min(state.panel_width, 0.5f * fb_width) / fb_width : 0.0f;
 
+        if (state.obstacles_dirty) {  // a scene's obstacles and ground; none for one flower
+            renderer.set_obstacles(state.scene ? state.scene->params.obstacles
+                                               : std::vector<anthesis::Obstacle>{});
+            renderer.set_ground(state.scene ? state.scene->params.ground : anthesis::Ground{});
+            state.obstacles_dirty = false;
+        }
         if (state.geometry_dirty) {
             const auto t0 = Clock::now();
-            const anthesis::Flower& flower = state.sim->frame(state.frame);
+            const anthesis::Flower& flower = state.shown();
             const anthesis::FlowerMesh mesh =
                 anthesis::tessellate(flower, state.params.render.tessellation);
             state.tessellate_ms = ms_since(t0);
@@ -505,7 +648,10 @@ int main(int argc, char** argv) {
         }
         // Colliding points are red only while detection is on: a frame simulated without it
         // may carry the flags of the frame before.
-        state.options.collisions = state.show_colliding && state.params.collision.enabled;
+        state.options.collisions = state.show_colliding && state.detecting();
+        // The obstacle selected in the Scene section (what a Shift+drag moves) is lighter.
+        state.options.highlight_obstacle =
+            state.scene && state.scene->move_obstacle ? state.scene->obstacle : -1;
         if (state.drag) {  // the held point, red, with a line to where it is pulled
             state.options.highlight_point = state.drag->petal * 16 + state.drag->point;
             state.options.highlight_colour = glm::vec3(1.0f, 0.25f, 0.25f);
@@ -520,9 +666,24 @@ int main(int argc, char** argv) {
             std::string next =
                 "Anthesis - " +
                 (state.preset_path.empty() ? std::string("default preset") : state.preset_path);
-            const anthesis::Flower& shown = state.sim->frame(state.frame);
-            if (!state.sim->error().empty()) {
+            if (state.scene) {
+                next = "Anthesis - scene " +
+                       (state.scene->path.empty() ? std::string("(unsaved)") : state.scene->path) +
+                       " - " + anthesis::app::counted(state.scene->params.flowers.size(), "flower");
+            }
+            const anthesis::Flower& shown = state.edited();
+            if (!state.sim_error().empty()) {
                 next += " - the simulation diverged";
+            } else if (state.scene) {
+                // Strain is each flower's own (a scaled flower's springs scale with it).
+                double strain = 0.0;
+                for (const anthesis::Flower& f : state.scene->sim->frame(state.frame).flowers) {
+                    strain = f.physics ? std::max(strain, f.max_strain()) : strain;
+                }
+                char text[64];
+                std::snprintf(text, sizeof text, " - largest spring strain %.1f %%",
+                              100.0 * strain);
+                next += text;
             } else if (shown.physics) {
                 next += " - " + anthesis::app::strain_text(shown, state.params.physics);
             }
@@ -532,11 +693,11 @@ int main(int argc, char** argv) {
             }
         }
         if (state.camera_reset_requested) {
-            state.camera = anthesis::render::default_camera(*state.sim);
+            state.camera = state.default_camera();
             state.camera_reset_requested = false;
         }
-        if (state.frame_requested) {
-            state.camera.frame(state.sim->frame(state.frame).bounds());
+        if (state.frame_requested) {  // the frame shown, with any obstacles
+            state.camera.frame(renderer.bounds());
             state.frame_requested = false;
         }
 

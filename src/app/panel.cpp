@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace anthesis::app {
@@ -174,7 +175,7 @@ void simulation_error(const AppState& state) {
     ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.35f, 1.0f),
                        "Stopped: %s; frames from there on show "
                        "the last good one",
-                       state.sim->error().c_str());
+                       state.sim_error().c_str());
     ImGui::PopTextWrapPos();
 }
 
@@ -223,7 +224,7 @@ bool drag(const char* label, double& value, double lo, double hi, float speed, c
 void physics_section(AppState& state) {
     PhysicsParams& ph = state.params.physics;
     bool changed = false;
-    const Flower& flower = state.sim->frame(state.frame);
+    const Flower& flower = state.edited();
     const float strain_limit = static_cast<float>(ph.stretch_limit);
     const float strain = static_cast<float>(flower.max_strain());
     const ImVec4 colour = !flower.physics ? ImVec4(0.7f, 0.7f, 0.7f, 1)
@@ -231,7 +232,7 @@ void physics_section(AppState& state) {
                           : strain_limit > 0.0f && strain > 0.5f * strain_limit
                               ? ImVec4(1, 0.78f, 0.3f, 1)
                               : ImVec4(0.6f, 0.9f, 0.6f, 1);
-    if (!state.sim->error().empty()) {
+    if (!state.sim_error().empty()) {
         simulation_error(state);
     }
     ImGui::TextColored(colour, "%s", strain_text(flower, ph).c_str());
@@ -415,7 +416,7 @@ void physics_section(AppState& state) {
 
 // The colours and scales of the force arrows, with the largest force of each kind.
 void force_legend(AppState& state) {
-    if (!state.sim->frame(state.frame).physics) {
+    if (!state.shown().physics) {
         ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
                            "Forces need the physics model (Physics > Model)");
         return;
@@ -461,8 +462,7 @@ void force_legend(AppState& state) {
 }
 
 void timeline(AppState& state) {
-    Simulation& sim = *state.sim;
-    const int last = sim.frame_count() - 1;
+    const int last = state.frame_count() - 1;
     if (ImGui::Button("|<")) {
         state.set_frame(0);
     }
@@ -499,9 +499,9 @@ void timeline(AppState& state) {
         state.set_frame(frame);
     }
     tooltip("Scrub through the animation; computed frames are kept, so going back is free");
-    ImGui::Text("t = %.2f s of %.2f s, %d of %d frames computed", sim.time_of(state.frame),
-                sim.time_of(last), sim.computed_frames(), sim.frame_count());
-    if (!sim.error().empty()) {
+    ImGui::Text("t = %.2f s of %.2f s, %d of %d frames computed", state.time_of(state.frame),
+                state.time_of(last), state.computed_frames(), state.frame_count());
+    if (!state.sim_error().empty()) {
         simulation_error(state);
     }
     int frames = state.params.animation.frames;
@@ -530,10 +530,10 @@ void growth_curves(AppState& state) {
     ImGui::Combo("Channel", &state.curve_channel, names, 5);
     tooltip("Which petal growth channel to draw");
     const std::size_t c = static_cast<std::size_t>(state.curve_channel);
-    const GrowthFunction& thesis = state.sim->growth().petal[c];
+    const GrowthFunction& thesis = state.edited_growth().petal[c];
     const ChannelParams& ch = state.params.petal.growth.channels[c];
-    const int n = std::max(2, std::min(state.sim->frame_count(), 400));
-    const double duration = state.sim->time_of(state.sim->frame_count() - 1);
+    const int n = std::max(2, std::min(state.frame_count(), 400));
+    const double duration = state.time_of(state.frame_count() - 1);
     // The cubic ends when the thesis curve is 99% of the way: both finish together.
     double T = duration;
     for (int k = 0; k < n; ++k) {
@@ -560,7 +560,7 @@ void growth_curves(AppState& state) {
         curves[5][i] = static_cast<float>(b.change_rate);
     }
     const float marker =
-        duration > 0 ? static_cast<float>(state.sim->time_of(state.frame) / duration) : 0.0f;
+        duration > 0 ? static_cast<float>(state.time_of(state.frame) / duration) : 0.0f;
     const char* rows[3] = {"value", "rate", "change rate"};
     const float width = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
     ImGui::TextUnformatted("thesis (eq. 5.10)");
@@ -765,12 +765,16 @@ void collision_section(AppState& state) {
     CollisionParams& col = state.params.collision;
     GaParams& ga = col.ga;
     bool changed = false;
-    changed |= ImGui::Checkbox("Enable collision detection (K)##ga", &col.enabled);
+    // In a scene, the scene's switch turns detection on for every flower.
+    const bool scene_detects = state.scene && state.scene->params.collision;
+    changed |= ImGui::Checkbox(state.scene ? "Collision detection for this flower##ga"
+                                           : "Enable collision detection (K)##ga",
+                               &col.enabled);
     tooltip(
         "Each frame, petals in priority order try to grow; where one would meet a petal "
         "already placed, the genetic algorithm chooses which growth directions (4 bits per "
         "control point) it may use this frame (thesis ch. 7). Key: K");
-    if (col.enabled && !state.params.physics.enabled) {
+    if ((col.enabled || scene_detects) && !state.params.physics.enabled) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
                            "Avoidance needs the physics model (Physics > Model): with the "
@@ -779,7 +783,7 @@ void collision_section(AppState& state) {
         ImGui::PopTextWrapPos();
     }
 
-    const Flower& flower = state.sim->frame(state.frame);
+    const Flower& flower = state.edited();
     update_exact_pairs(state, flower);
     const ImVec4 bad(1.0f, 0.4f, 0.35f, 1.0f), good(0.6f, 0.9f, 0.6f, 1.0f);
     ImGui::TextColored(state.exact_pairs.empty() ? good : bad,
@@ -795,7 +799,7 @@ void collision_section(AppState& state) {
         ImGui::TextColored(bad, "  %s", pair_list(state.exact_pairs).c_str());
         ImGui::PopTextWrapPos();
     }
-    if (col.enabled) {
+    if (col.enabled || scene_detects) {
         ImGui::Text("Touching pairs (hierarchy): %zu", flower.collisions.size());
         tooltip(
             "Petal pairs the detection hierarchy found touching in this frame: convex hulls of "
@@ -926,11 +930,11 @@ void collision_section(AppState& state) {
     }
 
     subheading("This frame");
-    if (!col.enabled) {
+    if (!col.enabled && !scene_detects) {
         ImGui::TextDisabled("Collision detection is off: the GA does not run");
         return;
     }
-    const Flower& shown = state.sim->frame(state.frame);
+    const Flower& shown = state.edited();
     std::vector<int> ran;
     for (std::size_t p = 0; p < shown.petals.size(); ++p) {
         if (!shown.petals[p].ga_best.empty()) {
@@ -948,9 +952,10 @@ void collision_section(AppState& state) {
         "(C) their markers are red");
     if (ran.empty()) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(!col.enabled ? "Collision detection is off: the GA does not run"
-                            : !is_ga     ? "The penalty response is chosen: the GA does not run"
-                                         : "The GA did not run this frame: nothing would collide");
+        ImGui::TextDisabled(!(col.enabled || scene_detects)
+                                ? "Collision detection is off: the GA does not run"
+                            : !is_ga ? "The penalty response is chosen: the GA does not run"
+                                     : "The GA did not run this frame: nothing would collide");
         ImGui::PopTextWrapPos();
         return;
     }
@@ -985,6 +990,388 @@ void collision_section(AppState& state) {
         "colliding point. Hover a cell for how long each channel has been held.");
     genome_grid(petal);
 }
+
+// ---- scenes -------------------------------------------------------------------------------
+
+// A Vec3 dragged as three doubles, clamped to ±limit (cm).
+bool drag_vec3(const char* label, Vec3& v, float speed, double limit, const char* help) {
+    double xyz[3] = {v.x(), v.y(), v.z()};
+    const double lo = -limit, hi = limit;
+    const bool changed = ImGui::DragScalarN(label, ImGuiDataType_Double, xyz, 3, speed, &lo, &hi,
+                                            "%.2f", ImGuiSliderFlags_AlwaysClamp) &&
+                         std::isfinite(xyz[0] + xyz[1] + xyz[2]);
+    tooltip(help);
+    if (changed) {
+        v = Vec3(std::clamp(xyz[0], lo, hi), std::clamp(xyz[1], lo, hi),
+                 std::clamp(xyz[2], lo, hi));
+    }
+    return changed;
+}
+
+// What a flower is called in the lists: its number and its preset's file name.
+std::string flower_label(const SceneParams& scene, std::size_t i) {
+    const SceneFlower& f = scene.flowers[i];
+    std::string name = f.preset;
+    if (const auto slash = name.find_last_of('/'); slash != std::string::npos) {
+        name = name.substr(slash + 1);
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "#%zu %s  (%.1f, %.1f)%s", i, name.c_str(),
+                  f.placement.offset.x(), f.placement.offset.y(), f.delay > 0.0 ? "  delayed" : "");
+    return text;
+}
+
+// How the last frame computed divided its cost across the flowers
+// (SceneSimulation::flower_seconds): the total and the slowest few.
+void scene_cost(AppState& state) {
+    const std::vector<double>& seconds = state.scene->sim->flower_seconds();
+    double total = 0.0;
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < seconds.size(); ++i) {
+        total += seconds[i];
+        order.push_back(i);
+    }
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return seconds[a] > seconds[b]; });
+    std::string slowest;
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, order.size()); ++k) {
+        char part[48];
+        std::snprintf(part, sizeof part, "%s#%zu %.1f", k == 0 ? "" : ", ", order[k],
+                      1000.0 * seconds[order[k]]);
+        slowest += part;
+    }
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::Text("Flowers: %.1f ms CPU; slowest %s ms", 1000.0 * total,
+                slowest.empty() ? "-" : slowest.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        ImGui::TextUnformatted(
+            "CPU time of each flower in the last scene frame computed (growth, physics, the GA "
+            "against its neighbours and the obstacles). Flowers that cannot meet run in "
+            "parallel, so the frame's wall time can be less than the total.");
+        const double worst = order.empty() ? 0.0 : seconds[order.front()];
+        for (std::size_t i = 0; i < seconds.size() && i < 24; ++i) {
+            const float share = worst > 0.0 ? static_cast<float>(seconds[i] / worst) : 0.0f;
+            char text[48];
+            std::snprintf(text, sizeof text, "#%zu  %.2f ms", i, 1000.0 * seconds[i]);
+            ImGui::ProgressBar(share, ImVec2(260.0f, 0.0f), text);
+        }
+        ImGui::EndTooltip();
+    }
+}
+
+// The Scene section: in single-flower mode a way in; in scene mode the flowers, the
+// obstacles, the ground, the scene's switches and the garden generator. Every change
+// re-simulates from the frame shown (SceneSimulation::update).
+void scene_section(AppState& state) {
+    if (!state.scene) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled(
+            "One flower. Make a scene of it to add flowers (a garden), obstacles and the "
+            "ground, or open a scene file.");
+        ImGui::PopTextWrapPos();
+        if (ImGui::Button("Make a scene of this flower")) {
+            state.enter_scene(state.scene_of_flower(), "");
+            state.say("Scene mode: one flower; add flowers, obstacles and the ground below");
+        }
+        tooltip("The flower as it is becomes flower #0 of a scene, at the origin");
+        ImGui::SameLine();
+        if (ImGui::Button("Open scene...##scene")) {
+            state.open_scene_dialog = true;
+        }
+        return;
+    }
+    SceneMode& sc = *state.scene;
+    SceneParams& scene = sc.params;
+    bool changed = false;
+    if (ImGui::Button("Back to one flower")) {
+        const Parameters p = state.params;
+        const int frame = state.frame;
+        if (sc.selected >= 0) {
+            state.load(p, "");
+            state.say("One flower again: the scene's selected flower");
+        } else {
+            state.load(io::load_preset(""), "");
+            state.say("One flower again: the default");
+        }
+        state.set_frame(frame);
+        return;
+    }
+    tooltip("Leave the scene; the flower selected (or the default) stays, on its own");
+
+    subheading("Flowers");
+    const float rows = static_cast<float>(std::clamp<std::size_t>(scene.flowers.size(), 2, 7));
+    if (ImGui::BeginListBox("##flowers",
+                            ImVec2(-1.0f, rows * ImGui::GetTextLineHeightWithSpacing() + 6.0f))) {
+        for (std::size_t i = 0; i < scene.flowers.size(); ++i) {
+            const bool selected = static_cast<int>(i) == sc.selected;
+            ImGui::PushID(static_cast<int>(i));
+            if (ImGui::Selectable(flower_label(scene, i).c_str(), selected && !sc.move_obstacle)) {
+                state.select_flower(static_cast<int>(i));
+            }
+            ImGui::PopID();
+        }
+        ImGui::EndListBox();
+    }
+    tooltip(
+        "Pick the flower that the position sliders, the Shift+drag and the sections below "
+        "(growth, physics, collision) edit");
+    if (ImGui::Button("Add default flower")) {
+        add_flower_from(state, "");
+    }
+    tooltip("A flower of the built-in default preset, 7 cm right of the rightmost");
+    ImGui::SameLine();
+    if (ImGui::Button("Add from preset...")) {
+        state.add_flower_dialog = true;
+    }
+    tooltip("A flower of a preset file, 7 cm right of the rightmost");
+    ImGui::SameLine();
+    const bool has_flower = sc.selected >= 0;
+    // A scene keeps at least one flower (as its file must).
+    const bool can_remove = has_flower && scene.flowers.size() > 1;
+    if (!can_remove) {
+        ImGui::BeginDisabled();
+    }
+    if (ImGui::Button("Remove##flower")) {
+        const int i = sc.selected;
+        scene.flowers.erase(scene.flowers.begin() + i);
+        state.commit_scene();
+        state.select_flower(std::min(i, static_cast<int>(scene.flowers.size()) - 1));
+        state.say("Removed flower #" + std::to_string(i));
+    }
+    tooltip(
+        "Take the selected flower out of the scene (the scene starts again from frame 0); "
+        "the last flower stays");
+    if (!can_remove) {
+        ImGui::EndDisabled();
+    }
+    if (sc.selected >= 0) {
+        SceneFlower& f = scene.flowers[static_cast<std::size_t>(sc.selected)];
+        ImGui::PushID("placement");
+        changed |= drag_vec3("Position (cm)", f.placement.offset, 0.05f, 1000.0,
+                             "Where the flower's base stands, x, y, z in cm (z up). Shift + "
+                             "left drag in the view moves it on the ground.");
+        changed |= slider("Yaw (deg)", f.placement.yaw_deg, -180.0, 180.0, "%.1f", false,
+                          "The flower turned about the vertical, degrees");
+        changed |= slider("Scale", f.placement.scale, 0.1, 10.0, "%.2f", true,
+                          "The flower's size: a uniform scale of its preset's centimetres");
+        const double duration = scene.interval * std::max(0, scene.frames - 1);
+        if (slider("Delay (s)", f.delay, 0.0, std::max(duration, scene.interval), "%.2f", false,
+                   "It starts growing this many seconds after the scene (rounded to frames); "
+                   "a change starts the scene again from frame 0")) {
+            changed = true;
+        }
+        ImGui::PopID();
+    }
+
+    subheading("Obstacles");
+    if (!scene.obstacles.empty()) {
+        const float orows =
+            static_cast<float>(std::clamp<std::size_t>(scene.obstacles.size(), 1, 5));
+        if (ImGui::BeginListBox(
+                "##obstacles",
+                ImVec2(-1.0f, orows * ImGui::GetTextLineHeightWithSpacing() + 6.0f))) {
+            for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+                const Obstacle& ob = scene.obstacles[o];
+                char label[96];
+                std::snprintf(label, sizeof label, "#%zu %s at (%.1f, %.1f, %.1f)", o,
+                              ob.shape == ObstacleShape::Sphere ? "sphere" : "box", ob.centre.x(),
+                              ob.centre.y(), ob.centre.z());
+                ImGui::PushID(static_cast<int>(o));
+                if (ImGui::Selectable(label,
+                                      static_cast<int>(o) == sc.obstacle && sc.move_obstacle)) {
+                    sc.obstacle = static_cast<int>(o);
+                    sc.move_obstacle = true;
+                }
+                ImGui::PopID();
+            }
+            ImGui::EndListBox();
+        }
+        tooltip("Pick the obstacle the sliders below and the Shift+drag edit");
+    }
+    auto add_obstacle = [&](ObstacleShape shape) {
+        Obstacle ob;
+        ob.shape = shape;
+        ob.radius = 1.5;
+        ob.half = Vec3(1.5, 1.5, 1.5);
+        // Beside the selected flower (or the origin), resting on the ground.
+        Vec3 at = has_flower ? scene.flowers[static_cast<std::size_t>(sc.selected)].placement.offset
+                             : Vec3::Zero();
+        at += Vec3(3.5, -3.5, 0.0);
+        at.z() = (scene.ground.enabled ? scene.ground.height : at.z()) + 1.5;
+        ob.centre = at;
+        scene.obstacles.push_back(ob);
+        sc.obstacle = static_cast<int>(scene.obstacles.size()) - 1;
+        sc.move_obstacle = true;
+        changed = true;
+    };
+    if (ImGui::Button("Add sphere")) {
+        add_obstacle(ObstacleShape::Sphere);
+    }
+    tooltip(
+        "A sphere of radius 1.5 cm beside the selected flower; petals grow round it with "
+        "collision detection on");
+    ImGui::SameLine();
+    if (ImGui::Button("Add box")) {
+        add_obstacle(ObstacleShape::Box);
+    }
+    tooltip("A 3 cm cube beside the selected flower; turn it with Yaw");
+    const bool has_obstacle =
+        sc.obstacle >= 0 && sc.obstacle < static_cast<int>(scene.obstacles.size());
+    ImGui::SameLine();
+    if (!has_obstacle) {
+        ImGui::BeginDisabled();
+    }
+    if (ImGui::Button("Remove##obstacle")) {
+        scene.obstacles.erase(scene.obstacles.begin() + sc.obstacle);
+        sc.obstacle = std::min(sc.obstacle, static_cast<int>(scene.obstacles.size()) - 1);
+        changed = true;
+    }
+    tooltip("Take the selected obstacle out of the scene");
+    if (!has_obstacle) {
+        ImGui::EndDisabled();
+    } else if (sc.obstacle < static_cast<int>(scene.obstacles.size())) {
+        Obstacle& ob = scene.obstacles[static_cast<std::size_t>(sc.obstacle)];
+        ImGui::PushID("obstacle");
+        changed |= drag_vec3("Centre (cm)", ob.centre, 0.05f, 1000.0,
+                             "The obstacle's centre, x, y, z in cm. Shift + left drag in the "
+                             "view moves it on the ground.");
+        if (ob.shape == ObstacleShape::Sphere) {
+            changed |= slider("Radius (cm)", ob.radius, 0.05, 100.0, "%.2f", true,
+                              "The sphere's radius in cm");
+        } else {
+            Vec3 size = 2.0 * ob.half;
+            if (drag_vec3("Size (cm)", size, 0.05f, 200.0,
+                          "The box's width, depth and height in cm, along its own axes")) {
+                ob.half = (0.5 * size).cwiseMax(Vec3::Constant(0.025));
+                changed = true;
+            }
+            changed |= slider("Yaw (deg)##box", ob.yaw_deg, -180.0, 180.0, "%.1f", false,
+                              "The box turned about the vertical, degrees");
+        }
+        ImGui::PopID();
+    }
+
+    subheading("Ground and collisions");
+    changed |= ImGui::Checkbox("Ground", &scene.ground.enabled);
+    tooltip(
+        "A ground plane (drawn grey): petals that reach it are flagged, and with "
+        "avoidance they keep above it");
+    if (scene.ground.enabled) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(140.0f);
+        changed |= drag("Height (cm)##ground", scene.ground.height, -1000.0, 1000.0, 0.02f, "%.2f",
+                        "The ground's height, z in cm");
+    }
+    changed |= ImGui::Checkbox("Collision detection (K)##scene", &scene.collision);
+    tooltip(
+        "Collision detection for the whole scene: between flowers, with the obstacles and "
+        "the ground; with physics, the GA keeps them apart (each flower's own settings in "
+        "\"Collision avoidance (GA)\"). Key: K");
+    ImGui::SameLine();
+    int threads = scene.threads;
+    ImGui::SetNextItemWidth(110.0f);
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (ImGui::SliderInt("Threads", &threads, 0, std::max(cores, 1), threads == 0 ? "all" : "%d")) {
+        scene.threads = std::clamp(threads, 0, 256);
+        sc.sim->update(scene, state.frame);  // the result does not depend on it
+    }
+    tooltip(
+        "Worker threads for flowers that cannot meet (0: every core); the result is the "
+        "same for any number");
+    if (state.detecting()) {
+        const SceneFrame& shown = sc.sim->frame(state.frame);
+        int flowers = 0, obstacles = 0, ground = 0;
+        for (const SceneContact& c : shown.contacts) {
+            (c.other_flower >= 0 ? flowers : c.other >= 0 ? obstacles : ground) += 1;
+        }
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(shown.contacts.empty() ? ImVec4(0.6f, 0.9f, 0.6f, 1.0f)
+                                                  : ImVec4(1.0f, 0.4f, 0.35f, 1.0f),
+                           "This frame: %d petal contacts between flowers, %d with obstacles, "
+                           "%d with the ground",
+                           flowers, obstacles, ground);
+        ImGui::PopTextWrapPos();
+        tooltip("What the hierarchy finds in the frame shown, in scene coordinates");
+    }
+
+    subheading("Garden");
+    GardenParams& g = sc.garden;
+    int layout = static_cast<int>(g.layout);
+    const char* layouts[3] = {"grid", "random", "phyllotaxis"};
+    ImGui::SetNextItemWidth(130.0f);
+    ImGui::Combo("Layout", &layout, layouts, 3);
+    g.layout = static_cast<GardenLayout>(layout);
+    tooltip(
+        "Grid: rows and columns; random: darts thrown in the area, no two closer than the "
+        "spacing; phyllotaxis: Vogel's spiral with the flowers as florets");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(110.0f);
+    ImGui::SliderInt("Count", &g.count, 1, 100);
+    g.count = std::clamp(g.count, 1, 100);
+    ImGui::SetNextItemWidth(130.0f);
+    drag("Spacing (cm)", g.spacing, 0.5, 200.0, 0.05f, "%.1f",
+         "Between neighbours (grid, phyllotaxis), or the least distance (random), cm");
+    if (g.layout == GardenLayout::Random) {
+        double area[2] = {g.width, g.depth};
+        const double lo = 1.0, hi = 1000.0;
+        if (ImGui::DragScalarN("Area (cm)", ImGuiDataType_Double, area, 2, 0.2f, &lo, &hi, "%.0f",
+                               ImGuiSliderFlags_AlwaysClamp)) {
+            g.width = std::clamp(area[0], lo, hi);
+            g.depth = std::clamp(area[1], lo, hi);
+        }
+        tooltip("Random layout: width and depth of the area the flowers are thrown into, cm");
+    }
+    double scales[2] = {g.scale_min, g.scale_max};
+    const double s_lo = 0.1, s_hi = 10.0;
+    if (ImGui::DragScalarN("Scale range", ImGuiDataType_Double, scales, 2, 0.01f, &s_lo, &s_hi,
+                           "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+        g.scale_min = std::clamp(std::min(scales[0], scales[1]), s_lo, s_hi);
+        g.scale_max = std::clamp(std::max(scales[0], scales[1]), s_lo, s_hi);
+    }
+    tooltip("Each flower's scale, drawn uniformly between these two");
+    drag("Delay up to (s)", g.delay_max, 0.0, 3600.0, 0.01f, "%.2f",
+         "Each flower starts growing after a delay drawn from 0 to this");
+    int seed = static_cast<int>(std::min<std::uint64_t>(g.seed, 1000000));
+    ImGui::SetNextItemWidth(110.0f);
+    if (ImGui::InputInt("Seed", &seed)) {
+        g.seed = static_cast<std::uint64_t>(std::clamp(seed, 0, 1000000));
+    }
+    tooltip("The random seed of the layout, turns, scales and delays");
+    ImGui::SameLine();
+    ImGui::Checkbox("Turn", &g.turn);
+    tooltip("Each flower turned about the vertical at random");
+    if (ImGui::Button("Generate")) {
+        SceneFlower base;
+        if (has_flower) {
+            base = scene.flowers[static_cast<std::size_t>(sc.selected)];
+        } else {
+            base.params = io::load_preset("");
+        }
+        std::vector<SceneFlower> flowers = garden(g, base);
+        const std::size_t made = flowers.size();
+        scene.flowers = std::move(flowers);
+        state.commit_scene();
+        state.select_flower(made > 0 ? 0 : -1);
+        state.camera_reset_requested = true;
+        if (made < static_cast<std::size_t>(g.count)) {  // the area is full: said in red
+            state.say("Garden: only " + std::to_string(made) + " of " + std::to_string(g.count) +
+                          " flowers fit the area at that spacing",
+                      true);
+        } else {
+            state.say("Garden: " + counted(made, "flower"));
+        }
+        return;
+    }
+    tooltip(
+        "Replace the scene's flowers with a garden of copies of the selected flower (or "
+        "the default), each with its own place, turn, scale, delay and seed");
+    if (changed) {
+        state.commit_scene();
+    }
+}
+
 }  // namespace
 
 // A modal asking for a file path (Enter accepts, Escape cancels), optionally listing the
@@ -1027,7 +1414,7 @@ void start_job(AppState& state, Job::Kind kind, const std::string& path) {
     auto job = std::make_unique<Job>();
     job->kind = kind;
     job->path = path;
-    job->last = state.sim->frame_count() - 1;
+    job->last = state.frame_count() - 1;
     job->width = state.export_width;
     job->height = state.export_height;
     state.job = std::move(job);
@@ -1044,10 +1431,34 @@ void draw_dialogs(AppState& state) {
         state.path_input = state.preset_path.empty() ? "my-flower.json" : state.preset_path;
         state.save_dialog = false;
     }
+    if (state.open_scene_dialog) {
+        ImGui::OpenPopup("Open scene");
+        state.path_input = state.scene ? state.scene->path : "";
+        state.open_scene_dialog = false;
+    }
+    if (state.save_scene_dialog) {
+        ImGui::OpenPopup("Save scene as");
+        state.path_input =
+            state.scene && !state.scene->path.empty() ? state.scene->path : "my-scene.json";
+        state.save_scene_dialog = false;
+    }
+    if (state.add_flower_dialog) {
+        ImGui::OpenPopup("Add flower from preset");
+        state.path_input.clear();
+        state.add_flower_dialog = false;
+    }
     const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
     path_dialog(state, "Open preset", "Preset file (JSON):", "Open", true, open_preset);
     path_dialog(state, "Save preset as", "Save every parameter to (JSON):", "Save", false,
                 save_preset_to);
+    path_dialog(state, "Open scene", "Scene file (JSON):", "Open", false,
+                [](AppState& s, const std::string& path) { open_scene(s, path); });
+    path_dialog(state, "Save scene as",
+                state.scene ? "Save the scene, every flower whole, to (JSON):"
+                            : "Save this flower as a one-flower scene to (JSON):",
+                "Save", false, save_scene_to);
+    path_dialog(state, "Add flower from preset", "Preset file (JSON; empty: the default):", "Add",
+                true, add_flower_from);
     if (state.povray.running()) {
         ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
         ImGui::Begin("POV-Ray", nullptr,
@@ -1094,6 +1505,97 @@ void draw_dialogs(AppState& state) {
     }
 }
 
+namespace {
+
+// The sections that edit one flower (in a scene, the selected one): growth rates, petal
+// options, centre growth, physics, collision avoidance and the growth curves.
+void per_flower_sections(AppState& state) {
+    if (ImGui::CollapsingHeader("Petal growth rates", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (channel_table("petal_growth", kPetalRows, state.params.petal.growth.channels.data(),
+                          5)) {
+            state.commit();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Petal options", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int petals = state.params.petal.count;
+        if (ImGui::SliderInt("Petals", &petals, 1, 89)) {
+            state.params.petal.count = std::clamp(petals, 1, 89);
+            state.commit();
+        }
+        tooltip("Number of petals, placed by phyllotaxis after the last seed (1 to 89)");
+        if (!is_fibonacci(state.params.petal.count)) {
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                               "%d is not a Fibonacci number: petals are spaced by the golden "
+                               "angle and the flower will be asymmetrical.",
+                               state.params.petal.count);
+        } else {
+            ImGui::TextDisabled("divergence %.2f deg between successive petals",
+                                petal_divergence_deg(state.params.petal.count));
+        }
+        int seeds = state.params.centre.seeds;
+        if (ImGui::SliderInt("Seeds", &seeds, 0, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
+            state.params.centre.seeds = std::clamp(seeds, 0, 5000);
+            state.commit();
+        }
+        tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");
+        int shape = static_cast<int>(state.params.petal.shape);
+        const char* shapes[6];
+        for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
+            shapes[k] = kPetalShapeNames[k].second.data();
+        }
+        if (ImGui::Combo("Shape", &shape, shapes, 6)) {
+            state.params.petal.shape = static_cast<PetalShape>(shape);
+            if (state.params.petal.shape != PetalShape::User) {
+                state.params.petal.control_points = petal_shape(state.params.petal.shape);
+            }
+            state.commit();
+        }
+        tooltip(
+            "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
+            "points; 'user' keeps what the matrix editor holds.");
+    }
+
+    if (ImGui::CollapsingHeader("Flower centre growth")) {
+        if (channel_table("centre_growth", kCentreRows, state.params.centre.channels.data(), 3)) {
+            state.commit();
+        }
+    }
+
+    {
+        // The stretch read-out rides in the header, so it shows with the section closed.
+        const Flower& shown = state.edited();
+        char header[80];
+        if (!state.sim_error().empty()) {
+            std::snprintf(header, sizeof header, "Physics: diverged###Physics");
+        } else if (shown.physics) {
+            std::snprintf(header, sizeof header, "Physics: strain %.1f %%###Physics",
+                          100.0 * shown.max_strain());
+        } else {
+            std::snprintf(header, sizeof header, "Physics: off (kinematic)###Physics");
+        }
+        if (ImGui::CollapsingHeader(header)) {
+            physics_section(state);
+        }
+    }
+
+    {
+        const char* header =
+            state.params.collision.enabled || (state.scene && state.scene->params.collision)
+                ? "Collision avoidance (GA): on###Collision"
+                : "Collision avoidance (GA): off###Collision";
+        if (ImGui::CollapsingHeader(header)) {
+            collision_section(state);
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Growth curves")) {
+        growth_curves(state);
+    }
+}
+
+}  // namespace
+
 void draw_panel(AppState& state) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(430, ImGui::GetIO().DisplaySize.y - 20.0f),
@@ -1110,24 +1612,52 @@ void draw_panel(AppState& state) {
     ImGui::Text("Tessellation %.3f ms, %zu vertices, %zu triangles", state.tessellate_ms,
                 state.vertex_count, state.triangle_count);
     tooltip("CPU time of the last forward-differencing pass over the petal.");
+    if (state.scene) {
+        scene_cost(state);
+    }
     ImGui::Separator();
 
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::Text("Preset: %s",
-                    state.preset_path.empty() ? "built-in default" : state.preset_path.c_str());
+        if (state.scene) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::Text("Scene: %s, %s, %s",
+                        state.scene->path.empty() ? "not saved" : state.scene->path.c_str(),
+                        counted(state.scene->params.flowers.size(), "flower").c_str(),
+                        counted(state.scene->params.obstacles.size(), "obstacle").c_str());
+            ImGui::PopTextWrapPos();
+        } else {
+            ImGui::Text("Preset: %s",
+                        state.preset_path.empty() ? "built-in default" : state.preset_path.c_str());
+        }
         if (ImGui::Button("Open... (Ctrl+O)")) {
             state.open_dialog = true;
         }
-        tooltip("Load a preset (JSON); you can also drop a preset file on the window");
+        tooltip(state.scene
+                    ? "Load a preset (JSON): the scene is left for that one flower"
+                    : "Load a preset (JSON); you can also drop a preset file on the window");
         ImGui::SameLine();
-        if (ImGui::Button("Save (Ctrl+S)")) {
+        if (ImGui::Button(state.scene ? "Save scene (Ctrl+S)" : "Save (Ctrl+S)")) {
             state.save_requested = true;
         }
-        tooltip("Save every parameter to the current preset file (asks for a name the first time)");
+        tooltip(state.scene ? "Save the scene to its file (asks for a name the first time)"
+                            : "Save every parameter to the current preset file (asks for a name "
+                              "the first time)");
         ImGui::SameLine();
-        if (ImGui::Button("Save as...")) {
+        if (ImGui::Button(state.scene ? "Save flower as..." : "Save as...")) {
             state.save_dialog = true;
         }
+        tooltip(state.scene ? "Save the selected flower's parameters as a preset"
+                            : "Save every parameter to a new preset file");
+        if (ImGui::Button("Open scene...")) {
+            state.open_scene_dialog = true;
+        }
+        tooltip("Load a scene file (JSON): several flowers, obstacles and the ground");
+        ImGui::SameLine();
+        if (ImGui::Button("Save scene as...")) {
+            state.save_scene_dialog = true;
+        }
+        tooltip(state.scene ? "Save the scene, every flower written whole, to a new file"
+                            : "Save this flower as a one-flower scene file");
         if (!state.message.empty()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(state.message_is_error ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
@@ -1184,7 +1714,11 @@ void draw_panel(AppState& state) {
         if (busy) {
             ImGui::EndDisabled();
         }
-        if (ImGui::Checkbox("Enable collision detection", &state.params.collision.enabled)) {
+        if (state.scene) {
+            if (ImGui::Checkbox("Enable collision detection", &state.scene->params.collision)) {
+                state.commit_scene();
+            }
+        } else if (ImGui::Checkbox("Enable collision detection", &state.params.collision.enabled)) {
             state.commit();
         }
         tooltip(
@@ -1201,86 +1735,33 @@ void draw_panel(AppState& state) {
         timeline(state);
     }
 
-    if (ImGui::CollapsingHeader("Petal growth rates", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (channel_table("petal_growth", kPetalRows, state.params.petal.growth.channels.data(),
-                          5)) {
-            state.commit();
-        }
-    }
-
-    if (ImGui::CollapsingHeader("Petal options", ImGuiTreeNodeFlags_DefaultOpen)) {
-        int petals = state.params.petal.count;
-        if (ImGui::SliderInt("Petals", &petals, 1, 89)) {
-            state.params.petal.count = std::clamp(petals, 1, 89);
-            state.commit();
-        }
-        tooltip("Number of petals, placed by phyllotaxis after the last seed (1 to 89)");
-        if (!is_fibonacci(state.params.petal.count)) {
-            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
-                               "%d is not a Fibonacci number: petals are spaced by the golden "
-                               "angle and the flower will be asymmetrical.",
-                               state.params.petal.count);
-        } else {
-            ImGui::TextDisabled("divergence %.2f deg between successive petals",
-                                petal_divergence_deg(state.params.petal.count));
-        }
-        int seeds = state.params.centre.seeds;
-        if (ImGui::SliderInt("Seeds", &seeds, 0, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
-            state.params.centre.seeds = std::clamp(seeds, 0, 5000);
-            state.commit();
-        }
-        tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");
-        int shape = static_cast<int>(state.params.petal.shape);
-        const char* shapes[6];
-        for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
-            shapes[k] = kPetalShapeNames[k].second.data();
-        }
-        if (ImGui::Combo("Shape", &shape, shapes, 6)) {
-            state.params.petal.shape = static_cast<PetalShape>(shape);
-            if (state.params.petal.shape != PetalShape::User) {
-                state.params.petal.control_points = petal_shape(state.params.petal.shape);
-            }
-            state.commit();
-        }
-        tooltip(
-            "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
-            "points; 'user' keeps what the matrix editor holds.");
-    }
-
-    if (ImGui::CollapsingHeader("Flower centre growth")) {
-        if (channel_table("centre_growth", kCentreRows, state.params.centre.channels.data(), 3)) {
-            state.commit();
-        }
-    }
-
     {
-        // The stretch read-out rides in the header, so it shows with the section closed.
-        const Flower& shown = state.sim->frame(state.frame);
-        char header[80];
-        if (!state.sim->error().empty()) {
-            std::snprintf(header, sizeof header, "Physics: diverged###Physics");
-        } else if (shown.physics) {
-            std::snprintf(header, sizeof header, "Physics: strain %.1f %%###Physics",
-                          100.0 * shown.max_strain());
+        char header[96];
+        if (state.scene) {
+            std::snprintf(header, sizeof header, "Scene: %s, %s###Scene",
+                          counted(state.scene->params.flowers.size(), "flower").c_str(),
+                          counted(state.scene->params.obstacles.size(), "obstacle").c_str());
         } else {
-            std::snprintf(header, sizeof header, "Physics: off (kinematic)###Physics");
+            std::snprintf(header, sizeof header, "Scene: one flower###Scene");
         }
-        if (ImGui::CollapsingHeader(header)) {
-            physics_section(state);
-        }
-    }
-
-    {
-        const char* header = state.params.collision.enabled
-                                 ? "Collision avoidance (GA): on###Collision"
-                                 : "Collision avoidance (GA): off###Collision";
-        if (ImGui::CollapsingHeader(header)) {
-            collision_section(state);
+        if (ImGui::CollapsingHeader(header, state.scene ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+            scene_section(state);
         }
     }
-
-    if (ImGui::CollapsingHeader("Growth curves")) {
-        growth_curves(state);
+    if (state.scene) {  // the sections below edit one flower: the selected one
+        ImGui::Spacing();
+        if (state.scene->selected < 0) {
+            ImGui::TextDisabled("No flower selected: add one in the Scene section");
+        } else {
+            ImGui::TextColored(
+                ImVec4(0.95f, 0.8f, 0.45f, 1.0f), "Editing flower %s",
+                flower_label(state.scene->params, static_cast<std::size_t>(state.scene->selected))
+                    .c_str());
+        }
+    }
+    const bool flower_sections = !state.scene || state.scene->selected >= 0;
+    if (flower_sections) {
+        per_flower_sections(state);
     }
 
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -1333,7 +1814,7 @@ void draw_panel(AppState& state) {
         tooltip("Point the camera at the whole flower and fit it in the view.");
     }
 
-    if (ImGui::CollapsingHeader("Control points (cm)")) {
+    if (flower_sections && ImGui::CollapsingHeader("Control points (cm)")) {
         ImGui::TextWrapped(
             "The bud petal's 16 control points, one matrix per axis: x across "
             "the width, y the depth (curvature), z along the length.");
@@ -1359,7 +1840,10 @@ void draw_panel(AppState& state) {
         ImGui::BulletText("Space: play/pause   Left/Right: step   Home/End: bud/open");
         ImGui::BulletText("B: control net   C: control points   G: forces   Ctrl+Q: quit");
         ImGui::BulletText("K: collision detection and avoidance (the GA) on/off");
-        ImGui::BulletText("Left drag on a control point (C): pull it (physics model)");
+        ImGui::BulletText("Left drag on a control point (C): pull it (physics, one flower)");
+        ImGui::BulletText("Scene: Shift+left drag moves the flower or obstacle nearest the");
+        ImGui::TextUnformatted("      cursor (else the one selected) on the ground; right");
+        ImGui::TextUnformatted("      drag pans; K: the scene's collision detection");
     }
     state.panel_width = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
     ImGui::End();

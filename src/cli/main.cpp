@@ -6,6 +6,7 @@
 #include "io/exporters.hpp"
 #include "io/frame_pattern.hpp"
 #include "io/gif_writer.hpp"
+#include "io/scene.hpp"
 #include "render/view_setup.hpp"
 
 #include <CLI/CLI.hpp>
@@ -63,6 +64,36 @@ std::string parse_frames(const std::string& text, int& first, int& last) {
     return "";
 }
 
+// The scene file with the command line's --set and --seed, or nullopt after printing one
+// line naming what is wrong. --seed seeds the garden, so a scene without one refuses it.
+std::optional<anthesis::SceneParams> load_scene(const std::string& path,
+                                                const anthesis::io::ModelOptions& model) {
+    std::vector<std::string> overrides = model.overrides;
+    if (model.seed) {
+        bool garden = true;  // a file that cannot be read or parsed: load_scene says why
+        try {
+            const nlohmann::json doc =
+                anthesis::io::parse_json(anthesis::io::read_file(path), path);
+            garden = !doc.is_object() || doc.contains("garden");
+        } catch (const std::exception&) {
+        }
+        if (!garden) {
+            std::fprintf(stderr,
+                         "anthesis-render: --seed: %s has no \"garden\" to seed (give each of "
+                         "its flowers a \"seed\" in the file instead)\n",
+                         path.c_str());
+            return std::nullopt;
+        }
+        overrides.push_back("garden.seed=" + std::to_string(*model.seed));
+    }
+    try {
+        return anthesis::io::load_scene(path, overrides);
+    } catch (const anthesis::io::PresetError& e) {
+        std::fprintf(stderr, "anthesis-render: %s\n", e.what());
+        return std::nullopt;
+    }
+}
+
 bool is_terminal() {
     return ::isatty(2) == 1;
 }
@@ -83,6 +114,11 @@ int main(int argc, char** argv) {
     CLI::App app{"anthesis-render: renders and exports an Anthesis flower without a display"};
     anthesis::io::ModelOptions model;
     model.add_to(app);
+    std::string scene_path;
+    app.add_option("--scene", scene_path,
+                   "scene JSON file: several flowers and obstacles (instead of --preset; --set "
+                   "then sets keys of the scene, --seed the garden's seed)")
+        ->excludes(app.get_option("--preset"));
     std::string png_path, obj_path, state_path, gif_path, pov_path, size_text, frames_text;
     std::string single_frame;
     app.add_option("--png", png_path,
@@ -130,11 +166,34 @@ int main(int argc, char** argv) {
                         "': expected YAW,PITCH in degrees, pitch in -89..89 (e.g. 0,10)");
         }
     }
-    const std::optional<anthesis::Parameters> loaded = model.load("anthesis-render");
-    if (!loaded) {
-        return 2;
+    // One flower from a preset, or a scene of several and its obstacles.
+    std::optional<anthesis::Parameters> params;
+    std::optional<anthesis::SceneParams> scene;
+    if (scene_path.empty()) {
+        params = model.load("anthesis-render");
+        if (!params) {
+            return 2;
+        }
+    } else {
+        scene = load_scene(scene_path, model);
+        if (!scene) {
+            return 2;
+        }
     }
-    const anthesis::Parameters& params = *loaded;
+    const int frame_count = scene ? scene->frames : params->animation.frames;
+    const double interval = scene ? scene->interval : params->animation.interval;
+    // A scene draws with its first flower's display settings, at the finest tessellation
+    // any of its flowers asks for.
+    const anthesis::RenderParams render_params =
+        scene ? scene->flowers.front().params.render : params->render;
+    int tessellation = render_params.tessellation;
+    bool collisions = scene ? scene->collision : params->collision.enabled;
+    if (scene) {
+        for (const anthesis::SceneFlower& f : scene->flowers) {
+            tessellation = std::max(tessellation, f.params.render.tessellation);
+            collisions = collisions || f.params.collision.enabled;
+        }
+    }
 
     int first = 0, last = 0;
     if (!frames_text.empty()) {
@@ -144,15 +203,14 @@ int main(int argc, char** argv) {
         }
     } else if (!single_frame.empty()) {
         std::string error;
-        first = last = anthesis::io::parse_frame(single_frame, params.animation.frames, error);
+        first = last = anthesis::io::parse_frame(single_frame, frame_count, error);
         if (!error.empty()) {
             return fail(error);
         }
     }
-    if (last >= params.animation.frames) {
+    if (last >= frame_count) {
         return fail("frame " + std::to_string(last) + " is past the animation's last frame " +
-                    std::to_string(params.animation.frames - 1) +
-                    " (set animation.frames to have more)");
+                    std::to_string(frame_count - 1) + " (set animation.frames to have more)");
     }
     const bool several = last > first;
     for (const auto& [option, pattern] :
@@ -166,23 +224,40 @@ int main(int argc, char** argv) {
         }
     }
 
-    anthesis::Simulation sim(params);
-    anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    std::unique_ptr<anthesis::Simulation> sim;
+    std::unique_ptr<anthesis::SceneSimulation> scene_sim;
+    anthesis::render::Camera camera;
+    if (scene) {
+        scene_sim = std::make_unique<anthesis::SceneSimulation>(*scene);
+        camera = anthesis::render::default_camera(*scene);  // every flower and obstacle
+    } else {
+        sim = std::make_unique<anthesis::Simulation>(*params);
+        camera = anthesis::render::default_camera(*sim);
+    }
     if (!view_text.empty()) {
         camera.yaw_deg = yaw;
         camera.pitch_deg = pitch;
     }
-    anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
-    options.collisions = params.collision.enabled;  // colliding control points in red
+    anthesis::render::RenderOptions options = anthesis::render::options_from(render_params);
+    options.collisions = collisions;  // colliding control points in red
+    anthesis::io::PovColours colours = anthesis::render::pov_colours(options);
+    colours.obstacle = anthesis::Vec3(options.obstacle_colour.r, options.obstacle_colour.g,
+                                      options.obstacle_colour.b);
+    const std::vector<anthesis::Obstacle> no_obstacles;
+    const std::vector<anthesis::Obstacle>& obstacles = scene ? scene->obstacles : no_obstacles;
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
             context = std::make_unique<anthesis::render::OffscreenContext>();
+            if (scene) {
+                context->renderer().set_obstacles(scene->obstacles);
+                context->renderer().set_ground(scene->ground);
+            }
         }
         std::unique_ptr<anthesis::io::GifWriter> gif;
         if (!gif_path.empty()) {
             gif = std::make_unique<anthesis::io::GifWriter>(gif_path, size.width, size.height,
-                                                            params.animation.interval);
+                                                            interval);
         }
         const bool progress = several && is_terminal();
         for (int frame = first; frame <= last; ++frame) {
@@ -192,14 +267,36 @@ int main(int argc, char** argv) {
                              progress ? "\n" : "", frame);
                 return 130;
             }
-            const anthesis::Flower& flower = sim.frame(frame);
-            if (flower.frame != frame) {  // the physics diverged before it
+            // The flower drawn and written: the preset's, or every flower of the scene in
+            // scene coordinates as one (with its petals named flower_<i>_petal_<j>).
+            const anthesis::Flower* shown = nullptr;
+            const anthesis::SceneFrame* scene_frame = nullptr;
+            anthesis::Flower all;
+            std::vector<std::string> petal_names;
+            int computed = 0;
+            if (scene_sim) {
+                scene_frame = &scene_sim->frame(frame);
+                computed = scene_frame->frame;
+                all = anthesis::merged(scene_sim->parameters(), *scene_frame);
+                shown = &all;
+                for (std::size_t i = 0; i < scene_frame->flowers.size(); ++i) {
+                    for (const anthesis::PetalState& p : scene_frame->flowers[i].petals) {
+                        petal_names.push_back("flower_" + std::to_string(i) + "_petal_" +
+                                              std::to_string(p.index));
+                    }
+                }
+            } else {
+                shown = &sim->frame(frame);
+                computed = shown->frame;
+            }
+            if (computed != frame) {  // the physics diverged before it
                 std::fprintf(stderr, "%santhesis-render: %s; frames before %d were written\n",
-                             progress ? "\n" : "", sim.error().c_str(), frame);
+                             progress ? "\n" : "",
+                             (scene_sim ? scene_sim->error() : sim->error()).c_str(), frame);
                 return 1;
             }
-            const anthesis::FlowerMesh mesh =
-                anthesis::tessellate(flower, params.render.tessellation);
+            const anthesis::Flower& flower = *shown;
+            const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
             if (context) {
                 context->renderer().set_flower(flower, mesh);
                 const anthesis::io::Image image =
@@ -213,16 +310,22 @@ int main(int argc, char** argv) {
             }
             if (!obj_path.empty()) {
                 anthesis::io::write_obj(anthesis::io::frame_path(obj_path, frame), flower, mesh,
-                                        obj_seeds);
+                                        obj_seeds, petal_names, obstacles);
             }
             if (!state_path.empty()) {
-                anthesis::io::write_state(anthesis::io::frame_path(state_path, frame), flower);
+                const std::string at = anthesis::io::frame_path(state_path, frame);
+                if (scene_frame != nullptr) {
+                    anthesis::io::write_file_atomically(
+                        at, anthesis::io::scene_state_text(scene_sim->parameters(), *scene_frame));
+                } else {
+                    anthesis::io::write_state(at, flower);
+                }
             }
             if (!pov_path.empty()) {
                 anthesis::io::write_pov(
                     anthesis::io::frame_path(pov_path, frame), flower,
-                    anthesis::render::pov_camera(camera, size.width, size.height),
-                    anthesis::render::pov_colours(options));
+                    anthesis::render::pov_camera(camera, size.width, size.height), colours,
+                    obstacles);
             }
             if (progress) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,

@@ -2,6 +2,7 @@
 
 #include "anthesis/parameters.hpp"
 #include "io/atomic_file.hpp"
+#include "io/obstacle_mesh.hpp"
 
 #include <stb/stb_image_write.h>
 #include <nlohmann/json.hpp>
@@ -22,7 +23,9 @@ void append_line(std::string& out, const char* format, double a, double b, doubl
 
 }  // namespace
 
-std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
+std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds,
+                     const std::vector<std::string>& petal_names,
+                     const std::vector<Obstacle>& obstacles) {
     std::string out;
     out.reserve(mesh.vertex_count() * 64 + mesh.indices.size() * 12);
     out += "# Anthesis: " + std::to_string(flower.petals.size()) + " petal(s), frame " +
@@ -35,7 +38,9 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
         const std::size_t i0 = mesh.petal_first_index[k];
         const std::size_t i1 =
             k + 1 < flower.petals.size() ? mesh.petal_first_index[k + 1] : mesh.indices.size();
-        const std::string name = "petal_" + std::to_string(flower.petals[k].index);
+        const std::string name = k < petal_names.size() && !petal_names[k].empty()
+                                     ? petal_names[k]
+                                     : "petal_" + std::to_string(flower.petals[k].index);
         out += "o " + name + "\ng " + name + "\n";  // an object (Blender) and a group
         for (std::size_t v = v0; v < v1; ++v) {
             const float* p = mesh.vertices.data() + v * kFloatsPerVertex;
@@ -60,6 +65,7 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
             out.append(line, static_cast<std::size_t>(n));
         }
     }
+    std::size_t written = mesh.vertex_count();  // vertices so far (OBJ indices count from 1)
     if (seeds && !flower.seeds.empty()) {
         // A small UV sphere per seed (4 stacks, 8 slices: 26 vertices, 48 faces), enough for a seed
         // a few pixels across; vertex normals point out from the seed's centre.
@@ -114,11 +120,32 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds) {
                 out.append(line, static_cast<std::size_t>(n));
             }
         }
+        written += flower.seeds.size() * unit.size();
+    }
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+        const SolidMesh solid = obstacle_mesh(obstacles[k]);
+        const std::string name = "obstacle_" + std::to_string(k);
+        out += "o " + name + "\ng " + name + "\n";
+        for (const Vec3& p : solid.vertices) {
+            append_line(out, "v %.7g %.7g %.7g\n", p.x(), p.y(), p.z());
+        }
+        for (const Vec3& n : solid.normals) {
+            append_line(out, "vn %.6g %.6g %.6g\n", n.x(), n.y(), n.z());
+        }
+        for (const auto& t : solid.triangles) {
+            char line[128];
+            const std::size_t a = written + t[0] + 1, b = written + t[1] + 1,
+                              c = written + t[2] + 1;
+            const int n = std::snprintf(line, sizeof line, "f %zu//%zu %zu//%zu %zu//%zu\n", a, a,
+                                        b, b, c, c);
+            out.append(line, static_cast<std::size_t>(n));
+        }
+        written += solid.vertices.size();
     }
     return out;
 }
 
-std::string state_text(const Flower& flower) {
+nlohmann::json state_json(const Flower& flower) {
     nlohmann::json seeds = nlohmann::json::array();
     for (const Seed& seed : flower.seeds) {
         seeds.push_back({{"position", {seed.position.x(), seed.position.y(), seed.position.z()}},
@@ -187,11 +214,17 @@ std::string state_text(const Flower& flower) {
     if (flower.physics) {
         doc["max_strain"] = flower.max_strain();
     }
-    return doc.dump(1) + "\n";
+    return doc;
 }
 
-void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh, bool seeds) {
-    write_file_atomically(path, obj_text(flower, mesh, seeds));
+std::string state_text(const Flower& flower) {
+    return state_json(flower).dump(1) + "\n";
+}
+
+void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh, bool seeds,
+               const std::vector<std::string>& petal_names,
+               const std::vector<Obstacle>& obstacles) {
+    write_file_atomically(path, obj_text(flower, mesh, seeds, petal_names, obstacles));
 }
 
 void write_state(const std::string& path, const Flower& flower) {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include "anthesis/flower.hpp"
+#include "anthesis/obstacle.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
@@ -21,15 +24,21 @@ struct Image {
     }
 };
 
-// OBJ text: positions, normals, (s, t) texture coordinates, one group per petal
-// ("g petal_<index>"); with `seeds`, the seeds as small spheres in a group "seeds".
-std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds = false);
+// OBJ text: positions, normals, (s, t) texture coordinates, one object and group per
+// petal ("o/g petal_<index>", or petal_names[k] for petal k when given, e.g.
+// flower_<i>_petal_<j> in a scene); with `seeds`, the seeds as small spheres in a group
+// "seeds"; then each obstacle as a mesh, "o/g obstacle_<k>".
+std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds = false,
+                     const std::vector<std::string>& petal_names = {},
+                     const std::vector<Obstacle>& obstacles = {});
 
-// DESIGN.md's state file of one frame.
+// DESIGN.md's state file of one frame, as JSON and as the text written.
+nlohmann::json state_json(const Flower& flower);
 std::string state_text(const Flower& flower);
 
 void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh,
-               bool seeds = false);
+               bool seeds = false, const std::vector<std::string>& petal_names = {},
+               const std::vector<Obstacle>& obstacles = {});
 void write_state(const std::string& path, const Flower& flower);
 void write_png(const std::string& path, const Image& image);
 

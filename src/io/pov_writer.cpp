@@ -17,7 +17,8 @@ std::string vec(const Vec3& v) {
 
 }  // namespace
 
-std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours) {
+std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
+                     const std::vector<Obstacle>& obstacles) {
     const double aspect = static_cast<double>(camera.width) / camera.height;
     const double pi = 3.14159265358979323846;
     // POV-Ray's camera angle is horizontal; ours is vertical.
@@ -79,12 +80,38 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
         }
         out += "  texture { SeedTexture }\n}\n";
     }
+    if (!obstacles.empty()) {
+        out += "#declare ObstacleTexture = texture { pigment { srgb " + vec(colours.obstacle) +
+               " } finish { ambient 0.18 diffuse 0.75 specular 0.1 } }\n";
+    }
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+        const Obstacle& o = obstacles[k];
+        char line[512];
+        if (o.shape == ObstacleShape::Sphere) {
+            std::snprintf(
+                line, sizeof line,
+                "// obstacle %zu: sphere\nsphere { %s, %.9g texture { ObstacleTexture } }\n", k,
+                vec(o.centre).c_str(), o.radius);
+        } else {
+            // POV-Ray applies `matrix` to row vectors: its rows are the turn's columns, then
+            // the translation.
+            const Eigen::Matrix3d r = o.rotation();
+            std::snprintf(line, sizeof line,
+                          "// obstacle %zu: box, turned %.9g deg\nbox { %s, %s\n  matrix <%.9g, "
+                          "%.9g, %.9g, %.9g, %.9g, %.9g, %.9g, %.9g, %.9g, %.9g, %.9g, %.9g>\n"
+                          "  texture { ObstacleTexture }\n}\n",
+                          k, o.yaw_deg, vec(Vec3(-o.half)).c_str(), vec(o.half).c_str(), r(0, 0),
+                          r(1, 0), r(2, 0), r(0, 1), r(1, 1), r(2, 1), r(0, 2), r(1, 2), r(2, 2),
+                          o.centre.x(), o.centre.y(), o.centre.z());
+        }
+        out += line;
+    }
     return out;
 }
 
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
-               const PovColours& colours) {
-    write_file_atomically(path, pov_text(flower, camera, colours));
+               const PovColours& colours, const std::vector<Obstacle>& obstacles) {
+    write_file_atomically(path, pov_text(flower, camera, colours, obstacles));
 }
 
 }  // namespace anthesis::io

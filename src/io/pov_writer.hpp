@@ -1,11 +1,14 @@
 // POV-Ray 3.7 scenes: every petal as POV-Ray's own bicubic_patch with the same 16 control
 // points, so POV-Ray evaluates the very surfaces Anthesis draws; seeds as spheres; the
-// camera, light and image size of the headless render of that frame.
+// camera, light and image size of the headless render of that frame; obstacles as
+// POV-Ray spheres and boxes.
 #pragma once
 
 #include "anthesis/flower.hpp"
+#include "anthesis/obstacle.hpp"
 
 #include <string>
+#include <vector>
 
 namespace anthesis::io {
 
@@ -24,10 +27,12 @@ struct PovColours {
     Vec3 base{0.93, 0.88, 0.55};
     Vec3 tip{0.92, 0.38, 0.55};
     Vec3 seed{0.62, 0.42, 0.10};
+    Vec3 obstacle{0.62, 0.64, 0.68};  // the renderer's obstacle grey
 };
 
-std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours);
+std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
+                     const std::vector<Obstacle>& obstacles = {});
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
-               const PovColours& colours);
+               const PovColours& colours, const std::vector<Obstacle>& obstacles = {});
 
 }  // namespace anthesis::io

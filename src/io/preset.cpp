@@ -2,6 +2,7 @@
 
 #include "anthesis/forward_difference.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_fields.hpp"
 
 #include <array>
 #include <cmath>
@@ -13,118 +14,7 @@ extern "C" const char anthesis_default_preset[];
 namespace anthesis::io {
 
 using nlohmann::json;
-
-namespace {
-
-std::string shown(const json& v) {
-    std::string text = v.dump();
-    if (text.size() > 60) {
-        text = text.substr(0, 57) + "...";
-    }
-    return text;
-}
-
-[[noreturn]] void fail(const std::string& source, const std::string& key,
-                       const std::string& expected, const json& got) {
-    throw PresetError(source + ": '" + key + "': expected " + expected + ", got " + shown(got));
-}
-
-std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-}
-
-// The fields of one JSON object: each read marks a key as known, and finish() reports any
-// key that nobody read (a typo, or a field from another program).
-class Fields {
-  public:
-    Fields(const json& object, std::string path, const std::string& source)
-        : object_(object), path_(std::move(path)), source_(source) {
-        if (!object_.is_object()) {
-            fail(source_, path_.empty() ? "(top level)" : path_, "an object", object_);
-        }
-    }
-
-    const json& require(const std::string& key) {
-        seen_.insert(key);
-        auto it = object_.find(key);
-        if (it == object_.end()) {
-            throw PresetError(source_ + ": '" + join(path_, key) + "': required field is missing");
-        }
-        return *it;
-    }
-
-    const json* optional(const std::string& key) {
-        seen_.insert(key);
-        auto it = object_.find(key);
-        return it == object_.end() ? nullptr : &*it;
-    }
-
-    std::string key(const std::string& name) const { return join(path_, name); }
-
-    void finish() const {
-        for (auto it = object_.begin(); it != object_.end(); ++it) {
-            if (seen_.count(it.key()) == 0) {
-                std::string known;
-                for (const std::string& k : seen_) {
-                    known += (known.empty() ? "" : ", ") + k;
-                }
-                throw PresetError(source_ + ": '" + join(path_, it.key()) +
-                                  "': unknown key (known here: " + known + ")");
-            }
-        }
-    }
-
-  private:
-    const json& object_;
-    std::string path_;
-    const std::string& source_;
-    std::set<std::string> seen_;
-};
-
-double read_number(const json& v, const std::string& key, const std::string& source) {
-    if (!v.is_number()) {
-        fail(source, key, "a number", v);
-    }
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) {
-        fail(source, key, "a finite number", v);
-    }
-    return x;
-}
-
-int read_int(const json& v, const std::string& key, const std::string& source, int lo, int hi) {
-    const std::string expected = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
-    if (!v.is_number_integer() &&
-        !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>())) {
-        fail(source, key, expected, v);
-    }
-    const double x = v.get<double>();
-    if (x < lo || x > hi) {
-        fail(source, key, expected, v);
-    }
-    return static_cast<int>(x);
-}
-
-bool read_bool(const json& v, const std::string& key, const std::string& source) {
-    if (!v.is_boolean()) {
-        fail(source, key, "true or false", v);
-    }
-    return v.get<bool>();
-}
-
-Vec3 read_vec3(const json& v, const std::string& key, const std::string& source) {
-    if (!v.is_array() || v.size() != 3) {
-        fail(source, key, "[x, y, z]", v);
-    }
-    Vec3 out;
-    for (int k = 0; k < 3; ++k) {
-        out[k] = read_number(v[static_cast<std::size_t>(k)], key + "[" + std::to_string(k) + "]",
-                             source);
-    }
-    return out;
-}
-
-}  // namespace
+using namespace fields;
 
 const std::string& default_preset_text() {
     static const std::string text(anthesis_default_preset);
@@ -144,51 +34,10 @@ json parse_json(const std::string& text, const std::string& source) {
 }
 
 void apply_override(json& doc, const std::string& assignment, const std::string& source) {
-    const auto eq = assignment.find('=');
-    if (eq == std::string::npos || eq == 0) {
-        throw PresetError("--set '" + assignment +
-                          "': expected KEY=VALUE, e.g. render.tessellation=64");
-    }
-    const std::string key = assignment.substr(0, eq);
-    const std::string text = assignment.substr(eq + 1);
-    json* node = &doc;
-    std::string walked;
-    std::size_t start = 0;
-    while (true) {
-        const auto dot = key.find('.', start);
-        const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-        walked = join(walked, part);
-        if (!node->is_object() || !node->contains(part)) {
-            throw PresetError(source + ": --set '" + key + "': no such key ('" + walked +
-                              "' is not in the preset)");
-        }
-        node = &(*node)[part];
-        if (dot == std::string::npos) {
-            break;
-        }
-        start = dot + 1;
-    }
-    json value;
-    try {
-        value = json::parse(text);
-    } catch (const json::parse_error&) {
-        value = text;  // a bare word: a string value
-    }
-    *node = value;
+    assign(doc, assignment, source, "preset");
 }
 
 namespace {
-
-double read_in(const json& v, const std::string& key, const std::string& source, double lo,
-               double hi, bool open_low = false) {
-    const double x = read_number(v, key, source);
-    if (x < lo || x > hi || (open_low && x == lo)) {
-        char range[96];
-        std::snprintf(range, sizeof range, "a number in %s%g, %g]", open_low ? "(" : "[", lo, hi);
-        fail(source, key, range, v);
-    }
-    return x;
-}
 
 // Limits of one channel's initial and final values.
 struct ChannelLimits {
@@ -241,20 +90,6 @@ void read_spring_type(Fields& parent, const std::string& name, const std::string
         out.damping = read_in(*e, f.key("damping"), source, 0.0, 1e5);
     }
     f.finish();
-}
-
-// Reads `key` into `out` if present, within [lo, hi].
-void read_number_field(Fields& f, const std::string& key, const std::string& source, double lo,
-                       double hi, double& out) {
-    if (const json* v = f.optional(key)) {
-        out = read_in(*v, f.key(key), source, lo, hi);
-    }
-}
-
-void read_bool_field(Fields& f, const std::string& key, const std::string& source, bool& out) {
-    if (const json* v = f.optional(key)) {
-        out = read_bool(*v, f.key(key), source);
-    }
 }
 
 void read_physics(const json& physics_json, const std::string& source, PhysicsParams& out) {
@@ -320,29 +155,6 @@ void read_physics(const json& physics_json, const std::string& source, PhysicsPa
         fall.finish();
     }
     f.finish();
-}
-
-template <class Enum, std::size_t N>
-Enum read_enum(const json& v, const std::string& key, const std::string& source,
-               const std::array<std::pair<Enum, std::string_view>, N>& names) {
-    std::string expected;
-    for (const auto& [value, name] : names) {
-        if (v.is_string() && v.get<std::string>() == name) {
-            return value;
-        }
-        expected += (expected.empty() ? "" : " or ") + ("\"" + std::string(name) + "\"");
-    }
-    fail(source, key, expected, v);
-}
-
-template <class Enum, std::size_t N>
-std::string enum_name(Enum value, const std::array<std::pair<Enum, std::string_view>, N>& names) {
-    for (const auto& [v, name] : names) {
-        if (v == value) {
-            return std::string(name);
-        }
-    }
-    return {};
 }
 
 constexpr std::array<std::pair<Selection, std::string_view>, 2> kSelectionNames{{
@@ -476,10 +288,7 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         params.description = v->get<std::string>();
     }
     if (const json* v = top.optional("seed")) {
-        if (!v->is_number_integer() || v->get<long long>() < 0) {
-            fail(source, "seed", "a non-negative integer", *v);
-        }
-        params.seed = v->get<std::uint64_t>();
+        params.seed = read_seed(*v, "seed", source);
     }
 
     if (const json* anim_json = top.optional("animation")) {

@@ -24,7 +24,9 @@
 // }
 //
 // A preset path is relative to the scene file's folder; "default" is the built-in
-// default preset.
+// default preset. A flower whose "preset" is an object may also carry "source": "NAME",
+// what those parameters came from (SceneFlower::preset; scene_to_json writes it, so a
+// saved scene loads back identical).
 #pragma once
 
 #include "anthesis/scene.hpp"

@@ -1,11 +1,14 @@
 #include "render/renderer.hpp"
 
+#include "io/obstacle_mesh.hpp"
 #include "render/gl.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -114,6 +117,37 @@ void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
     anthesis::append_grid_indices(stacks, slices, 0, indices);
 }
 
+// One vertex in the petal shader's layout: position, normal, and (s, t), unused here.
+void append_vertex(std::vector<float>& out, const Vec3& p, const Vec3& n) {
+    append_point(out, p);
+    append_point(out, n);
+    out.push_back(0.0f);
+    out.push_back(0.0f);
+}
+
+// An obstacle's surface in the petal layout, from the same mesh the OBJ export writes:
+// a sphere fine enough to look round, a box of six flat faces turned by its yaw.
+void append_obstacle(const Obstacle& o, std::vector<float>& vertices,
+                     std::vector<std::uint32_t>& indices) {
+    const auto first = static_cast<std::uint32_t>(vertices.size() / kFloatsPerVertex);
+    const io::SolidMesh mesh = io::obstacle_mesh(o, 48, 24);
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+        append_vertex(vertices, mesh.vertices[k], mesh.normals[k]);
+    }
+    for (const auto& t : mesh.triangles) {
+        for (std::uint32_t i : t) {
+            indices.push_back(first + i);
+        }
+    }
+}
+
+Box3 joined(Box3 a, const Box3& b) {
+    if (!b.isEmpty()) {
+        a.extend(b);
+    }
+    return a;
+}
+
 }  // namespace
 
 Lights lights_for(const Camera& camera) {
@@ -124,6 +158,24 @@ Lights lights_for(const Camera& camera) {
 }
 
 Renderer::~Renderer() = default;
+
+namespace {
+
+// The petal shader's vertex layout in the bound VAO and buffer: position, normal and the
+// (s, t) parameters, kFloatsPerVertex floats a vertex.
+void petal_vertex_layout() {
+    const GLsizei stride = kFloatsPerVertex * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
+}
+
+}  // namespace
 
 void Renderer::init() {
     if (petal_program_ != 0) {
@@ -142,15 +194,7 @@ void Renderer::init() {
     glBindVertexArray(mesh_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ebo_);
-    const GLsizei stride = kFloatsPerVertex * sizeof(float);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(6 * sizeof(float)));
+    petal_vertex_layout();
 
     for (auto [vao, vbo] :
          {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_},
@@ -205,6 +249,23 @@ void Renderer::init() {
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
     glVertexAttribDivisor(1, 1);
+
+    // Obstacles and the ground: the petal shader's layout (position, normal, parameters).
+    for (auto [vao, vbo] :
+         {std::pair{&obstacle_vao_, &obstacle_vbo_}, std::pair{&ground_vao_, &ground_vbo_}}) {
+        glGenVertexArrays(1, vao);
+        glGenBuffers(1, vbo);
+        glBindVertexArray(*vao);
+        glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+        if (vao == &obstacle_vao_) {
+            glGenBuffers(1, &obstacle_ebo_);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, obstacle_ebo_);
+        }
+        petal_vertex_layout();
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(4 * kFloatsPerVertex * sizeof(float)),
+                 nullptr, GL_DYNAMIC_DRAW);
     glBindVertexArray(0);
 
     // Wide lines are optional in core profiles; take what the implementation offers.
@@ -222,17 +283,52 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
-    const GLuint arrays[] = {mesh_vao_,  net_vao_,  points_vao_,    seed_vao_,
-                             force_vao_, drag_vao_, colliding_vao_, area_vao_};
-    const GLuint buffers[] = {mesh_vbo_,   mesh_ebo_,      net_vbo_,        points_vbo_,
-                              sphere_vbo_, sphere_ebo_,    seed_instances_, force_vbo_,
-                              drag_vbo_,   colliding_vbo_, area_vbo_};
-    glDeleteVertexArrays(8, arrays);
-    glDeleteBuffers(11, buffers);
+    const GLuint arrays[] = {mesh_vao_, net_vao_,       points_vao_, seed_vao_,     force_vao_,
+                             drag_vao_, colliding_vao_, area_vao_,   obstacle_vao_, ground_vao_};
+    const GLuint buffers[] = {mesh_vbo_,     mesh_ebo_,      net_vbo_,        points_vbo_,
+                              sphere_vbo_,   sphere_ebo_,    seed_instances_, force_vbo_,
+                              drag_vbo_,     colliding_vbo_, area_vbo_,       obstacle_vbo_,
+                              obstacle_ebo_, ground_vbo_};
+    glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
+    glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     petal_program_ = overlay_program_ = 0;
 }
 
+void Renderer::set_obstacles(const std::vector<Obstacle>& obstacles) {
+    std::vector<float> vertices;
+    std::vector<std::uint32_t> indices;
+    obstacle_box_.setEmpty();
+    obstacle_indices_.clear();
+    for (const Obstacle& o : obstacles) {
+        const int first = static_cast<int>(indices.size());
+        append_obstacle(o, vertices, indices);
+        obstacle_indices_.emplace_back(first, static_cast<int>(indices.size()) - first);
+        obstacle_box_.extend(o.bounds());
+    }
+    glBindVertexArray(obstacle_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, obstacle_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_DYNAMIC_DRAW);
+    glBindVertexArray(0);
+    obstacle_index_count_ = static_cast<int>(indices.size());
+    ground_extent_ = bounds();
+}
+
+void Renderer::set_ground(const Ground& ground) {
+    ground_ = ground;
+    ground_extent_ = bounds();
+}
+
+Box3 Renderer::bounds() const {
+    return joined(flower_box_, obstacle_box_);
+}
+
 void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
+    flower_box_ = flower.bounds();
+    ground_extent_ = joined(ground_extent_, flower_box_);
     glBindVertexArray(mesh_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
@@ -436,6 +532,53 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
         glBindVertexArray(mesh_vao_);
         glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+
+    if (options.surface && (obstacle_index_count_ > 0 || ground_.enabled)) {
+        // Obstacles and the ground: the petal shader with one grey for base and tip (a
+        // closed solid shows only its outer side, so the shader's two-sidedness is unused).
+        use_lit(petal_program_);
+        if (obstacle_index_count_ > 0) {
+            glBindVertexArray(obstacle_vao_);
+            for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
+                const glm::vec3& c = static_cast<int>(k) == options.highlight_obstacle
+                                         ? options.highlight_obstacle_colour
+                                         : options.obstacle_colour;
+                set_vec3(petal_program_, "u_base_colour", c);
+                set_vec3(petal_program_, "u_tip_colour", c);
+                const auto [first, count] = obstacle_indices_[k];
+                glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
+                                                             sizeof(std::uint32_t)));
+            }
+        }
+        if (ground_.enabled) {
+            // A square under everything uploaded so far, half as wide again on each side
+            // and at least 20 cm across, pushed back in depth so fallen petals lying on it
+            // win.
+            Box3 box = ground_extent_;
+            if (box.isEmpty()) {
+                box = Box3(Vec3::Zero(), Vec3::Zero());
+            }
+            const Vec3 c = box.center();
+            const double half =
+                std::max(10.0, 0.75 * std::max(box.sizes().x(), box.sizes().y()) + 5.0);
+            std::vector<float> quad;
+            for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+                append_vertex(quad, Vec3(c.x() + a * half, c.y() + b * half, ground_.height),
+                              Vec3::UnitZ());
+            }
+            set_vec3(petal_program_, "u_base_colour", options.ground_colour);
+            set_vec3(petal_program_, "u_tip_colour", options.ground_colour);
+            glBindVertexArray(ground_vao_);
+            glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+            glBufferSubData(GL_ARRAY_BUFFER, 0,
+                            static_cast<GLsizeiptr>(quad.size() * sizeof(float)), quad.data());
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1.0f, 4.0f);
+            glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
     }
 
     if (options.surface && options.collisions && area_vertex_count_ > 0) {

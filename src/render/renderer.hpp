@@ -4,6 +4,7 @@
 #pragma once
 
 #include "anthesis/flower.hpp"
+#include "anthesis/obstacle.hpp"
 #include "render/camera.hpp"
 
 #include <glm/glm.hpp>
@@ -37,7 +38,14 @@ struct RenderOptions {
     glm::vec3 net_colour{0.30f, 0.85f, 1.00f};
     glm::vec3 point_colour{1.00f, 0.80f, 0.15f};
     glm::vec3 seed_colour{0.62f, 0.42f, 0.10f};  // the seed head's golden brown
-    float point_size = 9.0f;                     // marker diameter, pixels
+    // A scene's obstacles (set_obstacles) and ground (set_ground), drawn with the surface:
+    // neutral greys, a little blue, so no test or eye takes them for a petal.
+    glm::vec3 obstacle_colour{0.62f, 0.64f, 0.68f};
+    glm::vec3 ground_colour{0.33f, 0.34f, 0.37f};
+    // One obstacle drawn lighter (the one selected in the app), or −1 for none.
+    int highlight_obstacle = -1;
+    glm::vec3 highlight_obstacle_colour{0.80f, 0.83f, 0.90f};
+    float point_size = 9.0f;  // marker diameter, pixels
 
     // "Show forces": arrows at every mass, one colour per ForceKind (physics frames only).
     bool forces = false;
@@ -95,6 +103,17 @@ class Renderer {
     // the arrows of their forces.
     void set_flower(const Flower& flower, const FlowerMesh& mesh);
 
+    // A scene's obstacles, drawn as shaded grey solids: spheres, and boxes turned about +z
+    // by their yaw. They stay until replaced (an empty list removes them).
+    void set_obstacles(const std::vector<Obstacle>& obstacles);
+    // The ground plane, drawn when enabled as a large flat grey square at its height under
+    // the flower and the obstacles (it grows with them, so it never shrinks under the
+    // camera while an animation plays; set_ground or set_obstacles starts it afresh).
+    void set_ground(const Ground& ground);
+    // The box of what was last uploaded: the flower and the obstacles (the ground, which
+    // has no edge, is left out). What a camera frames.
+    Box3 bounds() const;
+
     // The forces of the flower last uploaded: the largest of one kind (dyn), and how long
     // options make its arrows (cm per dyn; 0 when there is no force of that kind).
     double largest_force(ForceKind kind) const;
@@ -129,6 +148,14 @@ class Renderer {
     std::array<double, kForceKinds> force_max_{};                 // dyn
     double arrow_reference_ = 1.0;  // cm: a quarter of the longest petal
     float line_width_ = 1.0f;
+    // Obstacles and the ground: triangles in the petal shader's vertex layout.
+    unsigned obstacle_vao_ = 0, obstacle_vbo_ = 0, obstacle_ebo_ = 0;
+    int obstacle_index_count_ = 0;
+    std::vector<std::pair<int, int>> obstacle_indices_;  // each obstacle's first index, count
+    unsigned ground_vao_ = 0, ground_vbo_ = 0;
+    Box3 flower_box_, obstacle_box_;
+    Ground ground_;
+    Box3 ground_extent_;  // what the ground square covers so far (x, y)
 };
 
 }  // namespace anthesis::render

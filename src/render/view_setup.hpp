@@ -4,6 +4,7 @@
 
 #include "anthesis/flower.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/pov_writer.hpp"
 #include "render/camera.hpp"
@@ -27,6 +28,44 @@ inline Camera default_camera(Simulation& sim) {
     return camera;
 }
 
+// The box of every obstacle (the ground, unbounded, is left out).
+inline Box3 obstacle_bounds(const std::vector<Obstacle>& obstacles) {
+    Box3 box;
+    for (const Obstacle& o : obstacles) {
+        box.extend(o.bounds());
+    }
+    return box;
+}
+
+// What a scene covers over its whole animation, without simulating it: each flower's bud
+// and its open flower by the kinematic model (closed-form, so a garden frames at once; the
+// physics model's droop stays well inside the margin Camera::frame leaves), where it
+// stands, and the obstacles.
+inline Box3 scene_bounds(const SceneParams& scene) {
+    Box3 box = obstacle_bounds(scene.obstacles);
+    const double last = (scene.frames - 1) * scene.interval;
+    for (const SceneFlower& f : scene.flowers) {
+        Parameters p = f.params;
+        p.physics.enabled = false;
+        const FlowerGrowth growth(p);
+        const double delay = std::lround(f.delay / scene.interval) * scene.interval;
+        for (double t : {0.0, std::max(0.0, last - delay)}) {
+            const Box3 b = to_world(grow_kinematic(p, growth, t), f.placement).bounds();
+            if (!b.isEmpty()) {
+                box.extend(b);
+            }
+        }
+    }
+    return box;
+}
+
+// A scene's first view: the whole garden over its whole animation, and its obstacles.
+inline Camera default_camera(const SceneParams& scene) {
+    Camera camera;
+    camera.frame(scene_bounds(scene));
+    return camera;
+}
+
 // The same view for POV-Ray: its scene is framed like the OpenGL image of that size.
 inline io::PovCamera pov_camera(const Camera& camera, int width, int height) {
     const glm::vec3 eye = camera.eye();
@@ -44,7 +83,8 @@ inline io::PovCamera pov_camera(const Camera& camera, int width, int height) {
 
 inline io::PovColours pov_colours(const RenderOptions& o) {
     auto v = [](const glm::vec3& c) { return Vec3(c.r, c.g, c.b); };
-    return {v(o.background), v(o.base_colour), v(o.tip_colour), v(o.seed_colour)};
+    return {v(o.background), v(o.base_colour), v(o.tip_colour), v(o.seed_colour),
+            v(o.obstacle_colour)};
 }
 
 inline RenderOptions options_from(const RenderParams& params) {

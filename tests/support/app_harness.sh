@@ -1,9 +1,18 @@
 # Driving the real app under Xvfb with xdotool and reading its pixels with ImageMagick:
 # shared by tests/app_drag.sh, tests/app_ga.sh and scripts/screenshot-app.sh. Source it;
-# the caller sets $tmp (a scratch folder) and, once the app runs, $pid, and defines
-# fail MESSAGE (report and exit).
+# the caller sets $tmp (a scratch folder) and, once the app runs, $pid.
 
 view=820x780+460+10 # the 3-D view right of the panel
+
+# Reports, stops the app and exits (a caller may define its own fail before sourcing).
+if ! declare -F fail >/dev/null; then
+    fail() {
+        echo "FAILED: $*" >&2
+        kill "$pid" 2>/dev/null
+        wait "$pid" 2>/dev/null
+        exit 1
+    }
+fi
 
 shot() { import -window root "$tmp/$1.png"; }
 # Pixels of region WxH+X+Y of shot $1 meeting an -fx condition.
