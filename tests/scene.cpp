@@ -24,17 +24,24 @@ SceneFlower default_flower() {
     return f;
 }
 
-// A 2×2 bed of default flowers close enough to meet as they open.
-SceneParams small_bed(int threads) {
+// A square bed of `count` default flowers `spacing` apart (seed 3), above the ground at −1.
+SceneParams bed(int count, double spacing, bool collision, int threads) {
     SceneParams s;
     GardenParams g;
-    g.count = 4;
-    g.spacing = 6.0;
+    g.count = count;
+    g.spacing = spacing;
     g.seed = 3;
     s.flowers = anthesis::garden(g, default_flower());
-    s.frames = 120;
-    s.collision = true;
+    s.collision = collision;
+    s.ground = {true, -1.0};
     s.threads = threads;
+    return s;
+}
+
+// A 2×2 bed close enough to meet as it opens, for 120 frames.
+SceneParams small_bed(int threads) {
+    SceneParams s = bed(4, 6.0, true, threads);
+    s.frames = 120;
     return s;
 }
 
@@ -179,16 +186,7 @@ SceneRun run_exact(const SceneParams& s) {
 }
 
 SceneParams bed_3x3(bool collision) {
-    SceneParams s;
-    GardenParams g;
-    g.count = 9;
-    g.spacing = 10.0;
-    g.seed = 3;
-    s.flowers = anthesis::garden(g, default_flower());
-    s.collision = collision;
-    s.ground = {true, -1.0};
-    s.threads = 2;
-    return s;
+    return bed(9, 10.0, collision, 2);
 }
 
 // A 13-petal default flower beside a wall whose face stands at x = 3.
