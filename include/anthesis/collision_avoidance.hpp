@@ -20,6 +20,7 @@
 #include "anthesis/obstacle.hpp"
 #include "anthesis/petal_physics.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -182,7 +183,12 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                                      const Push* push, const Environment* env = nullptr) {
     const CollisionParams& cp = params.collision;
     next.collisions.clear();
+    using Clock = std::chrono::steady_clock;
+    auto ms_since = [](Clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+    };
     for (std::size_t p = 0; p < next.petals.size(); ++p) {
+        const Clock::time_point simulate_start = Clock::now();
         const PetalState start = next.petals[p];
         auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
             PetalState s = start;
@@ -194,6 +200,8 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         chosen.genome.clear();
         chosen.ga_best.clear();
         chosen.ga_mean.clear();
+        const Clock::time_point avoid_start = Clock::now();
+        next.cost.simulate_ms += ms_since(simulate_start);
         TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env);
         // Penalty springs on the offending points, out along the separating direction.
         auto penalty_of = [&](const TrialCollision& th) {
@@ -280,6 +288,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             }
         }
         next.petals[p] = std::move(chosen);
+        next.cost.avoid_ms += ms_since(avoid_start);
     }
 }
 
@@ -287,7 +296,10 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
 inline Flower physics_frame_avoiding(const Parameters& params, const FlowerGrowth& growth,
                                      const Flower& previous, double t1, int frame,
                                      const Push* push = nullptr, const Environment* env = nullptr) {
+    const auto start = std::chrono::steady_clock::now();
     Flower flower = next_frame(params, growth, previous, t1, frame);
+    flower.cost.simulate_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const int steps = std::max(1, params.physics.substeps);
     grow_avoiding_collisions(params, growth, previous, flower, (t1 - previous.time) / steps, steps,
                              push, env);

@@ -64,6 +64,12 @@ struct Flower {
     bool physics = false;     // computed by the mass-spring model (else kinematic)
     std::vector<std::pair<int, int>> collisions;  // petal pairs the hierarchy found touching
     Vec3 gravity = Vec3::Zero();                  // the physics model's gravity, cm/s²
+    // What computing this frame cost, wall-clock ms: the petals' growth and physics, and the
+    // collision avoidance on top of it (hierarchy tests, the GA's trial steps, holding).
+    // Diagnostics for the app's read-out; nothing depends on them.
+    struct Cost {
+        double simulate_ms = 0.0, avoid_ms = 0.0;
+    } cost;
 
     // The stretch read-out: the largest spring strain of any petal.
     double max_strain() const {

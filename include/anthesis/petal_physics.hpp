@@ -13,6 +13,7 @@
 #include "anthesis/kinematic_growth.hpp"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -366,6 +367,7 @@ inline Flower next_frame(const Parameters& params, const FlowerGrowth& growth,
 inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth,
                             const Flower& previous, double t1, int frame,
                             const Push* push = nullptr) {
+    const auto start = std::chrono::steady_clock::now();
     Flower flower = next_frame(params, growth, previous, t1, frame);
     const int steps = std::max(1, params.physics.substeps);
     const double h = (t1 - previous.time) / steps;
@@ -378,6 +380,8 @@ inline Flower physics_frame(const Parameters& params, const FlowerGrowth& growth
         petal.colliding.fill(false);
         advance_petal(params, growth, p, petal, previous.time, h, steps, push);
     }
+    flower.cost.simulate_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return flower;
 }
 
