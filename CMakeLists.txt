@@ -142,10 +142,11 @@ target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catc
 catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # ---- benchmarks --------------------------------------------------------------------------
-add_executable(anthesis-bench bench/main.cpp bench/tessellate.cpp bench/physics.cpp
-               bench/collision.cpp)
+add_executable(anthesis-bench bench/main.cpp bench/common.cpp bench/tessellate.cpp
+               bench/physics.cpp bench/collision.cpp bench/frame.cpp bench/lifecycle.cpp
+               bench/garden.cpp bench/memory.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-target_link_libraries(anthesis-bench PRIVATE anthesis::sim benchmark::benchmark
+target_link_libraries(anthesis-bench PRIVATE anthesis::sim anthesis_io benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)

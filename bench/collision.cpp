@@ -3,8 +3,8 @@
 //   collision/exact/24: the exact checker on the same petal pair (two 24-step tessellations,
 //   their box trees and the triangle tests), and collision/hierarchy: hull tests,
 //   subdivision and exact leaves (depth 3, 4-step leaves).
-// - frame/avoiding/<petals> against frame/physics/<petals>: one frame of the fig. 7.5
-//   flower in the middle of its opening, with and without collision avoidance.
+// Whole frames with and without collision avoidance: frame/petals:<n>/ga:<0|1>
+// (bench/frame.cpp). CPU time.
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/simulation.hpp"
 
@@ -66,30 +66,8 @@ void hierarchy(benchmark::State& state) {
     }
 }
 
-void frame(benchmark::State& state, bool avoid) {
-    const int petals = static_cast<int>(state.range(0));
-    const anthesis::Parameters p = fig_7_5(petals, avoid);
-    anthesis::Simulation sim(p);
-    const anthesis::Flower previous = sim.frame(149);
-    int ga_runs = 0;
-    for (auto _ : state) {
-        const anthesis::Flower next =
-            avoid
-                ? anthesis::physics_frame_avoiding(p, sim.growth(), previous, sim.time_of(150), 150)
-                : anthesis::physics_frame(p, sim.growth(), previous, sim.time_of(150), 150);
-        for (const auto& q : next.petals) {
-            ga_runs += q.ga_best.empty() ? 0 : 1;
-        }
-        benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
-    }
-    state.counters["ga_runs_per_frame"] =
-        static_cast<double>(ga_runs) / static_cast<double>(state.iterations());
-}
-
 }  // namespace
 
 BENCHMARK(hull)->Name("collision/hull");
 BENCHMARK(exact)->Name("collision/exact")->Arg(24);
 BENCHMARK(hierarchy)->Name("collision/hierarchy");
-BENCHMARK_CAPTURE(frame, physics, false)->Name("frame/physics")->Arg(5)->Arg(13);
-BENCHMARK_CAPTURE(frame, avoiding, true)->Name("frame/avoiding")->Arg(5)->Arg(13);

@@ -1,9 +1,9 @@
-// physics/...: the cost of the mass-spring model (issue "Physics").
-// - physics/step/implicit and physics/step/symplectic: one integration step of one
-//   petal's net (12 free masses, 58 springs), the explicit step as the baseline.
-// - physics/frame/<petals> against kinematic/frame/<petals>: one frame of a flower with
-//   that many petals (4 substeps each), against the closed-form kinematic frame.
-// The counter per_petal_step is what docs/BENCHMARKS.md reports.
+// The cost of the mass-spring model (issues "Physics" and 8).
+// - step/petal: one implicit (Baraff-Witkin) step of one petal's net (12 free masses, 58
+//   springs), against physics/step/symplectic, one explicit step, the baseline.
+// - kinematic/frame/<petals>: one frame of the closed-form kinematic model (what the
+//   thesis's first model costs), the baseline of frame/petals:<n>/ga:0 (bench/frame.cpp).
+// The counter per_petal_step is what docs/BENCHMARKS.md reports. CPU time.
 #include "anthesis/petal_physics.hpp"
 #include "support/patches.hpp"
 
@@ -36,33 +36,19 @@ void step(benchmark::State& state, bool implicit) {
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void frame(benchmark::State& state, bool physics) {
+void kinematic_frame(benchmark::State& state) {
     anthesis::Parameters params;
     params.petal.count = static_cast<int>(state.range(0));
     const anthesis::FlowerGrowth growth(params);
-    const anthesis::Flower start = anthesis::physics_start(params, growth);
-    const double t0 = 100 * params.animation.interval;  // mid-opening
-    anthesis::Flower previous = anthesis::physics_frame(params, growth, start, t0, 100);
+    const double t = 101 * params.animation.interval;  // mid-opening
     for (auto _ : state) {
-        if (physics) {
-            const anthesis::Flower next = anthesis::physics_frame(
-                params, growth, previous, t0 + params.animation.interval, 101);
-            benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
-        } else {
-            const anthesis::Flower next =
-                anthesis::grow_kinematic(params, growth, t0 + params.animation.interval, 101);
-            benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
-        }
+        const anthesis::Flower next = anthesis::grow_kinematic(params, growth, t, 101);
+        benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
     }
-    const double steps =
-        static_cast<double>(state.iterations()) * params.petal.count * params.physics.substeps;
-    state.counters["per_petal_step"] =
-        benchmark::Counter(steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(step, implicit, true)->Name("physics/step/implicit");
+BENCHMARK_CAPTURE(step, implicit, true)->Name("step/petal");
 BENCHMARK_CAPTURE(step, symplectic, false)->Name("physics/step/symplectic");
-BENCHMARK_CAPTURE(frame, physics, true)->Name("physics/frame")->Arg(5)->Arg(21)->Arg(89);
-BENCHMARK_CAPTURE(frame, kinematic, false)->Name("kinematic/frame")->Arg(5)->Arg(21)->Arg(89);
+BENCHMARK(kinematic_frame)->Name("kinematic/frame")->Arg(5)->Arg(13)->Arg(34)->Arg(89);

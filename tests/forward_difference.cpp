@@ -153,3 +153,93 @@ TEST_CASE("forward_difference: triangles wind counter-clockwise about the normal
     }
     CHECK(agree >= total * 99 / 100);
 }
+
+namespace {
+
+// The float VBO of `tessellate` against the scalar double walk it replaces, vertex by vertex.
+void check_against_scalar(const BezierPatch& p, int steps_s, int steps_t,
+                          void (*path)(const BezierPatch&, int, int, float*), const char* name) {
+    const std::size_t floats =
+        anthesis::vertex_count(steps_s, steps_t) * anthesis::kFloatsPerVertex;
+    std::vector<float> expected(floats), got(floats, std::nanf(""));
+    anthesis::detail::tessellate_scalar(p, steps_s, steps_t, expected.data());
+    path(p, steps_s, steps_t, got.data());
+    const double diameter = p.diameter();
+    double max_position = 0, max_normal = 0, max_unit = 0;
+    int merged = 0;
+    for (std::size_t v = 0; v < floats; v += anthesis::kFloatsPerVertex) {
+        const float* e = expected.data() + v;
+        const float* g = got.data() + v;
+        // s and t are the same floats; positions within a float rounding of the patch size.
+        REQUIRE(g[6] == e[6]);
+        REQUIRE(g[7] == e[7]);
+        const Vec3 pe(e[0], e[1], e[2]), pg(g[0], g[1], g[2]);
+        max_position = std::max(max_position, (pg - pe).norm() / (pe.norm() + diameter));
+        const Vec3 ne(e[3], e[4], e[5]), ng(g[3], g[4], g[5]);
+        REQUIRE(std::isfinite(ng.x()));
+        REQUIRE(std::isfinite(ng.y()));
+        REQUIRE(std::isfinite(ng.z()));
+        max_unit = std::max(max_unit, std::abs(ng.norm() - 1.0));
+        // Normals agree wherever the cross product is not close to vanishing; where it
+        // vanishes (merged rows) both take the limit normal from the same derivatives.
+        const std::size_t index = v / anthesis::kFloatsPerVertex;
+        const double s = static_cast<double>(index / (steps_t + 1)) / steps_s;
+        const double t = static_cast<double>(index % (steps_t + 1)) / steps_t;
+        const double cross = p.derivative_s(s, t).cross(p.derivative_t(s, t)).norm();
+        if (cross > 1e-6 * diameter * diameter || cross <= p.degenerate_threshold()) {
+            max_normal = std::max(max_normal, (ng - ne).norm());
+        }
+        merged += cross <= p.degenerate_threshold() ? 1 : 0;
+    }
+    INFO(name << ": steps " << steps_s << " x " << steps_t << ", diameter " << diameter
+              << ", merged vertices " << merged);
+    CHECK(max_position <= 4 * std::numeric_limits<float>::epsilon());
+    CHECK(max_normal <= 2e-6);
+    CHECK(max_unit <= 1e-6);
+}
+
+}  // namespace
+
+TEST_CASE("forward_difference: the SIMD paths equal the scalar walk at odd step counts") {
+    std::mt19937_64 rng(25);
+    std::vector<BezierPatch> patches = {anthesis::testing::lanceolate_base_patch()};
+    BezierPatch tip = anthesis::testing::lanceolate_base_patch();  // merged base and tip
+    for (int j = 0; j < 4; ++j) {
+        tip(3, j) = Vec3(0.1, 0.2, 3.2);
+    }
+    patches.push_back(tip);
+    BezierPatch column = anthesis::testing::random_patch(rng, Vec3(2.0, -3.0, 1.5));
+    for (int i = 0; i < 4; ++i) {
+        column(i, 0) = column(0, 0);  // a collapsed column: ∂P/∂s ≡ 0 along t = 0
+    }
+    patches.push_back(column);
+    patches.push_back(anthesis::testing::random_patch(rng));
+    patches.push_back(anthesis::testing::random_petal(rng, 40.0));
+    BezierPatch tiny_patch = anthesis::testing::random_patch(rng);  // the scalar walk's range
+    for (Vec3& q : tiny_patch.p) {
+        q *= 1e-4;
+    }
+    patches.push_back(tiny_patch);
+
+    std::vector<std::pair<void (*)(const BezierPatch&, int, int, float*), const char*>> paths = {
+        {[](const BezierPatch& p, int s, int t, float* out) { anthesis::tessellate(p, s, t, out); },
+         "tessellate"}};
+#if ANTHESIS_FD_AVX2
+    if (anthesis::detail::has_avx2_fma()) {
+        paths.emplace_back(&anthesis::detail::tessellate_avx2, "avx2");
+    }
+    if (anthesis::detail::has_avx512()) {
+        paths.emplace_back(&anthesis::detail::tessellate_avx512, "avx512");
+    }
+#endif
+    const std::pair<int, int> steps[] = {{1, 1},   {3, 7},   {7, 3},   {9, 9},
+                                         {63, 65}, {65, 63}, {16, 16}, {64, 64},
+                                         {1, 511}, {511, 2}, {5, 512}, {256, 129}};
+    for (const auto& [path, name] : paths) {
+        for (const BezierPatch& p : patches) {
+            for (const auto& [ss, st] : steps) {
+                check_against_scalar(p, ss, st, path, name);
+            }
+        }
+    }
+}

@@ -49,9 +49,11 @@ inline void point_set_support(const void* object, const ccd_vec3_t* dir, ccd_vec
         }
     }
     Vec3 s = set->points[best];
-    const double len = d.norm();
-    if (set->margin > 0.0 && len > 0.0) {
-        s += d * (set->margin / len);
+    if (set->margin > 0.0) {
+        const double len = d.norm();
+        if (len > 0.0) {
+            s += d * (set->margin / len);
+        }
     }
     out->v[0] = s.x();
     out->v[1] = s.y();
@@ -85,8 +87,44 @@ inline ccd_t ccd_setup() {
 
 }  // namespace detail
 
-// Whether the convex hulls of two point sets, each grown by `margin`, overlap (GJK).
+namespace detail {
+
+// Whether the two point sets, each grown by `margin`, are apart along direction d: a
+// separating axis settles many pairs that are apart at the cost of 2·16 dot products, and
+// GJK is left the rest.
+inline bool apart_along(const Vec3* a, int na, const Vec3* b, int nb, const Vec3& d,
+                        double margin) {
+    double min_a = a[0].dot(d), max_a = min_a, min_b = b[0].dot(d), max_b = min_b;
+    for (int k = 1; k < na; ++k) {
+        const double x = a[k].dot(d);
+        min_a = std::min(min_a, x);
+        max_a = std::max(max_a, x);
+    }
+    for (int k = 1; k < nb; ++k) {
+        const double x = b[k].dot(d);
+        min_b = std::min(min_b, x);
+        max_b = std::max(max_b, x);
+    }
+    const double grown = 2.0 * margin * d.norm();
+    return max_a + grown < min_b || max_b + grown < min_a;
+}
+
+}  // namespace detail
+
+// Whether the convex hulls of two point sets, each grown by `margin`, overlap (GJK, after
+// a separating-axis test along the line between their centroids).
 inline bool hulls_overlap(const Vec3* a, int na, const Vec3* b, int nb, double margin = 0.0) {
+    Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+    for (int k = 0; k < na; ++k) {
+        ca += a[k];
+    }
+    for (int k = 0; k < nb; ++k) {
+        cb += b[k];
+    }
+    const Vec3 axis = cb / nb - ca / na;
+    if (axis.squaredNorm() > 0.0 && detail::apart_along(a, na, b, nb, axis, margin)) {
+        return false;
+    }
     const detail::PointSet sa{a, na, margin}, sb{b, nb, margin};
     const ccd_t ccd = detail::ccd_setup();
     return ccdGJKIntersect(&sa, &sb, &ccd) != 0;
@@ -113,8 +151,8 @@ namespace detail {
 inline int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
     const Vec3 ab = b - a, ac = c - a, ad = d - a;
     const double v = ab.cross(ac).dot(ad);
-    const double scale = ab.norm() * ac.norm() * ad.norm();
-    if (std::abs(v) <= 1e-12 * scale) {
+    // |v| ≤ 1e-12·|ab|·|ac|·|ad|, squared (no square roots).
+    if (v * v <= 1e-24 * (ab.squaredNorm() * ac.squaredNorm() * ad.squaredNorm())) {
         return 0;
     }
     return v > 0 ? 1 : -1;
@@ -168,6 +206,17 @@ inline bool segment_hits_triangle(const Vec3& p, const Vec3& q, const Vec3& a, c
 // test the six edges against the other triangle; coplanar ones are tested in their plane.
 inline bool triangles_intersect(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Vec3& b0,
                                 const Vec3& b1, const Vec3& b2) {
+    // One triangle wholly on one side of the other's plane (each vertex off it by more than
+    // orient3d's tolerance): no edge of either can reach the other. Settles most pairs.
+    auto one_side = [](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& q0,
+                       const Vec3& q1, const Vec3& q2) {
+        const int s0 = detail::orient3d(p0, p1, p2, q0);
+        return s0 != 0 && detail::orient3d(p0, p1, p2, q1) == s0 &&
+               detail::orient3d(p0, p1, p2, q2) == s0;
+    };
+    if (one_side(a0, a1, a2, b0, b1, b2) || one_side(b0, b1, b2, a0, a1, a2)) {
+        return false;
+    }
     const bool coplanar = detail::orient3d(a0, a1, a2, b0) == 0 &&
                           detail::orient3d(a0, a1, a2, b1) == 0 &&
                           detail::orient3d(a0, a1, a2, b2) == 0;
@@ -368,6 +417,9 @@ struct HierarchyParams {
     // half of it each, and leaves whose grown hulls meet collide (collision avoidance keeps
     // this much room, so the next petal's small moves do not close the gap).
     double clearance = 0.0;
+    // Whether colliding leaves get their penetration depth and direction (MPR): the
+    // penalty response pushes along them; detection and the GA need only which regions.
+    bool penetration = true;
 };
 
 // What the hierarchy found for one pair of patches.
@@ -410,22 +462,40 @@ inline std::array<SubPatch, 4> split4(const SubPatch& sp) {
             SubPatch{parts[3], sm, sp.s1, tm, sp.t1, sp.level + 1}};
 }
 
-inline bool leaves_intersect(const BezierPatch& a, const BezierPatch& b, int steps, long& tests) {
-    const TriangleMesh ma = patch_mesh(a, steps), mb = patch_mesh(b, steps);
-    for (const auto& ta : ma.triangles) {
-        Box3 box_a;
-        for (int v : ta) {
-            box_a.extend(ma.vertices[static_cast<std::size_t>(v)]);
-        }
-        for (const auto& tb : mb.triangles) {
-            Box3 box_b;
-            for (int v : tb) {
-                box_b.extend(mb.vertices[static_cast<std::size_t>(v)]);
+// A leaf's triangles with each one's box, and the box of them all.
+struct LeafMesh {
+    TriangleMesh mesh;
+    std::vector<Box3> boxes;
+    Box3 box;
+
+    LeafMesh() = default;
+    LeafMesh(const BezierPatch& patch, int steps) : mesh(patch_mesh(patch, steps)) {
+        boxes.reserve(mesh.triangles.size());
+        for (const auto& t : mesh.triangles) {
+            Box3 b;
+            for (int v : t) {
+                b.extend(mesh.vertices[static_cast<std::size_t>(v)]);
             }
-            if (!box_a.intersects(box_b)) {
+            boxes.push_back(b);
+            box.extend(b);
+        }
+    }
+};
+
+inline bool leaves_intersect(const LeafMesh& a, const LeafMesh& b, long& tests) {
+    const TriangleMesh &ma = a.mesh, &mb = b.mesh;
+    for (std::size_t i = 0; i < ma.triangles.size(); ++i) {
+        const Box3& box_a = a.boxes[i];
+        if (!box_a.intersects(b.box)) {  // then it meets none of b's triangles' boxes
+            continue;
+        }
+        const auto& ta = ma.triangles[i];
+        for (std::size_t j = 0; j < mb.triangles.size(); ++j) {
+            if (!box_a.intersects(b.boxes[j])) {
                 continue;
             }
             ++tests;
+            const auto& tb = mb.triangles[j];
             if (triangles_intersect(ma.vertices[static_cast<std::size_t>(ta[0])],
                                     ma.vertices[static_cast<std::size_t>(ta[1])],
                                     ma.vertices[static_cast<std::size_t>(ta[2])],
@@ -439,45 +509,138 @@ inline bool leaves_intersect(const BezierPatch& a, const BezierPatch& b, int ste
     return false;
 }
 
-inline void descend(const SubPatch& a, const SubPatch& b, const HierarchyParams& params,
+inline bool leaves_intersect(const BezierPatch& a, const BezierPatch& b, int steps, long& tests) {
+    return leaves_intersect(LeafMesh(a, steps), LeafMesh(b, steps), tests);
+}
+
+}  // namespace detail
+
+// A patch's de Casteljau subdivision as the hierarchy asks for it, kept: each node's
+// sub-patch, box and diameter, its four children once split, and a leaf's triangles once
+// tessellated. A patch tested against several others (a trial petal against each of its
+// neighbours; a petal already decided against every trial of the GA) is split and
+// tessellated once instead of once per test. The answers are those of the patch itself.
+class PatchTree {
+  public:
+    struct Node {
+        detail::SubPatch sub;
+        Box3 box;
+        double diameter = 0.0;
+        int children = -1;  // the first of its four children in nodes(), or −1
+        int leaf = -1;      // its triangles in leaves, or −1
+    };
+
+    PatchTree() = default;
+    explicit PatchTree(const BezierPatch& patch) { reset(patch); }
+
+    // Starts over on another patch (keeping the memory).
+    void reset(const BezierPatch& patch) {
+        nodes_.clear();
+        leaf_count_ = 0;
+        nodes_.push_back(make(detail::SubPatch{patch}));
+    }
+    // Whether this tree is of exactly that patch.
+    bool holds(const BezierPatch& patch) const {
+        return !nodes_.empty() && nodes_.front().sub.patch.p == patch.p;
+    }
+
+    const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
+
+    // The first of node i's four children (split4 order), splitting it the first time.
+    int split(int i) {
+        if (nodes_[static_cast<std::size_t>(i)].children < 0) {
+            const auto parts = detail::split4(nodes_[static_cast<std::size_t>(i)].sub);
+            const int first = static_cast<int>(nodes_.size());
+            for (const detail::SubPatch& part : parts) {
+                nodes_.push_back(make(part));
+            }
+            nodes_[static_cast<std::size_t>(i)].children = first;
+        }
+        return nodes_[static_cast<std::size_t>(i)].children;
+    }
+
+    // Node i's triangles at `steps` per side, tessellated the first time.
+    const detail::LeafMesh& leaf(int i, int steps) {
+        Node& n = nodes_[static_cast<std::size_t>(i)];
+        if (n.leaf < 0 || leaf_steps_[static_cast<std::size_t>(n.leaf)] != steps) {
+            if (n.leaf < 0) {
+                n.leaf = static_cast<int>(leaf_count_++);
+            }
+            const auto slot = static_cast<std::size_t>(n.leaf);
+            if (slot >= leaves_.size()) {
+                leaves_.resize(slot + 1);
+                leaf_steps_.resize(slot + 1);
+            }
+            leaves_[slot] = detail::LeafMesh(n.sub.patch, steps);
+            leaf_steps_[slot] = steps;
+        }
+        return leaves_[static_cast<std::size_t>(n.leaf)];
+    }
+
+  private:
+    static Node make(const detail::SubPatch& sub) {
+        Node n;
+        n.sub = sub;
+        n.box = sub.patch.bounds();
+        n.diameter = n.box.diagonal().norm();  // BezierPatch::diameter()
+        return n;
+    }
+
+    std::vector<Node> nodes_;
+    std::vector<detail::LeafMesh> leaves_;
+    std::vector<int> leaf_steps_;
+    std::size_t leaf_count_ = 0;
+};
+
+namespace detail {
+
+inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyParams& params,
                     PatchCollision& out) {
     const double margin = 0.5 * params.clearance;
-    Box3 box_a = a.patch.bounds();
+    Box3 box_a = ta.node(a).box;
     if (margin > 0.0) {
         box_a.min().array() -= params.clearance;
         box_a.max().array() += params.clearance;
     }
-    if (!box_a.intersects(b.patch.bounds())) {
+    if (!box_a.intersects(tb.node(b).box)) {
         return;
     }
     ++out.hull_tests;
-    if (!hulls_overlap(a.patch.p.data(), 16, b.patch.p.data(), 16, margin)) {
+    if (!hulls_overlap(ta.node(a).sub.patch.p.data(), 16, tb.node(b).sub.patch.p.data(), 16,
+                       margin)) {
         return;
     }
-    const bool leaf_a = a.level >= params.depth, leaf_b = b.level >= params.depth;
+    const bool leaf_a = ta.node(a).sub.level >= params.depth,
+               leaf_b = tb.node(b).sub.level >= params.depth;
     if (leaf_a && leaf_b) {
-        if (margin > 0.0 ||
-            leaves_intersect(a.patch, b.patch, params.leaf_steps, out.triangle_tests)) {
+        if (margin > 0.0 || leaves_intersect(ta.leaf(a, params.leaf_steps),
+                                             tb.leaf(b, params.leaf_steps), out.triangle_tests)) {
+            const SubPatch &sa = ta.node(a).sub, &sb = tb.node(b).sub;
             out.collide = true;
-            flag_region(a, out.points_a);
-            flag_region(b, out.points_b);
-            const auto [depth, dir] = hull_penetration(a.patch.p.data(), 16, b.patch.p.data(), 16);
-            if (depth > out.depth) {
-                out.depth = depth;
-                out.direction = dir;
+            flag_region(sa, out.points_a);
+            flag_region(sb, out.points_b);
+            if (params.penetration) {
+                const auto [depth, dir] =
+                    hull_penetration(sa.patch.p.data(), 16, sb.patch.p.data(), 16);
+                if (depth > out.depth) {
+                    out.depth = depth;
+                    out.direction = dir;
+                }
             }
         }
         return;
     }
     // Subdivide the larger of the two (or the one not yet a leaf) towards the other.
-    const bool split_a = leaf_b || (!leaf_a && a.patch.diameter() >= b.patch.diameter());
+    const bool split_a = leaf_b || (!leaf_a && ta.node(a).diameter >= tb.node(b).diameter);
     if (split_a) {
-        for (const SubPatch& part : split4(a)) {
-            descend(part, b, params, out);
+        const int first = ta.split(a);
+        for (int c = 0; c < 4; ++c) {
+            descend(ta, first + c, tb, b, params, out);
         }
     } else {
-        for (const SubPatch& part : split4(b)) {
-            descend(a, part, params, out);
+        const int first = tb.split(b);
+        for (int c = 0; c < 4; ++c) {
+            descend(ta, a, tb, first + c, params, out);
         }
     }
 }
@@ -486,11 +649,17 @@ inline void descend(const SubPatch& a, const SubPatch& b, const HierarchyParams&
 
 // The hierarchy on one pair of patches: every colliding leaf is visited, so the flags
 // cover all the regions involved.
-inline PatchCollision patch_collision(const BezierPatch& a, const BezierPatch& b,
+inline PatchCollision patch_collision(PatchTree& a, PatchTree& b,
                                       const HierarchyParams& params = {}) {
     PatchCollision out;
-    detail::descend(detail::SubPatch{a}, detail::SubPatch{b}, params, out);
+    detail::descend(a, 0, b, 0, params, out);
     return out;
+}
+
+inline PatchCollision patch_collision(const BezierPatch& a, const BezierPatch& b,
+                                      const HierarchyParams& params = {}) {
+    PatchTree ta(a), tb(b);
+    return patch_collision(ta, tb, params);
 }
 
 }  // namespace anthesis

@@ -23,6 +23,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
+#include <unordered_map>
 #include <vector>
 
 namespace anthesis {
@@ -80,22 +82,44 @@ struct TrialCollision {
     }
 };
 
-// Adds what `patch` meets in the environment to `out` (flags and S1 not yet counted).
-inline void collide_with_environment(const BezierPatch& patch, const Environment& env,
-                                     const HierarchyParams& hp, TrialCollision& out) {
-    const Box3 box = patch.bounds();
+// The hierarchy's trees (collision.hpp PatchTree) of one frame's patches, kept while each
+// patch stays as it is — a tree found to be of another patch (its petal has moved) is
+// rebuilt. While one petal is decided the other petals and the environment stand still,
+// so every trial of the GA splits and tessellates only the trial petal.
+struct HierarchyCache {
+    std::vector<PatchTree> petals, environment;
+    PatchTree trial;
+
+    static PatchTree& of(std::vector<PatchTree>& trees, std::size_t i, const BezierPatch& p) {
+        if (trees.size() <= i) {
+            trees.resize(i + 1);
+        }
+        if (!trees[i].holds(p)) {
+            trees[i].reset(p);
+        }
+        return trees[i];
+    }
+};
+
+// Adds what the patch of `tree` meets in the environment to `out` (flags and S1 not yet
+// counted).
+inline void collide_with_environment(PatchTree& tree, const Environment& env,
+                                     const HierarchyParams& hp, TrialCollision& out,
+                                     HierarchyCache& cache) {
+    const Box3 box = tree.node(0).box;
     for (std::size_t q = 0; q < env.patches.size(); ++q) {
         if (!box.intersects(env.patch_bounds[q])) {
             continue;
         }
-        const PatchCollision pc = patch_collision(env.patches[q], patch, hp);
+        const PatchCollision pc =
+            patch_collision(HierarchyCache::of(cache.environment, q, env.patches[q]), tree, hp);
         if (pc.collide) {
             out.with_patches.push_back(static_cast<int>(q));
             out.add(pc, true);
         }
     }
     for (std::size_t q = 0; q < env.obstacles.size(); ++q) {
-        const PatchCollision pc = patch_obstacle_collision(patch, env.obstacles[q], hp);
+        const PatchCollision pc = patch_obstacle_collision(tree, env.obstacles[q], hp);
         if (pc.collide) {
             out.with_obstacles.push_back(static_cast<int>(q));
             // points_a are the patch's here, and the direction already moves it out.
@@ -104,7 +128,7 @@ inline void collide_with_environment(const BezierPatch& patch, const Environment
             out.add(as_b, true);
         }
     }
-    const PatchCollision pg = patch_ground_collision(patch, env.ground, hp);
+    const PatchCollision pg = patch_ground_collision(tree, env.ground, hp);
     if (pg.collide) {
         out.ground = true;
         PatchCollision as_b = pg;
@@ -113,18 +137,31 @@ inline void collide_with_environment(const BezierPatch& patch, const Environment
     }
 }
 
+inline void collide_with_environment(const BezierPatch& patch, const Environment& env,
+                                     const HierarchyParams& hp, TrialCollision& out) {
+    HierarchyCache cache;
+    cache.trial.reset(patch);
+    collide_with_environment(cache.trial, env, hp, out, cache);
+}
+
 inline TrialCollision collide_with_decided(const PetalState& trial,
                                            const std::vector<PetalState>& decided,
                                            std::size_t petal, const CollisionParams& cp,
-                                           const Environment* env = nullptr) {
+                                           const Environment* env = nullptr,
+                                           HierarchyCache* cache = nullptr) {
     TrialCollision out;
-    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
-    const Box3 box = trial.patch.bounds();
+    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance,
+                             cp.response == CollisionResponse::Penalty};
+    HierarchyCache local;
+    HierarchyCache& trees = cache != nullptr ? *cache : local;
+    trees.trial.reset(trial.patch);
+    const Box3 box = trees.trial.node(0).box;
     for (std::size_t q = 0; q < decided.size(); ++q) {
         if (q == petal || !box.intersects(decided[q].patch.bounds())) {
             continue;
         }
-        const PatchCollision pc = patch_collision(decided[q].patch, trial.patch, hp);
+        const PatchCollision pc =
+            patch_collision(HierarchyCache::of(trees.petals, q, decided[q].patch), trees.trial, hp);
         if (!pc.collide) {
             continue;
         }
@@ -132,7 +169,7 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
         out.add(pc, true);
     }
     if (env != nullptr) {
-        collide_with_environment(trial.patch, *env, hp, out);
+        collide_with_environment(trees.trial, *env, hp, out, trees);
     }
     for (bool f : out.flags) {
         out.points += f ? 1 : 0;
@@ -187,13 +224,16 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
     auto ms_since = [](Clock::time_point t) {
         return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
     };
+    HierarchyCache trees;
     for (std::size_t p = 0; p < next.petals.size(); ++p) {
         const Clock::time_point simulate_start = Clock::now();
         const PetalState start = next.petals[p];
+        // Made once the first trial collides: the targets every further trial shares.
+        std::optional<TrialTargets> targets;
         auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
             PetalState s = start;
-            advance_petal(params, growth, p, s, previous.time, h, steps, push, false, genome,
-                          extra);
+            advance_petal(params, growth, p, s, previous.time, h, steps, push, false, genome, extra,
+                          targets ? &*targets : nullptr);
             return s;
         };
         PetalState chosen = grow(nullptr, nullptr);
@@ -202,7 +242,10 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         chosen.ga_mean.clear();
         const Clock::time_point avoid_start = Clock::now();
         next.cost.simulate_ms += ms_since(simulate_start);
-        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env);
+        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
+        if (hit.points > 0) {
+            targets.emplace(params, growth, p, start.lag, previous.time, h, steps);
+        }
         // Penalty springs on the offending points, out along the separating direction.
         auto penalty_of = [&](const TrialCollision& th) {
             std::array<Vec3, 16> extra = zero_points();
@@ -246,23 +289,36 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 s.ga_best = std::move(state.ga_best);
                 s.ga_mean = std::move(state.ga_mean);
                 state = std::move(s);
-                th = collide_with_decided(state, next.petals, p, cp, env);
+                th = collide_with_decided(state, next.petals, p, cp, env, &trees);
             }
         };
         if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
             const std::array<Vec3, 16> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
-            hit = collide_with_decided(chosen, next.petals, p, cp, env);
+            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
         } else if (hit.points > 0) {
             const int adjacent = adjacent_decided(next.petals, p);
             const PetalState* adj_start =
                 adjacent >= 0 ? &previous.petals[static_cast<std::size_t>(adjacent)] : nullptr;
             const PetalState* adj_now =
                 adjacent >= 0 ? &next.petals[static_cast<std::size_t>(adjacent)] : nullptr;
+            // A genome met again (a child equal to a parent, an elite kept) is not stepped
+            // again: its trial is a function of the genome alone within the frame.
+            std::unordered_map<std::uint64_t, double> known;
             auto fitness = [&](const Genome& g) {
+                std::uint64_t key = 0;
+                for (std::size_t b = 0; b < g.size() && b < 64; ++b) {
+                    key |= static_cast<std::uint64_t>(g[b] & 1U) << b;
+                }
+                if (const auto it = known.find(key); it != known.end()) {
+                    return it->second;
+                }
                 const PetalState trial = grow(&g, nullptr);
-                const TrialCollision th = collide_with_decided(trial, next.petals, p, cp, env);
-                return avoidance_fitness(cp, th, start, trial, adj_start, adj_now);
+                const TrialCollision th =
+                    collide_with_decided(trial, next.petals, p, cp, env, &trees);
+                const double f = avoidance_fitness(cp, th, start, trial, adj_start, adj_now);
+                known.emplace(key, f);
+                return f;
             };
             std::mt19937_64 rng(frame_seed(params.seed, next.frame, static_cast<int>(p)));
             std::vector<Genome> seeds{Genome(64, 1)};
@@ -276,7 +332,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             chosen.genome = result.best;
             chosen.ga_best = result.best_per_generation;
             chosen.ga_mean = result.mean_per_generation;
-            hit = collide_with_decided(chosen, next.petals, p, cp, env);
+            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
             if (hit.points > 0) {
                 hold_in_place(chosen, hit);
             }
@@ -314,7 +370,7 @@ inline void detect_collisions(const CollisionParams& cp, Flower& flower,
     for (auto& petal : flower.petals) {
         petal.colliding.fill(false);
     }
-    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance};
+    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance, false};
     if (env != nullptr) {
         for (auto& petal : flower.petals) {
             TrialCollision hit;

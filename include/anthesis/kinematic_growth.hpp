@@ -95,6 +95,16 @@ inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const Flo
     return petal_bases(params.petal.count, params.centre.seeds, head, 0.0, kPetalLift);
 }
 
+// Petal `petal`'s base alone at time t (petal_bases_at()[petal]).
+inline PetalBase petal_base_at(const Parameters& params, const FlowerGrowth& growth,
+                               std::size_t petal, double time) {
+    SpiralParams head;
+    head.D = growth.centre[0].at(time).value;
+    head.h = 0.0;
+    return petal_base(static_cast<int>(petal), params.petal.count, params.centre.seeds, head, 0.0,
+                      kPetalLift);
+}
+
 // A petal's 16 control points in world coordinates for channel values `v`: the bud petal
 // with each point grown by its row's weight in length, width and depth (`depth_scale`
 // flattens the cup further, as wilting does), then turned about its hinge at the base by
@@ -104,39 +114,61 @@ inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const Flo
 // grows on its own clock (DESIGN.md "Per-point growth state").
 using PointValues = std::array<ShapeValues, 16>;
 
-inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
-                                         const PointValues& v, double depth_scale = 1.0,
-                                         double nest = 1.0) {
-    const PetalGrowthParams& g = params.petal.growth;
-    auto relative = [&](const ShapeValues& values, PetalChannel c) {  // now over bud, less 1
-        const double initial = g[c].initial;
-        return initial == 0.0 ? 0.0 : values[static_cast<std::size_t>(c)] / initial - 1.0;
-    };
-    const BezierPatch& bud = params.petal.control_points;
+// What placing a petal's points needs of the parameters, worked out once: the growth
+// weights of the shape and the bud's tip height.
+struct PetalPointContext {
+    std::array<double, 16> weights{};
     double tip_length = 0.0;
-    for (const Vec3& q : bud.p) {
-        tip_length = std::max(tip_length, q.z());
+
+    explicit PetalPointContext(const Parameters& params)
+        : weights(growth_weights(params.petal.shape)) {
+        for (const Vec3& q : params.petal.control_points.p) {
+            tip_length = std::max(tip_length, q.z());
+        }
     }
-    const std::array<double, 16> weights = growth_weights(params.petal.shape);
+};
+
+// Point k of petal_points() alone, with cos and sin of its opening angle (in radians, from
+// v[Opening] in degrees) given: points that share an angle share them.
+inline Vec3 petal_point(const Parameters& params, const PetalPointContext& context,
+                        const PetalBase& base, std::size_t k, const ShapeValues& vk,
+                        double cos_open, double sin_open, double depth_scale, double nest) {
+    const PetalGrowthParams& g = params.petal.growth;
+    auto relative = [&](PetalChannel c) {  // now over bud, less 1
+        const double initial = g[c].initial;
+        return initial == 0.0 ? 0.0 : vk[static_cast<std::size_t>(c)] / initial - 1.0;
+    };
     // Nested: scaled about the receptacle's centre (the origin); the lift is kept.
     const Vec3 lift(0.0, 0.0, base.origin.z());
     const ChannelParams& open_channel = g[PetalChannel::Opening];
+    PetalBase open = base;
+    open.e_len = cos_open * base.e_len - sin_open * base.e_dep;
+    open.e_dep = open.e_len.cross(open.e_wid);
+    const double w = context.weights[k];
+    const Vec3& q = params.petal.control_points.p[k];
+    const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)),
+                     q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
+                     q.z() + w * relative(PetalChannel::Length) * context.tip_length);
+    const double scale = nest_at(nest, open_channel.initial, open_channel.final_value,
+                                 vk[static_cast<std::size_t>(PetalChannel::Opening)]);
+    return scale * (to_world(open, grown) - lift) + lift;
+}
+
+inline Vec3 petal_point(const Parameters& params, const PetalPointContext& context,
+                        const PetalBase& base, std::size_t k, const ShapeValues& vk,
+                        double depth_scale = 1.0, double nest = 1.0) {
+    const double opening = deg_to_rad(vk[static_cast<std::size_t>(PetalChannel::Opening)]);
+    return petal_point(params, context, base, k, vk, std::cos(opening), std::sin(opening),
+                       depth_scale, nest);
+}
+
+inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
+                                         const PointValues& v, double depth_scale = 1.0,
+                                         double nest = 1.0) {
+    const PetalPointContext context(params);
     std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
-        const ShapeValues& vk = v[k];
-        const double open_deg = vk[static_cast<std::size_t>(PetalChannel::Opening)];
-        const double opening = deg_to_rad(open_deg);
-        PetalBase open = base;
-        open.e_len = std::cos(opening) * base.e_len - std::sin(opening) * base.e_dep;
-        open.e_dep = open.e_len.cross(open.e_wid);
-        const double w = weights[k];
-        const Vec3& q = bud.p[k];
-        const Vec3 grown(q.x() * (1.0 + w * relative(vk, PetalChannel::Width)),
-                         q.y() * (1.0 + w * relative(vk, PetalChannel::Curvature)) * depth_scale,
-                         q.z() + w * relative(vk, PetalChannel::Length) * tip_length);
-        const double scale =
-            nest_at(nest, open_channel.initial, open_channel.final_value, open_deg);
-        out[k] = scale * (to_world(open, grown) - lift) + lift;
+        out[k] = petal_point(params, context, base, k, v[k], depth_scale, nest);
     }
     return out;
 }

@@ -221,33 +221,36 @@ namespace detail {
 // The hierarchy against one solid: `hits` tests a hull (control points) and `leaf` the
 // leaf's triangles; `depth_of` gives the penetration and the way out.
 template <typename HullTest, typename LeafTest, typename Depth>
-void descend_solid(const SubPatch& a, const Box3& solid, const HierarchyParams& params,
+void descend_solid(PatchTree& tree, int a, const Box3& solid, const HierarchyParams& params,
                    PatchCollision& out, const HullTest& hits, const LeafTest& leaf,
                    const Depth& depth_of) {
-    Box3 box = a.patch.bounds();
+    Box3 box = tree.node(a).box;
     box.min().array() -= params.clearance;
     box.max().array() += params.clearance;
     if (!box.intersects(solid)) {
         return;
     }
     ++out.hull_tests;
-    if (!hits(a.patch.p.data())) {
+    if (!hits(tree.node(a).sub.patch.p.data())) {
         return;
     }
-    if (a.level >= params.depth) {
-        if (params.clearance > 0.0 || leaf(patch_mesh(a.patch, params.leaf_steps), out)) {
+    if (tree.node(a).sub.level >= params.depth) {
+        if (params.clearance > 0.0 || leaf(tree.leaf(a, params.leaf_steps).mesh, out)) {
             out.collide = true;
-            flag_region(a, out.points_a);
-            const auto [d, dir] = depth_of(a.patch.p.data());
-            if (d > out.depth) {
-                out.depth = d;
-                out.direction = dir;
+            flag_region(tree.node(a).sub, out.points_a);
+            if (params.penetration) {
+                const auto [d, dir] = depth_of(tree.node(a).sub.patch.p.data());
+                if (d > out.depth) {
+                    out.depth = d;
+                    out.direction = dir;
+                }
             }
         }
         return;
     }
-    for (const SubPatch& part : split4(a)) {
-        descend_solid(part, solid, params, out, hits, leaf, depth_of);
+    const int first = tree.split(a);
+    for (int c = 0; c < 4; ++c) {
+        descend_solid(tree, first + c, solid, params, out, hits, leaf, depth_of);
     }
 }
 
@@ -255,12 +258,12 @@ void descend_solid(const SubPatch& a, const Box3& solid, const HierarchyParams& 
 
 // The hierarchy on a patch against an obstacle: points_a flags the patch's control points
 // whose regions enter it (or come within the clearance); direction moves the patch out.
-inline PatchCollision patch_obstacle_collision(const BezierPatch& patch, const Obstacle& o,
+inline PatchCollision patch_obstacle_collision(PatchTree& tree, const Obstacle& o,
                                                const HierarchyParams& params = {}) {
     PatchCollision out;
     const double margin = params.clearance;
     detail::descend_solid(
-        detail::SubPatch{patch}, o.bounds(), params, out,
+        tree, 0, o.bounds(), params, out,
         [&](const Vec3* p) { return hull_meets_obstacle(p, 16, o, margin); },
         [&](const TriangleMesh& mesh, PatchCollision& pc) {
             return mesh_meets_obstacle(mesh, o, 0.0, &pc.triangle_tests);
@@ -270,7 +273,13 @@ inline PatchCollision patch_obstacle_collision(const BezierPatch& patch, const O
 }
 
 // The same against the ground: the ground's box is everything below its height.
-inline PatchCollision patch_ground_collision(const BezierPatch& patch, const Ground& g,
+inline PatchCollision patch_obstacle_collision(const BezierPatch& patch, const Obstacle& o,
+                                               const HierarchyParams& params = {}) {
+    PatchTree tree(patch);
+    return patch_obstacle_collision(tree, o, params);
+}
+
+inline PatchCollision patch_ground_collision(PatchTree& tree, const Ground& g,
                                              const HierarchyParams& params = {}) {
     PatchCollision out;
     if (!g.enabled) {
@@ -279,7 +288,7 @@ inline PatchCollision patch_ground_collision(const BezierPatch& patch, const Gro
     constexpr double kFar = 1e9;
     const Box3 below(Vec3(-kFar, -kFar, -kFar), Vec3(kFar, kFar, g.height));
     detail::descend_solid(
-        detail::SubPatch{patch}, below, params, out,
+        tree, 0, below, params, out,
         [&](const Vec3* p) { return min_z(p, 16) <= g.height + params.clearance; },
         [&](const TriangleMesh& mesh, PatchCollision&) {
             return !mesh.vertices.empty() &&
@@ -289,6 +298,15 @@ inline PatchCollision patch_ground_collision(const BezierPatch& patch, const Gro
             return std::pair<double, Vec3>{g.height - min_z(p, 16), Vec3::UnitZ()};
         });
     return out;
+}
+
+inline PatchCollision patch_ground_collision(const BezierPatch& patch, const Ground& g,
+                                             const HierarchyParams& params = {}) {
+    if (!g.enabled) {
+        return {};
+    }
+    PatchTree tree(patch);
+    return patch_ground_collision(tree, g, params);
 }
 
 }  // namespace anthesis

@@ -81,46 +81,171 @@ inline PointValues point_values(const FlowerGrowth& growth, double t, const Poin
     return v;
 }
 
-inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth,
-                                  std::size_t petal, double t, double dt = 1e-3,
-                                  const PointLag* lag = nullptr) {
-    const double t0 = std::max(0.0, t - dt), t1 = t + dt;
-    const double back = t - t0;
-    const PhysicsParams& phys = params.physics;
-    const int order = static_cast<int>(petal);
-    const PetalBase base = petal_bases_at(params, growth, t)[petal];
-    const PointValues now = point_values(growth, t, lag);
-    const double depth = life_stage(phys, order, t).depth;
-    const double nest = growth.nest_of(order);
-    PetalTargets out;
-    out.position = petal_points(params, base, now, depth, nest);
-    const PointValues lo_all = point_values(growth, t0, lag),
-                      hi_all = point_values(growth, t1, lag);
-    const auto before = petal_points(params, petal_bases_at(params, growth, t0)[petal], lo_all,
-                                     life_stage(phys, order, t0).depth, nest);
-    const auto after = petal_points(params, petal_bases_at(params, growth, t1)[petal], hi_all,
-                                    life_stage(phys, order, t1).depth, nest);
-    for (std::size_t k = 0; k < 16; ++k) {
-        out.velocity[k] = (after[k] - before[k]) / (dt + back);
+// One point's target (PetalTargets, per point): a point's target depends on its own clocks
+// only, so the GA's trials, which differ in which clocks they hold, share them (TrialTargets).
+struct PointTarget {
+    Vec3 position = Vec3::Zero(), velocity = Vec3::Zero();
+    std::array<Vec3, 4> acceleration{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+    std::array<Vec3, 4> channel_velocity{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+};
+
+// What every point's target at time t shares: the moments of the central differences, the
+// petal's base and its cup's depth at each, its nest.
+struct TargetTime {
+    double t = 0, t0 = 0, t1 = 0, dt = 0, back = 0;
+    PetalBase base{}, base0{}, base1{};
+    double depth = 1, depth0 = 1, depth1 = 1, nest = 1;
+    PetalPointContext context;
+
+    TargetTime(const Parameters& params, const FlowerGrowth& growth, std::size_t petal, double time,
+               double step = 1e-3)
+        : t(time),
+          t0(std::max(0.0, time - step)),
+          t1(time + step),
+          dt(step),
+          back(time - t0),
+          base(petal_base_at(params, growth, petal, time)),
+          base0(petal_base_at(params, growth, petal, t0)),
+          base1(petal_base_at(params, growth, petal, t1)),
+          nest(growth.nest_of(static_cast<int>(petal))),
+          context(params) {
+        const int order = static_cast<int>(petal);
+        depth = life_stage(params.physics, order, t).depth;
+        depth0 = life_stage(params.physics, order, t0).depth;
+        depth1 = life_stage(params.physics, order, t1).depth;
     }
-    if (back <= 0.0) {
+};
+
+// Point k's target, its clocks `lag` (per channel, s) behind the flower's.
+inline PointTarget point_target(const Parameters& params, const FlowerGrowth& growth,
+                                const TargetTime& tt, std::size_t k,
+                                const std::array<double, 4>& lag) {
+    ShapeValues now{}, lo{}, hi{};
+    for (std::size_t c = 0; c < 4; ++c) {
+        now[c] = growth.petal[c].at(std::max(0.0, tt.t - lag[c])).value;
+        lo[c] = growth.petal[c].at(std::max(0.0, tt.t0 - lag[c])).value;
+        hi[c] = growth.petal[c].at(std::max(0.0, tt.t1 - lag[c])).value;
+    }
+    constexpr std::size_t kOpen = static_cast<std::size_t>(PetalChannel::Opening);
+    const double open_now = deg_to_rad(now[kOpen]);
+    const double cos_now = std::cos(open_now), sin_now = std::sin(open_now);
+    PointTarget out;
+    out.position =
+        petal_point(params, tt.context, tt.base, k, now, cos_now, sin_now, tt.depth, tt.nest);
+    const Vec3 before = petal_point(params, tt.context, tt.base0, k, lo, tt.depth0, tt.nest);
+    const Vec3 after = petal_point(params, tt.context, tt.base1, k, hi, tt.depth1, tt.nest);
+    out.velocity = (after - before) / (tt.dt + tt.back);
+    if (tt.back <= 0.0) {
         return out;
     }
     for (std::size_t c = 0; c < 4; ++c) {
-        PointValues lo = now, hi = now;
-        for (std::size_t k = 0; k < 16; ++k) {
-            lo[k][c] = lo_all[k][c];
-            hi[k][c] = hi_all[k][c];
-        }
-        const auto a = petal_points(params, base, lo, depth, nest);
-        const auto b = petal_points(params, base, hi, depth, nest);
-        for (std::size_t k = 0; k < 16; ++k) {
-            out.acceleration[c][k] = (b[k] - 2.0 * out.position[k] + a[k]) / (dt * dt);
-            out.channel_velocity[c][k] = (b[k] - a[k]) / (2.0 * dt);
-        }
+        ShapeValues vl = now, vh = now;
+        vl[c] = lo[c];
+        vh[c] = hi[c];
+        const Vec3 a = c == kOpen
+                           ? petal_point(params, tt.context, tt.base, k, vl, tt.depth, tt.nest)
+                           : petal_point(params, tt.context, tt.base, k, vl, cos_now, sin_now,
+                                         tt.depth, tt.nest);
+        const Vec3 b = c == kOpen
+                           ? petal_point(params, tt.context, tt.base, k, vh, tt.depth, tt.nest)
+                           : petal_point(params, tt.context, tt.base, k, vh, cos_now, sin_now,
+                                         tt.depth, tt.nest);
+        out.acceleration[c] = (b - 2.0 * out.position + a) / (tt.dt * tt.dt);
+        out.channel_velocity[c] = (b - a) / (2.0 * tt.dt);
     }
     return out;
 }
+
+inline void set_point_target(PetalTargets& targets, std::size_t k, const PointTarget& pt) {
+    targets.position[k] = pt.position;
+    targets.velocity[k] = pt.velocity;
+    for (std::size_t c = 0; c < 4; ++c) {
+        targets.acceleration[c][k] = pt.acceleration[c];
+        targets.channel_velocity[c][k] = pt.channel_velocity[c];
+    }
+}
+
+inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth,
+                                  std::size_t petal, double t, double dt = 1e-3,
+                                  const PointLag* lag = nullptr) {
+    const TargetTime tt(params, growth, petal, t, dt);
+    PetalTargets out;
+    const std::array<double, 4> none{};
+    for (std::size_t k = 0; k < 16; ++k) {
+        set_point_target(out, k,
+                         point_target(params, growth, tt, k, lag != nullptr ? (*lag)[k] : none));
+    }
+    return out;
+}
+
+// The targets of one frame's steps of one petal, for every choice of which of each point's
+// clocks are held: the GA's trials of a frame differ only in that choice (4 bits per point),
+// so each point's target at each step is worked out once per choice, when first asked for,
+// and then shared by every trial. Equal to petal_targets() with the trial's lags.
+class TrialTargets {
+  public:
+    TrialTargets(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
+                 const PointLag& start_lag, double t0, double h, int steps)
+        : params_(params),
+          growth_(growth),
+          petal_(petal),
+          lag0_(start_lag),
+          t0_(t0),
+          h_(h),
+          steps_(steps),
+          known_(static_cast<std::size_t>(std::max(0, steps)) * 256, false),
+          table_(known_.size()) {
+        times_.reserve(static_cast<std::size_t>(std::max(0, steps)));
+        for (int n = 0; n < steps; ++n) {
+            times_.emplace_back(params, growth, petal, t0 + (n + 1) * h);
+        }
+    }
+
+    bool matches(std::size_t petal, const PointLag& start_lag, double t0, double h,
+                 int steps) const {
+        return petal == petal_ && start_lag == lag0_ && t0 == t0_ && h == h_ && steps == steps_;
+    }
+
+    // Point k's target after step n (0-based) with the channels in `held` (bit c: channel
+    // c) held since the frame began.
+    const PointTarget& at(int n, std::size_t k, unsigned held) {
+        const std::size_t slot = (static_cast<std::size_t>(n) * 16 + k) * 16 + (held & 15U);
+        if (!known_[slot]) {
+            std::array<double, 4> lag = lag0_[k];
+            for (std::size_t c = 0; c < 4; ++c) {
+                if ((held >> c) & 1U) {
+                    for (int i = 0; i <= n; ++i) {  // as advance_petal adds h per step
+                        lag[c] += h_;
+                    }
+                }
+            }
+            table_[slot] =
+                point_target(params_, growth_, times_[static_cast<std::size_t>(n)], k, lag);
+            known_[slot] = true;
+        }
+        return table_[slot];
+    }
+
+    // The targets at the frame's start with the start's lags.
+    const PetalTargets& start() {
+        if (!start_) {
+            start_ = petal_targets(params_, growth_, petal_, t0_, 1e-3, &lag0_);
+        }
+        return *start_;
+    }
+
+  private:
+    const Parameters& params_;
+    const FlowerGrowth& growth_;
+    std::size_t petal_;
+    PointLag lag0_;
+    double t0_, h_;
+    int steps_;
+    std::vector<TargetTime> times_;
+    std::vector<bool> known_;
+    std::vector<PointTarget> table_;
+    std::optional<PetalTargets> start_;
+};
 
 // The petal's mass shared over its points: the four inner points weigh (1 + bias) times
 // the twelve on the border. Never below 1 µg, so the implicit system stays definite.
@@ -198,7 +323,12 @@ inline void rest_on_ground(PetalNet& net, double ground, double friction) {
 inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
                           PetalState& state, double t0, double h, int steps, const Push* push,
                           bool frozen = false, const std::vector<std::uint8_t>* genome = nullptr,
-                          const std::array<Vec3, 16>* extra = nullptr) {
+                          const std::array<Vec3, 16>* extra = nullptr,
+                          TrialTargets* trial_targets = nullptr) {
+    if (trial_targets != nullptr &&
+        (frozen || !trial_targets->matches(petal, state.lag, t0, h, steps))) {
+        trial_targets = nullptr;  // made for another petal, start or step: not these targets
+    }
     const PhysicsParams& phys = params.physics;
     const int order = static_cast<int>(petal);
     const PetalSupport support = petal_support(params.petal.shape);
@@ -214,7 +344,11 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
     // is taken away (otherwise the net's momentum would carry the point on).
     if (genome != nullptr && genome->size() == 64 && !frozen &&
         !life_stage(phys, order, t0).detached && t0 > 0.0) {
-        const PetalTargets now = petal_targets(params, growth, petal, t0, 1e-3, &state.lag);
+        std::optional<PetalTargets> computed;
+        if (trial_targets == nullptr) {
+            computed = petal_targets(params, growth, petal, t0, 1e-3, &state.lag);
+        }
+        const PetalTargets& now = computed ? *computed : trial_targets->start();
         for (std::size_t k = 0; k < 16; ++k) {
             for (std::size_t c = 0; c < 4; ++c) {
                 if ((*genome)[k * 4 + c] == 0 && !support.pinned[k]) {
@@ -259,7 +393,18 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     }
                 }
             }
-            const PetalTargets target = petal_targets(params, growth, petal, t, 1e-3, &state.lag);
+            PetalTargets target;
+            if (trial_targets != nullptr) {
+                for (std::size_t k = 0; k < 16; ++k) {
+                    unsigned held = 0;
+                    for (std::size_t c = 0; c < 4 && gated; ++c) {
+                        held |= (*genome)[k * 4 + c] == 0 ? 1U << c : 0U;
+                    }
+                    set_point_target(target, k, trial_targets->at(n, k, held));
+                }
+            } else {
+                target = petal_targets(params, growth, petal, t, 1e-3, &state.lag);
+            }
             net.set_rest_lengths(target.position);
             state.growth_force.fill(zero_points());
             for (std::size_t c = 0; c < 4; ++c) {

@@ -243,8 +243,7 @@ struct PetalBase {
 // and their overlaps agree with the priority order (DESIGN.md). Since p < n, inset < 1
 // keeps every radius above zero. Throws std::invalid_argument for petal_count < 1,
 // seed_count < 0, inset outside [0, 1) or a negative lift.
-inline std::vector<PetalBase> petal_bases(int petal_count, int seed_count, const SpiralParams& head,
-                                          double inset = 0.04, double lift = 0.02) {
+inline void check_petal_bases(int petal_count, int seed_count, double inset, double lift) {
     detail::require_count(petal_count, "petal count");
     if (seed_count < 0) {
         throw std::invalid_argument("phyllotaxis: seed count must be >= 0, got " +
@@ -256,27 +255,35 @@ inline std::vector<PetalBase> petal_bases(int petal_count, int seed_count, const
     if (!(lift >= 0.0)) {
         throw std::invalid_argument("phyllotaxis: petal lift must be >= 0");
     }
-    const int first = seed_count + 1;
-    const double theta0 = organ_angle_deg(first, head);
-    const double r0 = organ_radius(SpiralModel::FlowerHead, first, head);
-    const double z0 = organ_height(SpiralModel::FlowerHead, first, head);
-    const double divergence = petal_divergence_deg(petal_count);
+}
 
+// Petal p's base alone (petal_bases()[p], unchecked): what one petal's targets need,
+// without placing all the others.
+inline PetalBase petal_base(int p, int petal_count, int seed_count, const SpiralParams& head,
+                            double inset = 0.04, double lift = 0.02) {
+    const int first = seed_count + 1;
+    PetalBase b;
+    b.index = p;
+    b.phyllotactic_index = first + p;
+    b.angle_deg = organ_angle_deg(first, head) + p * petal_divergence_deg(petal_count);
+    const double theta = deg_to_rad(wrap_deg(b.angle_deg));
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double r =
+        organ_radius(SpiralModel::FlowerHead, first, head) * (1.0 - inset * p / petal_count);
+    b.origin = Vec3(r * c, r * s, organ_height(SpiralModel::FlowerHead, first, head) + lift * p);
+    b.e_len = Vec3::UnitZ();
+    b.e_wid = Vec3(-s, c, 0.0);
+    b.e_dep = b.e_len.cross(b.e_wid);
+    return b;
+}
+
+inline std::vector<PetalBase> petal_bases(int petal_count, int seed_count, const SpiralParams& head,
+                                          double inset = 0.04, double lift = 0.02) {
+    check_petal_bases(petal_count, seed_count, inset, lift);
     std::vector<PetalBase> bases;
     bases.reserve(static_cast<std::size_t>(petal_count));
     for (int p = 0; p < petal_count; ++p) {
-        PetalBase b;
-        b.index = p;
-        b.phyllotactic_index = first + p;
-        b.angle_deg = theta0 + p * divergence;
-        const double theta = deg_to_rad(wrap_deg(b.angle_deg));
-        const double c = std::cos(theta), s = std::sin(theta);
-        const double r = r0 * (1.0 - inset * p / petal_count);
-        b.origin = Vec3(r * c, r * s, z0 + lift * p);
-        b.e_len = Vec3::UnitZ();
-        b.e_wid = Vec3(-s, c, 0.0);
-        b.e_dep = b.e_len.cross(b.e_wid);
-        bases.push_back(b);
+        bases.push_back(petal_base(p, petal_count, seed_count, head, inset, lift));
     }
     return bases;
 }

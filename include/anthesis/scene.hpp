@@ -281,12 +281,16 @@ class SceneSimulation {
     // The environment of flower i: the other flowers' petals that may meet it (from `now`
     // for flowers already decided, else `before`), the obstacles and the ground, in its
     // own frame.
-    Environment environment(std::size_t i, const std::vector<const Flower*>& states) const {
+    // `boxes`, if given, are world_box() of each of `states`: flowers whose box misses this
+    // one's are passed over whole, so a large garden does not place every petal of every
+    // flower for every flower.
+    Environment environment(std::size_t i, const std::vector<const Flower*>& states,
+                            const std::vector<Box3>* boxes = nullptr) const {
         Environment env;
         const Placement& at = params_.flowers[i].placement;
-        Box3 mine = world_box(i, *states[i]);
+        Box3 mine = boxes != nullptr ? (*boxes)[i] : world_box(i, *states[i]);
         for (std::size_t j = 0; j < states.size(); ++j) {
-            if (j == i) {
+            if (j == i || (boxes != nullptr && !(*boxes)[j].intersects(mine))) {
                 continue;
             }
             const Placement& other = params_.flowers[j].placement;
@@ -356,11 +360,12 @@ class SceneSimulation {
 
     // Flower i at scene frame k from its state at k − 1, against `states`.
     Flower flower_step(std::size_t i, const Flower& previous, int k,
-                       const std::vector<const Flower*>& states) const {
+                       const std::vector<const Flower*>& states,
+                       const std::vector<Box3>& boxes) const {
         const Parameters& p = runs_[i];
         const FlowerGrowth& g = growth_[i];
         const int lf = local_frame(params_, params_.flowers[i], k);
-        const Environment env = environment(i, states);
+        const Environment env = environment(i, states, &boxes);
         const Environment* e = env.empty() ? nullptr : &env;
         Flower f;
         if (lf == 0) {
@@ -410,6 +415,7 @@ class SceneSimulation {
             states[i] = &prev.flowers[i];
         }
         seconds_.assign(n, 0.0);
+        std::vector<Box3> state_boxes = boxes;  // world_box() of each of `states`
         for (int r = 0; r < rounds; ++r) {
             std::vector<std::size_t> members;
             for (std::size_t i = 0; i < n; ++i) {
@@ -421,12 +427,13 @@ class SceneSimulation {
                 const std::size_t i = members[m];
                 const auto t0 = std::chrono::steady_clock::now();
                 // Each flower keeps its own frame and time (behind the scene's by its delay).
-                next.flowers[i] = flower_step(i, prev.flowers[i], k, states);
+                next.flowers[i] = flower_step(i, prev.flowers[i], k, states, state_boxes);
                 seconds_[i] =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             });
             for (std::size_t i : members) {
                 states[i] = &next.flowers[i];
+                state_boxes[i] = world_box(i, next.flowers[i]);
             }
         }
         detect_all(next);
@@ -474,18 +481,26 @@ class SceneSimulation {
         }
         const std::size_t n = f.flowers.size();
         std::vector<std::vector<BezierPatch>> world(n);
+        std::vector<std::vector<Box3>> bounds(n);
+        std::vector<Box3> flower_box(n);
         for (std::size_t i = 0; i < n; ++i) {
             for (const PetalState& p : f.flowers[i].petals) {
                 world[i].push_back(params_.flowers[i].placement.apply(p.patch));
+                bounds[i].push_back(world[i].back().bounds());
+                flower_box[i].extend(bounds[i].back());
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
-            const HierarchyParams hp{runs_[i].collision.depth, runs_[i].collision.leaf_steps, 0.0};
+            HierarchyParams hp{runs_[i].collision.depth, runs_[i].collision.leaf_steps, 0.0};
+            hp.penetration = false;  // which petals meet, not how deep
             for (std::size_t a = 0; a < world[i].size(); ++a) {
-                const Box3 box = world[i][a].bounds();
+                const Box3& box = bounds[i][a];
                 for (std::size_t j = i + 1; j < n; ++j) {
+                    if (!flower_box[j].intersects(box)) {
+                        continue;
+                    }
                     for (std::size_t b = 0; b < world[j].size(); ++b) {
-                        if (box.intersects(world[j][b].bounds()) &&
+                        if (box.intersects(bounds[j][b]) &&
                             patch_collision(world[i][a], world[j][b], hp).collide) {
                             f.contacts.push_back({static_cast<int>(i), static_cast<int>(a),
                                                   static_cast<int>(j), static_cast<int>(b)});

@@ -1,0 +1,118 @@
+// frame/petals:<n>/ga:<0|1>: what one frame of the default flower with n petals costs on
+// average over its whole life (issue 8): the physics of every petal, collision avoidance
+// with the GA (ga:1; ga:0 has collision off) and the tessellation of every petal at the
+// preset's render.tessellation, as the app computes and draws a frame.
+//
+// The flower's 240 frames are computed once per parameter set (not timed; kept in a
+// static). Each iteration then computes frame k + 1 from the stored frame k with the call
+// Simulation::frame makes (physics_frame_avoiding or physics_frame) and tessellates it,
+// k running over all 239 steps of the life in the order k = 97·i mod 239 (239 is prime),
+// so that any run of iterations samples the whole life evenly. Times are CPU time of the
+// benchmark's thread (the work is single-threaded). Counters:
+// - life_mean_ms, worst_ms: the mean and the worst frame of the one pass that computed
+//   the reference, all 239 frames (CPU time, the same work as an iteration);
+// - ga_runs: petals per frame the GA ran for (ga_best non-empty), over the whole life;
+// - sampled: the frames the timed iterations computed (≥ 239: every frame at least once).
+#include "anthesis/collision_avoidance.hpp"
+#include "anthesis/flower.hpp"
+#include "anthesis/simulation.hpp"
+#include "common.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace {
+
+using anthesis::bench::thread_cpu_seconds;
+
+struct Reference {
+    anthesis::Parameters params;
+    anthesis::FlowerGrowth growth{anthesis::Parameters{}};
+    std::vector<anthesis::Flower> frames;
+    double mean_ms = 0.0, worst_ms = 0.0, ga_runs = 0.0;
+    std::size_t cursor = 0;  // where the cycle stands; carries over between runs
+};
+
+// Frame `frame` from `previous`, as Simulation::frame computes it.
+anthesis::Flower step(const Reference& r, const anthesis::Flower& previous, int frame) {
+    const double t = frame * r.params.animation.interval;
+    return r.params.collision.enabled
+               ? anthesis::physics_frame_avoiding(r.params, r.growth, previous, t, frame)
+               : anthesis::physics_frame(r.params, r.growth, previous, t, frame);
+}
+
+int ga_runs(const anthesis::Flower& f) {
+    return static_cast<int>(std::count_if(f.petals.begin(), f.petals.end(),
+                                          [](const auto& p) { return !p.ga_best.empty(); }));
+}
+
+Reference& reference(int petals, bool ga) {
+    static std::map<std::pair<int, bool>, Reference> cache;
+    auto [it, fresh] = cache.try_emplace({petals, ga});
+    Reference& r = it->second;
+    if (fresh) {
+        const double start = thread_cpu_seconds();
+        r.params = anthesis::bench::default_flower(petals, ga);
+        r.growth = anthesis::FlowerGrowth(r.params);
+        r.frames.push_back(anthesis::physics_start(r.params, r.growth));
+        if (r.params.collision.enabled) {
+            anthesis::detect_collisions(r.params.collision, r.frames.back());
+        }
+        double total = 0.0;
+        int runs = 0;
+        for (int k = 1; k < r.params.animation.frames; ++k) {
+            const double t0 = thread_cpu_seconds();
+            anthesis::Flower next = step(r, r.frames.back(), k);
+            const anthesis::FlowerMesh mesh =
+                anthesis::tessellate(next, r.params.render.tessellation);
+            benchmark::DoNotOptimize(mesh.vertices.data());
+            const double ms = 1e3 * (thread_cpu_seconds() - t0);
+            total += ms;
+            r.worst_ms = std::max(r.worst_ms, ms);
+            runs += ga_runs(next);
+            r.frames.push_back(std::move(next));
+        }
+        const double steps = static_cast<double>(r.frames.size() - 1);
+        r.mean_ms = total / steps;
+        r.ga_runs = runs / steps;
+        std::fprintf(stderr, "frame/petals:%d/ga:%d: the reference life took %.1f s (CPU)\n",
+                     petals, ga ? 1 : 0, thread_cpu_seconds() - start);
+    }
+    return r;
+}
+
+void frame(benchmark::State& state) {
+    const int petals = static_cast<int>(state.range(0));
+    const bool ga = state.range(1) != 0;
+    Reference& r = reference(petals, ga);  // its cursor: the cycle goes on where it stopped
+    const std::size_t steps = r.frames.size() - 1;  // 239
+    for (auto _ : state) {
+        const std::size_t k = (97 * r.cursor++) % steps;
+        anthesis::Flower next = step(r, r.frames[k], static_cast<int>(k + 1));
+        const anthesis::FlowerMesh mesh = anthesis::tessellate(next, r.params.render.tessellation);
+        benchmark::DoNotOptimize(mesh.vertices.data());
+        benchmark::DoNotOptimize(next.petals.back().patch.p[15]);
+    }
+    state.counters["life_mean_ms"] = r.mean_ms;
+    state.counters["worst_ms"] = r.worst_ms;
+    state.counters["ga_runs"] = r.ga_runs;
+    state.counters["sampled"] = static_cast<double>(state.iterations());
+}
+
+void frame_args(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"petals", "ga"});
+    for (int ga : {0, 1}) {
+        for (int n : {5, 13, 34, 89}) {
+            b->Args({n, ga});
+        }
+    }
+}
+
+}  // namespace
+
+BENCHMARK(frame)->Name("frame")->Apply(frame_args)->Unit(benchmark::kMillisecond);
