@@ -134,11 +134,13 @@ TEST_CASE("collision_avoidance: the same seed gives the same flower, another see
     Parameters other = p;
     other.seed = p.seed + 1;
     Simulation a(p), b(p), c(other);
+    auto text = [](Simulation& sim, int f) {
+        return anthesis::io::state_text(sim.frame(f), sim.parameters(), sim.growth());
+    };
     bool differs = false;
     for (int f = 0; f < a.frame_count(); ++f) {
-        REQUIRE(anthesis::io::state_text(a.frame(f)) == anthesis::io::state_text(b.frame(f)));
-        differs =
-            differs || anthesis::io::state_text(a.frame(f)) != anthesis::io::state_text(c.frame(f));
+        REQUIRE(text(a, f) == text(b, f));
+        differs = differs || text(a, f) != text(c, f);
     }
     CHECK(differs);
     // Each is collision-free all the same.
@@ -163,7 +165,7 @@ TEST_CASE("collision_avoidance: the state carries genomes, colliding points and 
     Simulation sim(tight);
     bool genome = false;
     for (int f = 0; f < sim.frame_count() && !genome; ++f) {
-        const std::string text = anthesis::io::state_text(sim.frame(f));
+        const std::string text = anthesis::io::state_text(sim.frame(f), tight, sim.growth());
         genome = text.find("\"genome\"") != std::string::npos &&
                  text.find("\"ga\"") != std::string::npos;
         CHECK(text.find("\"collisions\"") != std::string::npos);

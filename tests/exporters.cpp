@@ -76,7 +76,7 @@ TEST_CASE("exporters: state file carries seeds, petals in world coordinates and 
     const anthesis::Parameters params = anthesis::io::load_preset("");
     anthesis::Simulation sim(params);
     const anthesis::Flower& flower = sim.frame(100);
-    const auto doc = nlohmann::json::parse(anthesis::io::state_text(flower));
+    const auto doc = nlohmann::json::parse(anthesis::io::state_text(flower, params, sim.growth()));
     CHECK(doc["frame"] == 100);
     CHECK(doc["time"].get<double>() == Approx(100 * params.animation.interval));
     REQUIRE(doc["seeds"].size() == static_cast<std::size_t>(params.centre.seeds));

@@ -17,11 +17,12 @@ using anthesis::testing::preset;
 
 namespace {
 
-double kinetic_energy(const Flower& f) {
+double kinetic_energy(const Simulation& sim, const Flower& f) {
     double e = 0;
     for (const auto& p : f.petals) {
+        const auto mass = anthesis::point_masses(sim.parameters(), sim.growth(), p);
         for (std::size_t k = 0; k < 16; ++k) {
-            e += 0.5 * p.mass[k] * p.velocity[k].squaredNorm();
+            e += 0.5 * mass[k] * p.velocity[k].squaredNorm();
         }
     }
     return e;
@@ -50,9 +51,10 @@ TEST_CASE("petal_physics: fig. 6.4, the tips trace the length growth curve") {
         worst = std::max(worst, std::abs(got - want) / final_length);
         grown = want;
         // Only the length force acts, and it points along the petal, not across it.
+        const auto force = anthesis::growth_forces(p, sim.growth(), 0, flower.petals[0]);
         for (std::size_t c = 1; c < 4; ++c) {
             for (std::size_t k = 0; k < 16; ++k) {
-                CHECK(flower.petals[0].growth_force[c][k].norm() == 0.0);
+                CHECK(force[c][k].norm() == 0.0);
             }
         }
     }
@@ -68,8 +70,8 @@ TEST_CASE("petal_physics: fig. 6.5, gravity alone: the centre sags, the edges la
     double peak = 0, last = 0, strain = 0;
     for (int f = 1; f < sim.frame_count(); ++f) {
         const Flower& flower = sim.frame(f);
-        peak = std::max(peak, kinetic_energy(flower));
-        last = kinetic_energy(flower);
+        peak = std::max(peak, kinetic_energy(sim, flower));
+        last = kinetic_energy(sim, flower);
         strain = std::max(strain, flower.max_strain());
     }
     const Flower& end = sim.frame(sim.frame_count() - 1);
@@ -96,7 +98,7 @@ TEST_CASE("petal_physics: fig. 6.3, each growth force points along its channel's
     Simulation sim(p);
     const Flower& f = sim.frame(60);
     const auto base = anthesis::petal_bases_at(p, sim.growth(), f.time)[0];
-    const auto& force = f.petals[0].growth_force;
+    const auto force = anthesis::growth_forces(p, sim.growth(), 0, f.petals[0]);
     int checked = 0;
     for (std::size_t k = 4; k < 16; ++k) {
         const Vec3 len = force[0][k], wid = force[1][k], curv = force[2][k], open = force[3][k];
@@ -118,7 +120,8 @@ TEST_CASE("petal_physics: fig. 6.3, each growth force points along its channel's
     }
     CHECK(checked >= 8);
     // u·a_grow: the forces scale with the point's mass.
-    CHECK(f.petals[0].mass[5] > f.petals[0].mass[4]);  // inner points weigh more (mass bias)
+    const auto mass = anthesis::point_masses(p, sim.growth(), f.petals[0]);
+    CHECK(mass[5] > mass[4]);  // inner points weigh more (mass bias)
 }
 
 TEST_CASE("petal_physics: the same preset gives bit-identical states on two runs") {
@@ -127,7 +130,8 @@ TEST_CASE("petal_physics: the same preset gives bit-identical states on two runs
         Simulation a(p), b(p);
         for (int f = 0; f < a.frame_count(); f += 7) {
             INFO(name << " frame " << f);
-            REQUIRE(anthesis::io::state_text(a.frame(f)) == anthesis::io::state_text(b.frame(f)));
+            REQUIRE(anthesis::io::state_text(a.frame(f), p, a.growth()) ==
+                    anthesis::io::state_text(b.frame(f), p, b.growth()));
         }
     }
 }
@@ -187,10 +191,10 @@ TEST_CASE("petal_physics: fallen petals end at rest on the ground plane, not thr
     const double ground = p.physics.fall.ground;
     double peak = 0;
     for (int f = 0; f < sim.frame_count(); ++f) {
-        peak = std::max(peak, kinetic_energy(sim.frame(f)));
+        peak = std::max(peak, kinetic_energy(sim, sim.frame(f)));
     }
     const Flower& end = sim.frame(sim.frame_count() - 1);
-    CHECK(kinetic_energy(end) < 1e-6 * peak);
+    CHECK(kinetic_energy(sim, end) < 1e-6 * peak);
     for (const auto& petal : end.petals) {
         CHECK(petal.detached);
         int on_ground = 0;
@@ -221,7 +225,7 @@ TEST_CASE("petal_physics: a pushed point gives way, and the petal grows on after
     const Vec3 moved = pushed.frame(k).petals[0].patch.p[14];
     INFO("moved from " << start.transpose() << " to " << moved.transpose());
     CHECK((moved - start).z() > 0.5);
-    CHECK(pushed.frame(k).petals[0].push_force[14].norm() > 0);
+    CHECK(anthesis::push_force(&*pushed.push(), 0, pushed.frame(k).petals[0])[14].norm() > 0);
     CHECK(pushed.frame(k).petals[0].patch.p[0] == free.frame(k).petals[0].patch.p[0]);
     pushed.set_push(std::nullopt);
     const int later = k + 80;

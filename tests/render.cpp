@@ -178,7 +178,8 @@ TEST_CASE("render: Show forces draws an arrow colour per force kind, only when a
     const anthesis::Flower& flower = sim.frame(120);
     REQUIRE(flower.physics);
     anthesis::render::OffscreenContext context;
-    context.renderer().set_flower(flower, anthesis::tessellate(flower, 16));
+    context.renderer().set_flower(flower, anthesis::tessellate(flower, 16),
+                                  anthesis::flower_forces(params, sim.growth(), flower));
     const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
     anthesis::render::RenderOptions options;
     options.surface = false;

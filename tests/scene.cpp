@@ -47,8 +47,9 @@ SceneParams small_bed(int threads) {
 
 std::string scene_text(SceneSimulation& sim, int frame) {
     std::string out;
-    for (const Flower& f : sim.frame(frame).flowers) {
-        out += anthesis::io::state_text(f);
+    const auto& flowers = sim.frame(frame).flowers;
+    for (std::size_t i = 0; i < flowers.size(); ++i) {
+        out += anthesis::io::state_text(flowers[i], sim.flower_parameters(i), sim.growth(i));
     }
     return out;
 }
@@ -107,8 +108,9 @@ TEST_CASE("scene: flowers stand where they are placed, and a delayed one waits a
     CHECK(f10.flowers[1].frame == 0);  // still the bud
     CHECK(sim.frame(25).flowers[1].frame == 5);
     // Flower 0 grows exactly as it would alone; flower 1 is flower 0's frame 5, placed.
-    CHECK(anthesis::io::state_text(sim.frame(25).flowers[0]) ==
-          anthesis::io::state_text(alone.frame(25)));
+    CHECK(anthesis::io::state_text(sim.frame(25).flowers[0], sim.flower_parameters(0),
+                                   sim.growth(0)) ==
+          anthesis::io::state_text(alone.frame(25), alone.parameters(), alone.growth()));
     const Flower world = anthesis::merged(s, sim.frame(25));
     REQUIRE(world.petals.size() == 10);
     for (std::size_t k = 0; k < 16; ++k) {

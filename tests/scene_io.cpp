@@ -407,7 +407,7 @@ TEST_CASE("scene_io: the state file has every flower, its placement and the cont
     doc.erase("garden");
     const SceneParams s = anthesis::io::scene_from_json(doc, "scene.json", "");
     anthesis::SceneSimulation sim(s);
-    const json state = json::parse(anthesis::io::scene_state_text(s, sim.frame(1)));
+    const json state = json::parse(anthesis::io::scene_state_text(sim, sim.frame(1)));
     CHECK(state["frame"] == 1);
     CHECK(state["time"] == 0.04);
     REQUIRE(state["flowers"].size() == 2);
@@ -421,7 +421,7 @@ TEST_CASE("scene_io: the state file has every flower, its placement and the cont
     // A contact is [flower, petal, other_flower, other].
     anthesis::SceneFrame frame = sim.frame(1);
     frame.contacts = {{0, 2, -1, 1}, {1, 0, 0, 4}};
-    const json with = json::parse(anthesis::io::scene_state_text(s, frame));
+    const json with = json::parse(anthesis::io::scene_state_text(sim, frame));
     CHECK(with["contacts"] == json{{0, 2, -1, 1}, {1, 0, 0, 4}});
 }
 

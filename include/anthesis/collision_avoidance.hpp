@@ -244,7 +244,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         next.cost.simulate_ms += ms_since(simulate_start);
         TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
         if (hit.points > 0) {
-            targets.emplace(params, growth, p, start.lag, previous.time, h, steps);
+            targets.emplace(params, growth, p, lag_of(start), previous.time, h, steps);
         }
         // Penalty springs on the offending points, out along the separating direction.
         auto penalty_of = [&](const TrialCollision& th) {

@@ -29,26 +29,63 @@ struct PetalState {
     std::array<double, 5> value{};
 
     // The physics model's state (zero in the kinematic model): each point's velocity
-    // (cm/s) and mass (g); the growth forces u·a_grow of the length, width, curvature and
-    // opening channels and the user's push on each point (dyn); the largest spring strain
-    // |L|/L0 − 1; and whether the petal has fallen off.
+    // (cm/s); the largest spring strain |L|/L0 − 1; whether the petal has fallen off; and
+    // the time of the net's last step, s, and whether that step held time (a frame that
+    // physics_relax settled). The masses, the growth forces and the user's push on the
+    // points are not kept (a frame's history is most of the memory an animation holds):
+    // point_masses(), growth_forces() and push_force() in petal_physics.hpp work out what
+    // the last step applied from these.
     std::array<Vec3, 16> velocity = zero_points();
-    std::array<double, 16> mass{};
-    std::array<std::array<Vec3, 16>, 4> growth_force{zero_points(), zero_points(), zero_points(),
-                                                     zero_points()};
-    std::array<Vec3, 16> push_force = zero_points();
     double strain = 0.0;
+    double step_time = 0.0;
     bool detached = false;
+    bool time_held = false;
 
     // Collision avoidance (THESIS.md ch. 7): per point and channel (length, width,
     // curvature, opening), how long its growth has been held, s (its clock runs that much
-    // behind the flower's); the genome chosen for the last frame (4 bits per point, 1 =
-    // grows; empty: everything grew); the control points found colliding; and the GA's
-    // best and mean fitness per generation (empty when it did not run).
-    std::array<std::array<double, 4>, 16> lag{};
+    // behind the flower's): empty while no point has ever been held, else 16 entries (see
+    // lag_of()); the genome chosen for the last frame (4 bits per point, 1 = grows; empty:
+    // everything grew); the control points found colliding; and the GA's best and mean
+    // fitness per generation (empty when it did not run).
+    std::vector<std::array<double, 4>> lag;
     std::vector<std::uint8_t> genome;
     std::array<bool, 16> colliding{};
     std::vector<double> ga_best, ga_mean;
+};
+
+// Each point's lag per channel (PetalState::lag), zeros while none was ever held.
+using PointLag = std::array<std::array<double, 4>, 16>;
+
+inline PointLag lag_of(const PetalState& state) {
+    PointLag lag{};
+    if (state.lag.size() == lag.size()) {
+        std::copy(state.lag.begin(), state.lag.end(), lag.begin());
+    }
+    return lag;
+}
+
+// Keeps `lag` in `state`: nothing while it is all zero, else its 16 entries.
+inline void set_lag(PetalState& state, const PointLag& lag) {
+    bool any = false;
+    for (const auto& l : lag) {
+        any = any || l[0] != 0.0 || l[1] != 0.0 || l[2] != 0.0 || l[3] != 0.0;
+    }
+    if (any) {
+        state.lag.assign(lag.begin(), lag.end());
+    } else {
+        state.lag.clear();
+    }
+}
+
+// What the physics model's last step applied to one petal's masses, which a frame does not
+// keep (flower_forces() in petal_physics.hpp works it out): each point's mass (g), the
+// growth forces u·a_grow of the length, width, curvature and opening channels and the
+// user's push (dyn). All zero in the kinematic model.
+struct PetalForces {
+    std::array<double, 16> mass{};
+    std::array<std::array<Vec3, 16>, 4> growth{zero_points(), zero_points(), zero_points(),
+                                               zero_points()};
+    std::array<Vec3, 16> push = zero_points();
 };
 
 struct Seed {

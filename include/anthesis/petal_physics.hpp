@@ -58,8 +58,6 @@ struct PetalTargets {
                                                          zero_points(), zero_points()};
 };
 
-using PointLag = std::array<std::array<double, 4>, 16>;
-
 // Each point's channel values at time t, its clock held back by its lag.
 inline PointValues point_values(const FlowerGrowth& growth, double t, const PointLag* lag) {
     PointValues v;
@@ -326,12 +324,13 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                           const std::array<Vec3, 16>* extra = nullptr,
                           TrialTargets* trial_targets = nullptr) {
     if (trial_targets != nullptr &&
-        (frozen || !trial_targets->matches(petal, state.lag, t0, h, steps))) {
+        (frozen || !trial_targets->matches(petal, lag_of(state), t0, h, steps))) {
         trial_targets = nullptr;  // made for another petal, start or step: not these targets
     }
     const PhysicsParams& phys = params.physics;
     const int order = static_cast<int>(petal);
     const PetalSupport support = petal_support(params.petal.shape);
+    PointLag lag = lag_of(state);  // kept back in the state, sparse, after the steps
     PetalNet net;
     net.x = state.patch.p;
     net.v = state.velocity;
@@ -346,7 +345,7 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
         !life_stage(phys, order, t0).detached && t0 > 0.0) {
         std::optional<PetalTargets> computed;
         if (trial_targets == nullptr) {
-            computed = petal_targets(params, growth, petal, t0, 1e-3, &state.lag);
+            computed = petal_targets(params, growth, petal, t0, 1e-3, &lag);
         }
         const PetalTargets& now = computed ? *computed : trial_targets->start();
         for (std::size_t k = 0; k < 16; ++k) {
@@ -381,14 +380,13 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             }
             net.set_rest_lengths(*fallen_rest);
             np.viscous_damping = phys.fall.drag;
-            state.growth_force.fill(zero_points());
         } else {
             const bool gated = genome != nullptr && genome->size() == 64;
             if (gated && !frozen) {  // held points' clocks stand still for this step
                 for (std::size_t k = 0; k < 16; ++k) {
                     for (std::size_t c = 0; c < 4; ++c) {
                         if ((*genome)[k * 4 + c] == 0) {
-                            state.lag[k][c] += h;
+                            lag[k][c] += h;
                         }
                     }
                 }
@@ -403,10 +401,9 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     set_point_target(target, k, trial_targets->at(n, k, held));
                 }
             } else {
-                target = petal_targets(params, growth, petal, t, 1e-3, &state.lag);
+                target = petal_targets(params, growth, petal, t, 1e-3, &lag);
             }
             net.set_rest_lengths(target.position);
-            state.growth_force.fill(zero_points());
             for (std::size_t c = 0; c < 4; ++c) {
                 if (!phys.growth_forces[c] || frozen) {
                     continue;
@@ -415,8 +412,8 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     if (gated && (*genome)[k * 4 + c] == 0) {
                         continue;
                     }
-                    state.growth_force[c][k] = net.mass[k] * target.acceleration[c][k];
-                    net.external[k] += state.growth_force[c][k];
+                    // (growth_forces() works the same force out again for the frame.)
+                    net.external[k] += net.mass[k] * target.acceleration[c][k];
                 }
             }
             if (extra != nullptr) {
@@ -462,15 +459,97 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             rest_on_ground(net, phys.fall.ground, phys.fall.friction);
         }
         state.detached = stage.detached;
+        state.step_time = t;
+        state.time_held = frozen;
     }
     state.patch.p = net.x;
     state.velocity = net.v;
-    state.mass = net.mass;
     state.strain = net.max_strain();
-    state.push_force = zero_points();
-    if (pushed < 16) {
-        state.push_force[pushed] = push->stiffness * (push->target - net.x[pushed]);
+    set_lag(state, lag);
+}
+
+// ---- the forces of a frame, worked out again ------------------------------------------------
+// A frame keeps no masses or forces (issue 8: they were most of its memory); these work out,
+// from what advance_petal left in a petal's state (the time of its last step, whether time
+// was held, its lags, its genome, whether it fell), what its last step applied. They use
+// the parameters and growth functions as they are now: for a frame kept from before a
+// change of the physics parameters (Simulation::update keeps the frames before the change),
+// the forces are those the new parameters give. Frame 0 of the physics model, which no step
+// made, has the masses at t = 0 and no growth force, as before.
+
+// Each point's mass at the petal's last step.
+inline std::array<double, 16> point_masses(const Parameters& params, const FlowerGrowth& growth,
+                                           const PetalState& state) {
+    return point_masses(growth.petal[4].at(state.step_time).value, params.physics.mass_bias);
+}
+
+// The growth force u·a_grow of each channel on each point at the petal's last step: zero in
+// the kinematic model, for a fallen petal, for a channel whose growth force is switched off
+// (PhysicsParams::growth_forces), for a point whose channel the genome held, and while time
+// is held (a frame physics_relax settled: its net only answers the forces on it).
+inline std::array<std::array<Vec3, 16>, 4> growth_forces(const Parameters& params,
+                                                         const FlowerGrowth& growth,
+                                                         std::size_t petal,
+                                                         const PetalState& state) {
+    std::array<std::array<Vec3, 16>, 4> force{zero_points(), zero_points(), zero_points(),
+                                              zero_points()};
+    const PhysicsParams& phys = params.physics;
+    const bool any = phys.growth_forces[0] || phys.growth_forces[1] || phys.growth_forces[2] ||
+                     phys.growth_forces[3];
+    if (!phys.enabled || !any || state.detached || state.time_held) {
+        return force;
     }
+    const PointLag lag = lag_of(state);
+    const PetalTargets target = petal_targets(params, growth, petal, state.step_time, 1e-3, &lag);
+    const std::array<double, 16> mass = point_masses(params, growth, state);
+    const bool gated = state.genome.size() == 64;
+    for (std::size_t c = 0; c < 4; ++c) {
+        if (!phys.growth_forces[c]) {
+            continue;
+        }
+        for (std::size_t k = 0; k < 16; ++k) {
+            if (gated && state.genome[k * 4 + c] == 0) {
+                continue;
+            }
+            force[c][k] = mass[k] * target.acceleration[c][k];
+        }
+    }
+    return force;
+}
+
+// The user's push on petal `petal` as its last step left it: the pull of the spring towards
+// the push's target on the pushed point, zero elsewhere (and with no push, or on another
+// petal). The push is the one the frame was computed with, which only its caller knows
+// (the app and the tool pass the Simulation's push as it is now: it is the current frame's,
+// since setting or clearing a push re-settles that frame). It pulls on the point where the
+// frame has it: where collision avoidance held a point in place (hold_in_place), that is
+// where the frame began, not where the net's step had taken it.
+inline std::array<Vec3, 16> push_force(const Push* push, std::size_t petal,
+                                       const PetalState& state) {
+    std::array<Vec3, 16> force = zero_points();
+    if (push != nullptr && push->petal == static_cast<int>(petal) && push->point >= 0 &&
+        push->point < 16) {
+        const std::size_t k = static_cast<std::size_t>(push->point);
+        force[k] = push->stiffness * (push->target - state.patch.p[k]);
+    }
+    return force;
+}
+
+// All of them for every petal of a frame (what the renderer's arrows and the state file
+// show); all zero for a kinematic frame.
+inline std::vector<PetalForces> flower_forces(const Parameters& params, const FlowerGrowth& growth,
+                                              const Flower& flower, const Push* push = nullptr) {
+    std::vector<PetalForces> out(flower.petals.size());
+    if (!flower.physics) {
+        return out;
+    }
+    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
+        const PetalState& state = flower.petals[p];
+        out[p].mass = point_masses(params, growth, state);
+        out[p].growth = growth_forces(params, growth, p, state);
+        out[p].push = push_force(push, p, state);
+    }
+    return out;
 }
 
 // The flower at frame 0 of the physics model: the bud, at rest on its targets.
@@ -478,11 +557,9 @@ inline Flower physics_start(const Parameters& params, const FlowerGrowth& growth
     Flower flower = grow_kinematic(params, growth, 0.0, 0);
     flower.physics = true;
     flower.gravity = params.physics.gravity;
-    const auto masses = point_masses(growth.petal[4].at(0.0).value, params.physics.mass_bias);
     for (std::size_t p = 0; p < flower.petals.size(); ++p) {
         PetalState& petal = flower.petals[p];
         petal.velocity = petal_targets(params, growth, p, 0.0).velocity;
-        petal.mass = masses;
     }
     return flower;
 }

@@ -3,6 +3,7 @@
 
 #include "anthesis/anthesis.hpp"
 #include "app/drag.hpp"
+#include "app/frame_stats.hpp"
 #include "app/povray_render.hpp"
 #include "app/settings.hpp"
 #include "io/gif_writer.hpp"
@@ -137,8 +138,15 @@ struct AppState {
     double exact_ms = 0.0;
 
     // Read-outs.
-    double frame_ms = 0.0;       // whole frame, averaged
     double tessellate_ms = 0.0;  // the last re-tessellation on the CPU
+    // Where the frame time goes (frame_stats.hpp): the last app frames, and their mean and
+    // worst as the panel shows them.
+    RecentStages stages;
+    StageTotals stage_means;
+    // Frames from cost_from on were computed during this app frame: their Flower::cost is
+    // this app frame's simulate and GA time. Whatever drops frames lowers it.
+    int cost_from = 0;
+    double relax_ms = 0.0;  // a dragged or released point settling this app frame
     std::size_t vertex_count = 0;
     std::size_t triangle_count = 0;
 
@@ -208,6 +216,32 @@ struct AppState {
         return scene ? render::default_camera(scene->params) : render::default_camera(*sim);
     }
 
+    // ---- the cost of simulating, for the frame-time read-out ----------------------------
+    // Frames were dropped (an edit, a new flower or scene): those computed again from now
+    // on are this app frame's.
+    void frames_dropped() { cost_from = std::min(cost_from, computed_frames()); }
+    // The simulate and GA ms of the frames computed since the last call (in a scene, summed
+    // over its flowers), and any settling under a drag; frames played back cost nothing.
+    void take_cost(double& simulate_ms, double& avoid_ms) {
+        simulate_ms = relax_ms;
+        avoid_ms = 0.0;
+        relax_ms = 0.0;
+        const int n = computed_frames();
+        for (int k = std::max(cost_from, 0); k < n; ++k) {
+            if (scene) {
+                for (const Flower& f : scene->sim->frame(k).flowers) {
+                    simulate_ms += f.cost.simulate_ms;
+                    avoid_ms += f.cost.avoid_ms;
+                }
+            } else {
+                const Flower& f = sim->frame(k);
+                simulate_ms += f.cost.simulate_ms;
+                avoid_ms += f.cost.avoid_ms;
+            }
+        }
+        cost_from = n;
+    }
+
     // ---- scenes ------------------------------------------------------------------------
     // Enters scene mode with a scene (from a file, or made here), at frame 0 of its own.
     void enter_scene(SceneParams p, const std::string& path) {
@@ -228,6 +262,7 @@ struct AppState {
         geometry_dirty = true;
         obstacles_dirty = true;
         camera_reset_requested = true;
+        frames_dropped();
     }
     // The scene made of the one flower as it is now: where it stands, its timeline.
     SceneParams scene_of_flower() const {
@@ -268,6 +303,7 @@ struct AppState {
             scene->obstacle = static_cast<int>(scene->params.obstacles.size()) - 1;
         }
         scene->sim->update(scene->params, frame);
+        frames_dropped();
         frame = std::clamp(frame, 0, frame_count() - 1);
         ++revision;
         geometry_dirty = true;
@@ -291,6 +327,7 @@ struct AppState {
         ++revision;
         geometry_dirty = true;
         camera_reset_requested = true;
+        frames_dropped();
     }
 
     // Hands the edited parameters to the simulation, effective from the current frame.
@@ -305,6 +342,7 @@ struct AppState {
             return;
         }
         sim->update(params, frame);
+        frames_dropped();
         frame = std::clamp(frame, 0, sim->frame_count() - 1);
         ++revision;
         geometry_dirty = true;

@@ -3,6 +3,7 @@
 #include "app/actions.hpp"
 #include "app/app_state.hpp"
 #include "app/panel.hpp"
+#include "app/view_target.hpp"
 #include "io/command_line.hpp"
 #include "io/exporters.hpp"
 #include "io/frame_pattern.hpp"
@@ -31,6 +32,39 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 std::string g_glfw_error;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Lets the frame shown settle for one frame's worth of steps under the user's pull (or
+// after it), timed for the read-out's simulate stage.
+void relax_frame(anthesis::app::AppState& state) {
+    const auto start = Clock::now();
+    state.sim->relax(state.frame);
+    state.relax_ms += ms_since(start);
+    state.frames_dropped();
+}
+// The forces on the masses of frame k as drawn (AppState::shown_at): the flower's, with the
+// user's pull as it is now, or every flower's of the scene in the merged order, each as its
+// flower's own frame has it (a frame keeps no forces: they are worked out again).
+std::vector<anthesis::PetalForces> forces_at(anthesis::app::AppState& state, int k) {
+    if (!state.scene) {
+        const std::optional<anthesis::Push>& push = state.sim->push();
+        return anthesis::flower_forces(state.sim->parameters(), state.sim->growth(),
+                                       state.sim->frame(k), push ? &*push : nullptr);
+    }
+    anthesis::SceneSimulation& sim = *state.scene->sim;
+    const anthesis::SceneFrame& frame = sim.frame(k);
+    std::vector<anthesis::PetalForces> all;
+    for (std::size_t i = 0; i < frame.flowers.size(); ++i) {
+        const std::vector<anthesis::PetalForces> one =
+            anthesis::flower_forces(sim.flower_parameters(i), sim.growth(i), frame.flowers[i]);
+        all.insert(all.end(), one.begin(), one.end());
+    }
+    return all;
+}
+
 double g_scroll = 0.0;
 
 struct KeyEvents {
@@ -125,7 +159,8 @@ void step_job(anthesis::app::AppState& state, anthesis::render::Renderer& render
         } else {
             const anthesis::Flower& flower = state.shown_at(job.next);
             renderer.set_flower(flower,
-                                anthesis::tessellate(flower, state.params.render.tessellation));
+                                anthesis::tessellate(flower, state.params.render.tessellation),
+                                forces_at(state, job.next));
             const anthesis::io::Image image =
                 target.render(renderer, camera, state.options, job.width, job.height);
             if (job.kind == Kind::Gif) {
@@ -233,7 +268,7 @@ bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view
         sim.set_push(anthesis::Push{drag.petal, drag.point,
                                     anthesis::Vec3(drag.target.x, drag.target.y, drag.target.z)});
         if (!state.playing) {
-            sim.relax(state.frame);
+            relax_frame(state);
             ++state.revision;
             state.geometry_dirty = true;
         }
@@ -273,7 +308,7 @@ bool drag_points(anthesis::app::AppState& state, const anthesis::app::View& view
                                 anthesis::Vec3(drag.target.x, drag.target.y, drag.target.z)});
     // Frames already computed ahead did not feel the pull: drop them (and let this one
     // settle under it), so the frames grown while the point is held do.
-    sim.relax(state.frame);
+    relax_frame(state);
     ++state.revision;
     state.geometry_dirty = true;
     return true;
@@ -376,8 +411,26 @@ bool move_items(anthesis::app::AppState& state, const anthesis::app::View& view,
     return true;
 }
 
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+// Frames the benchmark draws before it measures (the shaders compile on first use).
+constexpr int kBenchmarkWarmup = 10;
+
+// The benchmark's report on stdout: each stage's mean and worst ms, then the frame rate.
+void print_benchmark(const anthesis::app::StageTotals& totals, const std::string& mode,
+                     anthesis::app::AppState& state, int width, int height, double wall_ms) {
+    using anthesis::app::Stage;
+    std::printf("anthesis benchmark: %ld frames (after %d to warm up), %s, %dx%d, %s\n",
+                totals.frames, kBenchmarkWarmup, mode.c_str(), width, height,
+                state.scene ? "scene" : "one flower");
+    std::printf("%-12s %10s %10s\n", "stage", "mean ms", "worst ms");
+    for (std::size_t k = 0; k < anthesis::app::kStages; ++k) {
+        const auto stage = static_cast<Stage>(k);
+        std::printf("%-12s %10.3f %10.3f\n", anthesis::app::kStageNames[k], totals.mean(stage),
+                    totals.max(stage));
+    }
+    std::printf("fps %.1f\n", totals.fps());
+    std::printf("at frame %d of %d, %d computed, %.1f s in all\n", state.frame, state.frame_count(),
+                state.computed_frames(), wall_ms / 1000.0);
+    std::fflush(stdout);
 }
 
 }  // namespace
@@ -392,6 +445,19 @@ int main(int argc, char** argv) {
     cli.add_option("--scene", scene_path,
                    "scene JSON file: several flowers and obstacles (--set then applies to the "
                    "scene file's keys)");
+    // Hidden: the frame-rate benchmark (scripts/app-fps.sh). Draws N frames after a few to
+    // warm up, playing, paused, or stepping one animation frame every app frame, prints
+    // each stage's mean and worst ms and the frames per second, and exits.
+    int benchmark_frames = 0;
+    cli.add_option("--benchmark-frames", benchmark_frames,
+                   "draw this many frames, print the time of each stage and exit")
+        ->check(CLI::Range(1, 1000000))
+        ->group("");
+    std::string benchmark_mode = "play";
+    cli.add_option("--benchmark-mode", benchmark_mode,
+                   "play (the animation at its pace), paused, or step (a new frame every frame)")
+        ->check(CLI::IsMember({"play", "paused", "step"}))
+        ->group("");
     if (auto status = anthesis::io::parse_command_line(cli, argc, argv, "anthesis")) {
         return *status;
     }
@@ -440,7 +506,8 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_SAMPLES, 4);
+    // The window single-sampled: the view is multisampled on its own (ViewTarget).
+    glfwWindowHint(GLFW_SAMPLES, 0);
     std::string title = "Anthesis - " + (model.preset_path.empty() ? std::string("default preset")
                                                                    : model.preset_path);
     GLFWwindow* window = glfwCreateWindow(1280, 800, title.c_str(), nullptr, nullptr);
@@ -468,6 +535,7 @@ int main(int argc, char** argv) {
 
     anthesis::render::Renderer renderer;
     anthesis::render::ImageTarget target;
+    anthesis::app::ViewTarget view_target;
     try {
         renderer.init();
     } catch (const anthesis::render::RenderError& e) {
@@ -481,11 +549,25 @@ int main(int argc, char** argv) {
     double last_x = 0, last_y = 0;
     glfwGetCursorPos(window, &last_x, &last_y);
     bool left_was_down = false;
-    auto window_start = Clock::now();
     auto last_frame = Clock::now();
-    int frames_in_window = 0;
+    // The frame-time read-out: where this app frame's time went (frame_stats.hpp).
+    using anthesis::app::at;
+    using anthesis::app::Stage;
+    anthesis::app::StageTimes times{};
+    auto frame_start = Clock::now();
+    state.cost_from = state.computed_frames();  // what was computed before the first frame
+    // The benchmark: warm-up frames, then those measured.
+    int benchmark_frame = 0;
+    anthesis::app::StageTotals benchmark;
+    const auto benchmark_clock = Clock::now();
+    if (benchmark_frames > 0) {
+        state.playing = benchmark_mode == "play";
+    }
 
     while (glfwWindowShouldClose(window) == GLFW_FALSE) {
+        if (benchmark_frames > 0 && benchmark_mode == "step") {
+            state.set_frame(state.frame + 1 < state.frame_count() ? state.frame + 1 : 0);
+        }
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -518,7 +600,7 @@ int main(int argc, char** argv) {
                 state.settle_frames = 0;
             } else {
                 --state.settle_frames;
-                state.sim->relax(state.frame);
+                relax_frame(state);
                 ++state.revision;
                 state.geometry_dirty = true;
             }
@@ -606,8 +688,10 @@ int main(int argc, char** argv) {
                 anthesis::app::save_preset_to(state, state.preset_path);
             }
         }
+        bool view_changed = false;  // something new uploaded: the view is rendered again
         if (state.job) {
             step_job(state, renderer, target, state.default_camera());
+            view_changed = true;  // an export uploads its own frames
         }
         if (state.render_requested) {
             state.render_requested = false;
@@ -624,22 +708,38 @@ int main(int argc, char** argv) {
         state.camera.lens_shift_x =
             fb_width > 0 ? std::min(state.panel_width, 0.5f * fb_width) / fb_width : 0.0f;
 
+        at(times, Stage::Tessellate) = 0.0;
+        at(times, Stage::Upload) = 0.0;
         if (state.obstacles_dirty) {  // a scene's obstacles and ground; none for one flower
+            const auto t0 = Clock::now();
             renderer.set_obstacles(state.scene ? state.scene->params.obstacles
                                                : std::vector<anthesis::Obstacle>{});
             renderer.set_ground(state.scene ? state.scene->params.ground : anthesis::Ground{});
             state.obstacles_dirty = false;
+            at(times, Stage::Upload) += ms_since(t0);
+            view_changed = true;
         }
         if (state.geometry_dirty) {
+            // The frame computed first (simulate), so the clock times only the geometry: a
+            // scene's flowers merged and the forward differencing.
+            if (state.scene) {
+                state.scene->sim->frame(state.frame);
+            } else {
+                state.sim->frame(state.frame);
+            }
             const auto t0 = Clock::now();
             const anthesis::Flower& flower = state.shown();
             const anthesis::FlowerMesh mesh =
                 anthesis::tessellate(flower, state.params.render.tessellation);
             state.tessellate_ms = ms_since(t0);
+            at(times, Stage::Tessellate) = state.tessellate_ms;
             state.vertex_count = mesh.vertex_count();
             state.triangle_count = mesh.indices.size() / 3;
-            renderer.set_flower(flower, mesh);
+            const auto t1 = Clock::now();
+            renderer.set_flower(flower, mesh, forces_at(state, state.frame));
+            at(times, Stage::Upload) += ms_since(t1);
             state.geometry_dirty = false;
+            view_changed = true;
         }
         for (std::size_t k = 0; k < anthesis::render::kForceKinds; ++k) {
             const auto kind = static_cast<anthesis::render::ForceKind>(k);
@@ -701,10 +801,14 @@ int main(int argc, char** argv) {
             state.frame_requested = false;
         }
 
+        // The frames computed this app frame, anywhere above (the panel, a drag, the view).
+        state.take_cost(at(times, Stage::Simulate), at(times, Stage::Avoid));
+
         ImGui::Render();
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        glEnable(GL_MULTISAMPLE);
-        renderer.draw(state.camera, fb_width, fb_height, state.options);
+        // Draw: the GL calls of the view and the panel until glFinish returns, as llvmpipe
+        // (and any driver) does the work only when the commands are flushed.
+        const auto draw_start = Clock::now();
+        view_target.draw(renderer, state.camera, fb_width, fb_height, state.options, view_changed);
         if (state.screenshot_requested) {  // the view as it is, without the panel
             state.screenshot_requested = false;
             char name[96];
@@ -721,14 +825,34 @@ int main(int argc, char** argv) {
             }
         }
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glFinish();
+        at(times, Stage::Draw) = ms_since(draw_start);
+        const auto swap_start = Clock::now();
         glfwSwapBuffers(window);
+        at(times, Stage::Swap) = ms_since(swap_start);
 
-        ++frames_in_window;
-        const double window_ms = ms_since(window_start);
-        if (window_ms >= 500.0) {
-            state.frame_ms = window_ms / frames_in_window;
-            frames_in_window = 0;
-            window_start = Clock::now();
+        const auto frame_end = Clock::now();
+        at(times, Stage::Frame) =
+            std::chrono::duration<double, std::milli>(frame_end - frame_start).count();
+        frame_start = frame_end;
+        double staged = 0.0;
+        for (Stage s : {Stage::Simulate, Stage::Avoid, Stage::Tessellate, Stage::Upload,
+                        Stage::Draw, Stage::Swap}) {
+            staged += at(times, s);
+        }
+        at(times, Stage::Other) = std::max(0.0, at(times, Stage::Frame) - staged);
+        state.stages.add(times);
+        state.stage_means = state.stages.totals();
+
+        if (benchmark_frames > 0) {
+            if (++benchmark_frame > kBenchmarkWarmup) {
+                benchmark.add(times);
+            }
+            if (benchmark.frames >= benchmark_frames) {
+                print_benchmark(benchmark, benchmark_mode, state, fb_width, fb_height,
+                                ms_since(benchmark_clock));
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+            }
         }
     }
 
@@ -737,6 +861,7 @@ int main(int argc, char** argv) {
     if (state.render_texture != 0) {
         glDeleteTextures(1, &state.render_texture);
     }
+    view_target.release();
     renderer.shutdown();
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();

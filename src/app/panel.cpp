@@ -7,6 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -748,9 +749,11 @@ void genome_grid(const PetalState& petal) {
             if (ImGui::IsItemHovered()) {
                 ImGui::BeginTooltip();
                 ImGui::Text("P%d%d%s", i, j, petal.colliding[k] ? ": its region collides" : "");
+                const std::array<double, 4> lag =
+                    k < petal.lag.size() ? petal.lag[k] : std::array<double, 4>{};
                 for (std::size_t c = 0; c < 4; ++c) {
                     ImGui::Text("%-9s %s, held %.3f s in all", channels[c],
-                                code[c] == '1' ? "grows" : "held ", petal.lag[k][c]);
+                                code[c] == '1' ? "grows" : "held ", lag[c]);
                 }
                 ImGui::EndTooltip();
             }
@@ -1021,6 +1024,61 @@ std::string flower_label(const SceneParams& scene, std::size_t i) {
     return text;
 }
 
+// Where the window's frame time goes (issue 8): the frame rate, then each stage as the mean
+// over the last app frames with the worst of them (frame_stats.hpp).
+void frame_time_readout(const AppState& state) {
+    const StageTotals& t = state.stage_means;
+    ImGui::Text("Frame %.2f ms (%.0f fps), worst %.2f ms", t.mean(Stage::Frame), t.fps(),
+                t.max(Stage::Frame));
+    tooltip(
+        "Time for one whole frame of the window: the mean over the last 60 frames, the "
+        "frame rate from it, and the slowest of those frames.");
+    if (!ImGui::TreeNodeEx("Frame time by stage, mean / worst ms",
+                           ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    static constexpr std::array<const char*, kStages> kStageTips{
+        "Growth and physics of the frames computed this app frame (Flower::cost; a scene sums "
+        "its flowers, which may run on several threads at once, so the sum can exceed the "
+        "frame); frames played back from those kept cost nothing",
+        "Collision avoidance on top of the physics in those frames: hierarchy tests, the "
+        "genetic algorithm's trial steps, holding points (0 with collision detection off)",
+        "Forward differencing of the petals into triangles (a scene's flowers merged first); "
+        "only when the frame shown or the view's options change",
+        "Handing the triangles, control nets, points, arrows and seeds (and a scene's "
+        "obstacles) to OpenGL: glBufferData, CPU clock",
+        "The GL draw calls of the view and the panel, until glFinish returns (CPU clock): "
+        "llvmpipe, the software OpenGL, renders when the commands are flushed, so this is the "
+        "rendering itself. The view (4x multisampled) is rendered again only when it changes; "
+        "else its last picture is copied",
+        "glfwSwapBuffers: the picture handed to the window (under Xvfb a copy to the X server)",
+        "The rest of the frame: events, building the panel, the window title",
+        "The whole frame"};
+    const ImGuiTableFlags flags = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg;
+    if (ImGui::BeginTable("stages", 4, flags)) {
+        // Two stages a row: the first four down the left, the rest down the right.
+        constexpr std::size_t kRows = 4;
+        for (std::size_t row = 0; row < kRows; ++row) {
+            ImGui::TableNextRow();
+            for (std::size_t half = 0; half < 2; ++half) {
+                const std::size_t k = half * kRows + row;
+                if (k + 1 >= kStages) {  // the whole frame is the line above
+                    continue;
+                }
+                const auto stage = static_cast<Stage>(k);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(kStageNames[k]);
+                tooltip(kStageTips[k]);
+                ImGui::TableNextColumn();
+                ImGui::Text("%7.2f /%7.2f", t.mean(stage), t.max(stage));
+                tooltip(kStageTips[k]);
+            }
+        }
+        ImGui::EndTable();
+    }
+    ImGui::TreePop();
+}
+
 // How the last frame computed divided its cost across the flowers
 // (SceneSimulation::flower_seconds): the total and the slowest few.
 void scene_cost(AppState& state) {
@@ -1276,6 +1334,7 @@ void scene_section(AppState& state) {
     if (ImGui::SliderInt("Threads", &threads, 0, std::max(cores, 1), threads == 0 ? "all" : "%d")) {
         scene.threads = std::clamp(threads, 0, 256);
         sc.sim->update(scene, state.frame);  // the result does not depend on it
+        state.frames_dropped();
     }
     tooltip(
         "Worker threads for flowers that cannot meet (0: every core); the result is the "
@@ -1606,9 +1665,7 @@ void draw_panel(AppState& state) {
         return;
     }
 
-    ImGui::Text("Frame %.2f ms (%.0f fps)", state.frame_ms,
-                state.frame_ms > 0 ? 1000.0 / state.frame_ms : 0.0);
-    tooltip("Time for one whole frame of the window, averaged over half a second.");
+    frame_time_readout(state);
     ImGui::Text("Tessellation %.3f ms, %zu vertices, %zu triangles", state.tessellate_ms,
                 state.vertex_count, state.triangle_count);
     tooltip("CPU time of the last forward-differencing pass over the petal.");

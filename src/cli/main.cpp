@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -260,6 +261,25 @@ int main(int argc, char** argv) {
                                                             interval);
         }
         const bool progress = several && is_terminal();
+        // The arrows of the forces on the masses, when drawn: the flower's, or every scene
+        // flower's in the merged order (a frame keeps no forces: they are worked out again).
+        auto forces_of = [&](const anthesis::Flower& flower, const anthesis::SceneFrame* at) {
+            std::vector<anthesis::PetalForces> out;
+            if (!options.forces) {
+                return out;
+            }
+            if (at == nullptr) {
+                const std::optional<anthesis::Push>& push = sim->push();
+                return anthesis::flower_forces(sim->parameters(), sim->growth(), flower,
+                                               push ? &*push : nullptr);
+            }
+            for (std::size_t i = 0; i < at->flowers.size(); ++i) {
+                const std::vector<anthesis::PetalForces> one = anthesis::flower_forces(
+                    scene_sim->flower_parameters(i), scene_sim->growth(i), at->flowers[i]);
+                out.insert(out.end(), one.begin(), one.end());
+            }
+            return out;
+        };
         for (int frame = first; frame <= last; ++frame) {
             if (g_interrupted != 0) {
                 std::fprintf(stderr,
@@ -298,7 +318,7 @@ int main(int argc, char** argv) {
             const anthesis::Flower& flower = *shown;
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
             if (context) {
-                context->renderer().set_flower(flower, mesh);
+                context->renderer().set_flower(flower, mesh, forces_of(flower, scene_frame));
                 const anthesis::io::Image image =
                     context->render(camera, options, size.width, size.height);
                 if (!png_path.empty()) {
@@ -316,9 +336,11 @@ int main(int argc, char** argv) {
                 const std::string at = anthesis::io::frame_path(state_path, frame);
                 if (scene_frame != nullptr) {
                     anthesis::io::write_file_atomically(
-                        at, anthesis::io::scene_state_text(scene_sim->parameters(), *scene_frame));
+                        at, anthesis::io::scene_state_text(*scene_sim, *scene_frame));
                 } else {
-                    anthesis::io::write_state(at, flower);
+                    const std::optional<anthesis::Push>& push = sim->push();
+                    anthesis::io::write_state(at, flower, sim->parameters(), sim->growth(),
+                                              push ? &*push : nullptr);
                 }
             }
             if (!pov_path.empty()) {

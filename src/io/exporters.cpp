@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace anthesis::io {
 
@@ -145,7 +146,10 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds,
     return out;
 }
 
-nlohmann::json state_json(const Flower& flower) {
+nlohmann::json state_json(const Flower& flower, const std::vector<PetalForces>& forces) {
+    if (flower.physics && forces.size() != flower.petals.size()) {
+        throw std::invalid_argument("state_json: one PetalForces per petal needed");
+    }
     nlohmann::json seeds = nlohmann::json::array();
     for (const Seed& seed : flower.seeds) {
         seeds.push_back({{"position", {seed.position.x(), seed.position.y(), seed.position.z()}},
@@ -159,7 +163,8 @@ nlohmann::json state_json(const Flower& flower) {
         return out;
     };
     nlohmann::json petals = nlohmann::json::array();
-    for (const PetalState& petal : flower.petals) {
+    for (std::size_t q = 0; q < flower.petals.size(); ++q) {
+        const PetalState& petal = flower.petals[q];
         const nlohmann::json cps = points(petal.patch.p);
         nlohmann::json progress = nlohmann::json::object();
         nlohmann::json value = nlohmann::json::object();
@@ -187,19 +192,20 @@ nlohmann::json state_json(const Flower& flower) {
             entry["ga"] = {{"best", petal.ga_best}, {"mean", petal.ga_mean}};
         }
         if (flower.physics) {
-            nlohmann::json forces = nlohmann::json::object();
+            const PetalForces& on = forces[q];
+            nlohmann::json force = nlohmann::json::object();
             for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
-                forces[std::string(kGrowthForceNames[c])] = points(petal.growth_force[c]);
+                force[std::string(kGrowthForceNames[c])] = points(on.growth[c]);
             }
             std::array<Vec3, 16> weight = zero_points();
             for (std::size_t k = 0; k < 16; ++k) {
-                weight[k] = petal.mass[k] * flower.gravity;
+                weight[k] = on.mass[k] * flower.gravity;
             }
-            forces["gravity"] = points(weight);
-            forces["push"] = points(petal.push_force);
+            force["gravity"] = points(weight);
+            force["push"] = points(on.push);
             entry["velocities"] = points(petal.velocity);
-            entry["masses"] = petal.mass;
-            entry["forces"] = forces;
+            entry["masses"] = on.mass;
+            entry["forces"] = force;
             entry["strain"] = petal.strain;
             entry["detached"] = petal.detached;
         }
@@ -217,8 +223,14 @@ nlohmann::json state_json(const Flower& flower) {
     return doc;
 }
 
-std::string state_text(const Flower& flower) {
-    return state_json(flower).dump(1) + "\n";
+nlohmann::json state_json(const Flower& flower, const Parameters& params,
+                          const FlowerGrowth& growth, const Push* push) {
+    return state_json(flower, flower_forces(params, growth, flower, push));
+}
+
+std::string state_text(const Flower& flower, const Parameters& params, const FlowerGrowth& growth,
+                       const Push* push) {
+    return state_json(flower, params, growth, push).dump(1) + "\n";
 }
 
 void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh, bool seeds,
@@ -227,8 +239,9 @@ void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& 
     write_file_atomically(path, obj_text(flower, mesh, seeds, petal_names, obstacles));
 }
 
-void write_state(const std::string& path, const Flower& flower) {
-    write_file_atomically(path, state_text(flower));
+void write_state(const std::string& path, const Flower& flower, const Parameters& params,
+                 const FlowerGrowth& growth, const Push* push) {
+    write_file_atomically(path, state_text(flower, params, growth, push));
 }
 
 void write_png(const std::string& path, const Image& image) {

@@ -4,6 +4,7 @@
 
 #include "anthesis/flower.hpp"
 #include "anthesis/obstacle.hpp"
+#include "anthesis/petal_physics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -32,14 +33,21 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds = 
                      const std::vector<std::string>& petal_names = {},
                      const std::vector<Obstacle>& obstacles = {});
 
-// DESIGN.md's state file of one frame, as JSON and as the text written.
-nlohmann::json state_json(const Flower& flower);
-std::string state_text(const Flower& flower);
+// DESIGN.md's state file of one frame, as JSON and as the text written. A physics frame's
+// masses and forces are not kept in it: `forces` gives them, one per petal (what
+// flower_forces() works out); or the flower's parameters and growth functions, and the
+// user's push it was computed with, do.
+nlohmann::json state_json(const Flower& flower, const std::vector<PetalForces>& forces);
+nlohmann::json state_json(const Flower& flower, const Parameters& params,
+                          const FlowerGrowth& growth, const Push* push = nullptr);
+std::string state_text(const Flower& flower, const Parameters& params, const FlowerGrowth& growth,
+                       const Push* push = nullptr);
 
 void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& mesh,
                bool seeds = false, const std::vector<std::string>& petal_names = {},
                const std::vector<Obstacle>& obstacles = {});
-void write_state(const std::string& path, const Flower& flower);
+void write_state(const std::string& path, const Flower& flower, const Parameters& params,
+                 const FlowerGrowth& growth, const Push* push = nullptr);
 void write_png(const std::string& path, const Image& image);
 
 }  // namespace anthesis::io

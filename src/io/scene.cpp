@@ -418,16 +418,18 @@ void save_scene(const std::string& path, const SceneParams& scene) {
     write_file_atomically(path, scene_to_json(scene).dump(2) + "\n");
 }
 
-std::string scene_state_text(const SceneParams& scene, const SceneFrame& frame) {
+std::string scene_state_text(const SceneSimulation& sim, const SceneFrame& frame) {
+    const SceneParams& scene = sim.parameters();
     json flowers = json::array();
     for (std::size_t i = 0; i < frame.flowers.size(); ++i) {
         const SceneFlower& f = scene.flowers[i];
-        flowers.push_back({{"placement",
-                            {{"position", vec_json(f.placement.offset)},
-                             {"yaw", f.placement.yaw_deg},
-                             {"scale", f.placement.scale},
-                             {"delay", f.delay}}},
-                           {"state", state_json(frame.flowers[i])}});
+        flowers.push_back(
+            {{"placement",
+              {{"position", vec_json(f.placement.offset)},
+               {"yaw", f.placement.yaw_deg},
+               {"scale", f.placement.scale},
+               {"delay", f.delay}}},
+             {"state", state_json(frame.flowers[i], sim.flower_parameters(i), sim.growth(i))}});
     }
     json contacts = json::array();
     for (const SceneContact& c : frame.contacts) {

@@ -64,6 +64,8 @@ void save_scene(const std::string& path, const SceneParams& scene);
 //                  "state": { one flower's state, as state_text, in its own frame } } ],
 //   "contacts": [ [flower, petal, other_flower, other], … ] }   (other_flower −1: an
 //   obstacle, or the ground when other is −1)
-std::string scene_state_text(const SceneParams& scene, const SceneFrame& frame);
+// `sim` gives the placements and each flower's parameters and growth functions (its
+// masses and forces); `frame` is one of its frames.
+std::string scene_state_text(const SceneSimulation& sim, const SceneFrame& frame);
 
 }  // namespace anthesis::io

@@ -326,7 +326,8 @@ Box3 Renderer::bounds() const {
     return joined(flower_box_, obstacle_box_);
 }
 
-void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
+void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
+                          const std::vector<PetalForces>& forces) {
     flower_box_ = flower.bounds();
     ground_extent_ = joined(ground_extent_, flower_box_);
     glBindVertexArray(mesh_vao_);
@@ -417,24 +418,29 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     }
 
     // The forces on every mass, kind by kind, and the arrow length they are fitted to.
-    auto force_of = [&flower](const PetalState& petal, std::size_t kind, std::size_t k) -> Vec3 {
+    const bool have_forces = forces.size() == flower.petals.size();
+    auto force_of = [&](std::size_t petal, std::size_t kind, std::size_t k) -> Vec3 {
+        if (!have_forces) {
+            return Vec3::Zero();
+        }
+        const PetalForces& f = forces[petal];
         if (kind < 4) {
-            return petal.growth_force[kind][k];
+            return f.growth[kind][k];
         }
         if (kind == static_cast<std::size_t>(ForceKind::Gravity)) {
-            return petal.mass[k] * flower.gravity;
+            return f.mass[k] * flower.gravity;
         }
-        return petal.push_force[k];
+        return f.push[k];
     };
     double longest_petal = 0.0;
     force_max_.fill(0.0);
-    for (const PetalState& petal : flower.petals) {
-        const BezierPatch& p = petal.patch;
+    for (std::size_t q = 0; q < flower.petals.size(); ++q) {
+        const BezierPatch& p = flower.petals[q].patch;
         const Vec3 base = 0.5 * (p(0, 1) + p(0, 2)), tip = 0.5 * (p(3, 1) + p(3, 2));
         longest_petal = std::max(longest_petal, (tip - base).norm());
         for (std::size_t kind = 0; kind < kForceKinds; ++kind) {
             for (std::size_t k = 0; k < 16; ++k) {
-                const double f = force_of(petal, kind, k).norm();
+                const double f = force_of(q, kind, k).norm();
                 if (std::isfinite(f)) {
                     force_max_[kind] = std::max(force_max_[kind], f);
                 }
@@ -445,13 +451,13 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh) {
     std::vector<float> arrows;
     for (std::size_t kind = 0; kind < kForceKinds; ++kind) {
         force_first_[kind] = static_cast<int>(arrows.size() / 6);
-        for (const PetalState& petal : flower.petals) {
+        for (std::size_t q = 0; q < flower.petals.size(); ++q) {
             for (std::size_t k = 0; k < 16; ++k) {
-                const Vec3 f = force_of(petal, kind, k);
+                const Vec3 f = force_of(q, kind, k);
                 const double n = f.norm();
                 // Arrows under a thousandth of the longest of their kind would be dots.
                 if (std::isfinite(n) && n > 0.0 && n >= 1e-3 * force_max_[kind]) {
-                    append_arrow(arrows, petal.patch.p[k], f);
+                    append_arrow(arrows, flower.petals[q].patch.p[k], f);
                 }
             }
         }
@@ -522,8 +528,13 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         use_lit(seed_program_);
         set_vec3(seed_program_, "u_seed_colour", options.seed_colour);
         glBindVertexArray(seed_vao_);
+        // The spheres are closed: their far sides never show, and not rasterising them
+        // spares a software rasteriser (llvmpipe) much of the frame (issue 8).
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
         glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr,
                                 seed_count_);
+        glDisable(GL_CULL_FACE);
     }
 
     if (options.surface && index_count_ > 0) {

@@ -100,8 +100,10 @@ class Renderer {
     void shutdown();
 
     // Uploads the tessellated petals, their control nets, the colliding control points and
-    // the arrows of their forces.
-    void set_flower(const Flower& flower, const FlowerMesh& mesh);
+    // the arrows of their forces: `forces`, one per petal (flower_forces(), which needs the
+    // flower's parameters and growth functions); none are drawn without them.
+    void set_flower(const Flower& flower, const FlowerMesh& mesh,
+                    const std::vector<PetalForces>& forces = {});
 
     // A scene's obstacles, drawn as shaded grey solids: spheres, and boxes turned about +z
     // by their yaw. They stay until replaced (an empty list removes them).

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The frame-time breakdown (issue 8): scripts/app-fps.sh runs the real app under Xvfb with
+# --benchmark-frames for a few frames, playing, paused and stepping, on the default flower
+# and stepping through a small scene; every stage (simulate, GA, tessellate, upload, draw, swap, other,
+# frame) is printed with a finite, non-negative mean and worst, and the frame rate is
+# above zero. No time is asserted: only that the read-out is there and makes sense.
+# Skipped (77) without xvfb-run.
+set -u
+bin=$1
+root=$(cd "$(dirname "$0")/.." && pwd)
+if ! command -v xvfb-run >/dev/null; then
+    echo "app_fps: skipped: needs xvfb-run (scripts/install-deps.sh installs it)"
+    exit 77
+fi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() {
+    echo "FAILED: $*" >&2
+    fails=$((fails + 1))
+}
+
+# Checks one report ($1: its file, $2: the mode, $3: what was measured).
+check() {
+    local out=$1 mode=$2 what=$3 stage line fps
+    grep -q "^anthesis benchmark: 20 frames .*, $mode, 1280x800, $what" "$out" ||
+        fail "$mode ($what): no benchmark header for 20 frames at 1280x800"
+    for stage in simulate GA tessellate upload draw swap other frame; do
+        line=$(grep -E "^$stage +" "$out")
+        [ -n "$line" ] || { fail "$mode ($what): stage $stage missing"; continue; }
+        # Two numbers, each finite (digits, a point, digits) and so non-negative.
+        echo "$line" | grep -qE "^$stage +[0-9]+\.[0-9]+ +[0-9]+\.[0-9]+$" ||
+            fail "$mode ($what): stage $stage not two finite non-negative numbers: '$line'"
+        echo "$line" | awk '{ exit !($2 <= $3) }' ||
+            fail "$mode ($what): stage $stage mean above its worst: '$line'"
+    done
+    grep -E "^frame +" "$out" | awk '{ exit !($2 > 0) }' ||
+        fail "$mode ($what): a frame took no time"
+    fps=$(awk '/^fps / { print $2 }' "$out")
+    [[ "$fps" =~ ^[0-9]+\.[0-9]+$ ]] && awk -v f="$fps" 'BEGIN { exit !(f > 0) }' ||
+        fail "$mode ($what): fps '$fps' not a number above 0"
+}
+
+for mode in play paused step; do
+    "$root/scripts/app-fps.sh" -b "$bin" -n 20 -m "$mode" >"$tmp/$mode.txt" 2>"$tmp/$mode.err" ||
+        fail "$mode: app-fps.sh failed: $(cat "$tmp/$mode.err")"
+    cat "$tmp/$mode.txt"
+    check "$tmp/$mode.txt" "$mode" "one flower"
+done
+# A scene: two flowers with collision detection and avoidance, computed as they play (the
+# default flower's frames are all computed before its first frame, to frame the camera).
+cat >"$tmp/two.json" <<'JSON'
+{
+  "version": 1,
+  "description": "app_fps: two default flowers close together, colliding",
+  "animation": { "frames": 60, "interval": 0.05 },
+  "collision": { "enabled": true },
+  "flowers": [
+    { "preset": "default", "position": [-1.0, 0, 0] },
+    { "preset": "default", "position": [1.0, 0, 0] }
+  ]
+}
+JSON
+"$root/scripts/app-fps.sh" -b "$bin" -n 20 -m step --scene "$tmp/two.json" >"$tmp/scene.txt" \
+    2>"$tmp/scene.err" || fail "scene: app-fps.sh failed: $(cat "$tmp/scene.err")"
+cat "$tmp/scene.txt"
+check "$tmp/scene.txt" step scene
+awk '/^simulate / { exit !($2 > 0) }' "$tmp/scene.txt" ||
+    fail "scene: frames computed live, yet no simulate time"
+
+echo "app_fps: $fails failed"
+test $fails -eq 0
