@@ -18,6 +18,11 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <dlfcn.h>
+#include <link.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -411,6 +416,27 @@ bool move_items(anthesis::app::AppState& state, const anthesis::app::View& view,
     return true;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer only: keeps every shared library loaded so far (GLFW's libGL, Xi,
+// Xrandr..., Mesa's swrast_dri driver) mapped until the process ends. glfwTerminate and
+// Mesa dlclose them, and LeakSanitizer, which runs after, no longer scans their data, so
+// what only they still point to reads as leaked and under an unknown module that the
+// suppressions (tests/lsan.supp) cannot name. Pinned, their memory stays reachable.
+void keep_libraries_loaded_for_leak_check() {
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0') {
+                // RTLD_NOLOAD: only a library already there; RTLD_NODELETE: never unmapped.
+                dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+            }
+            return 0;
+        },
+        nullptr);
+}
+#else
+void keep_libraries_loaded_for_leak_check() {}
+#endif
+
 // Frames the benchmark draws before it measures (the shaders compile on first use).
 constexpr int kBenchmarkWarmup = 10;
 
@@ -518,6 +544,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     glfwMakeContextCurrent(window);
+    keep_libraries_loaded_for_leak_check();  // the GL driver is loaded by now
     glfwSwapInterval(1);
     // Our callbacks first: the ImGui backend chains to them.
     glfwSetScrollCallback(window, on_scroll);
