@@ -11,22 +11,31 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <vector>
 
 namespace anthesis {
 
-// Every force on every mass: springs, gravity, viscous damping, external.
-inline std::array<Vec3, PetalNet::kPoints> net_forces(const PetalNet& net, const NetParams& p) {
+// Every force on every mass: springs, gravity, viscous damping, external. With `springs`,
+// each spring's force (and Jacobians) is also kept there, in the order of net.springs.
+inline std::array<Vec3, PetalNet::kPoints> net_forces(const PetalNet& net, const NetParams& p,
+                                                      std::vector<SpringForce>* springs = nullptr) {
     std::array<Vec3, PetalNet::kPoints> f{};
     for (int k = 0; k < PetalNet::kPoints; ++k) {
         const auto i = static_cast<std::size_t>(k);
         f[i] = net.mass[i] * (p.gravity - p.viscous_damping * net.v[i]) + net.external[i] +
                net.goal_stiffness[i] * (net.goal[i] - net.x[i]);
     }
+    if (springs != nullptr) {
+        springs->clear();
+    }
     for (const Spring& s : net.springs) {
         const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
         const SpringForce sf = spring_force(s, net.x[a], net.x[b], net.v[a], net.v[b]);
         f[a] += sf.force;
         f[b] -= sf.force;
+        if (springs != nullptr) {
+            springs->push_back(sf);
+        }
     }
     return f;
 }
@@ -40,9 +49,17 @@ inline void implicit_euler_step(PetalNet& net, const NetParams& p, double h) {
     if (n == 0) {
         return;
     }
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(3 * n);
-    const auto f = net_forces(net, p);
+    // Each spring evaluated once a step, for the forces and for the system (per thread: a
+    // step allocates nothing once warm).
+    thread_local std::vector<SpringForce> spring_forces;
+    // At most 48 unknowns: stored in place, no heap (the same LDLT, the same arithmetic).
+    constexpr int kMax = 3 * PetalNet::kPoints;
+    using System =
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kMax, kMax>;
+    using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMax, 1>;
+    System A = System::Zero(3 * n, 3 * n);
+    Vector rhs = Vector::Zero(3 * n);
+    const auto f = net_forces(net, p, &spring_forces);
     for (int k = 0; k < PetalNet::kPoints; ++k) {
         const int r = slot[static_cast<std::size_t>(k)];
         if (r < 0) {
@@ -55,9 +72,10 @@ inline void implicit_euler_step(PetalNet& net, const NetParams& p, double h) {
             (m + h * p.viscous_damping * m + h * h * kg) * Eigen::Matrix3d::Identity();
         rhs.segment<3>(3 * r) += h * f[i] - h * h * kg * net.v[i];
     }
-    for (const Spring& s : net.springs) {
+    for (std::size_t j = 0; j < net.springs.size(); ++j) {
+        const Spring& s = net.springs[j];
         const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
-        const SpringForce sf = spring_force(s, net.x[a], net.x[b], net.v[a], net.v[b]);
+        const SpringForce& sf = spring_forces[j];
         const Eigen::Matrix3d& dfdx = sf.dfdx_definite;
         const Eigen::Matrix3d block = -h * sf.dfdv - h * h * dfdx;  // for (a, a) and (b, b)
         const int ra = slot[a], rb = slot[b];
@@ -76,7 +94,7 @@ inline void implicit_euler_step(PetalNet& net, const NetParams& p, double h) {
             A.block<3, 3>(3 * rb, 3 * ra) -= block;
         }
     }
-    const Eigen::VectorXd dv = A.ldlt().solve(rhs);
+    const Vector dv = A.ldlt().solve(rhs);
     for (int k = 0; k < PetalNet::kPoints; ++k) {
         const auto i = static_cast<std::size_t>(k);
         const int r = slot[i];

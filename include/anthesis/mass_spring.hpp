@@ -192,8 +192,10 @@ inline SpringForce spring_force(const Spring& s, const Vec3& xa, const Vec3& xb,
     out.force = s.stiffness * (len - s.rest) * u + s.damping * stretch_speed * u;
     const double transverse = 1.0 - s.rest / len;
     // f_a depends on x_a through d = x_b − x_a, hence the minus signs.
-    out.dfdx = -s.stiffness * (uu + transverse * (I - uu));
-    out.dfdx_definite = -s.stiffness * (uu + std::max(0.0, transverse) * (I - uu));
+    const Eigen::Matrix3d across = I - uu;
+    out.dfdx_definite = -s.stiffness * (uu + std::max(0.0, transverse) * across);
+    // Stretched (the usual case) the two are one; only compressed does the exact one differ.
+    out.dfdx = transverse >= 0.0 ? out.dfdx_definite : -s.stiffness * (uu + transverse * across);
     out.dfdv = -s.damping * uu;
     return out;
 }
