@@ -150,6 +150,9 @@ inline FlowerMesh tessellate(const Flower& flower, int steps) {
     mesh.steps = steps;
     const std::size_t per_petal = vertex_count(steps, steps);
     mesh.vertices.resize(per_petal * kFloatsPerVertex * flower.petals.size());
+    mesh.indices.reserve(static_cast<std::size_t>(steps) * steps * 6 * flower.petals.size());
+    mesh.petal_first_vertex.reserve(flower.petals.size());
+    mesh.petal_first_index.reserve(flower.petals.size());
     for (std::size_t k = 0; k < flower.petals.size(); ++k) {
         mesh.petal_first_vertex.push_back(k * per_petal);
         mesh.petal_first_index.push_back(mesh.indices.size());

@@ -674,7 +674,12 @@ inline void tessellate(const BezierPatch& patch, int steps_s, int steps_t, float
 inline void append_grid_indices(int steps_s, int steps_t, std::uint32_t base,
                                 std::vector<std::uint32_t>& out) {
     const std::uint32_t row = static_cast<std::uint32_t>(steps_t) + 1;
-    out.reserve(out.size() + static_cast<std::size_t>(steps_s) * steps_t * 6);
+    // Grown geometrically: reserving just enough on every call would copy the whole list
+    // once per patch appended (quadratic in the petal count).
+    const std::size_t needed = out.size() + static_cast<std::size_t>(steps_s) * steps_t * 6;
+    if (out.capacity() < needed) {
+        out.reserve(std::max(needed, 2 * out.capacity()));
+    }
     for (int i = 0; i < steps_s; ++i) {
         for (int j = 0; j < steps_t; ++j) {
             const std::uint32_t v00 = base + static_cast<std::uint32_t>(i) * row + j;
