@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ANTHESIS_WERROR "Treat warnings as errors" ON)
 option(ANTHESIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANTHESIS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; make fuzz)" OFF)
 option(ANTHESIS_BUILD_APP "Build the app, the headless renderer, tests and benchmarks"
        ${PROJECT_IS_TOP_LEVEL})
 
@@ -71,6 +72,18 @@ if(ANTHESIS_SANITIZE)
     # warnings inside libstdc++ (<regex>, std::function); the release build keeps them.
     target_compile_options(anthesis_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
+# make fuzz (build-fuzz): everything built for libFuzzer's coverage and under ASan+UBSan.
+set(ANTHESIS_FUZZERS OFF)
+if(ANTHESIS_FUZZ)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        set(ANTHESIS_FUZZERS ON)
+        add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                            -fno-sanitize-recover=all -fno-omit-frame-pointer)
+        add_link_options(-fsanitize=address,undefined)
+    else()
+        message(WARNING "ANTHESIS_FUZZ needs clang (CC=clang CXX=clang++): no fuzz targets")
+    endif()
+endif()
 
 # ---- embedded assets ---------------------------------------------------------------------
 include(cmake/embed.cmake)
@@ -132,7 +145,8 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
                tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp
-               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp)
+               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp
+               tests/determinism.cpp tests/failures.cpp tests/properties.cpp tests/soak.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets"
@@ -149,6 +163,30 @@ target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/te
 target_link_libraries(anthesis-bench PRIVATE anthesis::sim anthesis_io benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/failures.sh
+         ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(failures PROPERTIES TIMEOUT 300)
+
+# ---- fuzzing: tests/fuzz (make fuzz), and its inputs replayed by the suite ----------------
+# Each target's entry point gets a name of its own here, so one runner links all three.
+add_executable(anthesis-fuzz-regress tests/fuzz/regress.cpp)
+target_link_libraries(anthesis-fuzz-regress PRIVATE anthesis_warnings)
+foreach(target fuzz_preset fuzz_scene fuzz_set)
+    add_library(anthesis_${target}_regress OBJECT tests/fuzz/${target}.cpp)
+    target_compile_definitions(anthesis_${target}_regress PRIVATE
+                               ANTHESIS_FUZZ_ENTRY=anthesis_${target}
+                               ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
+    target_link_libraries(anthesis_${target}_regress PRIVATE anthesis_io anthesis_warnings)
+    target_link_libraries(anthesis-fuzz-regress PRIVATE anthesis_${target}_regress anthesis_io)
+    if(ANTHESIS_FUZZERS)
+        add_executable(${target} tests/fuzz/${target}.cpp)
+        target_compile_definitions(${target} PRIVATE
+                                   ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
+        target_link_libraries(${target} PRIVATE anthesis_io anthesis_warnings)
+        target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    endif()
+endforeach()
+add_test(NAME fuzz_regress COMMAND anthesis-fuzz-regress ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz)
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
@@ -160,3 +198,6 @@ add_test(NAME app_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_scene.sh $
 set_tests_properties(app_scene PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
 add_test(NAME app_fps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_fps.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_fps PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
+add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/determinism.sh
+         ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test test-release test-asan bench format clean
+.PHONY: all deps configure build run test test-release test-asan bench fuzz format clean
 
 all: build
 
@@ -35,7 +35,8 @@ $(ASAN_BUILD)/CMakeCache.txt:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTHESIS_SANITIZE=ON $(CMAKE_FLAGS)
 
 test-asan: $(ASAN_BUILD)/CMakeCache.txt
-	cmake --build $(ASAN_BUILD) -j $(JOBS) --target anthesis-tests anthesis-render anthesis
+	cmake --build $(ASAN_BUILD) -j $(JOBS) --target anthesis-tests anthesis-render anthesis \
+		anthesis-fuzz-regress
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -43,6 +44,12 @@ test-asan: $(ASAN_BUILD)/CMakeCache.txt
 
 bench: deps build
 	$(BUILD)/anthesis-bench $(BENCH_ARGS)
+
+# libFuzzer on the preset, scene and --set readers (clang, into build-fuzz; not part of
+# `make test`): FUZZ_SECONDS per target; a crashing input lands in tests/fuzz/crashes/.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/fuzz.sh build-fuzz
 
 format:
 	clang-format -i $$(find include src tests bench -name '*.cpp' -o -name '*.hpp')

@@ -19,6 +19,8 @@ packages=(
     libosd-dev libccd-dev libfcl-dev
     # tests and benchmarks
     catch2 libbenchmark-dev
+    # make fuzz: clang 14 and its libFuzzer runtime (libclang_rt.fuzzer)
+    clang libclang-rt-14-dev
     # running and looking at the app without a monitor
     xvfb xauth x11-apps imagemagick libgl1-mesa-dri xdotool
     # an independent renderer of the POV-Ray export, in tests and behind the app's Render button

@@ -50,11 +50,20 @@ err=$("$bin/anthesis-render" 2>&1)
 check "no output exits 2" test $? -eq 2
 check "no output says what to give" grep -q "nothing to write" <<<"$err"
 
-err=$(env -u DISPLAY -u WAYLAND_DISPLAY "$bin/anthesis" 2>&1)
+mkdir -p "$tmp/config"
+err=$(env -u DISPLAY -u WAYLAND_DISPLAY XDG_CONFIG_HOME="$tmp/config" "$bin/anthesis" 2>&1)
 rc=$?
 check "app without display exits 2" test $rc -eq 2
+check "app without display says so" grep -q "^anthesis: no display to open a window on (" <<<"$err"
 check "app without display names anthesis-render" grep -q "anthesis-render" <<<"$err"
 check "app without display: one line" test "$(wc -l <<<"$err")" -eq 1
+check "app without display saves no layout" test ! -e "$tmp/config/anthesis/imgui.ini"
+# A display that is set but not there: the same.
+err=$(env -u WAYLAND_DISPLAY DISPLAY=:77 XDG_CONFIG_HOME="$tmp/config" "$bin/anthesis" 2>&1)
+rc=$?
+check "app with a display not there exits 2" test $rc -eq 2
+check "app with a display not there says so" grep -q "^anthesis: no display to open a window on (" <<<"$err"
+check "app with a display not there: one line" test "$(wc -l <<<"$err")" -eq 1
 
 mkdir -p "$tmp/seq"
 "$bin/anthesis-render" --frames 3:7 --png "$tmp/seq/f_%03d.png" --state "$tmp/seq/s_%03d.json" --size 64x48

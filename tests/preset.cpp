@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -120,8 +121,14 @@ TEST_CASE("preset: bad input names the file, the key and what was expected") {
     CHECK(error_of(doc) == "test.json: 'petals': required field is missing");
 
     doc = default_doc();
-    doc["version"] = 2;
-    CHECK(error_of(doc) == "test.json: 'version': expected 1, got 2");
+    doc["version"] = 2;  // from a newer Anthesis: it says so, and what this one reads
+    CHECK(error_of(doc) ==
+          "test.json: 'version': this preset is from a newer Anthesis (preset version 2); this "
+          "Anthesis reads preset version 1 (update Anthesis to open it)");
+    doc["version"] = 0;
+    CHECK(error_of(doc) == "test.json: 'version': expected 1, got 0");
+    doc["version"] = "1";
+    CHECK(error_of(doc) == "test.json: 'version': expected 1, got \"1\"");
 
     doc = default_doc();
     doc["render"]["control_net"] = 1;
@@ -275,15 +282,34 @@ TEST_CASE("preset: a failed save leaves the old file byte-identical") {
         anthesis::io::save_preset(path, changed);
     } catch (const anthesis::io::IoError& e) {
         failed = true;
-        CHECK_THAT(e.what(), Catch::StartsWith(path + ": cannot write"));
+        CHECK(std::string(e.what()) == path + ": cannot write: Permission denied");
     }
     std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
     if (!failed) {  // running as root: permissions do not stop us; use a missing folder
         CHECK_THROWS_WITH(anthesis::io::save_preset(path + ".d/x.json", changed),
-                          Catch::Contains("cannot write"));
+                          path + ".d/x.json: cannot write: No such file or directory");
         anthesis::io::write_file_atomically(path, before);
     }
     CHECK(anthesis::io::read_file(path) == before);
+
+    // A full disk (the injected ENOSPC of atomic_file.hpp): from the first byte, and half
+    // way through the file.
+    const std::size_t size = before.size();
+    for (const std::size_t room : {std::size_t{0}, size / 2}) {
+        INFO("room for " << room << " of " << size << " bytes");
+        anthesis::io::set_injected_write_failure(anthesis::io::InjectedWriteFailure{ENOSPC, room});
+        CHECK_THROWS_WITH(anthesis::io::save_preset(path, changed),
+                          path + ": cannot write: No space left on device");
+        anthesis::io::set_injected_write_failure(std::nullopt);
+        CHECK(anthesis::io::read_file(path) == before);
+    }
+    // No temporary file is left beside it.
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
+    }
+    // And with room again, the save goes through.
+    anthesis::io::save_preset(path, changed);
+    CHECK(anthesis::io::load_preset(path).petal.count == 13);
 }
 
 TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
@@ -297,7 +323,9 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'(top level)': expected an object"},
         {"version missing", [](json& d) { d.erase("version"); },
          "'version': required field is missing"},
-        {"version 2", [](json& d) { d["version"] = 2; }, "'version': expected 1, got 2"},
+        {"version 2", [](json& d) { d["version"] = 2; },
+         "'version': this preset is from a newer Anthesis (preset version 2); this Anthesis "
+         "reads preset version 1"},
         {"unknown top-level key", [](json& d) { d["colour"] = "red"; }, "'colour': unknown key"},
         {"negative seed", [](json& d) { d["seed"] = -4; },
          "'seed': expected a non-negative integer"},

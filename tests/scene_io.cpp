@@ -295,7 +295,11 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
              d.erase("garden");
          },
          "scene.json: 'flowers': expected an array of at least one flower"},
-        {"version", [](json& d) { d["version"] = 2; }, "scene.json: 'version': expected 1, got 2"},
+        {"version", [](json& d) { d["version"] = 2; },
+         "scene.json: 'version': this scene is from a newer Anthesis (scene version 2); this "
+         "Anthesis reads scene version 1 (update Anthesis to open it)"},
+        {"version 0", [](json& d) { d["version"] = 0; },
+         "scene.json: 'version': expected 1, got 0"},
         {"frames", [](json& d) { d["animation"]["frames"] = 0; },
          "scene.json: 'animation.frames': expected an integer in 1..100000, got 0"},
         {"interval", [](json& d) { d["animation"]["interval"] = 0; },

@@ -15,3 +15,4 @@
 #include "anthesis/phyllotaxis.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/state_hash.hpp"

@@ -82,6 +82,11 @@ struct CentreParams {
 struct AnimationParams {
     int frames = 240;        // 1..100000
     double interval = 0.05;  // seconds of growth between frames
+    // The most frames the simulation keeps (its history): 0 keeps every frame computed (the
+    // default); else at least 2. Beyond it the frame farthest from the one computed is
+    // dropped (never the bud, frame 0), and a frame asked for again is recomputed from the
+    // nearest kept frame before it, to the same state (Simulation::frame).
+    int history = 0;
 };
 
 struct RenderParams {

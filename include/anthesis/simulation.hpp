@@ -4,6 +4,13 @@
 // changed growth function continuing from where it was (THESIS.md ch. 5). With physics on
 // (the default), each frame is integrated from the one before it; a change to the physics
 // parameters at frame k also re-computes from frame k.
+//
+// animation.history bounds how many frames are kept (0: all, the default): beyond it, the
+// kept frame farthest from the one just computed is dropped (never the bud, frame 0, nor a
+// frame relax() settled), and a dropped frame asked for again is recomputed from the
+// nearest kept frame before it, with the push each frame was first computed with: the
+// same state, bit for bit (the computation is deterministic; the GA's random numbers come
+// from the seed and the frame).
 #pragma once
 
 #include "anthesis/collision_avoidance.hpp"
@@ -11,8 +18,11 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <deque>
+#include <cstdlib>
+#include <iterator>
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace anthesis {
@@ -26,35 +36,78 @@ class Simulation {
     double time_of(int frame) const { return frame * params_.animation.interval; }
     // The growth functions as they stand, with every change made so far.
     const FlowerGrowth& growth() const { return growth_; }
-    // Frames whose state is kept.
-    int computed_frames() const { return static_cast<int>(frames_.size()); }
+    // Frames computed so far, in a row from the bud: one more than the latest frame
+    // computed. Each of them is kept or, with a bounded history, recomputed when asked for.
+    int computed_frames() const { return computed_; }
+    // Frames whose state is held: computed_frames(), or fewer with animation.history.
+    int kept_frames() const { return static_cast<int>(frames_.size()); }
+    bool is_kept(int k) const { return frames_.count(k) != 0; }
+    // The bytes the kept frames hold (each frame's own size and its vectors' capacity).
+    std::size_t history_bytes() const {
+        std::size_t bytes = 0;
+        for (const auto& [k, f] : frames_) {
+            bytes += frame_bytes(f);
+        }
+        return bytes;
+    }
+    static std::size_t frame_bytes(const Flower& f) {
+        std::size_t bytes = sizeof(Flower) + f.petals.capacity() * sizeof(PetalState) +
+                            f.seeds.capacity() * sizeof(Seed) +
+                            f.collisions.capacity() * sizeof(std::pair<int, int>);
+        for (const PetalState& p : f.petals) {
+            bytes += p.lag.capacity() * sizeof(p.lag[0]) + p.genome.capacity() +
+                     (p.ga_best.capacity() + p.ga_mean.capacity()) * sizeof(double);
+        }
+        return bytes;
+    }
 
-    // The flower at frame k (clamped to the animation), computing and keeping any frames
-    // up to it that are not yet known. The reference stays valid while frames are added.
+    // The flower at frame k (clamped to the animation), computing any frames up to it that
+    // are not yet known, or recomputing it from the nearest kept frame before it. The
+    // reference stays valid while frames are added, until that frame is dropped (an
+    // update(), or with animation.history once that many other frames were computed).
     // If the physics diverges (an explicit integrator at too coarse a step), computing
     // stops there: error() says why and frame() returns the last good frame.
     const Flower& frame(int k) {
         k = std::clamp(k, 0, frame_count() - 1);
-        while (computed_frames() <= k && error_.empty()) {
-            const int next = computed_frames();
-            const Push* push = push_ ? &*push_ : nullptr;
+        if (!error_.empty()) {
+            k = std::min(k, computed_ - 1);
+        }
+        if (const auto it = frames_.find(k); it != frames_.end()) {
+            return it->second;
+        }
+        const auto after = frames_.lower_bound(k);
+        int next = after == frames_.begin() ? 0 : std::prev(after)->first + 1;
+        for (; next <= k; ++next) {
+            // A frame computed before is computed again with the push it had; a new one
+            // with the push as it is now.
+            const Push* push = nullptr;
+            if (next < recorded_) {
+                const auto p = pushes_.find(next);
+                push = p != pushes_.end() ? &p->second : nullptr;
+            } else {
+                if (push_) {
+                    push = &pushes_.insert_or_assign(next, *push_).first->second;
+                }
+                recorded_ = next + 1;
+            }
+            Flower f;
             if (!params_.physics.enabled) {
-                frames_.push_back(grow_kinematic(params_, growth_, time_of(next), next));
+                f = grow_kinematic(params_, growth_, time_of(next), next);
                 if (params_.collision.enabled) {
-                    detect_collisions(params_.collision, frames_.back());
+                    detect_collisions(params_.collision, f);
                 }
             } else if (next == 0) {
-                frames_.push_back(physics_start(params_, growth_));
+                f = physics_start(params_, growth_);
                 if (params_.collision.enabled) {
-                    detect_collisions(params_.collision, frames_.back());
+                    detect_collisions(params_.collision, f);
                 }
             } else {
+                const Flower& previous = frames_.at(next - 1);
                 const bool avoid = params_.collision.enabled &&
                                    params_.collision.response != CollisionResponse::Detect;
-                Flower f = avoid ? physics_frame_avoiding(params_, growth_, frames_.back(),
-                                                          time_of(next), next, push)
-                                 : physics_frame(params_, growth_, frames_.back(), time_of(next),
-                                                 next, push);
+                f = avoid ? physics_frame_avoiding(params_, growth_, previous, time_of(next), next,
+                                                   push)
+                          : physics_frame(params_, growth_, previous, time_of(next), next, push);
                 if (params_.collision.enabled && !avoid) {
                     detect_collisions(params_.collision, f);
                 }
@@ -66,12 +119,15 @@ class Simulation {
                                   "substeps or softer springs",
                                   next, time_of(next));
                     error_ = message;
+                    drop_from(next);
                     break;
                 }
-                frames_.push_back(std::move(f));
             }
+            frames_.insert_or_assign(next, std::move(f));
+            computed_ = std::max(computed_, next + 1);
+            drop_beyond_history(next);
         }
-        return frames_[static_cast<std::size_t>(std::min(k, computed_frames() - 1))];
+        return frames_.at(std::min(k, computed_ - 1));
     }
 
     // Why frames stopped being computed; empty while all is well.
@@ -91,9 +147,10 @@ class Simulation {
         }
         const Flower& current = frame(k);
         k = current.frame;
-        frames_[static_cast<std::size_t>(k)] = physics_relax(
-            params_, growth_, current, params_.animation.interval, push_ ? &*push_ : nullptr);
-        frames_.resize(static_cast<std::size_t>(k) + 1);
+        frames_.at(k) = physics_relax(params_, growth_, current, params_.animation.interval,
+                                      push_ ? &*push_ : nullptr);
+        drop_from(k + 1);
+        settled_.insert(k);  // no step from frame k - 1 gives it again: never dropped
     }
 
     // New parameters, effective from frame k. Growth rates and final values change from
@@ -105,20 +162,27 @@ class Simulation {
         int first_changed = frame_count();
         if (structure_differs(params_, next)) {
             growth_ = FlowerGrowth(next);
-            frames_.clear();
+            drop_from(0);
             first_changed = 0;
         } else if (growth_.change(time_of(from_frame), params_, next) ||
                    params_.physics != next.physics || !(params_.collision == next.collision)) {
-            frames_.resize(std::min(frames_.size(), static_cast<std::size_t>(from_frame)));
-            first_changed = from_frame;
+            // A frame before from_frame that is no longer kept (a bounded history) would be
+            // recomputed with the new parameters: the change takes effect from the first.
+            int first = 0;
+            while (first < std::min(from_frame, computed_) && is_kept(first)) {
+                ++first;
+            }
+            first_changed = std::min(from_frame, first);
+            drop_from(first_changed, from_frame);  // the pushes before from_frame stay
         }
         params_ = next;
         if (first_changed < frame_count()) {
             error_.clear();
         }
         if (computed_frames() > frame_count()) {
-            frames_.resize(static_cast<std::size_t>(frame_count()));
+            drop_from(frame_count());
         }
+        drop_beyond_history(from_frame);
         return first_changed;
     }
 
@@ -162,11 +226,50 @@ class Simulation {
     }
 
   private:
+    // Forgets frames k and on (kept or not): they are computed anew, with the pushes they
+    // were computed with up to frame pushes_from, with the push of the moment after it.
+    void drop_from(int k, int pushes_from = -1) {
+        pushes_from = std::max(k, pushes_from);
+        frames_.erase(frames_.lower_bound(k), frames_.end());
+        pushes_.erase(pushes_.lower_bound(pushes_from), pushes_.end());
+        settled_.erase(settled_.lower_bound(k), settled_.end());
+        computed_ = std::min(computed_, k);
+        recorded_ = std::min(recorded_, pushes_from);
+    }
+
+    // With animation.history, drops the kept frames farthest from frame `near` until no
+    // more are kept than it allows: never the bud, `near` itself or a settled frame.
+    void drop_beyond_history(int near) {
+        const auto bound = static_cast<std::size_t>(std::max(0, params_.animation.history));
+        auto droppable = [&](int frame) {
+            return frame != 0 && frame != near && settled_.count(frame) == 0;
+        };
+        while (bound > 0 && frames_.size() > bound) {
+            // The farthest is the first droppable frame from one end or the other.
+            auto low = frames_.begin();
+            while (low != frames_.end() && !droppable(low->first)) {
+                ++low;
+            }
+            if (low == frames_.end()) {
+                return;
+            }
+            auto high = std::prev(frames_.end());
+            while (!droppable(high->first)) {
+                --high;
+            }
+            frames_.erase(std::abs(high->first - near) > std::abs(low->first - near) ? high : low);
+        }
+    }
+
     Parameters params_;
     FlowerGrowth growth_;
-    // A deque: appending frames never moves those already computed, so a reference that
-    // frame() returned stays valid until an update() drops that frame.
-    std::deque<Flower> frames_;
+    // By frame: adding or dropping frames never moves the others, so a reference that
+    // frame() returned stays valid until that frame is dropped.
+    std::map<int, Flower> frames_;
+    int computed_ = 0;            // frames 0 .. computed_ - 1 have been computed
+    int recorded_ = 0;            // frames 0 .. recorded_ - 1 are computed with the pushes recorded
+    std::map<int, Push> pushes_;  // the push each frame was computed with, where there was one
+    std::set<int> settled_;       // frames relax() settled
     std::optional<Push> push_;
     std::string error_;
 };

@@ -18,8 +18,9 @@ inline void open_preset(AppState& state, const std::string& path) {
     try {
         const Parameters p = io::load_preset(path);
         state.load(p, path);
-        state.recent.add(path);
-        state.say("Opened " + path);
+        const std::string unlisted = state.recent.add(path);
+        state.say("Opened " + path + (unlisted.empty() ? "" : "; but " + unlisted),
+                  !unlisted.empty());
     } catch (const io::PresetError& e) {
         state.say(e.what(), true);  // the current flower stays
     }
@@ -33,8 +34,9 @@ inline void save_preset_to(AppState& state, const std::string& path) {
     try {
         io::save_preset(path, state.params);
         state.preset_path = path;
-        state.recent.add(path);
-        state.say("Saved " + path);
+        const std::string unlisted = state.recent.add(path);
+        state.say("Saved " + path + (unlisted.empty() ? "" : "; but " + unlisted),
+                  !unlisted.empty());
     } catch (const io::IoError& e) {
         state.say(e.what(), true);  // the old file, if any, is untouched
     }

@@ -25,11 +25,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -94,6 +96,23 @@ std::string g_dropped;  // a file dropped on the window, opened on the next fram
 void on_drop(GLFWwindow*, int count, const char** paths) {
     if (count > 0) {
         g_dropped = paths[0];
+    }
+}
+
+// Writes the panel layout (imgui.ini) atomically. A failure is said once (ImGui asks again
+// every few seconds) and kept in `error`; the old file stays as it was.
+void save_layout(anthesis::app::AppState& state, const std::string& path, std::string& error) {
+    ImGui::GetIO().WantSaveIniSettings = false;
+    std::size_t size = 0;
+    const char* text = ImGui::SaveIniSettingsToMemory(&size);
+    try {
+        anthesis::io::write_file_atomically(path, std::string_view(text, size));
+        error.clear();
+    } catch (const anthesis::io::IoError& e) {
+        if (error != e.what()) {
+            error = e.what();
+            state.say(error + " (the panel layout was not saved)", true);
+        }
     }
 }
 
@@ -484,6 +503,13 @@ int main(int argc, char** argv) {
                    "play (the animation at its pace), paused, or step (a new frame every frame)")
         ->check(CLI::IsMember({"play", "paused", "step"}))
         ->group("");
+    // Hidden: the determinism check (tests/determinism.sh). Computes the flower or scene the
+    // app set up, as the window would show it, up to FRAME (a number or 'last'), prints its
+    // state hash as anthesis-render --hash does and exits, without opening a window.
+    std::string print_hash_frame;
+    cli.add_option("--print-hash", print_hash_frame,
+                   "compute up to FRAME, print its state hash and exit (no window)")
+        ->group("");
     if (auto status = anthesis::io::parse_command_line(cli, argc, argv, "anthesis")) {
         return *status;
     }
@@ -501,7 +527,9 @@ int main(int argc, char** argv) {
     anthesis::app::AppState state(*loaded);
     state.preset_path = model.preset_path;
     if (!model.preset_path.empty()) {
-        state.recent.add(model.preset_path);
+        if (const std::string unlisted = state.recent.add(model.preset_path); !unlisted.empty()) {
+            state.say(unlisted, true);
+        }
     }
     if (!scene_path.empty()) {
         // A scene that cannot be read is reported in the panel; the flower stays.
@@ -520,6 +548,27 @@ int main(int argc, char** argv) {
         state.set_frame(frame);
     }
     state.options = anthesis::render::options_from(state.params.render);
+    if (!print_hash_frame.empty()) {
+        if (!scene_path.empty() && !state.scene) {
+            return 2;  // the scene was refused (said above): no hash of the fallback flower
+        }
+        std::string error;
+        const int k = anthesis::io::parse_frame(print_hash_frame, state.frame_count(), error);
+        if (!error.empty()) {
+            std::fprintf(stderr, "anthesis: --print-hash: %s\n", error.c_str());
+            return 2;
+        }
+        const int computed =
+            state.scene ? state.scene->sim->frame(k).frame : state.sim->frame(k).frame;
+        if (computed != k) {
+            std::fprintf(stderr, "anthesis: %s\n", state.sim_error().c_str());
+            return 1;
+        }
+        const std::uint64_t hash = state.scene ? anthesis::state_hash(state.scene->sim->frame(k))
+                                               : anthesis::state_hash(state.sim->frame(k));
+        std::printf("%s\n", anthesis::state_hash_line(k, hash).c_str());
+        return 0;
+    }
 
     glfwSetErrorCallback(on_glfw_error);
     if (glfwInit() == GLFW_FALSE) {
@@ -553,9 +602,17 @@ int main(int argc, char** argv) {
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    // The panel layout persists between runs.
-    static const std::string ini_path = (anthesis::app::config_dir() / "imgui.ini").string();
-    ImGui::GetIO().IniFilename = ini_path.c_str();
+    // The panel layout persists between runs, written by save_layout through atomic_file
+    // (ImGui's own saving writes imgui.ini in place: a full disk would leave half of it).
+    const std::string ini_path = (anthesis::app::config_dir() / "imgui.ini").string();
+    ImGui::GetIO().IniFilename = nullptr;
+    try {
+        const std::string ini = anthesis::io::read_file(ini_path);
+        ImGui::LoadIniSettingsFromMemory(ini.data(), ini.size());
+    } catch (const anthesis::io::IoError&) {
+        // no layout saved yet: ImGui's defaults
+    }
+    std::string layout_error;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -832,6 +889,9 @@ int main(int argc, char** argv) {
         state.take_cost(at(times, Stage::Simulate), at(times, Stage::Avoid));
 
         ImGui::Render();
+        if (ImGui::GetIO().WantSaveIniSettings) {
+            save_layout(state, ini_path, layout_error);
+        }
         // Draw: the GL calls of the view and the panel until glFinish returns, as llvmpipe
         // (and any driver) does the work only when the commands are flushed.
         const auto draw_start = Clock::now();
@@ -890,6 +950,10 @@ int main(int argc, char** argv) {
     }
     view_target.release();
     renderer.shutdown();
+    save_layout(state, ini_path, layout_error);
+    if (!layout_error.empty()) {
+        std::fprintf(stderr, "anthesis: %s\n", layout_error.c_str());
+    }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -1,5 +1,6 @@
 #include "app/panel.hpp"
 
+#include "anthesis/parameter_ranges.hpp"
 #include "app/actions.hpp"
 #include "io/frame_pattern.hpp"
 
@@ -77,7 +78,7 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
                 ImGui::SetNextItemWidth(-1.0f);
                 double& value = patch(i, j)[axis];
                 double edited = value;
-                const double lo = -100.0, hi = 100.0;
+                const double lo = -ranges::kControlPoint, hi = ranges::kControlPoint;
                 if (ImGui::DragScalar("##v", ImGuiDataType_Double, &edited, 0.01f, &lo, &hi, "%.3f",
                                       ImGuiSliderFlags_AlwaysClamp) &&
                     std::isfinite(edited)) {  // a typed "nan" or "inf" is ignored
@@ -102,7 +103,7 @@ struct ChannelRow {
     const char* name;
     const char* unit;
     const char* help;
-    double lo, hi;  // the preset's range for initial and final
+    ranges::ChannelRange range;  // the preset's range for initial and final
 };
 
 bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channels, int n) {
@@ -132,12 +133,16 @@ bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channe
                 ImGui::PushID(c);
                 ImGui::SetNextItemWidth(-1.0f);
                 double edited = *fields[c];
-                const double lo = c == 2 ? 0.0 : row.lo, hi = c == 2 ? 20.0 : row.hi;
-                const double speed = (hi - lo) * 0.002;
+                const ranges::Range range = c == 0   ? row.range.initial()
+                                            : c == 1 ? row.range.final_value()
+                                                     : ranges::kChannelRate;
+                const double lo = range.lo, hi = range.hi;
+                // Rates drag at 0.04 per pixel, values at 1/500 of their range.
+                const double speed = c == 2 ? 0.04 : (hi - lo) * 0.002;
                 if (ImGui::DragScalar("##v", ImGuiDataType_Double, &edited,
                                       static_cast<float>(speed), &lo, &hi, "%.3g",
                                       ImGuiSliderFlags_AlwaysClamp) &&
-                    std::isfinite(edited) && !(c == 0 && row.lo == 0.0 && edited <= 0.0)) {
+                    std::isfinite(edited) && range.contains(edited)) {
                     *fields[c] = edited;
                     changed = true;
                 }
@@ -155,19 +160,21 @@ bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channe
 }
 
 constexpr ChannelRow kPetalRows[5] = {
-    {"length", "factor of the bud's length", "How long the petal grows", 0.0, 10.0},
-    {"width", "factor of the bud's width", "How wide the petal grows", 0.0, 10.0},
+    {"length", "factor of the bud's length", "How long the petal grows", ranges::kPetalChannels[0]},
+    {"width", "factor of the bud's width", "How wide the petal grows", ranges::kPetalChannels[1]},
     {"curvature", "factor of the bud's depth", "How cupped the petal is; below 1 it flattens",
-     -10.0, 10.0},
+     ranges::kPetalChannels[2]},
     {"open", "degrees at the base hinge",
-     "The flower's opening: negative leans petals over the centre, 90 lies flat", -90.0, 180.0},
-    {"mass", "grams", "The petal's mass, which grows to its maximum", 0.0, 1000.0},
+     "The flower's opening: negative leans petals over the centre, 90 lies flat",
+     ranges::kPetalChannels[3]},
+    {"mass", "grams", "The petal's mass, which grows to its maximum", ranges::kPetalChannels[4]},
 };
 
 constexpr ChannelRow kCentreRows[3] = {
-    {"spacing D", "cm", "Seed spacing: seed k sits at r = D*sqrt(k)", 0.0, 10.0},
-    {"cone h", "cm per seed", "Cone height: the centre rises h per seed above the rim", -1.0, 1.0},
-    {"seed radius", "cm", "Radius of each seed sphere", 0.0, 5.0},
+    {"spacing D", "cm", "Seed spacing: seed k sits at r = D*sqrt(k)", ranges::kCentreChannels[0]},
+    {"cone h", "cm per seed", "Cone height: the centre rises h per seed above the rim",
+     ranges::kCentreChannels[1]},
+    {"seed radius", "cm", "Radius of each seed sphere", ranges::kCentreChannels[2]},
 };
 
 // Why the physics stopped (an explicit integrator at too coarse a step), in red.
@@ -206,6 +213,11 @@ bool slider(const char* label, double& value, double lo, double hi, const char* 
     return changed;
 }
 
+bool slider(const char* label, double& value, ranges::Range range, const char* format,
+            bool logarithmic, const char* help) {
+    return slider(label, value, range.lo, range.hi, format, logarithmic, help);
+}
+
 // A double dragged over a wide range (ages, heights), clamped to the preset's range.
 bool drag(const char* label, double& value, double lo, double hi, float speed, const char* format,
           const char* help) {
@@ -218,6 +230,11 @@ bool drag(const char* label, double& value, double lo, double hi, float speed, c
         value = std::clamp(edited, lo, hi);
     }
     return changed;
+}
+
+bool drag(const char* label, double& value, ranges::Range range, float speed, const char* format,
+          const char* help) {
+    return drag(label, value, range.lo, range.hi, speed, format, help);
 }
 
 // The physics model (THESIS.md ch. 6): every edit re-simulates from the current frame, as
@@ -273,7 +290,7 @@ void physics_section(AppState& state) {
     if (ImGui::InputDouble("Time step (ms)", &step_ms, 0.0, 0.0, "%.3f") &&
         std::isfinite(step_ms) && step_ms > 0.0) {
         const double n = std::round(interval / (step_ms / 1000.0));
-        ph.substeps = static_cast<int>(std::clamp(n, 1.0, 1000.0));
+        ph.substeps = static_cast<int>(std::clamp(n, 1.0, double(ranges::kSubsteps.hi)));
         changed = true;
     }
     tooltip(
@@ -283,7 +300,7 @@ void physics_section(AppState& state) {
     int substeps = ph.substeps;
     ImGui::SetNextItemWidth(90.0f);
     if (ImGui::InputInt("steps/frame", &substeps, 1, 10)) {
-        ph.substeps = std::clamp(substeps, 1, 1000);
+        ph.substeps = std::clamp(substeps, ranges::kSubsteps.lo, ranges::kSubsteps.hi);
         changed = true;
     }
     tooltip("Integration steps per animation frame, 1 to 1000: h = time interval / steps");
@@ -318,29 +335,29 @@ void physics_section(AppState& state) {
             tooltip("Whether the net has springs of this type");
             ImGui::TableSetColumnIndex(2);
             ImGui::SetNextItemWidth(-1.0f);
-            changed |= slider("##k", rows[r].spring->stiffness, 0.0, 1e7, "%.0f", true,
-                              "Spring constant K: dyn of pull per cm of stretch (Hooke)");
+            changed |= slider("##k", rows[r].spring->stiffness, ranges::kSpringStiffness, "%.0f",
+                              true, "Spring constant K: dyn of pull per cm of stretch (Hooke)");
             ImGui::TableSetColumnIndex(3);
             ImGui::SetNextItemWidth(-1.0f);
-            changed |= slider("##d", rows[r].spring->damping, 0.0, 1e5, "%.1f", true,
+            changed |= slider("##d", rows[r].spring->damping, ranges::kSpringDamping, "%.1f", true,
                               "Damping along the spring: dyn per cm/s of stretching speed");
             ImGui::PopID();
         }
         ImGui::EndTable();
     }
-    changed |= slider("Hinge (dyn/cm)", ph.hinge, 0.0, 1e7, "%.0f", true,
+    changed |= slider("Hinge (dyn/cm)", ph.hinge, ranges::kHinge, "%.0f", true,
                       "Stiffness holding the points next to the base at their targets: the "
                       "petal's attachment, which carries the opening angle (dyn/cm)");
 
     subheading("Forces");
     double g[3] = {ph.gravity.x(), ph.gravity.y(), ph.gravity.z()};
-    const double g_lo = -1e5, g_hi = 1e5;
+    const double g_lo = -ranges::kGravityLength, g_hi = ranges::kGravityLength;
     if (ImGui::DragScalarN("Gravity (cm/s2)", ImGuiDataType_Double, g, 3, 5.0f, &g_lo, &g_hi,
                            "%.1f", ImGuiSliderFlags_AlwaysClamp) &&
         std::isfinite(g[0] + g[1] + g[2])) {
         Vec3 next(g[0], g[1], g[2]);
-        if (next.norm() > 1e5) {
-            next *= 1e5 / next.norm();
+        if (next.norm() > ranges::kGravityLength) {
+            next *= ranges::kGravityLength / next.norm();
         }
         ph.gravity = next;
         changed = true;
@@ -348,12 +365,12 @@ void physics_section(AppState& state) {
     tooltip(
         "Gravity's acceleration in cm/s^2, x, y, z (z up; Earth: 0, 0, -981). It pulls "
         "the petal open and, at full mass, down (thesis fig. 6.5).");
-    changed |= slider("Damping (1/s)", ph.damping, 0.0, 1000.0, "%.2f", true,
+    changed |= slider("Damping (1/s)", ph.damping, ranges::kDamping, "%.2f", true,
                       "Viscous damping: a force -damping * m * v on every mass, per second");
-    changed |= slider("Stretch limit tau", ph.stretch_limit, 0.0, 10.0, "%.3f", true,
+    changed |= slider("Stretch limit tau", ph.stretch_limit, ranges::kStretchLimit, "%.3f", true,
                       "Provot's constraint: no spring ends longer than (1 + tau) L0; 0.1 = 10 %; "
                       "0 turns it off");
-    changed |= slider("Mass bias", ph.mass_bias, 0.0, 10.0, "%.2f", false,
+    changed |= slider("Mass bias", ph.mass_bias, ranges::kMassBias, "%.2f", false,
                       "The four inner points weigh (1 + bias) times the twelve on the border: "
                       "the petal's mass biased towards its centre");
     ImGui::TextUnformatted("Growth forces u*a_grow:");
@@ -376,13 +393,13 @@ void physics_section(AppState& state) {
         "From its age the petal's springs soften and its cup flattens, and gravity "
         "makes it droop");
     if (ph.wilt.enabled) {
-        changed |= drag("Age (s)##wilt", ph.wilt.age, 0.0, 1e6, 0.05f, "%.2f",
+        changed |= drag("Age (s)##wilt", ph.wilt.age, ranges::kWiltAge, 0.05f, "%.2f",
                         "When wilting starts, seconds into the animation");
-        changed |= slider("Rate (1/s)##wilt", ph.wilt.rate, 0.0, 100.0, "%.2f", true,
+        changed |= slider("Rate (1/s)##wilt", ph.wilt.rate, ranges::kWiltRate, "%.2f", true,
                           "How fast the springs and the cup decline, per second");
-        changed |= slider("Stiffness left", ph.wilt.stiffness, 0.0, 1.0, "%.2f", false,
+        changed |= slider("Stiffness left", ph.wilt.stiffness, ranges::kWiltLeft, "%.2f", false,
                           "What is left of the springs' stiffness in the end, 0 to 1");
-        changed |= slider("Curvature left", ph.wilt.curvature, 0.0, 1.0, "%.2f", false,
+        changed |= slider("Curvature left", ph.wilt.curvature, ranges::kWiltLeft, "%.2f", false,
                           "What is left of the cup's depth in the end, 0 to 1");
     }
     ImGui::PopID();
@@ -390,15 +407,15 @@ void physics_section(AppState& state) {
     changed |= ImGui::Checkbox("Falling", &ph.fall.enabled);
     tooltip("At its age each petal detaches and falls under gravity to the ground plane");
     if (ph.fall.enabled) {
-        changed |= drag("Age (s)##fall", ph.fall.age, 0.0, 1e6, 0.05f, "%.2f",
+        changed |= drag("Age (s)##fall", ph.fall.age, ranges::kFallAge, 0.05f, "%.2f",
                         "When the first petal falls, seconds into the animation");
-        changed |= drag("Stagger (s)", ph.fall.stagger, 0.0, 1e4, 0.01f, "%.2f",
+        changed |= drag("Stagger (s)", ph.fall.stagger, ranges::kFallStagger, 0.01f, "%.2f",
                         "Seconds between successive petals' falls, in phyllotactic order");
-        changed |= slider("Drag (1/s)", ph.fall.drag, 0.0, 1000.0, "%.2f", true,
+        changed |= slider("Drag (1/s)", ph.fall.drag, ranges::kFallDrag, "%.2f", true,
                           "Air resistance on a falling petal, per second");
-        changed |= drag("Ground (cm)", ph.fall.ground, -1000.0, 1000.0, 0.05f, "%.2f",
+        changed |= drag("Ground (cm)", ph.fall.ground, ranges::kFallGround, 0.05f, "%.2f",
                         "Height of the ground plane the petals come to rest on, cm");
-        changed |= slider("Friction", ph.fall.friction, 0.0, 1.0, "%.2f", false,
+        changed |= slider("Friction", ph.fall.friction, ranges::kFallFriction, "%.2f", false,
                           "Share of a petal's sliding speed lost per step on the ground, 0 to 1");
     }
     ImGui::PopID();
@@ -508,18 +525,32 @@ void timeline(AppState& state) {
     int frames = state.params.animation.frames;
     ImGui::SetNextItemWidth(120.0f);
     if (ImGui::InputInt("Frames", &frames, 10, 100)) {
-        state.params.animation.frames = std::clamp(frames, 1, 100000);
+        state.params.animation.frames = std::clamp(frames, ranges::kFrames.lo, ranges::kFrames.hi);
         state.commit();
     }
     tooltip("Number of animation frames (thesis: \"Animation frames\"), 1 to 100000");
     double interval = state.params.animation.interval;
     ImGui::SetNextItemWidth(120.0f);
     if (ImGui::InputDouble("Time interval (s)", &interval, 0.01, 0.1, "%.3f") &&
-        std::isfinite(interval) && interval > 0.0 && interval <= 3600.0) {
+        std::isfinite(interval) && ranges::kInterval.contains(interval)) {
         state.params.animation.interval = interval;
         state.commit();
     }
     tooltip("Seconds of growth between two frames; also the playback pace");
+    int history = state.params.animation.history;
+    ImGui::SetNextItemWidth(120.0f);
+    if (ImGui::InputInt("Frames kept", &history, 1, 64)) {
+        history = std::clamp(history, ranges::kHistory.lo, ranges::kHistory.hi);
+        if (history == 1) {  // 1 is not a bound: stepping down goes to 0, up to 2
+            history = state.params.animation.history == 0 ? ranges::kHistoryLeast : 0;
+        }
+        state.params.animation.history = history;
+        state.commit();
+    }
+    tooltip(
+        "The most frames kept in memory (0: every frame, the default; else at least 2). "
+        "Beyond it the frame farthest from the one computed is dropped (never the bud) and "
+        "recomputed, to the same state, when it is shown again.");
 }
 
 // The thesis's "graphical representation of the growth function" (ch. 5): value, rate and
@@ -836,8 +867,9 @@ void collision_section(AppState& state) {
         ImGui::BeginDisabled();
     }
     ImGui::PushItemWidth(200.0f);
-    auto int_slider = [&](const char* label, int& value, int lo, int hi, bool logarithmic,
+    auto int_slider = [&](const char* label, int& value, ranges::IntRange range, bool logarithmic,
                           const char* help) {
+        const int lo = range.lo, hi = range.hi;
         int edited = value;
         ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp;
         if (logarithmic) {
@@ -850,18 +882,18 @@ void collision_section(AppState& state) {
             changed = true;
         }
     };
-    int_slider("Population", ga.population, 2, 4096, true,
+    int_slider("Population", ga.population, ranges::kPopulation, true,
                "Genomes in the population, 2 to 4096. The GA runs per petal per frame, so "
                "it is kept small (default 16).");
-    int_slider("Generations", ga.generations, 1, 100000, true,
+    int_slider("Generations", ga.generations, ranges::kGenerations, true,
                "At most this many generations per run, 1 to 100000 (default 12)");
-    changed |= slider("Crossover", ga.crossover, 0.0, 1.0, "%.3f", false,
+    changed |= slider("Crossover", ga.crossover, ranges::kProbability, "%.3f", false,
                       "Probability that a pair of parents is crossed (single-point crossover: "
                       "the children swap tails after a random cut)");
-    changed |= slider("Mutation (per bit)", ga.mutation, 0.0, 1.0, "%.4f", true,
+    changed |= slider("Mutation (per bit)", ga.mutation, ranges::kProbability, "%.4f", true,
                       "Probability per bit of a flip (bit-flip mutation); 1/64 = one bit per "
                       "genome on average");
-    changed |= slider("Opposite direction", ga.opposite, 0.0, 1.0, "%.3f", false,
+    changed |= slider("Opposite direction", ga.opposite, ranges::kProbability, "%.3f", false,
                       "Probability per child of the thesis's perturbation 'to the opposite "
                       "growth direction': one control point's four bits all turned over");
     int selection = ga.selection == Selection::Tournament ? 0 : 1;
@@ -876,25 +908,25 @@ void collision_section(AppState& state) {
     if (ga.selection != Selection::Tournament) {
         ImGui::BeginDisabled();
     }
-    int_slider("Tournament size", ga.tournament, 1, 64, false,
+    int_slider("Tournament size", ga.tournament, ranges::kTournament, false,
                "Contestants per tournament, 1 to 64: more is greedier (1: random parents)");
     if (ga.selection != Selection::Tournament) {
         ImGui::EndDisabled();
     }
-    int_slider("Stall", ga.stall, 0, 100000, true,
+    int_slider("Stall", ga.stall, ranges::kStall, true,
                "Stop after this many generations without a better best (0: never; run all "
                "the generations)");
     ImGui::PopItemWidth();
 
     subheading("Fitness F = k1*S1 + k2*S2 + k3*S3 (minimised)");
     ImGui::PushItemWidth(200.0f);
-    changed |= slider("k1 (collisions)", col.k1, 0.0, 1e9, "%.4g", true,
+    changed |= slider("k1 (collisions)", col.k1, ranges::kFitnessWeight, "%.4g", true,
                       "Weight of S1, the number of colliding control points: large, so "
                       "collisions are avoided at all costs (default 100)");
-    changed |= slider("k2 (velocity match)", col.k2, 0.0, 1e9, "%.4g", true,
+    changed |= slider("k2 (velocity match)", col.k2, ranges::kFitnessWeight, "%.4g", true,
                       "Weight of S2 = sum |D_i - D_j|, per cm: each point moves as far as the "
                       "matching point of the adjacent petal (velocity matching, default 1)");
-    changed |= slider("k3 (centring)", col.k3, 0.0, 1e9, "%.4g", true,
+    changed |= slider("k3 (centring)", col.k3, ranges::kFitnessWeight, "%.4g", true,
                       "Weight of S3 = sum |V_i . V_c|, per cm: points move perpendicular to "
                       "the horizontal line through the flower centre, so bases stay close and "
                       "tops open along it (flower centring, very small, default 0.01)");
@@ -905,18 +937,18 @@ void collision_section(AppState& state) {
 
     subheading("Detection");
     ImGui::PushItemWidth(200.0f);
-    changed |= slider("Clearance (cm)", col.clearance, 0.0, 1.0, "%.3f", false,
+    changed |= slider("Clearance (cm)", col.clearance, ranges::kClearance, "%.3f", false,
                       "Avoidance keeps petals at least this far apart, 0 to 1 cm");
-    int_slider("Hierarchy depth", col.depth, 0, 6, false,
+    int_slider("Hierarchy depth", col.depth, ranges::kDepth, false,
                "De Casteljau subdivisions of each patch in the detection hierarchy, 0 to 6: "
                "deeper is tighter and slower (each level splits a patch in four)");
-    int_slider("Leaf steps", col.leaf_steps, 1, 32, false,
+    int_slider("Leaf steps", col.leaf_steps, ranges::kLeafSteps, false,
                "Forward-differencing steps per side of a leaf, whose triangles are tested "
                "exactly, 1 to 32");
     if (is_ga) {
         ImGui::BeginDisabled();
     }
-    changed |= slider("Penalty (dyn/cm)", col.penalty, 0.0, 1e8, "%.4g", true,
+    changed |= slider("Penalty (dyn/cm)", col.penalty, ranges::kPenalty, "%.4g", true,
                       "The penalty response's stiffness: dyn per cm of penetration (with the "
                       "penalty response only)");
     if (is_ga) {
@@ -1578,8 +1610,8 @@ void per_flower_sections(AppState& state) {
 
     if (ImGui::CollapsingHeader("Petal options", ImGuiTreeNodeFlags_DefaultOpen)) {
         int petals = state.params.petal.count;
-        if (ImGui::SliderInt("Petals", &petals, 1, 89)) {
-            state.params.petal.count = std::clamp(petals, 1, 89);
+        if (ImGui::SliderInt("Petals", &petals, ranges::kPetals.lo, ranges::kPetals.hi)) {
+            state.params.petal.count = std::clamp(petals, ranges::kPetals.lo, ranges::kPetals.hi);
             state.commit();
         }
         tooltip("Number of petals, placed by phyllotaxis after the last seed (1 to 89)");
@@ -1593,8 +1625,9 @@ void per_flower_sections(AppState& state) {
                                 petal_divergence_deg(state.params.petal.count));
         }
         int seeds = state.params.centre.seeds;
-        if (ImGui::SliderInt("Seeds", &seeds, 0, 5000, "%d", ImGuiSliderFlags_Logarithmic)) {
-            state.params.centre.seeds = std::clamp(seeds, 0, 5000);
+        if (ImGui::SliderInt("Seeds", &seeds, ranges::kSeeds.lo, ranges::kSeeds.hi, "%d",
+                             ImGuiSliderFlags_Logarithmic)) {
+            state.params.centre.seeds = std::clamp(seeds, ranges::kSeeds.lo, ranges::kSeeds.hi);
             state.commit();
         }
         tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");

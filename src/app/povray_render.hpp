@@ -11,6 +11,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -38,8 +39,9 @@ class PovrayRender {
 
     // Starts `povray` on `scene`, writing `image`; returns an error message or "".
     std::string start(const std::string& scene, const std::string& image, int width, int height) {
-        if (!on_path("povray")) {
-            return "POV-Ray is not installed (apt-get install povray); the scene was written to " +
+        if (!on_path("povray")) {  // nothing is started and no image written
+            return "povray is not installed (no povray on PATH; apt-get install povray): "
+                   "nothing was rendered; the scene was written to " +
                    scene;
         }
         image_ = image;
@@ -68,7 +70,8 @@ class PovrayRender {
         posix_spawn_file_actions_destroy(&actions);
         if (rc != 0) {
             pid_ = -1;
-            return "cannot start povray";
+            return std::string("cannot start povray: ") + std::strerror(rc) +
+                   "; the scene was written to " + scene;
         }
         return "";
     }

@@ -2,6 +2,8 @@
 // under $XDG_CONFIG_HOME/anthesis (or ~/.config/anthesis).
 #pragma once
 
+#include "io/atomic_file.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -41,7 +43,9 @@ class RecentFiles {
         }
     }
 
-    void add(const std::string& path) {
+    // Puts `path` first and writes the list (atomically: a failed write leaves the old
+    // list on disk as it was); returns "" or the error, naming the file and the reason.
+    std::string add(const std::string& path) {
         const std::string absolute = std::filesystem::absolute(path).lexically_normal().string();
         std::vector<std::string> next{absolute};
         for (const std::string& p : paths_) {
@@ -50,10 +54,16 @@ class RecentFiles {
             }
         }
         paths_ = std::move(next);
-        std::ofstream out(file_);  // best effort: losing the list loses no work
+        std::string text;
         for (const std::string& p : paths_) {
-            out << p << "\n";
+            text += p + "\n";
         }
+        try {
+            io::write_file_atomically(file_.string(), text);
+        } catch (const io::IoError& e) {
+            return e.what();  // the list in memory is right; only the one on disk is old
+        }
+        return "";
     }
 
     const std::vector<std::string>& paths() const { return paths_; }

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -139,6 +140,10 @@ int main(int argc, char** argv) {
     auto* frames_opt = app.add_option("--frames", frames_text, "frame range A:B (inclusive)");
     app.add_option("--frame", single_frame, "one frame: a number, or 'last' (default 0, the bud)")
         ->excludes(frames_opt);
+    bool print_hash = false;
+    app.add_flag("--hash", print_hash,
+                 "print each frame's state hash (anthesis/state_hash.hpp) on stdout, one line "
+                 "'state hash frame K: 16 hex digits' per frame");
     if (auto status = anthesis::io::parse_command_line(app, argc, argv, "anthesis-render")) {
         return *status;
     }
@@ -155,8 +160,9 @@ int main(int argc, char** argv) {
         }
     }
     if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty() &&
-        pov_path.empty()) {
-        return fail("nothing to write: give --png, --gif, --pov, --obj or --state (see --help)");
+        pov_path.empty() && !print_hash) {
+        return fail(
+            "nothing to write: give --png, --gif, --pov, --obj, --state or --hash (see --help)");
     }
     float yaw = 0.0f, pitch = 0.0f;
     if (!view_text.empty()) {
@@ -314,6 +320,13 @@ int main(int argc, char** argv) {
                              progress ? "\n" : "",
                              (scene_sim ? scene_sim->error() : sim->error()).c_str(), frame);
                 return 1;
+            }
+            if (print_hash) {  // the state as simulated: the scene's flowers each in its own frame
+                const std::uint64_t hash = scene_frame != nullptr
+                                               ? anthesis::state_hash(*scene_frame)
+                                               : anthesis::state_hash(*shown);
+                std::printf("%s\n", anthesis::state_hash_line(frame, hash).c_str());
+                std::fflush(stdout);
             }
             const anthesis::Flower& flower = *shown;
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);

@@ -5,6 +5,8 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace anthesis::render {
@@ -18,7 +20,23 @@ struct OffscreenContext::Impl {
     bool renderer_ready = false;
 };
 
-OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
+GlVersion requested_gl_version() {
+    // ANTHESIS_GL_VERSION: a testing aid (see offscreen.hpp), read here and nowhere else.
+    const char* text = std::getenv("ANTHESIS_GL_VERSION");
+    if (text == nullptr || *text == '\0') {
+        return {};
+    }
+    GlVersion version;
+    char rest = 0;
+    if (std::sscanf(text, "%d.%d%c", &version.major, &version.minor, &rest) != 2 ||
+        version.major < 1 || version.minor < 0) {
+        throw RenderError(std::string("ANTHESIS_GL_VERSION='") + text +
+                          "': expected MAJOR.MINOR, e.g. 3.3");
+    }
+    return version;
+}
+
+OffscreenContext::OffscreenContext(GlVersion version) : impl_(std::make_unique<Impl>()) {
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
                            OSMESA_DEPTH_BITS,
@@ -30,13 +48,16 @@ OffscreenContext::OffscreenContext() : impl_(std::make_unique<Impl>()) {
                            OSMESA_PROFILE,
                            OSMESA_CORE_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION,
-                           3,
+                           version.major,
                            OSMESA_CONTEXT_MINOR_VERSION,
-                           3,
+                           version.minor,
                            0};
     impl_->context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (impl_->context == nullptr) {
-        throw RenderError("OSMesa cannot create an OpenGL 3.3 core context");
+        throw RenderError("OSMesa cannot create an OpenGL " + std::to_string(version.major) + "." +
+                          std::to_string(version.minor) +
+                          " core context (needs Mesa's OSMesa with llvmpipe, libosmesa6, "
+                          "giving OpenGL 3.3 core or later)");
     }
     make_current(16, 16);
     impl_->target = std::make_unique<ImageTarget>();

@@ -12,10 +12,22 @@
 
 namespace anthesis::render {
 
+// The OpenGL version of a core context.
+struct GlVersion {
+    int major = 3;
+    int minor = 3;
+};
+
+// The version an OffscreenContext asks OSMesa for by default: 3.3 core, or, as a testing
+// aid, ANTHESIS_GL_VERSION=MAJOR.MINOR (e.g. 9.9, which no OSMesa gives, so that a test
+// sees context creation fail for real). Throws RenderError on a malformed value.
+GlVersion requested_gl_version();
+
 class OffscreenContext {
   public:
-    // Creates the context; throws RenderError when OSMesa cannot give a 3.3 core context.
-    OffscreenContext();
+    // Creates the context; throws RenderError when OSMesa cannot give a core context of
+    // that version (3.3 or later: what the renderer's shaders need).
+    explicit OffscreenContext(GlVersion version = requested_gl_version());
     ~OffscreenContext();
     OffscreenContext(const OffscreenContext&) = delete;
     OffscreenContext& operator=(const OffscreenContext&) = delete;

@@ -3,12 +3,11 @@
 #include "io/atomic_file.hpp"
 
 #include <gif_lib.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -102,11 +101,39 @@ void dither_to_palette(const Image& image, GifColorType* palette, int colours,
 
 struct GifWriter::Impl {
     std::string path;
-    std::string temp;
+    std::unique_ptr<AtomicFile> file;  // the temporary file giflib's bytes stream into
+    std::string write_error;           // why the last write failed, when one did
     GifFileType* gif = nullptr;
     int width = 0, height = 0, delay = 5, count = 0;
 
+    // Not finished (a failure, a cancel, a constructor that threw): the GIF is closed and
+    // the temporary file removed, leaving nothing behind.
+    ~Impl() {
+        if (gif != nullptr) {
+            int error = 0;
+            EGifCloseFile(gif, &error);
+        }
+        file.reset();
+    }
+
+    // giflib's output function: C code that cannot be unwound through, so a failed write
+    // is kept and reported as a short write (giflib then fails with E_GIF_ERR_WRITE_FAILED).
+    static int output(GifFileType* gif, const GifByteType* data, int size) {
+        Impl& self = *static_cast<Impl*>(gif->UserData);
+        try {
+            self.file->write(std::string_view(reinterpret_cast<const char*>(data),
+                                              static_cast<std::size_t>(size)));
+            return size;
+        } catch (const IoError& e) {
+            self.write_error = e.what();
+            return 0;
+        }
+    }
+
     [[noreturn]] void fail(const std::string& what, int code) {
+        if (!write_error.empty()) {  // "<path>: cannot write: No space left on device"
+            throw IoError(write_error);
+        }
         throw IoError(path + ": cannot write GIF: " + what + " (" + GifErrorString(code) + ")");
     }
 };
@@ -119,12 +146,12 @@ GifWriter::GifWriter(const std::string& path, int width, int height, double fram
                      bool loop)
     : impl_(std::make_unique<Impl>()) {
     impl_->path = path;
-    impl_->temp = path + ".tmp-" + std::to_string(::getpid());
     impl_->width = width;
     impl_->height = height;
     impl_->delay = delay_hundredths(frame_seconds);
+    impl_->file = std::make_unique<AtomicFile>(path);  // throws "<path>: cannot write: <why>"
     int error = 0;
-    impl_->gif = EGifOpenFileName(impl_->temp.c_str(), false, &error);
+    impl_->gif = EGifOpen(impl_.get(), &Impl::output, &error);
     if (impl_->gif == nullptr) {
         throw IoError(path + ": cannot write: " + GifErrorString(error));
     }
@@ -144,14 +171,7 @@ GifWriter::GifWriter(const std::string& path, int width, int height, double fram
     }
 }
 
-GifWriter::~GifWriter() {
-    if (impl_->gif != nullptr) {
-        int error = 0;
-        EGifCloseFile(impl_->gif, &error);
-        impl_->gif = nullptr;
-        std::remove(impl_->temp.c_str());  // not finished: leave nothing behind
-    }
-}
+GifWriter::~GifWriter() = default;
 
 int GifWriter::frames() const {
     return impl_->count;
@@ -215,14 +235,11 @@ void GifWriter::finish() {
     GifFileType* gif = impl_->gif;
     impl_->gif = nullptr;
     if (EGifCloseFile(gif, &error) == GIF_ERROR) {
-        std::remove(impl_->temp.c_str());
-        throw IoError(impl_->path + ": cannot write GIF: " + GifErrorString(error));
+        impl_->file.reset();
+        impl_->fail("trailer", error);
     }
-    ::chmod(impl_->temp.c_str(), 0644);  // giflib creates files readable by the owner only
-    if (std::rename(impl_->temp.c_str(), impl_->path.c_str()) != 0) {
-        std::remove(impl_->temp.c_str());
-        throw IoError(impl_->path + ": cannot write: cannot rename the finished file into place");
-    }
+    impl_->file->commit();  // throws "<path>: cannot write: <why>", leaving nothing
+    impl_->file.reset();
 }
 
 }  // namespace anthesis::io

@@ -1,7 +1,8 @@
 // Animated GIF output with giflib: each frame gets its own 256-colour palette (giflib's
 // median-cut GifQuantizeBuffer) and is mapped to it with Floyd–Steinberg dithering, so the
 // petals' smooth gradients keep their colour instead of banding. The file is streamed to a
-// temporary name and renamed only by finish(): a failure or a cancel leaves nothing.
+// temporary name (AtomicFile) and renamed only by finish(): a failure or a cancel leaves
+// nothing.
 #pragma once
 
 #include "io/exporters.hpp"

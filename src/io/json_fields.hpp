@@ -34,6 +34,22 @@ inline std::string shown(const json& v) {
     throw PresetError(source + ": '" + key + "': expected " + expected + ", got " + shown(got));
 }
 
+// The file's "version": one written by a newer Anthesis (a larger version) is refused with
+// a message that says so and which version this one reads; anything else but `reads` is
+// refused as a wrong value. `kind` is "preset" or "scene".
+inline void check_version(const std::string& source, const json& version, int reads,
+                          const std::string& kind) {
+    if (version.is_number_integer() && version.get<long long>() > reads) {
+        throw PresetError(source + ": 'version': this " + kind + " is from a newer Anthesis (" +
+                          kind + " version " + std::to_string(version.get<long long>()) +
+                          "); this Anthesis reads " + kind + " version " + std::to_string(reads) +
+                          " (update Anthesis to open it)");
+    }
+    if (!version.is_number_integer() || version.get<long long>() != reads) {
+        fail(source, "version", std::to_string(reads), version);
+    }
+}
+
 inline std::string join(const std::string& path, const std::string& key) {
     return path.empty() ? key : path + "." + key;
 }
@@ -264,6 +280,14 @@ inline void assign(json& doc, const std::string& assignment, const std::string& 
         value = json::parse(text);
     } catch (const json::parse_error&) {
         value = text;  // a bare word: a string value
+        try {
+            (void)value.dump();  // JSON text is UTF-8: a file could not hold the value
+        } catch (const json::type_error&) {
+            throw PresetError(source + ": --set '" + key + "': the value is not valid UTF-8");
+        }
+    } catch (const json::out_of_range&) {
+        throw PresetError(source + ": --set '" + key + "': '" + text +
+                          "' is out of range (larger than any number)");
     }
     *node = value;
 }

@@ -1,6 +1,7 @@
 #include "io/preset.hpp"
 
 #include "anthesis/forward_difference.hpp"
+#include "anthesis/parameter_ranges.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_fields.hpp"
 
@@ -30,6 +31,12 @@ json parse_json(const std::string& text, const std::string& source) {
         const auto colon = what.find("parse error");
         throw PresetError(source + ": not valid JSON (" +
                           (colon == std::string::npos ? what : what.substr(colon)) + ")");
+    } catch (const json::out_of_range& e) {
+        // A number too large for a double (1e400): "... number overflow parsing '1e400'".
+        const std::string what = e.what();
+        const auto at = what.find("number overflow");
+        throw PresetError(source + ": not valid JSON (" +
+                          (at == std::string::npos ? what : what.substr(at)) + ")");
     }
 }
 
@@ -39,39 +46,32 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
 
 namespace {
 
-// Limits of one channel's initial and final values.
-struct ChannelLimits {
-    double lo, hi;
-    bool initial_positive;  // factors: the bud is the initial value, so it must be > 0
-};
+// Reads a number within one of the ranges of parameter_ranges.hpp.
+double read_range(const json& v, const std::string& key, const std::string& source,
+                  const ranges::Range& r) {
+    return read_in(v, key, source, r.lo, r.hi, r.open_low);
+}
+int read_range(const json& v, const std::string& key, const std::string& source,
+               const ranges::IntRange& r) {
+    return read_int(v, key, source, r.lo, r.hi);
+}
+void read_range_field(Fields& f, const std::string& key, const std::string& source,
+                      const ranges::Range& r, double& out) {
+    read_number_field(f, key, source, r.lo, r.hi, out, r.open_low);
+}
 
 void read_channel(Fields& parent, const std::string& name, const std::string& source,
-                  const ChannelLimits& limits, ChannelParams& out) {
+                  const ranges::ChannelRange& limits, ChannelParams& out) {
     const json* v = parent.optional(name);
     if (v == nullptr) {
         return;
     }
     Fields f(*v, parent.key(name), source);
-    out.initial =
-        read_in(f.require("initial"), f.key("initial"), source,
-                limits.initial_positive ? 0.0 : limits.lo, limits.hi, limits.initial_positive);
-    out.final_value = read_in(f.require("final"), f.key("final"), source, limits.lo, limits.hi);
-    out.rate = read_in(f.require("rate"), f.key("rate"), source, 0.0, 100.0);
+    out.initial = read_range(f.require("initial"), f.key("initial"), source, limits.initial());
+    out.final_value = read_range(f.require("final"), f.key("final"), source, limits.final_value());
+    out.rate = read_range(f.require("rate"), f.key("rate"), source, ranges::kChannelRate);
     f.finish();
 }
-
-constexpr std::array<ChannelLimits, 5> kPetalLimits{{
-    {0.0, 10.0, true},      // length factor
-    {0.0, 10.0, true},      // width factor
-    {-10.0, 10.0, true},    // curvature factor (negative bends the cup the other way)
-    {-90.0, 180.0, false},  // opening, degrees
-    {0.0, 1000.0, false},   // mass, g
-}};
-constexpr std::array<ChannelLimits, 3> kCentreLimits{{
-    {0.0, 10.0, true},   // spacing D, cm
-    {-1.0, 1.0, false},  // cone height per seed, cm
-    {0.0, 5.0, true},    // seed radius, cm
-}};
 
 void read_spring_type(Fields& parent, const std::string& name, const std::string& source,
                       SpringTypeParams& out) {
@@ -84,10 +84,10 @@ void read_spring_type(Fields& parent, const std::string& name, const std::string
         out.enabled = read_bool(*e, f.key("enabled"), source);
     }
     if (const json* e = f.optional("stiffness")) {
-        out.stiffness = read_in(*e, f.key("stiffness"), source, 0.0, 1e7);
+        out.stiffness = read_range(*e, f.key("stiffness"), source, ranges::kSpringStiffness);
     }
     if (const json* e = f.optional("damping")) {
-        out.damping = read_in(*e, f.key("damping"), source, 0.0, 1e5);
+        out.damping = read_range(*e, f.key("damping"), source, ranges::kSpringDamping);
     }
     f.finish();
 }
@@ -108,18 +108,18 @@ void read_physics(const json& physics_json, const std::string& source, PhysicsPa
         }
     }
     if (const json* v = f.optional("substeps")) {
-        out.substeps = read_int(*v, f.key("substeps"), source, 1, 1000);
+        out.substeps = read_range(*v, f.key("substeps"), source, ranges::kSubsteps);
     }
     if (const json* v = f.optional("gravity")) {
         out.gravity = read_vec3(*v, f.key("gravity"), source);
-        if (out.gravity.norm() > 1e5) {
+        if (out.gravity.norm() > ranges::kGravityLength) {
             fail(source, f.key("gravity"), "a vector of length at most 1e5 cm/s^2", *v);
         }
     }
-    read_number_field(f, "damping", source, 0.0, 1000.0, out.damping);
-    read_number_field(f, "stretch_limit", source, 0.0, 10.0, out.stretch_limit);
-    read_number_field(f, "hinge", source, 0.0, 1e7, out.hinge);
-    read_number_field(f, "mass_bias", source, 0.0, 10.0, out.mass_bias);
+    read_range_field(f, "damping", source, ranges::kDamping, out.damping);
+    read_range_field(f, "stretch_limit", source, ranges::kStretchLimit, out.stretch_limit);
+    read_range_field(f, "hinge", source, ranges::kHinge, out.hinge);
+    read_range_field(f, "mass_bias", source, ranges::kMassBias, out.mass_bias);
     if (const json* v = f.optional("springs")) {
         Fields springs(*v, f.key("springs"), source);
         read_spring_type(springs, "structural", source, out.structural);
@@ -138,20 +138,20 @@ void read_physics(const json& physics_json, const std::string& source, PhysicsPa
     if (const json* v = f.optional("wilt")) {
         Fields w(*v, f.key("wilt"), source);
         read_bool_field(w, "enabled", source, out.wilt.enabled);
-        read_number_field(w, "age", source, 0.0, 1e6, out.wilt.age);
-        read_number_field(w, "rate", source, 0.0, 100.0, out.wilt.rate);
-        read_number_field(w, "stiffness", source, 0.0, 1.0, out.wilt.stiffness);
-        read_number_field(w, "curvature", source, 0.0, 1.0, out.wilt.curvature);
+        read_range_field(w, "age", source, ranges::kWiltAge, out.wilt.age);
+        read_range_field(w, "rate", source, ranges::kWiltRate, out.wilt.rate);
+        read_range_field(w, "stiffness", source, ranges::kWiltLeft, out.wilt.stiffness);
+        read_range_field(w, "curvature", source, ranges::kWiltLeft, out.wilt.curvature);
         w.finish();
     }
     if (const json* v = f.optional("fall")) {
         Fields fall(*v, f.key("fall"), source);
         read_bool_field(fall, "enabled", source, out.fall.enabled);
-        read_number_field(fall, "age", source, 0.0, 1e6, out.fall.age);
-        read_number_field(fall, "stagger", source, 0.0, 1e4, out.fall.stagger);
-        read_number_field(fall, "drag", source, 0.0, 1000.0, out.fall.drag);
-        read_number_field(fall, "ground", source, -1000.0, 1000.0, out.fall.ground);
-        read_number_field(fall, "friction", source, 0.0, 1.0, out.fall.friction);
+        read_range_field(fall, "age", source, ranges::kFallAge, out.fall.age);
+        read_range_field(fall, "stagger", source, ranges::kFallStagger, out.fall.stagger);
+        read_range_field(fall, "drag", source, ranges::kFallDrag, out.fall.drag);
+        read_range_field(fall, "ground", source, ranges::kFallGround, out.fall.ground);
+        read_range_field(fall, "friction", source, ranges::kFallFriction, out.fall.friction);
         fall.finish();
     }
     f.finish();
@@ -169,35 +169,35 @@ void read_collision(const json& collision_json, const std::string& source, Colli
         out.response = read_enum(*v, f.key("response"), source, kResponseNames);
     }
     if (const json* v = f.optional("depth")) {
-        out.depth = read_int(*v, f.key("depth"), source, 0, 6);
+        out.depth = read_range(*v, f.key("depth"), source, ranges::kDepth);
     }
     if (const json* v = f.optional("leaf_steps")) {
-        out.leaf_steps = read_int(*v, f.key("leaf_steps"), source, 1, 32);
+        out.leaf_steps = read_range(*v, f.key("leaf_steps"), source, ranges::kLeafSteps);
     }
-    read_number_field(f, "clearance", source, 0.0, 1.0, out.clearance);
-    read_number_field(f, "k1", source, 0.0, 1e9, out.k1);
-    read_number_field(f, "k2", source, 0.0, 1e9, out.k2);
-    read_number_field(f, "k3", source, 0.0, 1e9, out.k3);
-    read_number_field(f, "penalty", source, 0.0, 1e8, out.penalty);
+    read_range_field(f, "clearance", source, ranges::kClearance, out.clearance);
+    read_range_field(f, "k1", source, ranges::kFitnessWeight, out.k1);
+    read_range_field(f, "k2", source, ranges::kFitnessWeight, out.k2);
+    read_range_field(f, "k3", source, ranges::kFitnessWeight, out.k3);
+    read_range_field(f, "penalty", source, ranges::kPenalty, out.penalty);
     if (const json* v = f.optional("ga")) {
         Fields g(*v, f.key("ga"), source);
         if (const json* x = g.optional("population")) {
-            out.ga.population = read_int(*x, g.key("population"), source, 2, 4096);
+            out.ga.population = read_range(*x, g.key("population"), source, ranges::kPopulation);
         }
         if (const json* x = g.optional("generations")) {
-            out.ga.generations = read_int(*x, g.key("generations"), source, 1, 100000);
+            out.ga.generations = read_range(*x, g.key("generations"), source, ranges::kGenerations);
         }
-        read_number_field(g, "crossover", source, 0.0, 1.0, out.ga.crossover);
-        read_number_field(g, "mutation", source, 0.0, 1.0, out.ga.mutation);
-        read_number_field(g, "opposite", source, 0.0, 1.0, out.ga.opposite);
+        read_range_field(g, "crossover", source, ranges::kProbability, out.ga.crossover);
+        read_range_field(g, "mutation", source, ranges::kProbability, out.ga.mutation);
+        read_range_field(g, "opposite", source, ranges::kProbability, out.ga.opposite);
         if (const json* x = g.optional("selection")) {
             out.ga.selection = read_enum(*x, g.key("selection"), source, kSelectionNames);
         }
         if (const json* x = g.optional("tournament")) {
-            out.ga.tournament = read_int(*x, g.key("tournament"), source, 1, 64);
+            out.ga.tournament = read_range(*x, g.key("tournament"), source, ranges::kTournament);
         }
         if (const json* x = g.optional("stall")) {
-            out.ga.stall = read_int(*x, g.key("stall"), source, 0, 100000);
+            out.ga.stall = read_range(*x, g.key("stall"), source, ranges::kStall);
         }
         g.finish();
     }
@@ -278,9 +278,7 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     Parameters params;
     Fields top(doc, "", source);
     const json& version = top.require("version");
-    if (!version.is_number_integer() || version.get<long long>() != kPresetVersion) {
-        fail(source, "version", std::to_string(kPresetVersion), version);
-    }
+    check_version(source, version, kPresetVersion, "preset");
     if (const json* v = top.optional("description")) {
         if (!v->is_string()) {
             fail(source, "description", "a string", *v);
@@ -294,11 +292,22 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (const json* anim_json = top.optional("animation")) {
         Fields anim(*anim_json, "animation", source);
         if (const json* v = anim.optional("frames")) {
-            params.animation.frames = read_int(*v, anim.key("frames"), source, 1, 100000);
+            params.animation.frames = read_range(*v, anim.key("frames"), source, ranges::kFrames);
         }
         if (const json* v = anim.optional("interval")) {
             params.animation.interval =
-                read_in(*v, anim.key("interval"), source, 0.0, 3600.0, true);
+                read_range(*v, anim.key("interval"), source, ranges::kInterval);
+        }
+        if (const json* v = anim.optional("history")) {
+            const int history = read_range(*v, anim.key("history"), source, ranges::kHistory);
+            if (history != 0 && history < ranges::kHistoryLeast) {
+                fail(source, anim.key("history"),
+                     "0 (keep every frame) or an integer in " +
+                         std::to_string(ranges::kHistoryLeast) + ".." +
+                         std::to_string(ranges::kHistory.hi) + " (the bud and the frame shown)",
+                     *v);
+            }
+            params.animation.history = history;
         }
         anim.finish();
     }
@@ -307,10 +316,10 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         const json& petals_json = top.require("petals");
         Fields petals(petals_json, "petals", source);
         if (const json* v = petals.optional("count")) {
-            params.petal.count = read_int(*v, petals.key("count"), source, 1, 89);
+            params.petal.count = read_range(*v, petals.key("count"), source, ranges::kPetals);
         }
         if (const json* v = petals.optional("nesting")) {
-            params.petal.nesting = read_in(*v, petals.key("nesting"), source, 0.0, 0.5);
+            params.petal.nesting = read_range(*v, petals.key("nesting"), source, ranges::kNesting);
         }
         if (const json* v = petals.optional("shape")) {
             std::string names;
@@ -340,8 +349,8 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         if (const json* growth_json = petals.optional("growth")) {
             Fields growth(*growth_json, petals.key("growth"), source);
             for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
-                read_channel(growth, std::string(kPetalChannelNames[c]), source, kPetalLimits[c],
-                             params.petal.growth.channels[c]);
+                read_channel(growth, std::string(kPetalChannelNames[c]), source,
+                             ranges::kPetalChannels[c], params.petal.growth.channels[c]);
             }
             growth.finish();
         }
@@ -351,13 +360,13 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (const json* centre_json = top.optional("centre")) {
         Fields centre(*centre_json, "centre", source);
         if (const json* v = centre.optional("seeds")) {
-            params.centre.seeds = read_int(*v, centre.key("seeds"), source, 0, 5000);
+            params.centre.seeds = read_range(*v, centre.key("seeds"), source, ranges::kSeeds);
         }
         if (const json* growth_json = centre.optional("growth")) {
             Fields growth(*growth_json, centre.key("growth"), source);
             for (std::size_t c = 0; c < kCentreChannelNames.size(); ++c) {
-                read_channel(growth, std::string(kCentreChannelNames[c]), source, kCentreLimits[c],
-                             params.centre.channels[c]);
+                read_channel(growth, std::string(kCentreChannelNames[c]), source,
+                             ranges::kCentreChannels[c], params.centre.channels[c]);
             }
             growth.finish();
         }
@@ -407,7 +416,9 @@ json parameters_to_json(const Parameters& params) {
                 {"description", params.description},
                 {"seed", params.seed},
                 {"animation",
-                 {{"frames", params.animation.frames}, {"interval", params.animation.interval}}},
+                 {{"frames", params.animation.frames},
+                  {"interval", params.animation.interval},
+                  {"history", params.animation.history}}},
                 {"petals",
                  {{"count", params.petal.count},
                   {"shape", std::string(shape_name(params.petal.shape))},

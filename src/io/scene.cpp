@@ -287,9 +287,7 @@ SceneParams scene_from_json(const json& doc, const std::string& source, const st
     SceneParams scene;
     Fields top(doc, "", source);
     const json& version = top.require("version");
-    if (!version.is_number_integer() || version.get<long long>() != kSceneVersion) {
-        fail(source, "version", std::to_string(kSceneVersion), version);
-    }
+    check_version(source, version, kSceneVersion, "scene");
     if (const json* v = top.optional("description")) {
         scene.description = read_string(*v, "description", source);
     }
@@ -387,7 +385,11 @@ SceneParams load_scene(const std::string& path, const std::vector<std::string>& 
     } catch (const IoError& e) {
         throw PresetError(e.what());
     }
-    const std::string folder = std::filesystem::path(path).parent_path().string();
+    return parse_scene(text, path, std::filesystem::path(path).parent_path().string(), overrides);
+}
+
+SceneParams parse_scene(const std::string& text, const std::string& path, const std::string& folder,
+                        const std::vector<std::string>& overrides) {
     const json doc = parse_json(text, path);
     // Check the file itself first, so an error names the file and not an override.
     SceneParams scene = scene_from_json(doc, path, folder);
@@ -402,12 +404,14 @@ SceneParams load_scene(const std::string& path, const std::vector<std::string>& 
     }
     // A seed filled in but not set goes again, so a flower given another preset by --set
     // takes that preset's seed.
-    if (doc.contains("flowers")) {
-        for (std::size_t k = 0; k < doc["flowers"].size(); ++k) {
+    // (--set may have made "flowers" something else, or a shorter array: that is for
+    // scene_from_json to judge.)
+    if (doc.contains("flowers") && changed["flowers"].is_array()) {
+        json& now = changed["flowers"];
+        for (std::size_t k = 0; k < doc["flowers"].size() && k < now.size(); ++k) {
             if (!doc["flowers"][k].contains("seed") &&
-                assigned.count(element("flowers", k) + ".seed") == 0 &&
-                changed["flowers"][k].is_object()) {
-                changed["flowers"][k].erase("seed");
+                assigned.count(element("flowers", k) + ".seed") == 0 && now[k].is_object()) {
+                now[k].erase("seed");
             }
         }
     }

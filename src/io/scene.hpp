@@ -54,6 +54,11 @@ nlohmann::json scene_to_json(const SceneParams& scene);
 // the key must exist), and validates. Throws PresetError.
 SceneParams load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
+// load_scene on text already read: `source` names it in messages (a path) and `folder` is
+// where relative preset paths start. Throws PresetError.
+SceneParams parse_scene(const std::string& text, const std::string& source,
+                        const std::string& folder, const std::vector<std::string>& overrides = {});
+
 // Writes the scene atomically (a failed save leaves the old file as it was); throws
 // IoError naming the file and the reason.
 void save_scene(const std::string& path, const SceneParams& scene);

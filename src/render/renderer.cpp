@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ namespace anthesis::render {
 
 namespace {
 
-GLuint compile(GLenum kind, const char* source, const char* name) {
+GLuint compile(GLenum kind, const char* source, const std::string& name) {
     const GLuint shader = glCreateShader(kind);
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
@@ -33,16 +34,31 @@ GLuint compile(GLenum kind, const char* source, const char* name) {
         GLint length = 0;
         glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
+        glGetShaderInfoLog(shader, std::max(length, 1), nullptr, log.data());
         glDeleteShader(shader);
-        throw RenderError(std::string("shader ") + name + " does not compile: " + log);
+        log.resize(std::strlen(log.c_str()));
+        while (!log.empty() && (log.back() == '\n' || log.back() == ' ')) {
+            log.pop_back();  // the message ends where the log does
+        }
+        throw RenderError("shader " + name +
+                          (kind == GL_VERTEX_SHADER ? " (vertex)" : " (fragment)") +
+                          " does not compile: " + (log.empty() ? "(no log)" : log));
     }
     return shader;
 }
 
-GLuint link(const char* vert, const char* frag, const char* name) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vert, name);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, frag, name);
+}  // namespace
+
+unsigned compile_program(const char* vertex_source, const char* fragment_source,
+                         const std::string& name) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, name);
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragment_source, name);
+    } catch (const RenderError&) {
+        glDeleteShader(vs);
+        throw;
+    }
     const GLuint program = glCreateProgram();
     glAttachShader(program, vs);
     glAttachShader(program, fs);
@@ -55,11 +71,22 @@ GLuint link(const char* vert, const char* frag, const char* name) {
         GLint length = 0;
         glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program, length, nullptr, log.data());
+        glGetProgramInfoLog(program, std::max(length, 1), nullptr, log.data());
         glDeleteProgram(program);
-        throw RenderError(std::string("shader program ") + name + " does not link: " + log);
+        log.resize(std::strlen(log.c_str()));
+        while (!log.empty() && (log.back() == '\n' || log.back() == ' ')) {
+            log.pop_back();  // the message ends where the log does
+        }
+        throw RenderError("shader program " + name +
+                          " does not link: " + (log.empty() ? "(no log)" : log));
     }
     return program;
+}
+
+namespace {
+
+GLuint link(const char* vert, const char* frag, const char* name) {
+    return compile_program(vert, frag, name);
 }
 
 GLint uniform(GLuint program, const char* name) {

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace anthesis::render {
@@ -76,6 +77,13 @@ struct RenderOptions {
     bool show_drag_target = false;
     glm::vec3 drag_target{0.0f, 0.0f, 0.0f};  // world coordinates, cm
 };
+
+// Compiles a vertex and a fragment shader from GLSL source and links them into a program
+// (what init() does with the embedded shaders); needs a current GL context. Throws
+// RenderError naming the shader (`name`, vertex or fragment) with the GL compiler's or
+// linker's info log, e.g. "shader petal (vertex) does not compile: 0:12(3): error: ...".
+unsigned compile_program(const char* vertex_source, const char* fragment_source,
+                         const std::string& name);
 
 // The key light (above and to the side of the viewer) and the fill light (the other side),
 // as directions towards them, so the side facing the camera is always lit. The POV-Ray

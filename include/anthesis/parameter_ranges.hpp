@@ -1,0 +1,97 @@
+// The range of every user-settable parameter, in one place: the preset validator
+// (src/io/preset.cpp) refuses a value outside it, the app's panel (src/app/panel.cpp)
+// clamps its sliders to it, and the property test (tests/properties.cpp) draws random
+// parameter sets across it. Units as in parameters.hpp.
+#pragma once
+
+#include "anthesis/forward_difference.hpp"
+#include "anthesis/parameters.hpp"
+
+#include <array>
+
+namespace anthesis::ranges {
+
+// A closed interval [lo, hi] (open_low: (lo, hi]).
+struct Range {
+    double lo, hi;
+    bool open_low = false;
+    constexpr bool contains(double x) const { return x <= hi && (open_low ? x > lo : x >= lo); }
+};
+struct IntRange {
+    int lo, hi;
+    constexpr bool contains(int x) const { return x >= lo && x <= hi; }
+};
+
+// One growth channel's initial and final values: [lo, hi]; with initial_positive (the
+// factors, where the initial value is the bud) the initial value is in (0, hi].
+struct ChannelRange {
+    double lo, hi;
+    bool initial_positive;
+    constexpr Range initial() const {
+        return initial_positive ? Range{0.0, hi, true} : Range{lo, hi, false};
+    }
+    constexpr Range final_value() const { return Range{lo, hi, false}; }
+};
+
+// ---- animation --------------------------------------------------------------------------
+inline constexpr IntRange kFrames{1, 100000};
+inline constexpr Range kInterval{0.0, 3600.0, true};  // s between frames
+// AnimationParams::history: 0 (keep every frame) or at least 2 (the bud and one more).
+inline constexpr IntRange kHistory{0, 100000};
+inline constexpr int kHistoryLeast = 2;
+
+// ---- petals and centre ------------------------------------------------------------------
+inline constexpr IntRange kPetals{1, 89};
+inline constexpr Range kNesting{0.0, 0.5};
+inline constexpr IntRange kSeeds{0, 5000};
+// The panel's matrix editor clamps a control point coordinate to ±this (cm); presets take
+// any finite number.
+inline constexpr double kControlPoint = 100.0;
+inline constexpr std::array<ChannelRange, 5> kPetalChannels{{
+    {0.0, 10.0, true},      // length factor
+    {0.0, 10.0, true},      // width factor
+    {-10.0, 10.0, true},    // curvature factor (negative bends the cup the other way)
+    {-90.0, 180.0, false},  // opening, degrees
+    {0.0, 1000.0, false},   // mass, g
+}};
+inline constexpr std::array<ChannelRange, 3> kCentreChannels{{
+    {0.0, 10.0, true},   // spacing D, cm
+    {-1.0, 1.0, false},  // cone height per seed, cm
+    {0.0, 5.0, true},    // seed radius, cm
+}};
+inline constexpr Range kChannelRate{0.0, 100.0};  // the logistic rate l, per s
+
+// ---- render -----------------------------------------------------------------------------
+inline constexpr IntRange kTessellation{kMinSteps, kMaxSteps};
+
+// ---- physics ----------------------------------------------------------------------------
+inline constexpr IntRange kSubsteps{1, 1000};
+inline constexpr Range kSpringStiffness{0.0, 1e7};  // dyn/cm
+inline constexpr Range kSpringDamping{0.0, 1e5};    // dyn·s/cm
+inline constexpr Range kHinge{0.0, 1e7};            // dyn/cm
+inline constexpr double kGravityLength = 1e5;       // |gravity| at most, cm/s²
+inline constexpr Range kDamping{0.0, 1000.0};       // per s
+inline constexpr Range kStretchLimit{0.0, 10.0};    // Provot's τ; 0 = off
+inline constexpr Range kMassBias{0.0, 10.0};
+inline constexpr Range kWiltAge{0.0, 1e6};  // s
+inline constexpr Range kWiltRate{0.0, 100.0};
+inline constexpr Range kWiltLeft{0.0, 1.0};  // stiffness and curvature left
+inline constexpr Range kFallAge{0.0, 1e6};   // s
+inline constexpr Range kFallStagger{0.0, 1e4};
+inline constexpr Range kFallDrag{0.0, 1000.0};
+inline constexpr Range kFallGround{-1000.0, 1000.0};  // cm
+inline constexpr Range kFallFriction{0.0, 1.0};
+
+// ---- collision --------------------------------------------------------------------------
+inline constexpr IntRange kDepth{0, 6};
+inline constexpr IntRange kLeafSteps{1, 32};
+inline constexpr Range kClearance{0.0, 1.0};      // cm
+inline constexpr Range kFitnessWeight{0.0, 1e9};  // k1, k2, k3
+inline constexpr Range kPenalty{0.0, 1e8};        // dyn/cm
+inline constexpr IntRange kPopulation{2, 4096};
+inline constexpr IntRange kGenerations{1, 100000};
+inline constexpr Range kProbability{0.0, 1.0};  // crossover, mutation, opposite
+inline constexpr IntRange kTournament{1, 64};
+inline constexpr IntRange kStall{0, 100000};
+
+}  // namespace anthesis::ranges
