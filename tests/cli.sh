@@ -5,18 +5,7 @@ bin=$1
 presets=$(cd "$(dirname "$0")/../assets/presets" && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-check() { # description, condition...
-    local what=$1
-    shift
-    if "$@"; then
-        passes=$((passes + 1))
-    else
-        echo "FAILED: $what" >&2
-        fails=$((fails + 1))
-    fi
-}
+source "$(dirname "$0")/support/check.sh"
 
 "$bin/anthesis-render" --png "$tmp/petal.png" --size 200x150 --obj "$tmp/petal.obj" \
     --state "$tmp/state.json"

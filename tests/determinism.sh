@@ -20,18 +20,7 @@ for program in anthesis-render anthesis; do
 done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-check() { # description, condition...
-    local what=$1
-    shift
-    if "$@"; then
-        passes=$((passes + 1))
-    else
-        echo "FAILED: $what" >&2
-        fails=$((fails + 1))
-    fi
-}
+source "$(dirname "$0")/support/check.sh"
 hint="if the simulation's results were meant to change, update the golden hash here and in tests/determinism.cpp"
 
 out=$("$bin/anthesis-render" --frame 239 --hash)

@@ -9,18 +9,7 @@ bin=$1
 tmp=$(mktemp -d)
 chmod 755 "$tmp"  # an unprivileged user reads the folders below (the unwritable case)
 trap 'chmod -R u+w "$tmp"; rm -rf "$tmp"' EXIT
-fails=0
-passes=0
-check() { # description, condition...
-    local what=$1
-    shift
-    if "$@"; then
-        passes=$((passes + 1))
-    else
-        echo "FAILED: $what" >&2
-        fails=$((fails + 1))
-    fi
-}
+source "$(dirname "$0")/support/check.sh"
 no_leftovers() { # folder: no temporary or partial file in it
     ! ls "$1" | grep -q -e '\.tmp-' -e '\.partial'
 }
