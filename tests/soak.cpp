@@ -10,7 +10,10 @@
 //   the first quarter plus 25 %, the process's resident memory (/proc/self/statm) at the
 //   end no more than at the end of the first quarter plus 32 MiB; no NaN and every point
 //   within a bound derived from the flower's growth, throughout. Under AddressSanitizer
-//   (__SANITIZE_ADDRESS__) 6,000 steps; ANTHESIS_SOAK_STEPS overrides.
+//   (__SANITIZE_ADDRESS__) 6,000 steps, and the memory measured is the heap in use
+//   (__sanitizer_get_current_allocated_bytes): ASan holds freed blocks in a quarantine of
+//   up to 256 MiB, so resident memory grows there by design and says nothing of a leak.
+//   ANTHESIS_SOAK_STEPS overrides the step count.
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
 
@@ -29,8 +32,10 @@ using namespace anthesis;
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kSoakSteps = 6000;
+constexpr bool kAsan = true;
 #else
 constexpr int kSoakSteps = 100000;
+constexpr bool kAsan = false;
 #endif
 
 int soak_steps() {
@@ -84,7 +89,15 @@ Parameters default_with_collisions(int frames, int history) {
     return p;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
+// The memory the soak watches: resident memory, or under ASan the heap in use.
 std::size_t rss_bytes() {
+#if defined(__SANITIZE_ADDRESS__)
+    return __sanitizer_get_current_allocated_bytes();
+#else
     std::FILE* f = std::fopen("/proc/self/statm", "r");
     if (f == nullptr) {
         return 0;
@@ -93,6 +106,7 @@ std::size_t rss_bytes() {
     const int read = std::fscanf(f, "%lu %lu", &size, &resident);
     std::fclose(f);
     return read == 2 ? resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) : 0;
+#endif
 }
 
 }  // namespace
@@ -256,7 +270,8 @@ TEST_CASE("soak: 100,000 steps of the default flower with collision detection, h
     WARN("soak: " << steps << " steps (" << frames << " frames) in " << seconds
                   << " s; frames kept at most " << most_kept << "; history bytes, most in the "
                   << "first quarter " << bytes_first << ", in the last " << bytes_last
-                  << "; RSS after " << bound << " frames " << rss_start / 1024 << " KiB, after "
+                  << (kAsan ? "; heap in use after " : "; RSS after ") << bound << " frames "
+                  << rss_start / 1024 << " KiB, after "
                   << "a quarter " << rss_quarter / 1024 << " KiB, at the end " << rss_end / 1024
                   << " KiB; farthest point " << farthest << " cm (bound " << coordinate_bound
                   << ")");
