@@ -145,7 +145,7 @@ add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forwar
                tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
                tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
                tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp
-               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp
+               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp
                tests/determinism.cpp tests/failures.cpp tests/properties.cpp tests/soak.cpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE

@@ -228,6 +228,14 @@ import json
 s = json.load(open('$tmp/scene/short.json'))
 assert s['frame'] == 2 and s['flowers'][1]['placement']['yaw'] == 10, (s['frame'], s['flowers'][1])
 "
+all_hashes=$("$bin/anthesis-render" --scene "$tmp/two.json" --frames 0:4 --hash)
+kept_hashes=$("$bin/anthesis-render" --scene "$tmp/two.json" --frames 0:4 --hash \
+    --set animation.history=2)
+check "scene --set animation.history: the same frames" test "$all_hashes" = "$kept_hashes" -a \
+    "$(wc -l <<<"$kept_hashes")" -eq 5
+err=$("$bin/anthesis-render" --scene "$tmp/two.json" --hash --set animation.history=1 2>&1)
+check "scene animation.history=1 exits 2" test $? -eq 2
+check "scene animation.history=1 named" grep -qF "with --set: 'animation.history': expected 0 (keep every frame)" <<<"$err"
 cat >"$tmp/garden.json" <<'JSON'
 { "version": 1, "animation": { "frames": 2 }, "garden": { "layout": "random", "count": 3 } }
 JSON

@@ -159,11 +159,11 @@ TEST_CASE("implicit_euler: Provot's limit leaves no spring longer than (1 + tau)
     const double tau = 0.1;
     for (int step = 0; step < 30; ++step) {
         anthesis::implicit_euler_step(net, p, 1.0 / 30.0);
-        anthesis::limit_stretch(net, tau, 50);
+        anthesis::limit_stretch(net, tau, patch.p);
         anthesis::implicit_euler_step(unlimited, p, 1.0 / 30.0);
     }
     CHECK(unlimited.max_strain() > 2 * tau);  // without the limit it does stretch
-    CHECK(net.max_strain() <= tau + 1e-3);
+    CHECK(net.max_strain() <= tau + 1e-12);
     for (int k = 0; k < 4; ++k) {
         CHECK(net.x[k] == patch.p[k]);  // the base stays on the receptacle
     }

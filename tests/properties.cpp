@@ -11,10 +11,10 @@
 // in the working directory (the build folder under CTest) and named in the message:
 // `anthesis-render --preset FILE --frame last` runs it again.
 //
-// 10,000 sets in the Release suite: four test cases of 2,500, each with its own seed, so
-// CTest runs them in parallel. Under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__)
-// each case runs 150 sets, the ASan suite's run time in mind; ANTHESIS_PROPERTY_SETS
-// (sets per case) overrides either.
+// Four test cases, each with its own seed, so CTest runs them in parallel: 50 sets each
+// in the Release suite (some 0.8 s a set: GA lives and tiny nesting steps are slow), 5
+// under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets
+// per case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -34,9 +35,9 @@ using namespace anthesis;
 namespace R = anthesis::ranges;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSetsPerCase = 150;
+constexpr int kSetsPerCase = 5;
 #else
-constexpr int kSetsPerCase = 2500;
+constexpr int kSetsPerCase = 50;
 #endif
 
 int sets_per_case() {
@@ -159,9 +160,8 @@ Parameters random_parameters(std::mt19937_64& rng) {
     if (chance(rng, 0.5)) {
         dir = Vec3(0, 0, -1);
     }
-    // (1 − 1e-12: a vector scaled to length 1e5 can come out a last bit longer.)
     ph.gravity =
-        dir.normalized() * draw(rng, R::Range{0.0, R::kGravityLength}, true) * (1.0 - 1e-12);
+        R::clamp_gravity(dir.normalized() * draw(rng, R::Range{0.0, R::kGravityLength}, true));
     ph.damping = draw(rng, R::kDamping, true);
     ph.stretch_limit = chance(rng, 0.1) ? 0.0 : draw(rng, R::kStretchLimit, true);
     ph.mass_bias = draw(rng, R::kMassBias);
@@ -232,29 +232,10 @@ Parameters random_parameters(std::mt19937_64& rng) {
 
 // ---- what must hold --------------------------------------------------------------------
 
-// Provot's limit as the code keeps it: limit_stretch pulls each spring back to (1 + τ)·L0
-// in at most 12 Gauss–Seidel sweeps, each fix of one spring able to stretch its
-// neighbours, and the ground (rest_on_ground) then lifts points below it, which can
-// lengthen a spring again. So the limit is met within a small slack, not exactly; this is
-// the most it may be passed by, as a strain (|L|/L0 − 1 − τ).
-//
-// Nor is it met at coarse time steps: limit_stretch's 12 sweeps do not undo the stretch of
-// a step of seconds (the base and the hinge's goals jump far in one step), so a spring can
-// end it several times (1 + τ) long (found by this test: steps of 1.3 s to 166 s left
-// strains of 0.26 against τ = 0.0015, and 20 against τ = 10). The limit is checked at time
-// steps up to kStretchStep, eight times the default's 12.5 ms; beyond, the test only
-// records the largest excess (the warning at the end of each case). The same for a petal
-// touching the ground: rest_on_ground lifts points onto it after the limit was applied
-// (advance_petal), so with a ground above the receptacle (fall.ground may be up to
-// +1000 cm) an attached petal's springs are pulled as far as the ground is. So is the
-// tied bound of bound_of, which rests on the limit holding, kept to fine steps.
-// Nor for a cordate petal (held by the one corner P00, the rest of its base free): under
-// heavy loads (masses of hundreds of grams, gravity to 1e5 cm/s²) the 12 sweeps leave
-// strains of 0.1 against τ = 0.015 (implicit) and up to 53 (symplectic) at steps of 15 to
-// 93 ms. Reported, not fixed: more sweeps would change the frames of presets that now
-// stop at 12. Those are recorded with the coarse steps.
-constexpr double kStretchSlack = 0.05;
-constexpr double kStretchStep = 0.1;  // s
+// Provot's limit is a guarantee (limit_stretch, include/anthesis/implicit_euler.hpp): no
+// spring ends a step longer than (1 + τ)·L0, whatever the time step, the load or the
+// ground, but for rounding; this is the most a strain (|L|/L0 − 1) may pass τ by.
+constexpr double kStretchSlack = 1e-9;
 
 // The extent of the flower the parameters give without physics: the largest distance from
 // the origin of any petal's target points (its kinematic growth) and of any seed's sphere
@@ -310,8 +291,15 @@ bool finite(const Vec3& v) {
 
 // The largest strain beyond (1 + τ) of any spring of a petal, its rest lengths from its
 // targets at its last step (as advance_petal set them), or from where it fell.
+// The one exception the model makes: collision avoidance's last resort holds points where
+// the frame found them (grow_avoiding_collisions, hold_in_place), and a spring between two
+// points that did not move — both held, or one held and the other a base point on the
+// growing receptacle — is as long as growth made it: no free end to draw in. The limit and
+// the promise that no frame intersects cannot then both hold, and no intersection wins.
+// Those springs (both ends where `before`, the petal's state in the frame before, had
+// them, or on the base) are counted in `exempt`, not checked.
 double stretch_excess(const Parameters& p, const FlowerGrowth& growth, std::size_t index,
-                      const PetalState& s) {
+                      const PetalState& s, const PetalState* before, long& exempt) {
     NetParams np = net_params(p.physics, 1.0);
     PetalNet net;
     net.springs = PetalNet::springs_of(np);
@@ -323,7 +311,34 @@ double stretch_excess(const Parameters& p, const FlowerGrowth& growth, std::size
         net.set_rest_lengths(petal_targets(p, growth, index, s.step_time, 1e-3, &lag).position);
     }
     net.x = s.patch.p;
-    return net.max_strain() - p.physics.stretch_limit;
+    // A spring's length is known to the rounding of its ends' coordinates, some ε·|x|: a
+    // petal shrunk to nothing far from the origin (a bud of size 1e-13 cm fallen onto a
+    // ground at 735 cm, found by this test) has springs shorter than that, whose strain is
+    // noise. Lengths are compared to the limit with that much allowed.
+    const double tau = p.physics.stretch_limit;
+    double worst = -tau;
+    for (const Spring& sp : net.springs) {
+        const Vec3& a = net.x[static_cast<std::size_t>(sp.a)];
+        const Vec3& b = net.x[static_cast<std::size_t>(sp.b)];
+        const double len = (b - a).norm();
+        const double rounding = 16.0 * std::numeric_limits<double>::epsilon() *
+                                (a.cwiseAbs().sum() + b.cwiseAbs().sum());
+        if (sp.rest > 0.0 && len > (1.0 + tau) * sp.rest + rounding) {
+            const PetalSupport support = petal_support(p.petal.shape);
+            auto fixed = [&](int k) {
+                const auto u = static_cast<std::size_t>(k);
+                return (!s.detached && support.pinned[u]) ||
+                       (before != nullptr && s.genome.size() == 64 &&
+                        s.patch.p[u] == before->patch.p[u]);
+            };
+            if (fixed(sp.a) && fixed(sp.b)) {
+                ++exempt;
+                continue;
+            }
+            worst = std::max(worst, len / sp.rest - 1.0 - tau);
+        }
+    }
+    return worst;
 }
 
 std::string save_failure(const Parameters& p, std::uint64_t case_seed, int set) {
@@ -338,14 +353,12 @@ std::string save_failure(const Parameters& p, std::uint64_t case_seed, int set) 
 }
 
 // One set's life; an empty string when every property held, else what failed.
-std::string check_life(const Parameters& p, double& worst_excess, double& worst_coarse) {
+std::string check_life(const Parameters& p, double& worst_excess, long& exempt) {
     Simulation sim(p);
     const FlowerGrowth& growth = sim.growth();
     const Extent e = extent_of(p, growth);
     const bool limited = p.physics.enabled && p.physics.stretch_limit > 0.0;
-    const bool fine_step = p.animation.interval / p.physics.substeps <= kStretchStep;
-    const bool tied_net = limited && p.physics.structural.enabled && fine_step &&
-                          p.petal.shape != PetalShape::Cordate;
+    const bool tied_net = limited && p.physics.structural.enabled;
     // An explicit integrator can gain energy without bound short of diverging (the app
     // reports that as divergence at 100 m, Simulation::bounded): no bound of its own.
     const bool explicit_steps = p.physics.integrator == Integrator::Symplectic;
@@ -398,19 +411,21 @@ std::string check_life(const Parameters& p, double& worst_excess, double& worst_
                 }
             }
             if (limited && f.physics) {
-                const double excess = stretch_excess(p, growth, i, s);
-                bool grounded = false;
-                for (const Vec3& q : s.patch.p) {
-                    grounded = grounded ||
-                               (p.physics.fall.enabled && q.z() <= p.physics.fall.ground + 1e-9);
+                const PetalState* before = nullptr;
+                if (k > 0) {  // (the previous frame, by reference, is still kept)
+                    for (const PetalState& q : sim.frame(k - 1).petals) {
+                        before = q.index == s.index ? &q : before;
+                    }
                 }
-                const bool checked = fine_step && !grounded && p.petal.shape != PetalShape::Cordate;
-                (checked ? worst_excess : worst_coarse) =
-                    std::max(checked ? worst_excess : worst_coarse, excess);
-                if (checked && !(excess <= kStretchSlack)) {
+                const double excess = stretch_excess(p, growth, i, s, before, exempt);
+                worst_excess = std::max(worst_excess, excess);
+                if (!(excess <= kStretchSlack)) {
                     why << "frame " << k << ", petal " << i << ": a spring at strain "
                         << excess + p.physics.stretch_limit << ", beyond the limit tau "
-                        << p.physics.stretch_limit << " by more than " << kStretchSlack;
+                        << p.physics.stretch_limit << " by more than " << kStretchSlack
+                        << " (the strain the step left, by its own rest lengths: " << s.strain
+                        << (s.detached ? "; fallen" : "")
+                        << (s.genome.empty() ? "" : "; growth held by collision avoidance") << ")";
                     return why.str();
                 }
             }
@@ -428,11 +443,12 @@ std::string check_life(const Parameters& p, double& worst_excess, double& worst_
 void run_sets(std::uint64_t case_seed) {
     std::mt19937_64 rng(case_seed);
     const int n = sets_per_case();
-    double worst_excess = -1e300, worst_coarse = -1e300;
+    double worst_excess = -1e300;
+    long exempt = 0;
     int failures = 0;
     for (int set = 0; set < n; ++set) {
         const Parameters p = random_parameters(rng);
-        const std::string failure = check_life(p, worst_excess, worst_coarse);
+        const std::string failure = check_life(p, worst_excess, exempt);
         if (!failure.empty()) {
             ++failures;
             const std::string path = save_failure(p, case_seed, set);
@@ -446,8 +462,7 @@ void run_sets(std::uint64_t case_seed) {
     }
     WARN("seed " << case_seed << ": " << n << " sets of " << kLifeFrames
                  << " frames; the most a spring passed its limit by (strain): " << worst_excess
-                 << " at time steps up to " << kStretchStep << " s, " << worst_coarse
-                 << " at coarser steps or on the ground");
+                 << "; springs between points held in place past it (not checked): " << exempt);
 }
 
 }  // namespace
@@ -462,15 +477,54 @@ TEST_CASE("property: random parameter sets are valid presets", "[properties]") {
     }
 }
 
-TEST_CASE("property: random parameter sets, seed 1", "[properties][.]") {
+// The panel's gravity (three fields, each to ±kGravityLength) is brought within the
+// validator's |g| ≤ kGravityLength by clamp_gravity, its direction kept: every one of
+// 20,000 random vectors, up to √3 times too long, then passes the validator.
+TEST_CASE("property: the panel's gravity, clamped, always passes the validator", "[properties]") {
+    std::mt19937_64 rng(7);
+    int shortened = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const Vec3 g(uniform(rng, -R::kGravityLength, R::kGravityLength),
+                     uniform(rng, -R::kGravityLength, R::kGravityLength),
+                     uniform(rng, -R::kGravityLength, R::kGravityLength));
+        const Vec3 c = R::clamp_gravity(g);
+        INFO("gravity " << g.transpose());
+        REQUIRE(c.norm() <= R::kGravityLength);
+        if (g.norm() > R::kGravityLength) {
+            ++shortened;
+            REQUIRE(c.norm() >= R::kGravityLength * (1.0 - 1e-12));
+            REQUIRE(c.normalized().dot(g.normalized()) >= 1.0 - 1e-12);
+        } else {
+            REQUIRE(c == g);
+        }
+        Parameters p;
+        p.physics.gravity = c;
+        REQUIRE_NOTHROW(io::parameters_from_json(io::parameters_to_json(p), "gravity"));
+    }
+    CHECK(shortened > 8000);  // 48 % of the cube lies outside the ball
+}
+
+TEST_CASE("property: random parameter sets, seed 1", "[properties]") {
     run_sets(1);
 }
-TEST_CASE("property: random parameter sets, seed 2", "[properties][.]") {
+TEST_CASE("property: random parameter sets, seed 2", "[properties]") {
     run_sets(2);
 }
-TEST_CASE("property: random parameter sets, seed 3", "[properties][.]") {
+TEST_CASE("property: random parameter sets, seed 3", "[properties]") {
     run_sets(3);
 }
-TEST_CASE("property: random parameter sets, seed 4", "[properties][.]") {
+TEST_CASE("property: random parameter sets, seed 4", "[properties]") {
     run_sets(4);
+}
+
+// One saved failing set again (ANTHESIS_PROPERTY_PRESET=properties-failure-….json), with
+// the same checks: hidden, for reproducing what a run above reported.
+TEST_CASE("property: the set saved in ANTHESIS_PROPERTY_PRESET", "[properties][.]") {
+    const char* path = std::getenv("ANTHESIS_PROPERTY_PRESET");
+    REQUIRE(path != nullptr);
+    double worst_excess = -1e300;
+    long exempt = 0;
+    const std::string failure = check_life(io::load_preset(path), worst_excess, exempt);
+    WARN("the most a spring passed its limit by (strain): " << worst_excess);
+    CHECK(failure == "");
 }

@@ -268,10 +268,11 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         auto hold_in_place = [&](PetalState& state, TrialCollision& th) {
             const PetalSupport support = petal_support(params.petal.shape);
             Genome g = state.genome.size() == 64 ? state.genome : Genome(64, 1);
-            std::array<bool, 16> held{};
-            for (int pass = 0; pass <= 16 && th.points > 0; ++pass) {
+            std::array<bool, 16> held{}, over{};
+            bool stretched = false;
+            for (int pass = 0; pass <= 16 && (th.points > 0 || stretched); ++pass) {
                 for (std::size_t k = 0; k < 16; ++k) {
-                    held[k] = held[k] || th.flags[k] || pass == 16;  // last: all of it
+                    held[k] = held[k] || th.flags[k] || over[k] || pass == 16;  // last: all
                 }
                 for (std::size_t k = 0; k < 16; ++k) {
                     for (std::size_t c = 0; c < 4 && held[k]; ++c) {
@@ -279,12 +280,19 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                     }
                 }
                 PetalState s = grow(&g, nullptr);
+                std::array<bool, 16> put_back{};
                 for (std::size_t k = 0; k < 16; ++k) {
                     if (held[k] && (!support.pinned[k] || s.detached)) {
                         s.patch.p[k] = start.patch.p[k];
                         s.velocity[k].setZero();
+                        put_back[k] = true;
                     }
                 }
+                // Points put back must not leave the springs to the others past Provot's
+                // limit: the others are drawn in; should that meet another petal, or a
+                // spring between held points (or a held point and the base) still be too
+                // long, those points are held too on the next pass.
+                stretched = limit_held_points(params, growth, p, s, put_back, &over);
                 s.genome = g;
                 s.ga_best = std::move(state.ga_best);
                 s.ga_mean = std::move(state.ga_mean);

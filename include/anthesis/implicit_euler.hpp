@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -122,18 +123,44 @@ inline void symplectic_euler_step(PetalNet& net, const NetParams& p, double h) {
     }
 }
 
-// Provot's deformation-rate limit: a spring longer than (1 + τ)·L0 is pulled back to it,
-// both ends halfway, or the free end all the way where the other is pinned; repeated a few
-// times because fixing one spring can stretch its neighbours. Returns the largest strain
-// left.
-inline double limit_stretch(PetalNet& net, double tau, int iterations = 12) {
-    for (int it = 0; it < iterations; ++it) {
-        bool changed = false;
+// Provot's deformation-rate limit, as a guarantee: no spring ends the step longer than
+// (1 + τ)·L0. First Provot's passes (Gauss–Seidel): a spring longer than the limit is
+// pulled back to it, both ends halfway, or the free end all the way where the other is
+// pinned; with `ground`, a free point it holds (GroundPlane::holds) below the plane is then
+// lifted onto it.
+// Each is the projection onto a convex set (a spring's limit is a ball in the difference
+// of its ends, the ground a half-space), so the passes close in on a state that keeps them
+// all where one exists; they stop when a pass changes nothing. A fixed number of passes
+// does not always get there: a coarse step, or a petal held by one corner under a heavy
+// load, can leave springs several times (1 + τ) long after a dozen (found by the property
+// test, tests/properties.cpp). So, should kPasses not suffice, the free points are drawn
+// towards `rest_shape` (the points whose distances are the rest lengths), all by the one
+// factor s that brings the worst spring within its limit: each spring's length is then at
+// most L0 + s·|Δd| ≤ (1 + τ)·L0. With no pinned point (a fallen petal) the shape is first
+// moved onto the petal (their centroids made one) and, with a ground, above it, so the
+// petal is not pulled back to where it fell from; with a pinned point it stays, for the
+// pinned points are at their rest positions. Where the ground and a pinned base cannot
+// both be kept (a base below the ground), the springs win.
+// Returns the largest strain left.
+struct GroundPlane {
+    double height = 0.0;
+    // The points it holds: those that were not below it when the step began. A point below
+    // it (a flower under a ground set above it) passes under: lifting it would throw it up
+    // by as far as it lay below, and the springs would turn that into speed.
+    std::array<bool, PetalNet::kPoints> holds{};
+};
+inline double limit_stretch(PetalNet& net, double tau,
+                            const std::array<Vec3, PetalNet::kPoints>& rest_shape,
+                            const GroundPlane* ground = nullptr) {
+    constexpr int kPasses = 24;
+    bool changed = true;
+    for (int it = 0; it < kPasses && changed; ++it) {
+        changed = false;
         for (const Spring& s : net.springs) {
             const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
             const Vec3 d = net.x[b] - net.x[a];
             const double len = d.norm(), limit = (1.0 + tau) * s.rest;
-            if (len <= limit || len < 1e-12) {
+            if (len <= limit || len == 0.0) {
                 continue;
             }
             const Vec3 excess = d * (1.0 - limit / len);
@@ -150,8 +177,45 @@ inline double limit_stretch(PetalNet& net, double tau, int iterations = 12) {
             }
             changed = true;
         }
-        if (!changed) {
-            break;
+        for (std::size_t k = 0; ground != nullptr && k < net.x.size(); ++k) {
+            if (!net.pinned[k] && ground->holds[k] && net.x[k].z() < ground->height) {
+                net.x[k].z() = ground->height;
+                changed = true;
+            }
+        }
+    }
+    if (changed) {
+        bool any_pinned = false;
+        Vec3 offset = Vec3::Zero();
+        for (std::size_t k = 0; k < net.x.size(); ++k) {
+            any_pinned = any_pinned || net.pinned[k];
+            offset += (net.x[k] - rest_shape[k]) / static_cast<double>(net.x.size());
+        }
+        if (any_pinned) {
+            offset.setZero();
+        } else if (ground != nullptr && std::all_of(ground->holds.begin(), ground->holds.end(),
+                                                    [](bool b) { return b; })) {
+            double lowest = rest_shape[0].z() + offset.z();
+            for (const Vec3& r : rest_shape) {
+                lowest = std::min(lowest, r.z() + offset.z());
+            }
+            offset.z() += std::max(0.0, ground->height - lowest);
+        }
+        double scale = 1.0;
+        for (const Spring& s : net.springs) {
+            const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
+            const Vec3 d = net.x[b] - net.x[a];
+            if (d.norm() <= (1.0 + tau) * s.rest || (net.pinned[a] && net.pinned[b])) {
+                continue;
+            }
+            const double apart = (d - (rest_shape[b] - rest_shape[a])).norm();
+            scale = std::min(scale, tau * s.rest / apart);
+        }
+        for (std::size_t k = 0; k < net.x.size(); ++k) {
+            if (!net.pinned[k]) {
+                const Vec3 r = rest_shape[k] + offset;
+                net.x[k] = r + scale * (net.x[k] - r);
+            }
         }
     }
     return net.max_strain();

@@ -71,7 +71,21 @@ inline constexpr Range kSpringDamping{0.0, 1e5};    // dyn·s/cm
 inline constexpr Range kHinge{0.0, 1e7};            // dyn/cm
 inline constexpr double kGravityLength = 1e5;       // |gravity| at most, cm/s²
 inline constexpr Range kDamping{0.0, 1000.0};       // per s
-inline constexpr Range kStretchLimit{0.0, 10.0};    // Provot's τ; 0 = off
+// A gravity vector brought within kGravityLength, its direction kept (the panel's three
+// fields can together exceed it). Scaling a vector to a length L can come out a last bit
+// longer than L, which the validator would refuse: it is then shortened until it is not.
+inline Vec3 clamp_gravity(Vec3 g) {
+    const double n = g.norm();
+    if (!(n > kGravityLength)) {
+        return g;
+    }
+    g *= kGravityLength / n;
+    while (g.norm() > kGravityLength) {
+        g *= 1.0 - 1e-15;
+    }
+    return g;
+}
+inline constexpr Range kStretchLimit{0.0, 10.0};  // Provot's τ; 0 = off
 inline constexpr Range kMassBias{0.0, 10.0};
 inline constexpr Range kWiltAge{0.0, 1e6};  // s
 inline constexpr Range kWiltRate{0.0, 100.0};

@@ -299,12 +299,14 @@ inline NetParams net_params(const PhysicsParams& p, double stiffness_scale) {
     return n;
 }
 
-// The ground plane: no point below it; a point that reaches it stops falling and loses
-// `friction` of its sliding speed.
-inline void rest_on_ground(PetalNet& net, double ground, double friction) {
+// The ground plane: no free point it holds below it (GroundPlane::holds: those that began
+// the step on or above it); a point that reaches it stops falling and loses `friction` of
+// its sliding speed. A pinned point (a base on the receptacle) is the receptacle's to
+// move, not the ground's.
+inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double friction) {
     for (std::size_t k = 0; k < 16; ++k) {
-        if (net.x[k].z() <= ground) {
-            net.x[k].z() = ground;
+        if (net.x[k].z() <= ground.height && ground.holds[k] && !net.pinned[k]) {
+            net.x[k].z() = ground.height;
             net.v[k].z() = std::max(0.0, net.v[k].z());
             net.v[k].x() *= 1.0 - friction;
             net.v[k].y() *= 1.0 - friction;
@@ -374,11 +376,13 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             net.goal[k] = net.x[k];
             net.pinned[k] = false;
         }
+        std::array<Vec3, 16> rest_shape;  // the points the rest lengths are taken from
         if (stage.detached) {
             if (!fallen_rest) {
                 fallen_rest = petal_targets(params, growth, petal, fall_time(phys, order)).position;
             }
             net.set_rest_lengths(*fallen_rest);
+            rest_shape = *fallen_rest;
             np.viscous_damping = phys.fall.drag;
         } else {
             const bool gated = genome != nullptr && genome->size() == 64;
@@ -404,6 +408,7 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                 target = petal_targets(params, growth, petal, t, 1e-3, &lag);
             }
             net.set_rest_lengths(target.position);
+            rest_shape = target.position;
             for (std::size_t c = 0; c < 4; ++c) {
                 if (!phys.growth_forces[c] || frozen) {
                     continue;
@@ -442,6 +447,11 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             net.goal_stiffness[pushed] = k0 + k1;
         }
         const std::array<Vec3, 16> pinned_v = net.v;
+        GroundPlane ground;
+        ground.height = phys.fall.ground;
+        for (std::size_t k = 0; k < 16; ++k) {
+            ground.holds[k] = net.x[k].z() >= ground.height;
+        }
         if (phys.integrator == Integrator::Implicit) {
             implicit_euler_step(net, np, h);
         } else {
@@ -452,11 +462,14 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                 net.v[k] = pinned_v[k];
             }
         }
-        if (phys.stretch_limit > 0.0) {
-            limit_stretch(net, phys.stretch_limit);
-        }
+        // The ground first, then Provot's limit, which keeps the ground too (and wins over
+        // it where a base below the ground leaves no way to keep both).
         if (phys.fall.enabled) {
-            rest_on_ground(net, phys.fall.ground, phys.fall.friction);
+            rest_on_ground(net, ground, phys.fall.friction);
+        }
+        if (phys.stretch_limit > 0.0) {
+            limit_stretch(net, phys.stretch_limit, rest_shape,
+                          phys.fall.enabled ? &ground : nullptr);
         }
         state.detached = stage.detached;
         state.step_time = t;
@@ -466,6 +479,59 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
     state.velocity = net.v;
     state.strain = net.max_strain();
     set_lag(state, lag);
+}
+
+// Provot's limit on a petal's state once collision avoidance has put some of its points
+// back where the frame found them (`held`): those stay, as do a growing petal's pinned
+// base points, and the others are drawn in until no spring is longer than (1 + τ)·L0, the
+// rest lengths those of the petal's last step (its targets at its step time, with its
+// lags, or where it fell). (limit_stretch's last resort draws towards the targets, which
+// the held points are not at: there the limit holds as far as the passes take it, and
+// collision avoidance holds more points.) Returns whether a spring is still past the
+// limit, and sets `over` (if given) to the points at the ends of such springs.
+inline bool limit_held_points(const Parameters& params, const FlowerGrowth& growth,
+                              std::size_t petal, PetalState& state,
+                              const std::array<bool, 16>& held,
+                              std::array<bool, 16>* over = nullptr) {
+    const PhysicsParams& phys = params.physics;
+    if (over != nullptr) {
+        over->fill(false);
+    }
+    if (!phys.enabled || phys.stretch_limit <= 0.0) {
+        return false;
+    }
+    const int order = static_cast<int>(petal);
+    const PointLag lag = lag_of(state);
+    const std::array<Vec3, 16> rest =
+        state.detached ? petal_targets(params, growth, petal, fall_time(phys, order)).position
+                       : petal_targets(params, growth, petal, state.step_time, 1e-3, &lag).position;
+    const PetalSupport support = petal_support(params.petal.shape);
+    PetalNet net;
+    net.springs = PetalNet::springs_of(net_params(phys, 1.0));
+    net.set_rest_lengths(rest);
+    net.x = state.patch.p;
+    for (std::size_t k = 0; k < 16; ++k) {
+        net.pinned[k] = held[k] || (support.pinned[k] && !state.detached);
+    }
+    GroundPlane ground;  // (the points are where a step left them: on or above it)
+    ground.height = phys.fall.ground;
+    for (std::size_t k = 0; k < 16; ++k) {
+        ground.holds[k] = net.x[k].z() >= ground.height;
+    }
+    limit_stretch(net, phys.stretch_limit, rest, phys.fall.enabled ? &ground : nullptr);
+    state.patch.p = net.x;
+    state.strain = net.max_strain();
+    bool stretched = false;
+    for (const Spring& s : net.springs) {
+        const auto a = static_cast<std::size_t>(s.a), b = static_cast<std::size_t>(s.b);
+        if ((net.x[b] - net.x[a]).norm() > (1.0 + phys.stretch_limit) * s.rest) {
+            stretched = true;
+            if (over != nullptr) {
+                (*over)[a] = (*over)[b] = true;
+            }
+        }
+    }
+    return stretched;
 }
 
 // ---- the forces of a frame, worked out again ------------------------------------------------

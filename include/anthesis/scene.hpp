@@ -9,6 +9,13 @@
 // is decided against the flowers of earlier rounds at their new states and the others
 // where they were. Flowers of one round do not interact, so they run in parallel, and the
 // result is the same for any number of threads.
+//
+// SceneParams::history bounds how many frames are kept (0: all, the default), as
+// animation.history does for one flower (simulation.hpp): beyond it, the kept frame
+// farthest from the one just computed is dropped (never the bud, frame 0), and a dropped
+// frame asked for again is recomputed from the nearest kept frame before it, with the
+// parameters it was first computed with (an update() keeps those of the frames before
+// it): the same state, bit for bit, as with every frame kept.
 #pragma once
 
 #include "anthesis/collision_avoidance.hpp"
@@ -17,7 +24,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <deque>
+#include <map>
 #include <random>
 #include <string>
 #include <thread>
@@ -53,6 +60,9 @@ struct SceneParams {
     std::string description;  // what the scene shows (its file's "description")
     int frames = 240;
     double interval = 0.05;  // s between frames
+    // The most frames kept (the file's animation.history): 0 keeps every frame computed,
+    // else at least 2 (ranges::kHistory, kHistoryLeast).
+    int history = 0;
     bool collision = false;  // collision detection (and, with physics, avoidance) for all
     Ground ground;           // the ground plane, world z
     std::vector<SceneFlower> flowers;
@@ -195,24 +205,57 @@ inline std::vector<SceneFlower> garden(const GardenParams& g, const SceneFlower&
 
 class SceneSimulation {
   public:
-    explicit SceneSimulation(SceneParams params) : params_(std::move(params)) { prepare(); }
+    explicit SceneSimulation(SceneParams params) {
+        now_.scene = std::move(params);
+        prepare();
+    }
 
-    const SceneParams& parameters() const { return params_; }
-    int frame_count() const { return params_.frames; }
-    double time_of(int frame) const { return frame * params_.interval; }
-    int computed_frames() const { return static_cast<int>(frames_.size()); }
+    const SceneParams& parameters() const { return now_.scene; }
+    int frame_count() const { return now_.scene.frames; }
+    double time_of(int frame) const { return frame * now_.scene.interval; }
+    // Frames computed so far, in a row from the bud: one more than the latest frame
+    // computed. Each of them is kept or, with a bounded history, recomputed when asked for.
+    int computed_frames() const { return computed_; }
+    // Frames whose state is held: computed_frames(), or fewer with a history.
+    int kept_frames() const { return static_cast<int>(frames_.size()); }
+    bool is_kept(int k) const { return frames_.count(k) != 0; }
+    // The bytes the kept frames hold (each frame's own size and its vectors' capacity).
+    std::size_t history_bytes() const {
+        std::size_t bytes = 0;
+        for (const auto& [k, f] : frames_) {
+            bytes += sizeof(SceneFrame) + f.contacts.capacity() * sizeof(SceneContact) +
+                     (f.flowers.capacity() - f.flowers.size()) * sizeof(Flower);
+            for (const Flower& flower : f.flowers) {
+                bytes += Simulation::frame_bytes(flower);
+            }
+        }
+        return bytes;
+    }
     // Each flower's parameters as the scene runs them (the scene's timeline and collision
     // switch applied).
-    const Parameters& flower_parameters(std::size_t i) const { return runs_[i]; }
-    const FlowerGrowth& growth(std::size_t i) const { return growth_[i]; }
+    const Parameters& flower_parameters(std::size_t i) const { return now_.runs[i]; }
+    const FlowerGrowth& growth(std::size_t i) const { return now_.growth[i]; }
 
-    // Scene frame k (clamped), computing any frames up to it; see Simulation::frame.
+    // Scene frame k (clamped), computing any frames up to it that are not yet known, or
+    // recomputing it from the nearest kept frame before it, with the parameters it was
+    // first computed with (see update()). The reference stays valid while frames are
+    // added, until that frame is dropped (an update(), or with a history once that many
+    // other frames were computed).
     const SceneFrame& frame(int k) {
         k = std::clamp(k, 0, frame_count() - 1);
-        while (computed_frames() <= k && error_.empty()) {
-            const int next = computed_frames();
-            SceneFrame f = next == 0 ? start() : step(frames_.back(), next);
-            // (The bud, frame 0, is always kept: there is then a last good frame to show.)
+        if (!error_.empty()) {
+            k = std::min(k, computed_ - 1);
+        }
+        if (const auto it = frames_.find(k); it != frames_.end()) {
+            return it->second;
+        }
+        const auto after = frames_.lower_bound(k);
+        int next = after == frames_.begin() ? 0 : std::prev(after)->first + 1;
+        for (; next <= k; ++next) {
+            const Setting& at = setting_of(next);
+            SceneFrame f = next == 0 ? start(at) : step(at, frames_.at(next - 1), next);
+            // (The bud, frame 0, is always kept: there is then a last good frame to show. A
+            // frame computed again is as it was the first time: it never diverges anew.)
             for (std::size_t i = 0; next > 0 && i < f.flowers.size(); ++i) {
                 if (!Simulation::bounded(f.flowers[i])) {
                     // (appended piece by piece: GCC 12 warns falsely on "…" + to_string)
@@ -226,56 +269,70 @@ class SceneSimulation {
             if (!error_.empty()) {
                 break;
             }
-            frames_.push_back(std::move(f));
+            frames_.insert_or_assign(next, std::move(f));
+            computed_ = std::max(computed_, next + 1);
+            drop_beyond_history(next);
         }
-        return frames_[static_cast<std::size_t>(std::min(k, computed_frames() - 1))];
+        return frames_.at(std::min(k, computed_ - 1));
     }
     const std::string& error() const { return error_; }
 
-    // CPU seconds each flower took in the last frame computed (the app's read-out of how
-    // the cost divides across flowers); not part of the state.
+    // CPU seconds each flower took in the last frame computed (or computed again: the
+    // app's read-out of how the cost divides across flowers); not part of the state.
     const std::vector<double>& flower_seconds() const { return seconds_; }
 
     // New scene parameters from frame k: a change of flowers' growth rates and final
     // values, or of the physics, collision settings, obstacles or placements, re-computes
     // from frame k; a change of structure (flower count, a flower's bud or counts, the
-    // timeline) from frame 0. Returns the first frame that changed.
+    // timeline) from frame 0. The frame count only trims or extends, the history only
+    // bounds. Returns the first frame that changed.
+    // The frames before k stay as they were computed: with a bounded history, one of them
+    // dropped is recomputed with the parameters (and growth functions) it was first
+    // computed with, kept for as long as such a frame may be asked for, so a bounded
+    // history gives the frames an unbounded one does after any updates.
     int update(SceneParams next, int from_frame) {
         from_frame = std::clamp(from_frame, 0, std::max(0, frame_count() - 1));
-        bool restart =
-            next.flowers.size() != params_.flowers.size() || next.interval != params_.interval;
+        const SceneParams& was = now_.scene;
+        bool restart = next.flowers.size() != was.flowers.size() || next.interval != was.interval;
         for (std::size_t i = 0; !restart && i < next.flowers.size(); ++i) {
             restart =
-                Simulation::structure_differs(params_.flowers[i].params, next.flowers[i].params) ||
-                next.flowers[i].delay != params_.flowers[i].delay;
+                Simulation::structure_differs(was.flowers[i].params, next.flowers[i].params) ||
+                next.flowers[i].delay != was.flowers[i].delay;
         }
-        int first = frame_count();
         if (restart) {
-            first = 0;
-        } else {
-            bool changed = next.collision != params_.collision ||
-                           !(next.ground == params_.ground) || next.obstacles != params_.obstacles;
-            for (std::size_t i = 0; i < next.flowers.size(); ++i) {
-                Parameters run = run_params(next, next.flowers[i]);
-                const int lf = local_frame(next, next.flowers[i], from_frame);
-                changed = growth_[i].change(lf * next.interval, runs_[i], run) || changed;
-                changed = changed || !(next.flowers[i] == params_.flowers[i]);
-                runs_[i] = run;
-            }
-            if (changed) {
-                first = from_frame;
-            }
-        }
-        params_ = std::move(next);
-        if (restart) {
+            now_.scene = std::move(next);
             prepare();
-        } else if (first < frame_count()) {
-            frames_.resize(std::min(frames_.size(), static_cast<std::size_t>(first)));
+            return 0;
+        }
+        // The runs and growth functions from frame k, worked out beside the ones before it.
+        Setting after{std::move(next), now_.runs, now_.growth};
+        bool changed = after.scene.collision != was.collision ||
+                       !(after.scene.ground == was.ground) ||
+                       after.scene.obstacles != was.obstacles;
+        for (std::size_t i = 0; i < after.scene.flowers.size(); ++i) {
+            Parameters run = run_params(after.scene, after.scene.flowers[i]);
+            const int lf = local_frame(after.scene, after.scene.flowers[i], from_frame);
+            changed =
+                after.growth[i].change(lf * after.scene.interval, now_.runs[i], run) || changed;
+            changed = changed || !(after.scene.flowers[i] == was.flowers[i]);
+            after.runs[i] = std::move(run);
+        }
+        const int first = changed ? from_frame : frame_count();
+        if (changed) {
+            drop_from(from_frame);
+            // Frames from the last change (or the bud) up to here were computed with the
+            // setting as it was: kept for them (frame 0 alone is never recomputed).
+            const int since = past_.empty() ? 0 : past_.rbegin()->first;
+            if (computed_ > std::max(since, 1)) {
+                past_.emplace(computed_, std::move(now_));
+            }
             error_.clear();
         }
-        if (computed_frames() > frame_count()) {
-            frames_.resize(static_cast<std::size_t>(frame_count()));
+        now_ = std::move(after);
+        if (computed_ > frame_count()) {
+            drop_from(frame_count());
         }
+        drop_beyond_history(from_frame);
         return first;
     }
 
@@ -287,30 +344,18 @@ class SceneSimulation {
     // flower for every flower.
     Environment environment(std::size_t i, const std::vector<const Flower*>& states,
                             const std::vector<Box3>* boxes = nullptr) const {
-        Environment env;
-        const Placement& at = params_.flowers[i].placement;
-        Box3 mine = boxes != nullptr ? (*boxes)[i] : world_box(i, *states[i]);
-        for (std::size_t j = 0; j < states.size(); ++j) {
-            if (j == i || (boxes != nullptr && !(*boxes)[j].intersects(mine))) {
-                continue;
-            }
-            const Placement& other = params_.flowers[j].placement;
-            for (const PetalState& p : states[j]->petals) {
-                const BezierPatch world = other.apply(p.patch);
-                if (world.bounds().intersects(mine)) {
-                    env.add_patch(at.invert(world), static_cast<int>(j), p.index);
-                }
-            }
-        }
-        for (const Obstacle& o : params_.obstacles) {
-            env.obstacles.push_back(at.invert(o));
-        }
-        env.ground.enabled = params_.ground.enabled;
-        env.ground.height = (params_.ground.height - at.offset.z()) / at.scale;
-        return env;
+        return environment_in(now_, i, states, boxes);
     }
 
   private:
+    // What the frames are computed with: the scene, each flower's parameters as the scene
+    // runs them, and each flower's growth functions.
+    struct Setting {
+        SceneParams scene;
+        std::vector<Parameters> runs;
+        std::vector<FlowerGrowth> growth;
+    };
+
     static Parameters run_params(const SceneParams& scene, const SceneFlower& f) {
         Parameters p = f.params;
         p.animation.frames = scene.frames;
@@ -319,58 +364,116 @@ class SceneSimulation {
         return p;
     }
 
+    // Everything computed from the scene's start, with the flowers' parameters as they are.
     void prepare() {
         frames_.clear();
+        past_.clear();
+        computed_ = 0;
         error_.clear();
-        runs_.clear();
-        growth_.clear();
-        for (const SceneFlower& f : params_.flowers) {
-            runs_.push_back(run_params(params_, f));
-            growth_.emplace_back(runs_.back());
+        now_.runs.clear();
+        now_.growth.clear();
+        for (const SceneFlower& f : now_.scene.flowers) {
+            now_.runs.push_back(run_params(now_.scene, f));
+            now_.growth.emplace_back(now_.runs.back());
         }
-        seconds_.assign(params_.flowers.size(), 0.0);
+        seconds_.assign(now_.scene.flowers.size(), 0.0);
     }
 
-    Box3 world_box(std::size_t i, const Flower& f) const {
-        const Placement& at = params_.flowers[i].placement;
+    // The setting frame k was (or is to be) computed with.
+    const Setting& setting_of(int k) const {
+        const auto it = past_.upper_bound(k);
+        return it == past_.end() ? now_ : it->second;
+    }
+
+    // Forgets frames k and on (kept or not): they are computed anew, with the setting as
+    // it is now.
+    void drop_from(int k) {
+        frames_.erase(frames_.lower_bound(k), frames_.end());
+        computed_ = std::min(computed_, k);
+        // The setting that computed frame k − 1 now ends at k; those after it go.
+        if (auto it = past_.upper_bound(k); it != past_.end()) {
+            const int since = it == past_.begin() ? 0 : std::prev(it)->first;
+            Setting kept = std::move(it->second);
+            past_.erase(it, past_.end());
+            if (k > std::max(since, 1)) {
+                past_.emplace(k, std::move(kept));
+            }
+        }
+    }
+
+    // With a history, drops the kept frames farthest from frame `near` until no more are
+    // kept than it allows: never the bud or `near` itself.
+    void drop_beyond_history(int near) {
+        drop_farthest(frames_, now_.scene.history, near, [](int) { return false; });
+    }
+
+    // The environment of flower i in setting s (environment(), above).
+    static Environment environment_in(const Setting& s, std::size_t i,
+                                      const std::vector<const Flower*>& states,
+                                      const std::vector<Box3>* boxes) {
+        Environment env;
+        const Placement& at = s.scene.flowers[i].placement;
+        Box3 mine = boxes != nullptr ? (*boxes)[i] : world_box(s, i, *states[i]);
+        for (std::size_t j = 0; j < states.size(); ++j) {
+            if (j == i || (boxes != nullptr && !(*boxes)[j].intersects(mine))) {
+                continue;
+            }
+            const Placement& other = s.scene.flowers[j].placement;
+            for (const PetalState& p : states[j]->petals) {
+                const BezierPatch world = other.apply(p.patch);
+                if (world.bounds().intersects(mine)) {
+                    env.add_patch(at.invert(world), static_cast<int>(j), p.index);
+                }
+            }
+        }
+        for (const Obstacle& o : s.scene.obstacles) {
+            env.obstacles.push_back(at.invert(o));
+        }
+        env.ground.enabled = s.scene.ground.enabled;
+        env.ground.height = (s.scene.ground.height - at.offset.z()) / at.scale;
+        return env;
+    }
+
+    static Box3 world_box(const Setting& s, std::size_t i, const Flower& f) {
+        const Placement& at = s.scene.flowers[i].placement;
         Box3 box;
         for (const PetalState& p : f.petals) {
             box.extend(at.apply(p.patch).bounds());
         }
         if (!box.isEmpty()) {
-            box.min().array() -= params_.margin;
-            box.max().array() += params_.margin;
+            box.min().array() -= s.scene.margin;
+            box.max().array() += s.scene.margin;
         }
         return box;
     }
 
-    Flower flower_start(std::size_t i) const {
-        const Parameters& p = runs_[i];
-        return p.physics.enabled ? physics_start(p, growth_[i])
-                                 : grow_kinematic(p, growth_[i], 0.0, 0);
+    static Flower flower_start(const Setting& s, std::size_t i) {
+        const Parameters& p = s.runs[i];
+        return p.physics.enabled ? physics_start(p, s.growth[i])
+                                 : grow_kinematic(p, s.growth[i], 0.0, 0);
     }
 
-    SceneFrame start() {
+    static SceneFrame start(const Setting& s) {
         SceneFrame f;
-        for (std::size_t i = 0; i < params_.flowers.size(); ++i) {
-            f.flowers.push_back(flower_start(i));
+        for (std::size_t i = 0; i < s.scene.flowers.size(); ++i) {
+            f.flowers.push_back(flower_start(s, i));
         }
-        detect_all(f);
+        detect_all(s, f);
         return f;
     }
 
     // Flower i at scene frame k from its state at k − 1, against `states`.
-    Flower flower_step(std::size_t i, const Flower& previous, int k,
-                       const std::vector<const Flower*>& states,
-                       const std::vector<Box3>& boxes) const {
-        const Parameters& p = runs_[i];
-        const FlowerGrowth& g = growth_[i];
-        const int lf = local_frame(params_, params_.flowers[i], k);
-        const Environment env = environment(i, states, &boxes);
+    static Flower flower_step(const Setting& s, std::size_t i, const Flower& previous, int k,
+                              const std::vector<const Flower*>& states,
+                              const std::vector<Box3>& boxes) {
+        const Parameters& p = s.runs[i];
+        const FlowerGrowth& g = s.growth[i];
+        const int lf = local_frame(s.scene, s.scene.flowers[i], k);
+        const Environment env = environment_in(s, i, states, &boxes);
         const Environment* e = env.empty() ? nullptr : &env;
         Flower f;
         if (lf == 0) {
-            f = flower_start(i);
+            f = flower_start(s, i);
             f.frame = 0;
         } else if (!p.physics.enabled) {
             f = grow_kinematic(p, g, lf * p.animation.interval, lf);
@@ -386,8 +489,8 @@ class SceneSimulation {
         return f;
     }
 
-    SceneFrame step(const SceneFrame& prev, int k) {
-        const std::size_t n = params_.flowers.size();
+    SceneFrame step(const Setting& s, const SceneFrame& prev, int k) {
+        const std::size_t n = s.scene.flowers.size();
         SceneFrame next;
         next.frame = k;
         next.time = time_of(k);
@@ -395,7 +498,7 @@ class SceneSimulation {
         // Rounds: a greedy colouring, in flower order, of which flowers may interact.
         std::vector<Box3> boxes;
         for (std::size_t i = 0; i < n; ++i) {
-            boxes.push_back(world_box(i, prev.flowers[i]));
+            boxes.push_back(world_box(s, i, prev.flowers[i]));
         }
         std::vector<int> round(n, 0);
         int rounds = n > 0 ? 1 : 0;
@@ -428,16 +531,16 @@ class SceneSimulation {
                 const std::size_t i = members[m];
                 const auto t0 = std::chrono::steady_clock::now();
                 // Each flower keeps its own frame and time (behind the scene's by its delay).
-                next.flowers[i] = flower_step(i, prev.flowers[i], k, states, state_boxes);
+                next.flowers[i] = flower_step(s, i, prev.flowers[i], k, states, state_boxes);
                 seconds_[i] =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             });
             for (std::size_t i : members) {
                 states[i] = &next.flowers[i];
-                state_boxes[i] = world_box(i, next.flowers[i]);
+                state_boxes[i] = world_box(s, i, next.flowers[i]);
             }
         }
-        detect_all(next);
+        detect_all(s, next);
         return next;
     }
 
@@ -446,7 +549,7 @@ class SceneSimulation {
     void run_parallel(std::size_t count, const Job& job) const {
         const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
         const std::size_t workers = std::min<std::size_t>(
-            count, params_.threads > 0 ? static_cast<std::size_t>(params_.threads) : hw);
+            count, now_.scene.threads > 0 ? static_cast<std::size_t>(now_.scene.threads) : hw);
         if (workers <= 1) {
             for (std::size_t m = 0; m < count; ++m) {
                 job(m);
@@ -469,11 +572,11 @@ class SceneSimulation {
 
     // The contacts between flowers and with obstacles and the ground (the hierarchy, in
     // scene coordinates), when collision detection is on.
-    void detect_all(SceneFrame& f) const {
+    static void detect_all(const Setting& s, SceneFrame& f) {
         f.contacts.clear();
-        if (!params_.collision) {
+        if (!s.scene.collision) {
             bool any = false;
-            for (const Parameters& p : runs_) {
+            for (const Parameters& p : s.runs) {
                 any = any || p.collision.enabled;
             }
             if (!any) {
@@ -486,13 +589,13 @@ class SceneSimulation {
         std::vector<Box3> flower_box(n);
         for (std::size_t i = 0; i < n; ++i) {
             for (const PetalState& p : f.flowers[i].petals) {
-                world[i].push_back(params_.flowers[i].placement.apply(p.patch));
+                world[i].push_back(s.scene.flowers[i].placement.apply(p.patch));
                 bounds[i].push_back(world[i].back().bounds());
                 flower_box[i].extend(bounds[i].back());
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
-            HierarchyParams hp{runs_[i].collision.depth, runs_[i].collision.leaf_steps, 0.0};
+            HierarchyParams hp{s.runs[i].collision.depth, s.runs[i].collision.leaf_steps, 0.0};
             hp.penetration = false;  // which petals meet, not how deep
             for (std::size_t a = 0; a < world[i].size(); ++a) {
                 const Box3& box = bounds[i][a];
@@ -508,23 +611,27 @@ class SceneSimulation {
                         }
                     }
                 }
-                for (std::size_t o = 0; o < params_.obstacles.size(); ++o) {
-                    if (patch_obstacle_collision(world[i][a], params_.obstacles[o], hp).collide) {
+                for (std::size_t o = 0; o < s.scene.obstacles.size(); ++o) {
+                    if (patch_obstacle_collision(world[i][a], s.scene.obstacles[o], hp).collide) {
                         f.contacts.push_back(
                             {static_cast<int>(i), static_cast<int>(a), -1, static_cast<int>(o)});
                     }
                 }
-                if (patch_ground_collision(world[i][a], params_.ground, hp).collide) {
+                if (patch_ground_collision(world[i][a], s.scene.ground, hp).collide) {
                     f.contacts.push_back({static_cast<int>(i), static_cast<int>(a), -1, -1});
                 }
             }
         }
     }
 
-    SceneParams params_;
-    std::vector<Parameters> runs_;
-    std::vector<FlowerGrowth> growth_;
-    std::deque<SceneFrame> frames_;
+    Setting now_;  // the setting as it is: frames from past_'s last key on are computed with it
+    // By the frame where each stopped: the setting frames before it (from the key before)
+    // were computed with. Only frames computed so far: no key beyond computed_.
+    std::map<int, Setting> past_;
+    // By frame: adding or dropping frames never moves the others, so a reference that
+    // frame() returned stays valid until that frame is dropped.
+    std::map<int, SceneFrame> frames_;
+    int computed_ = 0;  // frames 0 .. computed_ - 1 have been computed
     std::string error_;
     std::vector<double> seconds_;
 };

@@ -27,6 +27,30 @@
 
 namespace anthesis {
 
+// A bounded frame history (Simulation, SceneSimulation): drops the kept frames farthest
+// from frame `near` until no more than `bound` are kept (0: no bound), never the bud
+// (frame 0), `near` itself or a frame `pinned` holds.
+template <typename Frame, typename Pinned>
+void drop_farthest(std::map<int, Frame>& frames, int bound, int near, const Pinned& pinned) {
+    const auto most = static_cast<std::size_t>(std::max(0, bound));
+    auto droppable = [&](int frame) { return frame != 0 && frame != near && !pinned(frame); };
+    while (most > 0 && frames.size() > most) {
+        // The farthest is the first droppable frame from one end or the other.
+        auto low = frames.begin();
+        while (low != frames.end() && !droppable(low->first)) {
+            ++low;
+        }
+        if (low == frames.end()) {
+            return;
+        }
+        auto high = std::prev(frames.end());
+        while (!droppable(high->first)) {
+            --high;
+        }
+        frames.erase(std::abs(high->first - near) > std::abs(low->first - near) ? high : low);
+    }
+}
+
 class Simulation {
   public:
     explicit Simulation(const Parameters& params) : params_(params), growth_(params) {}
@@ -240,25 +264,8 @@ class Simulation {
     // With animation.history, drops the kept frames farthest from frame `near` until no
     // more are kept than it allows: never the bud, `near` itself or a settled frame.
     void drop_beyond_history(int near) {
-        const auto bound = static_cast<std::size_t>(std::max(0, params_.animation.history));
-        auto droppable = [&](int frame) {
-            return frame != 0 && frame != near && settled_.count(frame) == 0;
-        };
-        while (bound > 0 && frames_.size() > bound) {
-            // The farthest is the first droppable frame from one end or the other.
-            auto low = frames_.begin();
-            while (low != frames_.end() && !droppable(low->first)) {
-                ++low;
-            }
-            if (low == frames_.end()) {
-                return;
-            }
-            auto high = std::prev(frames_.end());
-            while (!droppable(high->first)) {
-                --high;
-            }
-            frames_.erase(std::abs(high->first - near) > std::abs(low->first - near) ? high : low);
-        }
+        drop_farthest(frames_, params_.animation.history, near,
+                      [&](int frame) { return settled_.count(frame) != 0; });
     }
 
     Parameters params_;

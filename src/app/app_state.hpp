@@ -269,6 +269,7 @@ struct AppState {
         SceneParams s;
         s.frames = params.animation.frames;
         s.interval = params.animation.interval;
+        s.history = params.animation.history;
         SceneFlower f;
         f.params = params;
         f.preset = preset_path.empty() ? "default" : preset_path;
@@ -282,6 +283,7 @@ struct AppState {
             scene->selected = -1;
             params.animation.frames = scene->params.frames;
             params.animation.interval = scene->params.interval;
+            params.animation.history = scene->params.history;
             return;
         }
         // What the view shows (net, points, tessellation) stays as it is across flowers.
@@ -290,6 +292,7 @@ struct AppState {
         params.render = view;
         params.animation.frames = scene->params.frames;
         params.animation.interval = scene->params.interval;
+        params.animation.history = scene->params.history;
         defaults = params;
         scene->move_obstacle = false;
     }
@@ -335,6 +338,7 @@ struct AppState {
         if (scene) {  // the edits are the selected flower's, the timeline the scene's
             scene->params.frames = params.animation.frames;
             scene->params.interval = params.animation.interval;
+            scene->params.history = params.animation.history;
             if (scene->selected >= 0) {
                 scene->params.flowers[static_cast<std::size_t>(scene->selected)].params = params;
             }

@@ -356,10 +356,7 @@ void physics_section(AppState& state) {
                            "%.1f", ImGuiSliderFlags_AlwaysClamp) &&
         std::isfinite(g[0] + g[1] + g[2])) {
         Vec3 next(g[0], g[1], g[2]);
-        if (next.norm() > ranges::kGravityLength) {
-            next *= ranges::kGravityLength / next.norm();
-        }
-        ph.gravity = next;
+        ph.gravity = ranges::clamp_gravity(next);
         changed = true;
     }
     tooltip(

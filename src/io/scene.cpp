@@ -1,5 +1,6 @@
 #include "io/scene.hpp"
 
+#include "anthesis/parameter_ranges.hpp"
 #include "io/atomic_file.hpp"
 #include "io/exporters.hpp"
 #include "io/json_fields.hpp"
@@ -238,6 +239,7 @@ json filled(json doc, const SceneParams& loaded) {
     fill(doc, "animation", json::object());
     fill(doc["animation"], "frames", scene.frames);
     fill(doc["animation"], "interval", scene.interval);
+    fill(doc["animation"], "history", scene.history);
     fill(doc, "collision", json::object());
     fill(doc["collision"], "enabled", scene.collision);
     fill(doc, "threads", scene.threads);
@@ -297,6 +299,19 @@ SceneParams scene_from_json(const json& doc, const std::string& source, const st
             scene.frames = read_int(*x, anim.key("frames"), source, 1, 100000);
         }
         read_number_field(anim, "interval", source, 0.0, 3600.0, scene.interval, true);
+        if (const json* x = anim.optional("history")) {
+            // As a preset's animation.history: 0 or absent keeps every frame.
+            const int history =
+                read_int(*x, anim.key("history"), source, ranges::kHistory.lo, ranges::kHistory.hi);
+            if (history != 0 && history < ranges::kHistoryLeast) {
+                fail(source, anim.key("history"),
+                     "0 (keep every frame) or an integer in " +
+                         std::to_string(ranges::kHistoryLeast) + ".." +
+                         std::to_string(ranges::kHistory.hi) + " (the bud and the frame shown)",
+                     *x);
+            }
+            scene.history = history;
+        }
         anim.finish();
     }
     if (const json* v = top.optional("collision")) {
@@ -368,9 +383,11 @@ json scene_to_json(const SceneParams& scene) {
                                  {"yaw", o.yaw_deg}});
         }
     }
+    const json animation{
+        {"frames", scene.frames}, {"interval", scene.interval}, {"history", scene.history}};
     return json{{"version", kSceneVersion},
                 {"description", scene.description},
-                {"animation", {{"frames", scene.frames}, {"interval", scene.interval}}},
+                {"animation", animation},
                 {"collision", {{"enabled", scene.collision}}},
                 {"threads", scene.threads},
                 {"ground", {{"enabled", scene.ground.enabled}, {"height", scene.ground.height}}},

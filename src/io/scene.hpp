@@ -6,7 +6,9 @@
 // {
 //   "version": 1,
 //   "description": "…",
-//   "animation": { "frames": 240, "interval": 0.05 },   // the scene's timeline, for all
+//   "animation": { "frames": 240, "interval": 0.05,     // the scene's timeline, for all
+//                  "history": 0 },                       // optional: the most frames kept,
+//                                                        // 0 (all) or 2..100000
 //   "collision": { "enabled": true },                    // detection/avoidance for all
 //   "threads": 0,                                        // 0: every core
 //   "ground": { "enabled": true, "height": -1.0 },       // optional
