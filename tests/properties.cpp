@@ -11,9 +11,9 @@
 // in the working directory (the build folder under CTest) and named in the message:
 // `anthesis-render --preset FILE --frame last` runs it again.
 //
-// Four test cases, each with its own seed, so CTest runs them in parallel: 50 sets each
-// in the Release suite (some 0.8 s a set: GA lives and tiny nesting steps are slow), 5
-// under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets
+// Four test cases, each with its own seed, so CTest runs them in parallel: 25 sets each
+// in the Release suite (0.8 s a set on average, some sets minutes: GA lives and tiny
+// nesting steps are slow), 3 under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets
 // per case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
@@ -35,9 +35,9 @@ using namespace anthesis;
 namespace R = anthesis::ranges;
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSetsPerCase = 5;
+constexpr int kSetsPerCase = 3;
 #else
-constexpr int kSetsPerCase = 50;
+constexpr int kSetsPerCase = 25;
 #endif
 
 int sets_per_case() {
