@@ -13,8 +13,9 @@
 //
 // Four test cases, each with its own seed, so CTest runs them in parallel: 25 sets each
 // in the Release suite (0.8 s a set on average, some sets minutes: GA lives and tiny
-// nesting steps are slow), 3 under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets
-// per case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000.
+// nesting steps are slow), 3 under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__);
+// ANTHESIS_PROPERTY_SETS (sets per case) overrides either: ANTHESIS_PROPERTY_SETS=2500
+// runs the 10,000.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
