@@ -8,6 +8,7 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/narrowphase/collision.h>
 
+#include <algorithm>
 #include <memory>
 #include <random>
 
@@ -182,4 +183,59 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
         }
         CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0)).empty());
     }
+}
+
+TEST_CASE("collision: asking only for b's points gives b's points, and stops where asked") {
+    // only_b_points skips node pairs whose b-region is flagged already; with known points
+    // seeded they are skipped from the start; stop_at_b_points ends the search early. On
+    // random petal pairs (and on a petal against two others, as the GA's fitness asks):
+    // the same collide and points_b as the whole descent, known ∪ the whole answer, and a
+    // stopped search that has at least the points asked for, all of them true ones.
+    std::mt19937_64 rng(77);
+    int colliding = 0, pruned = 0, stopped = 0;
+    for (int n = 0; n < 1500; ++n) {
+        const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5),
+                          c = random_petal(rng, 1.5);
+        anthesis::HierarchyParams whole;
+        whole.penetration = false;
+        anthesis::HierarchyParams only_b = whole;
+        only_b.only_b_points = true;
+        const anthesis::PatchCollision full = anthesis::patch_collision(a, b, whole);
+        anthesis::PatchTree ta(a), tb(b);
+        const anthesis::PatchCollision part = anthesis::patch_collision(ta, tb, only_b);
+        REQUIRE(part.collide == full.collide);
+        REQUIRE(part.points_b == full.points_b);
+        REQUIRE_FALSE(part.stopped);
+        colliding += full.collide;
+        pruned += part.hull_tests < full.hull_tests;
+        // b against c, then against a with c's points known: the union of both.
+        const anthesis::PatchCollision with_c = anthesis::patch_collision(c, b, whole);
+        const anthesis::PatchCollision seeded =
+            anthesis::patch_collision(ta, tb, only_b, with_c.points_b);
+        for (std::size_t k = 0; k < 16; ++k) {
+            REQUIRE(seeded.points_b[k] == (with_c.points_b[k] || full.points_b[k]));
+        }
+        // Stopping at half the points the whole descent flags.
+        const int all =
+            static_cast<int>(std::count(full.points_b.begin(), full.points_b.end(), true));
+        if (all >= 2) {
+            anthesis::HierarchyParams early = only_b;
+            early.stop_at_b_points = all / 2;
+            anthesis::PatchTree ta2(a), tb2(b);
+            const anthesis::PatchCollision cut = anthesis::patch_collision(ta2, tb2, early);
+            const int got =
+                static_cast<int>(std::count(cut.points_b.begin(), cut.points_b.end(), true));
+            CHECK(cut.collide);
+            CHECK(got >= all / 2);
+            for (std::size_t k = 0; k < 16; ++k) {
+                CHECK((!cut.points_b[k] || full.points_b[k]));  // only true points
+            }
+            stopped += cut.stopped && got < all;
+        }
+    }
+    INFO("colliding " << colliding << ", searched less " << pruned << ", stopped short "
+                      << stopped);
+    CHECK(colliding > 300);
+    CHECK(pruned > 100);  // the pruning does skip work
+    CHECK(stopped > 50);  // and the stop does end searches early
 }

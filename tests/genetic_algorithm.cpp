@@ -186,3 +186,54 @@ TEST_CASE("genetic_algorithm: stops when the best stalls or the target is reache
     CHECK(seeded.best == Genome(8, 1));
     CHECK(seeded.evaluations == 8);
 }
+
+TEST_CASE("genetic_algorithm: a fitness that stops at the cutoff gives the same run") {
+    // BoundedFitness: a child gets the worst parent's fitness as its cutoff and may answer
+    // any value between the cutoff and its fitness once it knows it is no better. The run
+    // must be the same bit for bit: best, every generation's best and mean, generations.
+    // Checked for both selections and with a stall rule, against the plain fitness, with
+    // the cutoff answered as low as allowed (the cutoff itself).
+    auto rugged = [](const Genome& g) {  // pairs of bits must differ, weighted by position
+        double f = 0;
+        for (std::size_t k = 0; k + 1 < g.size(); k += 2) {
+            f += (g[k] == g[k + 1]) * (1.0 + 0.01 * static_cast<double>(k));
+        }
+        return f;
+    };
+    int cut = 0, children = 0;
+    for (auto selection : {anthesis::Selection::Tournament, anthesis::Selection::Roulette}) {
+        for (int seed = 0; seed < 40; ++seed) {
+            GaParams p;
+            p.population = 12;
+            p.generations = 25;
+            p.stall = seed % 2 == 0 ? 0 : 5;
+            p.selection = selection;
+            std::mt19937_64 a(static_cast<std::uint64_t>(seed)), b(a);
+            const auto plain = anthesis::run_ga(48, p, rugged, a, {Genome(48, 1)});
+            int evaluated = 0;
+            const anthesis::BoundedFitness bounded = [&](const Genome& g, double cutoff) {
+                // The initial population is evaluated whole; the cutoff is finite after.
+                if (++evaluated <= p.population) {
+                    REQUIRE(std::isinf(cutoff));
+                } else {
+                    REQUIRE(std::isfinite(cutoff));
+                    ++children;
+                }
+                const double f = rugged(g);
+                if (f >= cutoff) {
+                    ++cut;
+                    return cutoff;
+                }
+                return f;
+            };
+            const auto early = anthesis::run_ga(48, p, bounded, b, {Genome(48, 1)});
+            REQUIRE(early.best == plain.best);
+            REQUIRE(early.best_fitness == plain.best_fitness);
+            REQUIRE(early.best_per_generation == plain.best_per_generation);
+            REQUIRE(early.mean_per_generation == plain.mean_per_generation);
+            REQUIRE(early.generations == plain.generations);
+        }
+    }
+    INFO(cut << " of " << children << " children answered with the cutoff");
+    CHECK(cut > children / 4);  // the case is exercised, often
+}

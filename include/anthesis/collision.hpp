@@ -431,6 +431,14 @@ struct HierarchyParams {
     // Whether colliding leaves get their penetration depth and direction (MPR): the
     // penalty response pushes along them; detection and the GA need only which regions.
     bool penetration = true;
+    // Whether only b's flagged points are wanted (with penetration off): a pair of nodes
+    // whose b-region's points are all flagged already is not descended, since no leaf in
+    // it can flag more. `collide` and `points_b` come out as the whole descent gives them
+    // (points_b seeded beforehand stays set); `points_a` may be partial.
+    bool only_b_points = false;
+    // With only_b_points: the descent stops (PatchCollision::stopped) once this many of b's
+    // points are flagged — enough for a caller that needs only to know S1 reached it.
+    int stop_at_b_points = 17;
 };
 
 // What the hierarchy found for one pair of patches.
@@ -441,6 +449,7 @@ struct PatchCollision {
     Vec3 direction = Vec3::Zero();                // moving b along it separates the deepest leaves
     int hull_tests = 0;
     long triangle_tests = 0;
+    bool stopped = false;  // HierarchyParams::stop_at_b_points was reached: points_b partial
 };
 
 namespace detail {
@@ -451,17 +460,38 @@ struct SubPatch {
     int level = 0;
 };
 
-// The control points whose region of influence (their Greville cell) meets [s0,s1]×[t0,t1].
-inline void flag_region(const SubPatch& sp, std::array<bool, 16>& flags) {
+// The control points whose region of influence (their Greville cell) meets [s0,s1]×[t0,t1]:
+// rows lo(s0)..max(lo(s0), hi(s1)), columns likewise in t. Both bounds grow with their
+// argument, so a node's region holds every region of the leaves below it.
+struct FlagRange {
+    int i0, i1, j0, j1;
+};
+inline FlagRange flag_range(const SubPatch& sp) {
     auto lo = [](double u) {
         return std::clamp(static_cast<int>(std::floor(u * 3.0 + 0.5)), 0, 3);
     };
     auto hi = [](double u) { return std::clamp(static_cast<int>(std::ceil(u * 3.0 - 0.5)), 0, 3); };
-    for (int i = lo(sp.s0); i <= std::max(lo(sp.s0), hi(sp.s1)); ++i) {
-        for (int j = lo(sp.t0); j <= std::max(lo(sp.t0), hi(sp.t1)); ++j) {
+    return {lo(sp.s0), std::max(lo(sp.s0), hi(sp.s1)), lo(sp.t0), std::max(lo(sp.t0), hi(sp.t1))};
+}
+inline void flag_region(const SubPatch& sp, std::array<bool, 16>& flags) {
+    const FlagRange r = flag_range(sp);
+    for (int i = r.i0; i <= r.i1; ++i) {
+        for (int j = r.j0; j <= r.j1; ++j) {
             flags[static_cast<std::size_t>(i * 4 + j)] = true;
         }
     }
+}
+// Whether every point of the region is flagged already.
+inline bool region_flagged(const SubPatch& sp, const std::array<bool, 16>& flags) {
+    const FlagRange r = flag_range(sp);
+    for (int i = r.i0; i <= r.i1; ++i) {
+        for (int j = r.j0; j <= r.j1; ++j) {
+            if (!flags[static_cast<std::size_t>(i * 4 + j)]) {
+                return false;
+            }
+        }
+    }
+    return true;
 }
 
 inline std::array<SubPatch, 4> split4(const SubPatch& sp) {
@@ -607,6 +637,10 @@ namespace detail {
 
 inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyParams& params,
                     PatchCollision& out) {
+    if (out.stopped || (params.only_b_points && !params.penetration &&
+                        region_flagged(tb.node(b).sub, out.points_b))) {
+        return;  // enough found, or nothing below can flag more of b
+    }
     const double margin = 0.5 * params.clearance;
     Box3 box_a = ta.node(a).box;
     if (margin > 0.0) {
@@ -630,6 +664,12 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
             out.collide = true;
             flag_region(sa, out.points_a);
             flag_region(sb, out.points_b);
+            if (params.only_b_points && !params.penetration &&
+                std::count(out.points_b.begin(), out.points_b.end(), true) >=
+                    params.stop_at_b_points) {
+                out.stopped = true;
+                return;
+            }
             if (params.penetration) {
                 const auto [depth, dir] =
                     hull_penetration(sa.patch.p.data(), 16, sb.patch.p.data(), 16);
@@ -663,6 +703,17 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
 inline PatchCollision patch_collision(PatchTree& a, PatchTree& b,
                                       const HierarchyParams& params = {}) {
     PatchCollision out;
+    detail::descend(a, 0, b, 0, params, out);
+    return out;
+}
+
+// The same, b's points `known` flagged beforehand (with params.only_b_points, what lies
+// only in their regions is not descended): points_b comes out as known ∪ what the whole
+// descent flags, while collide says only whether a leaf outside them was found.
+inline PatchCollision patch_collision(PatchTree& a, PatchTree& b, const HierarchyParams& params,
+                                      const std::array<bool, 16>& known) {
+    PatchCollision out;
+    out.points_b = known;
     detail::descend(a, 0, b, 0, params, out);
     return out;
 }

@@ -70,6 +70,9 @@ struct TrialCollision {
     bool ground = false;
     double depth = 0.0;  // the deepest penetration and the direction out of it
     Vec3 direction = Vec3::Zero();
+    // False when the search stopped at the points asked for (`points` is then at least
+    // that many, not all).
+    bool complete = true;
 
     void add(const PatchCollision& pc, bool flags_of_b) {
         for (std::size_t k = 0; k < 16; ++k) {
@@ -101,21 +104,38 @@ struct HierarchyCache {
     }
 };
 
+// What the GA's fitness asks of a trial: only S1, the flagged points (`points_only`: the
+// regions flagged by one petal are not searched again in the next, so `with` and
+// `with_patches` may miss petals met only where others were met too), or the whole answer.
+enum class TrialQuery { Whole, PointsOnly };
+
+// The pair (a, trial) by the hierarchy: with PointsOnly, the trial's points flagged so far
+// are not searched again.
+inline PatchCollision trial_pair(PatchTree& a, PatchTree& trial, const HierarchyParams& hp,
+                                 const TrialCollision& so_far, TrialQuery query) {
+    return query == TrialQuery::PointsOnly ? patch_collision(a, trial, hp, so_far.flags)
+                                           : patch_collision(a, trial, hp);
+}
+
 // Adds what the patch of `tree` meets in the environment to `out` (flags and S1 not yet
 // counted).
 inline void collide_with_environment(PatchTree& tree, const Environment& env,
                                      const HierarchyParams& hp, TrialCollision& out,
-                                     HierarchyCache& cache) {
+                                     HierarchyCache& cache, TrialQuery query = TrialQuery::Whole) {
     const Box3 box = tree.node(0).box;
     for (std::size_t q = 0; q < env.patches.size(); ++q) {
         if (!box.intersects(env.patch_bounds[q])) {
             continue;
         }
-        const PatchCollision pc =
-            patch_collision(HierarchyCache::of(cache.environment, q, env.patches[q]), tree, hp);
+        const PatchCollision pc = trial_pair(
+            HierarchyCache::of(cache.environment, q, env.patches[q]), tree, hp, out, query);
         if (pc.collide) {
             out.with_patches.push_back(static_cast<int>(q));
             out.add(pc, true);
+        }
+        if (pc.stopped) {
+            out.complete = false;
+            return;
         }
     }
     for (std::size_t q = 0; q < env.obstacles.size(); ++q) {
@@ -148,10 +168,18 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
                                            const std::vector<PetalState>& decided,
                                            std::size_t petal, const CollisionParams& cp,
                                            const Environment* env = nullptr,
-                                           HierarchyCache* cache = nullptr) {
+                                           HierarchyCache* cache = nullptr,
+                                           TrialQuery query = TrialQuery::Whole, int stop_at = 17) {
     TrialCollision out;
-    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance,
-                             cp.response == CollisionResponse::Penalty};
+    // Only the trial's points are wanted, unless the penalty response needs the depth;
+    // with PointsOnly the search may stop once `stop_at` points are flagged.
+    const bool penalty = cp.response == CollisionResponse::Penalty;
+    if (penalty) {
+        query = TrialQuery::Whole;
+    }
+    const HierarchyParams hp{cp.depth,     cp.leaf_steps,
+                             cp.clearance, penalty,
+                             !penalty,     query == TrialQuery::PointsOnly ? stop_at : 17};
     HierarchyCache local;
     HierarchyCache& trees = cache != nullptr ? *cache : local;
     trees.trial.reset(trial.patch);
@@ -160,16 +188,20 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
         if (q == petal || !box.intersects(decided[q].patch.bounds())) {
             continue;
         }
-        const PatchCollision pc =
-            patch_collision(HierarchyCache::of(trees.petals, q, decided[q].patch), trees.trial, hp);
+        const PatchCollision pc = trial_pair(HierarchyCache::of(trees.petals, q, decided[q].patch),
+                                             trees.trial, hp, out, query);
         if (!pc.collide) {
             continue;
         }
         out.with.push_back(static_cast<int>(q));
         out.add(pc, true);
+        if (pc.stopped) {
+            out.complete = false;
+            break;
+        }
     }
-    if (env != nullptr) {
-        collide_with_environment(trees.trial, *env, hp, out, trees);
+    if (env != nullptr && out.complete) {
+        collide_with_environment(trees.trial, *env, hp, out, trees, query);
     }
     for (bool f : out.flags) {
         out.points += f ? 1 : 0;
@@ -193,11 +225,34 @@ inline int adjacent_decided(const std::vector<PetalState>& petals, std::size_t p
     return best;
 }
 
-// F = k1·S1 + k2·S2 + k3·S3 of a trial state grown from `start`.
-inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision& hit,
-                                const PetalState& start, const PetalState& trial,
-                                const PetalState* adjacent_start, const PetalState* adjacent_now) {
+// S2 and S3 of a trial state grown from `start` (no collision search), and
+// F = k1·S1 + k2·S2 + k3·S3 for a given S1.
+struct FitnessTerms {
     double s2 = 0.0, s3 = 0.0;
+
+    double value(const CollisionParams& cp, int s1) const {
+        return cp.k1 * s1 + cp.k2 * s2 + cp.k3 * s3;
+    }
+    // The least S1 that makes F at least `cutoff`, or 17 (more than a petal has) if none
+    // does; F grows with S1 when k1 ≥ 0 (rounding keeps that order).
+    int points_reaching(const CollisionParams& cp, double cutoff) const {
+        if (!(cp.k1 >= 0.0)) {
+            return 17;
+        }
+        for (int s1 = 0; s1 <= 16; ++s1) {
+            if (value(cp, s1) >= cutoff) {
+                return s1;
+            }
+        }
+        return 17;
+    }
+};
+
+inline FitnessTerms fitness_terms(const PetalState& start, const PetalState& trial,
+                                  const PetalState* adjacent_start,
+                                  const PetalState* adjacent_now) {
+    FitnessTerms t;
+    double &s2 = t.s2, &s3 = t.s3;
     for (std::size_t k = 0; k < 16; ++k) {
         const Vec3 moved = trial.patch.p[k] - start.patch.p[k];
         if (adjacent_start != nullptr && adjacent_now != nullptr) {
@@ -210,7 +265,14 @@ inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision&
             s3 += std::abs(moved.dot(Vec3(-at.x() / r, -at.y() / r, 0.0)));
         }
     }
-    return cp.k1 * hit.points + cp.k2 * s2 + cp.k3 * s3;
+    return t;
+}
+
+// F = k1·S1 + k2·S2 + k3·S3 of a trial state grown from `start`.
+inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision& hit,
+                                const PetalState& start, const PetalState& trial,
+                                const PetalState* adjacent_start, const PetalState* adjacent_now) {
+    return fitness_terms(start, trial, adjacent_start, adjacent_now).value(cp, hit.points);
 }
 
 // Grows every petal of `next` (a copy of `previous` with progress updated) over one frame
@@ -311,22 +373,35 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             const PetalState* adj_now =
                 adjacent >= 0 ? &next.petals[static_cast<std::size_t>(adjacent)] : nullptr;
             // A genome met again (a child equal to a parent, an elite kept) is not stepped
-            // again: its trial is a function of the genome alone within the frame.
-            std::unordered_map<std::uint64_t, double> known;
-            auto fitness = [&](const Genome& g) {
+            // again: its trial is a function of the genome alone within the frame. A child
+            // (cutoff: the worst parent's F, genetic_algorithm.hpp BoundedFitness) stops
+            // its collision search once the points found put F at the cutoff: it cannot
+            // survive, and F so far is what it gets (kept as a bound, not as its F).
+            struct Known {
+                double f;
+                bool exact;
+            };
+            std::unordered_map<std::uint64_t, Known> known;
+            auto fitness = [&](const Genome& g, double cutoff) {
                 std::uint64_t key = 0;
                 for (std::size_t b = 0; b < g.size() && b < 64; ++b) {
                     key |= static_cast<std::uint64_t>(g[b] & 1U) << b;
                 }
-                if (const auto it = known.find(key); it != known.end()) {
-                    return it->second;
+                const auto it = known.find(key);
+                if (it != known.end() && (it->second.exact || it->second.f >= cutoff)) {
+                    return it->second.f;
                 }
                 const PetalState trial = grow(&g, nullptr);
-                const TrialCollision th =
-                    collide_with_decided(trial, next.petals, p, cp, env, &trees);
-                const double f = avoidance_fitness(cp, th, start, trial, adj_start, adj_now);
-                known.emplace(key, f);
-                return f;
+                const FitnessTerms terms = fitness_terms(start, trial, adj_start, adj_now);
+                const int stop_at = terms.points_reaching(cp, cutoff);
+                Known k{terms.value(cp, 0), false};
+                if (stop_at > 0) {
+                    const TrialCollision th = collide_with_decided(
+                        trial, next.petals, p, cp, env, &trees, TrialQuery::PointsOnly, stop_at);
+                    k = {terms.value(cp, th.points), th.complete};
+                }
+                known.insert_or_assign(key, k);
+                return k.f;
             };
             std::mt19937_64 rng(frame_seed(params.seed, next.frame, static_cast<int>(p)));
             std::vector<Genome> seeds{Genome(64, 1)};

@@ -89,11 +89,29 @@ struct GaResult {
     int evaluations = 0;
 };
 
+// A fitness that may stop early: fitness(genome, cutoff) is the genome's fitness, or, once
+// it knows that fitness to be at least `cutoff`, any value v with cutoff ≤ v ≤ the
+// fitness. A child is given the worst parent's fitness as its cutoff: one that does not
+// beat it cannot survive (survival keeps the best n of parents and children, parents
+// first on ties), and every value the run keeps is a survivor's, so a run with early
+// stops is the same, bit for bit, as one without. The initial population is evaluated
+// whole (cutoff +∞).
+using BoundedFitness = std::function<double(const Genome&, double cutoff)>;
+
 // Minimises fitness(genome) over genomes of `bits` bits. `seeds` join the initial
 // population (the rest is random), e.g. the all-ones genome "grow everywhere".
+inline GaResult run_ga(int bits, const GaParams& p, const BoundedFitness& fitness,
+                       std::mt19937_64& rng, const std::vector<Genome>& seeds = {});
+
 inline GaResult run_ga(int bits, const GaParams& p,
                        const std::function<double(const Genome&)>& fitness, std::mt19937_64& rng,
                        const std::vector<Genome>& seeds = {}) {
+    return run_ga(bits, p, BoundedFitness([&](const Genome& g, double) { return fitness(g); }), rng,
+                  seeds);
+}
+
+inline GaResult run_ga(int bits, const GaParams& p, const BoundedFitness& fitness,
+                       std::mt19937_64& rng, const std::vector<Genome>& seeds) {
     const int n = std::max(2, p.population);
     std::vector<Genome> pop;
     pop.reserve(static_cast<std::size_t>(n));
@@ -111,12 +129,12 @@ inline GaResult run_ga(int bits, const GaParams& p,
     }
     GaResult result;
     std::vector<double> fit(pop.size());
-    auto evaluate = [&](const Genome& g) {
+    auto evaluate = [&](const Genome& g, double cutoff) {
         ++result.evaluations;
-        return fitness(g);
+        return fitness(g, cutoff);
     };
     for (std::size_t i = 0; i < pop.size(); ++i) {
-        fit[i] = evaluate(pop[i]);
+        fit[i] = evaluate(pop[i], std::numeric_limits<double>::infinity());
     }
     auto record = [&]() {
         const auto best = std::min_element(fit.begin(), fit.end()) - fit.begin();
@@ -182,8 +200,9 @@ inline GaResult run_ga(int bits, const GaParams& p,
         }
         // survive(P, P′): the best n of parents and children, parents first on ties.
         std::vector<double> child_fit(children.size());
+        const double worst_parent = *std::max_element(fit.begin(), fit.end());
         for (std::size_t i = 0; i < children.size(); ++i) {
-            child_fit[i] = evaluate(children[i]);
+            child_fit[i] = evaluate(children[i], worst_parent);
         }
         std::vector<std::size_t> order(pop.size() + children.size());
         std::iota(order.begin(), order.end(), std::size_t{0});
