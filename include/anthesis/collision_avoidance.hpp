@@ -304,7 +304,13 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         chosen.ga_mean.clear();
         const Clock::time_point avoid_start = Clock::now();
         next.cost.simulate_ms += ms_since(simulate_start);
-        TrialCollision hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
+        // Which petals it meets matters only where nothing is done about it (detection):
+        // otherwise the points alone decide what follows, and a frame that ends with none
+        // meets no petal.
+        const TrialQuery first_query =
+            cp.response == CollisionResponse::Detect ? TrialQuery::Whole : TrialQuery::PointsOnly;
+        TrialCollision hit =
+            collide_with_decided(chosen, next.petals, p, cp, env, &trees, first_query);
         if (hit.points > 0) {
             targets.emplace(params, growth, p, lag_of(start), previous.time, h, steps);
         }
@@ -359,6 +365,10 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 s.ga_best = std::move(state.ga_best);
                 s.ga_mean = std::move(state.ga_mean);
                 state = std::move(s);
+                th = collide_with_decided(state, next.petals, p, cp, env, &trees,
+                                          TrialQuery::PointsOnly);
+            }
+            if (th.points > 0) {  // still meeting something: which petals, in whole
                 th = collide_with_decided(state, next.petals, p, cp, env, &trees);
             }
         };
@@ -415,7 +425,8 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             chosen.genome = result.best;
             chosen.ga_best = result.best_per_generation;
             chosen.ga_mean = result.mean_per_generation;
-            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
+            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees,
+                                       TrialQuery::PointsOnly);
             if (hit.points > 0) {
                 hold_in_place(chosen, hit);
             }
