@@ -148,6 +148,16 @@ struct GroundPlane {
     // it (a flower under a ground set above it) passes under: lifting it would throw it up
     // by as far as it lay below, and the springs would turn that into speed.
     std::array<bool, PetalNet::kPoints> holds{};
+
+    // The plane at `height` under the net as it stands: it holds the points on or above it.
+    static GroundPlane under(const PetalNet& net, double height) {
+        GroundPlane g;
+        g.height = height;
+        for (std::size_t k = 0; k < g.holds.size(); ++k) {
+            g.holds[k] = net.x[k].z() >= height;
+        }
+        return g;
+    }
 };
 inline double limit_stretch(PetalNet& net, double tau,
                             const std::array<Vec3, PetalNet::kPoints>& rest_shape,

@@ -447,11 +447,7 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             net.goal_stiffness[pushed] = k0 + k1;
         }
         const std::array<Vec3, 16> pinned_v = net.v;
-        GroundPlane ground;
-        ground.height = phys.fall.ground;
-        for (std::size_t k = 0; k < 16; ++k) {
-            ground.holds[k] = net.x[k].z() >= ground.height;
-        }
+        const GroundPlane ground = GroundPlane::under(net, phys.fall.ground);
         if (phys.integrator == Integrator::Implicit) {
             implicit_euler_step(net, np, h);
         } else {
@@ -513,11 +509,8 @@ inline bool limit_held_points(const Parameters& params, const FlowerGrowth& grow
     for (std::size_t k = 0; k < 16; ++k) {
         net.pinned[k] = held[k] || (support.pinned[k] && !state.detached);
     }
-    GroundPlane ground;  // (the points are where a step left them: on or above it)
-    ground.height = phys.fall.ground;
-    for (std::size_t k = 0; k < 16; ++k) {
-        ground.holds[k] = net.x[k].z() >= ground.height;
-    }
+    // (The points are where a step left them: on or above it.)
+    const GroundPlane ground = GroundPlane::under(net, phys.fall.ground);
     limit_stretch(net, phys.stretch_limit, rest, phys.fall.enabled ? &ground : nullptr);
     state.patch.p = net.x;
     state.strain = net.max_strain();

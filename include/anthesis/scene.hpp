@@ -242,16 +242,11 @@ class SceneSimulation {
     // added, until that frame is dropped (an update(), or with a history once that many
     // other frames were computed).
     const SceneFrame& frame(int k) {
-        k = std::clamp(k, 0, frame_count() - 1);
-        if (!error_.empty()) {
-            k = std::min(k, computed_ - 1);
-        }
+        k = frame_to_show(k, frame_count(), !error_.empty(), computed_);
         if (const auto it = frames_.find(k); it != frames_.end()) {
             return it->second;
         }
-        const auto after = frames_.lower_bound(k);
-        int next = after == frames_.begin() ? 0 : std::prev(after)->first + 1;
-        for (; next <= k; ++next) {
+        for (int next = first_missing(frames_, k); next <= k; ++next) {
             const Setting& at = setting_of(next);
             SceneFrame f = next == 0 ? start(at) : step(at, frames_.at(next - 1), next);
             // (The bud, frame 0, is always kept: there is then a last good frame to show. A

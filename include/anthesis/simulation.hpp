@@ -51,6 +51,20 @@ void drop_farthest(std::map<int, Frame>& frames, int bound, int near, const Pinn
     }
 }
 
+// A frame lookup in a frame history (Simulation, SceneSimulation): frame k clamped to the
+// frames there are, and after an error to those computed.
+inline int frame_to_show(int k, int count, bool failed, int computed) {
+    k = std::clamp(k, 0, count - 1);
+    return failed ? std::min(k, computed - 1) : k;
+}
+// The first frame to compute on the way to frame k, which is not kept: the one after the
+// last kept frame before it.
+template <typename Frame>
+int first_missing(const std::map<int, Frame>& frames, int k) {
+    const auto after = frames.lower_bound(k);
+    return after == frames.begin() ? 0 : std::prev(after)->first + 1;
+}
+
 class Simulation {
   public:
     explicit Simulation(const Parameters& params) : params_(params), growth_(params) {}
@@ -92,16 +106,11 @@ class Simulation {
     // If the physics diverges (an explicit integrator at too coarse a step), computing
     // stops there: error() says why and frame() returns the last good frame.
     const Flower& frame(int k) {
-        k = std::clamp(k, 0, frame_count() - 1);
-        if (!error_.empty()) {
-            k = std::min(k, computed_ - 1);
-        }
+        k = frame_to_show(k, frame_count(), !error_.empty(), computed_);
         if (const auto it = frames_.find(k); it != frames_.end()) {
             return it->second;
         }
-        const auto after = frames_.lower_bound(k);
-        int next = after == frames_.begin() ? 0 : std::prev(after)->first + 1;
-        for (; next <= k; ++next) {
+        for (int next = first_missing(frames_, k); next <= k; ++next) {
             // A frame computed before is computed again with the push it had; a new one
             // with the push as it is now.
             const Push* push = nullptr;
