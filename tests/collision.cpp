@@ -185,6 +185,75 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
     }
 }
 
+namespace {
+
+// The bud nested the plain way: every scale on the step's grid tried in turn, each against
+// every earlier petal with the exact checker at 24 steps (nest_bud before its pre-tests
+// and its coarse scan).
+std::vector<double> nest_every_step(const anthesis::Parameters& params,
+                                    const anthesis::FlowerGrowth& growth) {
+    const auto bases = anthesis::petal_bases_at(params, growth, 0.0);
+    const anthesis::ShapeValues bud = anthesis::shape_values(growth, 0.0);
+    std::vector<double> scale(bases.size(), 1.0);
+    std::vector<anthesis::TriangleTree> placed;
+    for (std::size_t k = 0; k < bases.size(); ++k) {
+        double c = k == 0 ? 1.0 : std::max(0.2, scale[k - 1] - params.petal.nesting);
+        while (true) {
+            BezierPatch patch;
+            patch.p = anthesis::petal_points(params, bases[k], bud, 1.0, c);
+            anthesis::TriangleTree tree(anthesis::patch_mesh(patch, 24));
+            bool clear = true;
+            for (const auto& e : placed) {
+                clear = clear && !tree.intersects(e);
+            }
+            if (clear || c <= 0.2) {
+                scale[k] = c;
+                placed.push_back(std::move(tree));
+                break;
+            }
+            c = std::max(0.2, c - params.petal.nesting);
+        }
+    }
+    return scale;
+}
+
+}  // namespace
+
+TEST_CASE("collision: nest_bud's pre-tests and coarse scan nest as trying every step does") {
+    // Steps of 0.01 and more: the same scales bit for bit (the hull pre-test only skips
+    // pairs apart). Finer steps are scanned 0.01 at a time and refined by bisection: the
+    // same scales as trying every step (to rounding: the grid is c0 − m·step, not a sum).
+    anthesis::Parameters p;
+    p.physics.enabled = false;
+    for (Vec3& q : p.petal.control_points.p) {
+        q.x() *= 0.5;
+        q.y() *= 0.5;
+    }
+    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    int finer = 0;
+    for (int petals : {5, 8}) {
+        for (double step : {0.05, 0.02, 0.004, 0.001}) {
+            p.petal.count = petals;
+            p.petal.nesting = step;
+            const anthesis::FlowerGrowth nested(p);
+            const std::vector<double> plain = nest_every_step(p, nested);
+            INFO(petals << " petals, step " << step);
+            REQUIRE(nested.nest.size() == plain.size());
+            for (std::size_t k = 0; k < plain.size(); ++k) {
+                INFO("petal " << k << ": " << nested.nest[k] << " against " << plain[k]);
+                if (step >= 0.01) {
+                    CHECK(nested.nest[k] == plain[k]);
+                } else {
+                    CHECK(std::abs(nested.nest[k] - plain[k]) < 1e-9);
+                    finer += k > 0 && plain[k] < plain[k - 1] - 2 * step;  // scanned past one
+                }
+            }
+            CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0)).empty());
+        }
+    }
+    CHECK(finer > 2);  // the fine steps did need scanning, and the bisection found the same
+}
+
 TEST_CASE("collision: asking only for b's points gives b's points, and stops where asked") {
     // only_b_points skips node pairs whose b-region is flagged already; with known points
     // seeded they are skipped from the start; stop_at_b_points ends the search early. On

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 namespace anthesis {
 
@@ -235,6 +236,13 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
 // `petals.nesting` smaller than the one before it and further, in steps of that size, until
 // it meets none of the earlier petals (the exact checker at 24 steps). Scales stop at 0.2;
 // a bud that cannot be nested by then is left as it is there.
+// A candidate is tested against an earlier petal by their boxes, then the hulls of their
+// control nets (apart hulls hold apart surfaces), and only then by the exact checker, each
+// petal's triangle tree built the first time it is needed. Steps finer than 0.01 are
+// scanned 0.01 at a time, and the first clear scale found is refined by bisection on the
+// grid of the step between it and the last that met a petal: a smaller petal nests deeper,
+// so where the meeting ends in between is where the step-by-step scan would stop, at a
+// cost of tens of candidates instead of up to 0.8 / step.
 inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth& growth) {
     const int n = params.petal.count;
     std::vector<double> scale(static_cast<std::size_t>(std::max(0, n)), 1.0);
@@ -244,28 +252,65 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
     }
     const auto bases = petal_bases_at(params, growth, 0.0);
     const ShapeValues bud = shape_values(growth, 0.0);
-    std::vector<TriangleTree> placed;
-    std::vector<Box3> boxes;
-    constexpr double kSmallest = 0.2;
+    struct Placed {
+        BezierPatch patch;
+        Box3 box;
+        std::optional<TriangleTree> tree;
+    };
+    std::vector<Placed> placed;
+    auto tree_of = [](std::optional<TriangleTree>& tree, const BezierPatch& patch) {
+        if (!tree) {
+            tree.emplace(patch_mesh(patch, 24));
+        }
+        return &*tree;
+    };
+    constexpr double kSmallest = 0.2, kCoarse = 0.01;
     for (int k = 0; k < n; ++k) {
         const auto uk = static_cast<std::size_t>(k);
+        Placed candidate;
+        auto clear_at = [&](double c) {
+            candidate.patch.p = petal_points(params, bases[uk], bud, 1.0, c);
+            candidate.box = candidate.patch.bounds();
+            candidate.tree.reset();
+            for (Placed& e : placed) {
+                if (e.box.intersects(candidate.box) &&
+                    hulls_overlap(e.patch.p.data(), 16, candidate.patch.p.data(), 16) &&
+                    tree_of(candidate.tree, candidate.patch)
+                        ->intersects(*tree_of(e.tree, e.patch))) {
+                    return false;
+                }
+            }
+            return true;
+        };
         double c = k == 0 ? 1.0 : std::max(kSmallest, scale[uk - 1] - step);
-        while (true) {
-            BezierPatch patch;
-            patch.p = petal_points(params, bases[uk], bud, 1.0, c);
-            TriangleTree tree(patch_mesh(patch, 24));
-            bool clear = true;
-            for (std::size_t e = 0; e < placed.size() && clear; ++e) {
-                clear = !(boxes[e].intersects(patch.bounds()) && tree.intersects(placed[e]));
+        if (step >= kCoarse || k == 0) {
+            while (!clear_at(c) && c > kSmallest) {
+                c = std::max(kSmallest, c - step);
             }
-            if (clear || c <= kSmallest) {
-                scale[uk] = c;
-                placed.push_back(std::move(tree));
-                boxes.push_back(patch.bounds());
-                break;
+        } else {
+            const double c0 = c;
+            const auto stride = static_cast<long>(std::ceil(kCoarse / step));
+            auto at = [&](long m) {
+                return std::max(kSmallest, c0 - static_cast<double>(m) * step);
+            };
+            long m = 0, met = -1;  // met: the last grid index found meeting a petal
+            bool clear = clear_at(at(m));
+            while (!clear && at(m) > kSmallest) {
+                met = m;
+                m += stride;
+                clear = clear_at(at(m));
             }
-            c = std::max(kSmallest, c - step);
+            if (clear && met >= 0) {
+                while (m - met > 1) {
+                    const long mid = met + (m - met) / 2;
+                    (clear_at(at(mid)) ? m : met) = mid;
+                }
+            }
+            c = at(m);
+            clear_at(c);  // the candidate left as the one placed
         }
+        scale[uk] = c;
+        placed.push_back(std::move(candidate));
     }
     return scale;
 }
