@@ -461,6 +461,7 @@ void run_sets(std::uint64_t case_seed) {
             }
         }
     }
+    CHECK(failures == 0);
     WARN("seed " << case_seed << ": " << n << " sets of " << kLifeFrames
                  << " frames; the most a spring passed its limit by (strain): " << worst_excess
                  << "; springs between points held in place past it (not checked): " << exempt);
