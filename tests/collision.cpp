@@ -33,6 +33,19 @@ bool fcl_collide(const anthesis::TriangleMesh& a, const anthesis::TriangleMesh& 
     return result.isCollision();
 }
 
+// A narrow, upright bud: the default petal at half its width and depth, opening from 0°,
+// kinematic.
+anthesis::Parameters narrow_bud() {
+    anthesis::Parameters p;
+    p.physics.enabled = false;
+    for (Vec3& q : p.petal.control_points.p) {
+        q.x() *= 0.5;
+        q.y() *= 0.5;
+    }
+    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    return p;
+}
+
 }  // namespace
 
 TEST_CASE("collision: triangle pairs, crossing, apart, touching and coplanar") {
@@ -160,13 +173,7 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
     // A narrow, upright bud (the default petal at half its width and depth): unnested,
     // neighbouring petals cross; nested, each later petal is inside the earlier ones and
     // the exact checker finds nothing.
-    anthesis::Parameters p;
-    p.physics.enabled = false;
-    for (Vec3& q : p.petal.control_points.p) {
-        q.x() *= 0.5;
-        q.y() *= 0.5;
-    }
-    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    anthesis::Parameters p = narrow_bud();
     for (int petals : {5, 8, 13}) {
         p.petal.count = petals;
         p.petal.nesting = 0.0;
@@ -223,13 +230,7 @@ TEST_CASE("collision: nest_bud's pre-tests and coarse scan nest as trying every 
     // Steps of 0.01 and more: the same scales bit for bit (the hull pre-test only skips
     // pairs apart). Finer steps are scanned 0.01 at a time and refined by bisection: the
     // same scales as trying every step (to rounding: the grid is c0 − m·step, not a sum).
-    anthesis::Parameters p;
-    p.physics.enabled = false;
-    for (Vec3& q : p.petal.control_points.p) {
-        q.x() *= 0.5;
-        q.y() *= 0.5;
-    }
-    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    anthesis::Parameters p = narrow_bud();
     int finer = 0;
     for (int petals : {5, 8}) {
         for (double step : {0.05, 0.02, 0.004, 0.001}) {
