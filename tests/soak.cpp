@@ -2,7 +2,9 @@
 //
 // - A bounded history keeps no more frames than its bound, and a frame it dropped comes
 //   back, recomputed from the nearest kept frame before it, in the identical state (every
-//   field but the wall-clock cost), with and without a push, after a change of growth.
+//   field but the wall-clock cost), with and without a push; after changes of growth and
+//   physics at frames before and after earlier ones, and a drag settled, each frame as
+//   with every frame kept.
 // - Presets read, write and check the setting; --set sets it.
 // - Soak: the default flower with collision detection (and so the GA) on for 100,000
 //   integration steps (100,000 / substeps frames), the history bounded to 64 frames: never
@@ -139,24 +141,47 @@ TEST_CASE("history: a bounded history keeps its bound, and a dropped frame comes
     }
     REQUIRE(bounded.history_bytes() * frames < all.history_bytes() * bound * 2);
 
-    SECTION("a change after a gap re-simulates from the gap, and recomputes the same") {
-        // The new parameters take effect from the first frame no longer kept (the frames
-        // from there are computed anew, the pushes they had replayed); from then on a
-        // dropped frame comes back as it was computed.
+    SECTION("changes after a gap take effect from their frame, as with every frame kept") {
+        // Each change is made to both; the frames before it stay as they were computed,
+        // and a dropped one comes back computed with the parameters it had first.
+        auto both = [&](auto change) {
+            const int a = change(all), b = change(bounded);
+            REQUIRE(a == b);
+            return b;
+        };
+        auto require_all_same = [&](std::initializer_list<int> order) {
+            for (int k : order) {
+                require_same(bounded.frame(k), all.frame(k));
+                REQUIRE(bounded.kept_frames() <= bound);
+            }
+        };
         Parameters next = bounded.parameters();
         next.petal.growth[PetalChannel::Opening].final_value = 50.0;
-        const int shown = 40;
-        const int first = bounded.update(next, shown);
-        REQUIRE(first < shown);
-        REQUIRE(bounded.computed_frames() == first);
-        std::vector<Flower> seen;
-        for (int k = 0; k < frames; ++k) {
-            seen.push_back(bounded.frame(k));
-            REQUIRE(bounded.kept_frames() <= bound);
-        }
-        for (int k : {10, 11, 12, 13, 14, 20, shown - 1, shown, 2, frames - 1}) {
-            require_same(bounded.frame(k), seen[static_cast<std::size_t>(k)]);
-        }
+        REQUIRE(both([&](Simulation& s) { return s.update(next, 40); }) == 40);
+        REQUIRE(bounded.computed_frames() == 40);
+        require_all_same({47, 20, 39, 40, 5, 13, 24, 41, 46, 1});
+
+        // An earlier physics change (the push from frame 12 on is replayed), then a later
+        // growth change, then frame 30 settled under a drag.
+        next.physics.structural.stiffness *= 0.5;
+        REQUIRE(both([&](Simulation& s) { return s.update(next, 18); }) == 18);
+        require_all_same({30, 10, 17, 18, 23, 24, 47, 2});
+        next.petal.growth[PetalChannel::Length].rate *= 2.0;
+        REQUIRE(both([&](Simulation& s) { return s.update(next, 36); }) == 36);
+        require_all_same({47, 12, 19, 35, 36, 3, 44});
+        both([&](Simulation& s) {
+            s.set_push(Push{2, 15, Vec3(-0.4, 0.2, 3.0), 2000.0});
+            s.relax(30);
+            s.set_push(std::nullopt);
+            return s.computed_frames();
+        });
+        require_all_same({47, 30, 29, 31, 9, 17, 18, 36, 40, 0, 25});
+        // Parameters that change nothing change no frame; a change before every earlier
+        // one drops the settings recorded for the frames after it.
+        REQUIRE(both([&](Simulation& s) { return s.update(next, 0); }) == frames);
+        next.petal.growth[PetalChannel::Width].final_value *= 0.8;
+        REQUIRE(both([&](Simulation& s) { return s.update(next, 8); }) == 8);
+        require_all_same({47, 7, 8, 30, 31, 22, 1});
     }
     SECTION("history 0 keeps every frame again") {
         Parameters next = bounded.parameters();

@@ -8,9 +8,10 @@
 // animation.history bounds how many frames are kept (0: all, the default): beyond it, the
 // kept frame farthest from the one just computed is dropped (never the bud, frame 0, nor a
 // frame relax() settled), and a dropped frame asked for again is recomputed from the
-// nearest kept frame before it, with the push each frame was first computed with: the
-// same state, bit for bit (the computation is deterministic; the GA's random numbers come
-// from the seed and the frame).
+// nearest kept frame before it, with the parameters, growth functions and push it was
+// first computed with (an update() keeps those of the frames before it): the same state,
+// bit for bit, as with every frame kept (the computation is deterministic; the GA's random
+// numbers come from the seed and the frame).
 #pragma once
 
 #include "anthesis/collision_avoidance.hpp"
@@ -111,8 +112,11 @@ class Simulation {
             return it->second;
         }
         for (int next = first_missing(frames_, k); next <= k; ++next) {
-            // A frame computed before is computed again with the push it had; a new one
-            // with the push as it is now.
+            // A frame computed before is computed again with the parameters and the push it
+            // had; a new one with them as they are now.
+            const auto past = past_.upper_bound(next);
+            const Parameters& params = past == past_.end() ? params_ : past->second.params;
+            const FlowerGrowth& growth = past == past_.end() ? growth_ : past->second.growth;
             const Push* push = nullptr;
             if (next < recorded_) {
                 const auto p = pushes_.find(next);
@@ -124,25 +128,25 @@ class Simulation {
                 recorded_ = next + 1;
             }
             Flower f;
-            if (!params_.physics.enabled) {
-                f = grow_kinematic(params_, growth_, time_of(next), next);
-                if (params_.collision.enabled) {
-                    detect_collisions(params_.collision, f);
+            if (!params.physics.enabled) {
+                f = grow_kinematic(params, growth, time_of(next), next);
+                if (params.collision.enabled) {
+                    detect_collisions(params.collision, f);
                 }
             } else if (next == 0) {
-                f = physics_start(params_, growth_);
-                if (params_.collision.enabled) {
-                    detect_collisions(params_.collision, f);
+                f = physics_start(params, growth);
+                if (params.collision.enabled) {
+                    detect_collisions(params.collision, f);
                 }
             } else {
                 const Flower& previous = frames_.at(next - 1);
-                const bool avoid = params_.collision.enabled &&
-                                   params_.collision.response != CollisionResponse::Detect;
-                f = avoid ? physics_frame_avoiding(params_, growth_, previous, time_of(next), next,
+                const bool avoid = params.collision.enabled &&
+                                   params.collision.response != CollisionResponse::Detect;
+                f = avoid ? physics_frame_avoiding(params, growth, previous, time_of(next), next,
                                                    push)
-                          : physics_frame(params_, growth_, previous, time_of(next), next, push);
-                if (params_.collision.enabled && !avoid) {
-                    detect_collisions(params_.collision, f);
+                          : physics_frame(params, growth, previous, time_of(next), next, push);
+                if (params.collision.enabled && !avoid) {
+                    detect_collisions(params.collision, f);
                 }
                 if (!bounded(f)) {
                     char message[256];
@@ -189,7 +193,12 @@ class Simulation {
     // New parameters, effective from frame k. Growth rates and final values change from
     // frame k on; anything else (the bud, petal and seed counts, initial values, the
     // interval, the seed) changes the flower from its start, so everything is recomputed.
-    // The frame count only trims or extends. Returns the first frame that changed.
+    // The frame count only trims or extends, the history only bounds. Returns the first
+    // frame that changed.
+    // The frames before k stay as they were computed: with a bounded history, one of them
+    // dropped is recomputed with the parameters and growth functions it was first computed
+    // with, kept for as long as such a frame may be asked for (one copy per change at a
+    // new frame), so a bounded history gives the frames an unbounded one does.
     int update(const Parameters& next, int from_frame) {
         from_frame = std::clamp(from_frame, 0, std::max(0, frame_count() - 1));
         int first_changed = frame_count();
@@ -197,16 +206,19 @@ class Simulation {
             growth_ = FlowerGrowth(next);
             drop_from(0);
             first_changed = 0;
-        } else if (growth_.change(time_of(from_frame), params_, next) ||
-                   params_.physics != next.physics || !(params_.collision == next.collision)) {
-            // A frame before from_frame that is no longer kept (a bounded history) would be
-            // recomputed with the new parameters: the change takes effect from the first.
-            int first = 0;
-            while (first < std::min(from_frame, computed_) && is_kept(first)) {
-                ++first;
+        } else {
+            Setting was{params_, growth_};
+            if (growth_.change(time_of(from_frame), params_, next) ||
+                params_.physics != next.physics || !(params_.collision == next.collision)) {
+                first_changed = std::min(from_frame, computed_);
+                drop_from(first_changed, from_frame);  // the pushes before from_frame stay
+                // The frames from the last change (or the bud) up to here were computed with
+                // the setting as it was: kept for them (frame 0 alone is never recomputed).
+                const int since = past_.empty() ? 0 : past_.rbegin()->first;
+                if (first_changed > std::max(since, 1)) {
+                    past_.emplace(first_changed, std::move(was));
+                }
             }
-            first_changed = std::min(from_frame, first);
-            drop_from(first_changed, from_frame);  // the pushes before from_frame stay
         }
         params_ = next;
         if (first_changed < frame_count()) {
@@ -259,8 +271,9 @@ class Simulation {
     }
 
   private:
-    // Forgets frames k and on (kept or not): they are computed anew, with the pushes they
-    // were computed with up to frame pushes_from, with the push of the moment after it.
+    // Forgets frames k and on (kept or not): they are computed anew with the parameters as
+    // they are now, with the pushes they were computed with up to frame pushes_from, with
+    // the push of the moment after it.
     void drop_from(int k, int pushes_from = -1) {
         pushes_from = std::max(k, pushes_from);
         frames_.erase(frames_.lower_bound(k), frames_.end());
@@ -268,6 +281,15 @@ class Simulation {
         settled_.erase(settled_.lower_bound(k), settled_.end());
         computed_ = std::min(computed_, k);
         recorded_ = std::min(recorded_, pushes_from);
+        // The setting that computed frame k − 1 now ends at k; those after it go.
+        if (auto it = past_.upper_bound(k); it != past_.end()) {
+            const int since = it == past_.begin() ? 0 : std::prev(it)->first;
+            Setting kept = std::move(it->second);
+            past_.erase(it, past_.end());
+            if (k > std::max(since, 1)) {
+                past_.emplace(k, std::move(kept));
+            }
+        }
     }
 
     // With animation.history, drops the kept frames farthest from frame `near` until no
@@ -277,8 +299,17 @@ class Simulation {
                       [&](int frame) { return settled_.count(frame) != 0; });
     }
 
+    // What frames are computed with: the parameters and the growth functions.
+    struct Setting {
+        Parameters params;
+        FlowerGrowth growth;
+    };
+
     Parameters params_;
     FlowerGrowth growth_;
+    // The settings earlier frames were computed with, by the frame each ended before (an
+    // update() from then on); frames after the last are computed with params_, growth_.
+    std::map<int, Setting> past_;
     // By frame: adding or dropping frames never moves the others, so a reference that
     // frame() returned stays valid until that frame is dropped.
     std::map<int, Flower> frames_;
