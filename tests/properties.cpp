@@ -11,19 +11,22 @@
 // in the working directory (the build folder under CTest) and named in the message:
 // `anthesis-render --preset FILE --frame last` runs it again.
 //
-// Four test cases, each with its own seed, so CTest runs them in parallel: 25 sets each
-// in the Release suite (0.8 s a set on average, some sets minutes: GA lives and tiny
-// nesting steps are slow), 3 under AddressSanitizer (GCC defines __SANITIZE_ADDRESS__);
-// ANTHESIS_PROPERTY_SETS (sets per case) overrides either: ANTHESIS_PROPERTY_SETS=2500
-// runs the 10,000.
+// Four test cases, each with its own seed, so CTest runs them in parallel: 100 sets each
+// in the Release suite (2 minutes of CPU in all, the slowest set near one), 3 under
+// AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets per
+// case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000 (docs/RELIABILITY.md:
+// some 80 minutes of CPU a seed at most; sets with many petals and the GA are the slow
+// ones), printing how far it has got every 250 sets, and the slowest set at the end.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -38,8 +41,11 @@ namespace R = anthesis::ranges;
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kSetsPerCase = 3;
 #else
-constexpr int kSetsPerCase = 25;
+constexpr int kSetsPerCase = 100;
 #endif
+
+// A run of more sets than this prints how far it has got every this many sets.
+constexpr int kProgressEvery = 250;
 
 int sets_per_case() {
     if (const char* v = std::getenv("ANTHESIS_PROPERTY_SETS")) {
@@ -447,9 +453,19 @@ void run_sets(std::uint64_t case_seed) {
     double worst_excess = -1e300;
     long exempt = 0;
     int failures = 0;
+    const auto began = std::chrono::steady_clock::now();
+    double slowest = 0.0;
+    int slowest_set = -1;
     for (int set = 0; set < n; ++set) {
         const Parameters p = random_parameters(rng);
+        const auto set_began = std::chrono::steady_clock::now();
         const std::string failure = check_life(p, worst_excess, exempt);
+        const double took =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - set_began).count();
+        if (took > slowest) {
+            slowest = took;
+            slowest_set = set;
+        }
         if (!failure.empty()) {
             ++failures;
             const std::string path = save_failure(p, case_seed, set);
@@ -460,11 +476,18 @@ void run_sets(std::uint64_t case_seed) {
                 break;
             }
         }
+        if ((set + 1) % kProgressEvery == 0 && set + 1 < n) {  // a long run shows it is alive
+            const std::chrono::duration<double> so_far = std::chrono::steady_clock::now() - began;
+            std::fprintf(stderr, "seed %llu: %d of %d sets, %.0f s, %d failed\n",
+                         static_cast<unsigned long long>(case_seed), set + 1, n, so_far.count(),
+                         failures);
+        }
     }
     CHECK(failures == 0);
     WARN("seed " << case_seed << ": " << n << " sets of " << kLifeFrames
                  << " frames; the most a spring passed its limit by (strain): " << worst_excess
-                 << "; springs between points held in place past it (not checked): " << exempt);
+                 << "; springs between points held in place past it (not checked): " << exempt
+                 << "; slowest set " << slowest_set << " (" << slowest << " s)");
 }
 
 }  // namespace
