@@ -16,7 +16,8 @@
 // AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets per
 // case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000 (docs/RELIABILITY.md:
 // some 80 minutes of CPU a seed at most; sets with many petals and the GA are the slow
-// ones), printing how far it has got every 250 sets, and the slowest set at the end.
+// ones), printing how far it has got every 250 sets, and the slowest set at the end;
+// ANTHESIS_PROPERTY_FROM=K starts at set K, to split or resume a run.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
@@ -43,6 +44,15 @@ constexpr int kSetsPerCase = 3;
 #else
 constexpr int kSetsPerCase = 100;
 #endif
+
+// ANTHESIS_PROPERTY_FROM: the first set to run (those before it are drawn, not run), so a
+// long run can be split across processes or resumed: sets FROM to FROM + SETS − 1.
+int first_set() {
+    if (const char* v = std::getenv("ANTHESIS_PROPERTY_FROM")) {
+        return std::max(0, std::atoi(v));
+    }
+    return 0;
+}
 
 // A run of more sets than this prints how far it has got every this many sets.
 constexpr int kProgressEvery = 250;
@@ -449,14 +459,18 @@ std::string check_life(const Parameters& p, double& worst_excess, long& exempt) 
 
 void run_sets(std::uint64_t case_seed) {
     std::mt19937_64 rng(case_seed);
-    const int n = sets_per_case();
+    const int from = first_set();
+    for (int set = 0; set < from; ++set) {
+        (void)random_parameters(rng);  // drawn, not run: the same sets from `from` on
+    }
+    const int n = from + sets_per_case();
     double worst_excess = -1e300;
     long exempt = 0;
     int failures = 0;
     const auto began = std::chrono::steady_clock::now();
     double slowest = 0.0;
     int slowest_set = -1;
-    for (int set = 0; set < n; ++set) {
+    for (int set = from; set < n; ++set) {
         const Parameters p = random_parameters(rng);
         const auto set_began = std::chrono::steady_clock::now();
         const std::string failure = check_life(p, worst_excess, exempt);
@@ -476,15 +490,17 @@ void run_sets(std::uint64_t case_seed) {
                 break;
             }
         }
-        if ((set + 1) % kProgressEvery == 0 && set + 1 < n) {  // a long run shows it is alive
+        // A long run shows it is alive.
+        if ((set + 1 - from) % kProgressEvery == 0 && set + 1 < n) {
             const std::chrono::duration<double> so_far = std::chrono::steady_clock::now() - began;
-            std::fprintf(stderr, "seed %llu: %d of %d sets, %.0f s, %d failed\n",
-                         static_cast<unsigned long long>(case_seed), set + 1, n, so_far.count(),
-                         failures);
+            std::fprintf(stderr, "seed %llu: sets %d-%d of %d-%d done, %.0f s, %d failed\n",
+                         static_cast<unsigned long long>(case_seed), from, set, from, n - 1,
+                         so_far.count(), failures);
         }
     }
     CHECK(failures == 0);
-    WARN("seed " << case_seed << ": " << n << " sets of " << kLifeFrames
+    WARN("seed " << case_seed << ": sets " << from << " to " << n - 1 << ", lives of "
+                 << kLifeFrames
                  << " frames; the most a spring passed its limit by (strain): " << worst_excess
                  << "; springs between points held in place past it (not checked): " << exempt
                  << "; slowest set " << slowest_set << " (" << slowest << " s)");
