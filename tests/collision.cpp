@@ -9,8 +9,13 @@
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <future>
 #include <memory>
 #include <random>
+#include <thread>
+#include <utility>
 
 using anthesis::BezierPatch;
 using anthesis::Vec3;
@@ -82,6 +87,75 @@ TEST_CASE("collision: hulls of point sets overlap as GJK says, with and without 
     CHECK_FALSE(anthesis::hulls_overlap(a.data(), 4, p.data(), 1));
     CHECK(anthesis::hulls_overlap(a.data(), 4, p.data(), 1, 0.16));  // grown by 0.16 each
     CHECK_FALSE(anthesis::hulls_overlap(a.data(), 4, p.data(), 1, 0.14));
+}
+
+// Penetration depth (MPR): two unit cubes overlapping by 0.3 along x.
+TEST_CASE("collision: hull_penetration gives the overlap of two cubes") {
+    std::array<Vec3, 8> a, b;
+    for (int k = 0; k < 8; ++k) {
+        a[static_cast<std::size_t>(k)] = Vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+        b[static_cast<std::size_t>(k)] = a[static_cast<std::size_t>(k)] + Vec3(0.7, 0, 0);
+    }
+    const auto [depth, dir] = anthesis::hull_penetration(a.data(), 8, b.data(), 8);
+    CHECK(depth == Approx(0.3).margin(1e-6));
+    CHECK(std::abs(dir.x()) == Approx(1.0).margin(1e-6));
+    for (Vec3& q : b) {
+        q.x() += 0.5;  // apart
+    }
+    CHECK(anthesis::hull_penetration(a.data(), 8, b.data(), 8).first == 0.0);
+}
+
+// Two control nets of a frame the explicit integrator threw apart within its substeps
+// (random set 869 of seed 3, tests/properties.cpp: 47 petals, the penalty response), one
+// some 1e18 cm out, the other 1e33: libccd's MPR looked for its portal forever on them (its
+// discovery and refinement loops have no bound of their own). The bound on support points
+// (collision.hpp, kMostSupports) ends the query. Run on a thread, so a hang fails here
+// rather than stopping the suite.
+TEST_CASE("collision: hull_penetration returns on nets far apart in scale") {
+    const std::array<Vec3, 16> a{
+        Vec3(0x1.460c1b633bad1p+3, 0x1.a9455d6de372ap+3, 0x0p+0),
+        Vec3(0x1.460c1b633bad1p+3, 0x1.a9455d6de372ap+3, 0x0p+0),
+        Vec3(0x1.460c1b633bad1p+3, 0x1.a9455d6de372ap+3, 0x0p+0),
+        Vec3(0x1.460c1b633bad1p+3, 0x1.a9455d6de372ap+3, 0x0p+0),
+        Vec3(0x1.e0254ede469f6p+58, 0x1.39cb2d5ee19edp+59, -0x1.79b22344b5aa5p+57),
+        Vec3(0x1.b506bdd0db5c8p+57, 0x1.2e069498f3984p+58, -0x1.627246aa22c4fp+56),
+        Vec3(0x1.75d2fcfb3630dp+56, 0x1.0da8ae723f5e9p+57, -0x1.33f28d74e9f78p+55),
+        Vec3(0x1.d57165fc120acp+56, 0x1.d202392f01906p+56, -0x1.33f28d750cb86p+55),
+        Vec3(0x1.88d24aad41228p+55, -0x1.0db6b73321b93p+59, 0x1.5a5bd869b1041p+57),
+        Vec3(0x1.0a7cf4ef37198p+55, -0x1.07e83ee122ab2p+58, 0x1.44dc7610cf8fep+56),
+        Vec3(0x1.48fbf98c3e182p+54, -0x1.e9b416e3b47ep+56, 0x1.19ddb15f1fac5p+55),
+        Vec3(-0x1.0ece04f1c5901p+55, -0x1.42d623460d85bp+56, 0x1.19ddb15efcf18p+55),
+        Vec3(-0x1.3458aded7a433p+58, -0x1.67072ee412226p+60, 0x1.c34761416235p+58),
+        Vec3(-0x1.3fefa952a62b4p+56, -0x1.666cb9d15740bp+59, 0x1.90ce075003e7ap+57),
+        Vec3(-0x1.c8d43611f9eap+53, -0x1.400dfccf5cf47p+58, 0x1.2bdb536d3c65p+56),
+        Vec3(-0x1.2cea8c356958p+57, -0x1.af4ae72194cabp+57, 0x1.2bdb536d2bfeep+56)};
+    const std::array<Vec3, 16> b{
+        Vec3(-0x1.07d77dec45066p+4, -0x1.755bf0ff495aep+1, 0x1.47ae147ae147bp-6),
+        Vec3(-0x1.07d77dec45066p+4, -0x1.755bf0ff495aep+1, 0x1.47ae147ae147bp-6),
+        Vec3(-0x1.07d77dec45066p+4, -0x1.755bf0ff495aep+1, 0x1.47ae147ae147bp-6),
+        Vec3(-0x1.07d77dec45066p+4, -0x1.755bf0ff495aep+1, 0x1.47ae147ae147bp-6),
+        Vec3(-0x1.dbda027c16954p+106, -0x1.775648ead5ca4p+105, 0x1.9ec9e5416cedp+106),
+        Vec3(-0x1.dbda027c1695p+106, -0x1.775648ead5cap+105, 0x1.9ec9e5416cedp+106),
+        Vec3(-0x1.8965f2ca618a7p+109, -0x1.364ce5d66990cp+108, 0x1.56ea7ea2a2a53p+109),
+        Vec3(-0x1.094ed5f007be8p+111, -0x1.a2888fa4439fdp+109, 0x1.ce86814bc65a3p+110),
+        Vec3(-0x1.2b006e3dbb858p+109, -0x1.d7afc45be555dp+107, 0x1.04a1fb1ad1573p+109),
+        Vec3(-0x1.2b006e3dbb858p+109, -0x1.d7afc45be555cp+107, 0x1.04a1fb1ad1572p+109),
+        Vec3(-0x1.d19ccda72418ap+110, -0x1.6f42c217e299p+109, 0x1.95dd0d324d704p+110),
+        Vec3(-0x1.12757eadec311p+112, -0x1.b0f8320cda902p+110, 0x1.de7a963e0b7cep+111),
+        Vec3(-0x1.2d1a146bc4d4cp+110, -0x1.daffedda23626p+108, 0x1.0676a31219ab8p+110),
+        Vec3(-0x1.2d1a146bc4d4cp+110, -0x1.daffedda23627p+108, 0x1.0676a31219ab8p+110),
+        Vec3(-0x1.348bffb1ab0e4p+111, -0x1.e6be96db7b92cp+109, 0x1.0cf3fb5850184p+111),
+        Vec3(-0x1.3844f5549e2bp+112, -0x1.ec9deb5c27aaep+110, 0x1.1032a77b6b4eap+112)};
+    using Result = std::pair<double, Vec3>;
+    auto result = std::make_shared<std::promise<Result>>();
+    std::future<Result> done = result->get_future();
+    std::thread([a, b, result] {
+        result->set_value(anthesis::hull_penetration(a.data(), 16, b.data(), 16));
+    }).detach();
+    REQUIRE(done.wait_for(std::chrono::seconds(30)) == std::future_status::ready);
+    const Result r = done.get();
+    CHECK(std::isfinite(r.first));
+    CHECK(r.second.allFinite());
 }
 
 TEST_CASE("collision: the hierarchy has no false negatives against the exact checker") {

@@ -508,6 +508,32 @@ void run_sets(std::uint64_t case_seed) {
 
 }  // namespace
 
+// Sets the long runs found wanting, each run again from its seed. Seed 3's set 869 (47
+// petals, the symplectic integrator at a 30 s step, the penalty response) diverges within
+// its first frame; libccd's MPR then looked for a portal between nets 1e18 and 1e33 cm out
+// forever (collision.hpp, kMostSupports): the life never ended. Now the frame reports the
+// divergence, which the test accepts of an explicit integrator.
+TEST_CASE("property: the sets a long run found wanting pass now", "[properties]") {
+    struct Found {
+        std::uint64_t seed;
+        int set;
+    };
+    for (const Found& found : {Found{3, 869}}) {
+        std::mt19937_64 rng(found.seed);
+        for (int set = 0; set < found.set; ++set) {
+            (void)random_parameters(rng);
+        }
+        const Parameters p = random_parameters(rng);
+        INFO("set " << found.set << " of seed " << found.seed);
+        double worst_excess = -1e300;
+        long exempt = 0;
+        CHECK(check_life(p, worst_excess, exempt).empty());
+        Simulation sim(p);
+        (void)sim.frame(p.animation.frames - 1);
+        CHECK(sim.error().find("diverged at frame 1") != std::string::npos);
+    }
+}
+
 // Every set is valid by the preset validator's own reading: the ranges are its ranges.
 TEST_CASE("property: random parameter sets are valid presets", "[properties]") {
     std::mt19937_64 rng(99);

@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <csetjmp>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -30,14 +32,50 @@ namespace anthesis {
 
 namespace detail {
 
+// libccd bounds GJK, and MPR's last phase, by max_iterations, but not MPR's portal
+// discovery and refinement: once rounding has made their direction NaN (its tolerances
+// are absolute, so nets far apart in scale do it: one the explicit integrator threw 1e33
+// cm away, within the frame that then reports the divergence) the discovery asks for
+// support points forever. Each query is therefore made through bounded_query, with a
+// budget of support points shared by its two objects: a query needs a few dozen, and past
+// kMostSupports the support function leaves libccd by longjmp, back to bounded_query, which
+// answers as though nothing was found. That is well defined: libccd's GJK intersection and
+// MPR allocate nothing, and the frames skipped (libccd's C and the support function, which
+// checks the budget first) hold only trivially destructible values.
+constexpr int kMostSupports = 2000;
+static_assert(std::is_trivially_destructible_v<Vec3>, "longjmp skips Vec3 locals");
+
+struct SupportBudget {
+    std::jmp_buf exit;
+    int left = kMostSupports;
+    void spend() {
+        if (--left < 0) {
+            std::longjmp(exit, 1);
+        }
+    }
+};
+
+// Runs query() (a libccd call on objects that spend `budget`, its answer kept by the
+// query itself); false if it ran out of support points.
+template <class Query>
+bool bounded_query(SupportBudget& budget, const Query& query) {
+    if (setjmp(budget.exit) != 0) {
+        return false;
+    }
+    query();
+    return true;
+}
+
 struct PointSet {
     const Vec3* points;
     int count;
-    double margin;  // the set grown by a sphere of this radius (Minkowski sum)
+    double margin;          // the set grown by a sphere of this radius (Minkowski sum)
+    SupportBudget* budget;  // spent by each support point asked of the set
 };
 
 inline void point_set_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
     const auto* set = static_cast<const PointSet*>(object);
+    set->budget->spend();
     const Vec3 d(dir->v[0], dir->v[1], dir->v[2]);
     int best = 0;
     double best_dot = set->points[0].dot(d);
@@ -136,22 +174,29 @@ inline bool hulls_overlap(const Vec3* a, int na, const Vec3* b, int nb, double m
             }
         }
     }
-    const detail::PointSet sa{a, na, margin}, sb{b, nb, margin};
+    detail::SupportBudget budget;
+    const detail::PointSet sa{a, na, margin, &budget}, sb{b, nb, margin, &budget};
     const ccd_t ccd = detail::ccd_setup();
-    return ccdGJKIntersect(&sa, &sb, &ccd) != 0;
+    bool overlap = false;  // (and so if the query gives up)
+    detail::bounded_query(budget, [&] { overlap = ccdGJKIntersect(&sa, &sb, &ccd) != 0; });
+    return overlap;
 }
 
 // How deep two overlapping hulls interpenetrate and the direction that separates them
 // (moving b by depth·dir ends the overlap); depth 0 if they do not overlap (MPR).
 inline std::pair<double, Vec3> hull_penetration(const Vec3* a, int na, const Vec3* b, int nb) {
-    const detail::PointSet sa{a, na, 0.0}, sb{b, nb, 0.0};
+    detail::SupportBudget budget;
+    const detail::PointSet sa{a, na, 0.0, &budget}, sb{b, nb, 0.0, &budget};
     const ccd_t ccd = detail::ccd_setup();
-    ccd_real_t depth = 0;
-    ccd_vec3_t dir, pos;
-    if (ccdMPRPenetration(&sa, &sb, &ccd, &depth, &dir, &pos) != 0) {
-        return {0.0, Vec3::Zero()};
-    }
-    return {depth, Vec3(dir.v[0], dir.v[1], dir.v[2])};
+    std::pair<double, Vec3> answer{0.0, Vec3::Zero()};  // (and so if the query gives up)
+    detail::bounded_query(budget, [&] {
+        ccd_real_t depth = 0;
+        ccd_vec3_t dir, pos;
+        if (ccdMPRPenetration(&sa, &sb, &ccd, &depth, &dir, &pos) == 0) {
+            answer = {depth, Vec3(dir.v[0], dir.v[1], dir.v[2])};
+        }
+    });
+    return answer;
 }
 
 // ---- triangles ---------------------------------------------------------------------------

@@ -117,10 +117,12 @@ namespace detail {
 struct SolidSupport {
     const Obstacle* obstacle;
     double margin;
+    SupportBudget* budget;  // as a point set's (collision.hpp, bounded_query)
 };
 
 inline void solid_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
     const auto* s = static_cast<const SolidSupport*>(object);
+    s->budget->spend();
     const Vec3 d(dir->v[0], dir->v[1], dir->v[2]);
     Vec3 p = s->obstacle->support(d);
     const double len = d.norm();
@@ -150,27 +152,34 @@ inline ccd_t ccd_point_set_vs_solid() {
 
 // Whether the convex hull of a point set, grown by `margin`, meets the obstacle (GJK).
 inline bool hull_meets_obstacle(const Vec3* points, int n, const Obstacle& o, double margin = 0.0) {
-    const detail::PointSet set{points, n, margin};
-    const detail::SolidSupport solid{&o, 0.0};
+    detail::SupportBudget budget;
+    const detail::PointSet set{points, n, margin, &budget};
+    const detail::SolidSupport solid{&o, 0.0, &budget};
     const ccd_t ccd = detail::ccd_point_set_vs_solid();
-    return ccdGJKIntersect(&set, &solid, &ccd) != 0;
+    bool meets = false;  // (and so if the query gives up)
+    detail::bounded_query(budget, [&] { meets = ccdGJKIntersect(&set, &solid, &ccd) != 0; });
+    return meets;
 }
 
 // How deep a point set's hull enters the obstacle, and the direction that moves the hull
 // out (MPR); depth 0 when they do not meet.
 inline std::pair<double, Vec3> hull_obstacle_penetration(const Vec3* points, int n,
                                                          const Obstacle& o) {
-    const detail::SolidSupport solid{&o, 0.0};
-    const detail::PointSet set{points, n, 0.0};
+    detail::SupportBudget budget;
+    const detail::SolidSupport solid{&o, 0.0, &budget};
+    const detail::PointSet set{points, n, 0.0, &budget};
     const ccd_t ccd = detail::ccd_point_set_vs_solid();
-    ccd_real_t depth = 0;
-    ccd_vec3_t dir, pos;
-    if (ccdMPRPenetration(&set, &solid, &ccd, &depth, &dir, &pos) != 0) {
-        return {0.0, Vec3::Zero()};
-    }
-    // MPR's direction moves the second object (the solid) out of the first: the patch
-    // leaves the other way.
-    return {depth, Vec3(-dir.v[0], -dir.v[1], -dir.v[2])};
+    std::pair<double, Vec3> answer{0.0, Vec3::Zero()};  // (and so if the query gives up)
+    detail::bounded_query(budget, [&] {
+        ccd_real_t depth = 0;
+        ccd_vec3_t dir, pos;
+        if (ccdMPRPenetration(&set, &solid, &ccd, &depth, &dir, &pos) == 0) {
+            // MPR's direction moves the second object (the solid) out of the first: the
+            // patch leaves the other way.
+            answer = {depth, Vec3(-dir.v[0], -dir.v[1], -dir.v[2])};
+        }
+    });
+    return answer;
 }
 
 // Whether a triangle mesh enters the obstacle: any triangle (GJK per triangle, boxes
