@@ -329,6 +329,44 @@ TEST_CASE("collision: nest_bud's pre-tests and coarse scan nest as trying every 
     CHECK(finer > 2);  // the fine steps did need scanning, and the bisection found the same
 }
 
+// With no depth asked, a node pair is not descended once the pair collides and both its
+// regions are flagged; the descent that computes depths (and so visits every colliding
+// leaf pair) is the reference: the same collide, points_a and points_b. Random petal pairs
+// and petals stacked a little above a copy of themselves (a bud's nesting), with and
+// without a clearance, at depths 0 to 4.
+TEST_CASE("collision: skipping flagged regions leaves which points collide as they were") {
+    std::mt19937_64 rng(91);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int colliding = 0, pruned = 0;
+    for (int n = 0; n < 400; ++n) {
+        const BezierPatch a = random_petal(rng, 1.5);
+        BezierPatch b = random_petal(rng, 1.5);
+        if (n % 2 == 1) {
+            const Vec3 lift(0.0, 0.0, 0.3 * u(rng));
+            for (std::size_t k = 0; k < 16; ++k) {
+                b.p[k] = a.p[k] + lift;
+            }
+        }
+        anthesis::HierarchyParams deep;
+        deep.depth = n % 5;
+        deep.leaf_steps = 1 + n % 3;
+        deep.clearance = (n / 5) % 3 == 0 ? 0.0 : 0.25 * ((n / 5) % 3);
+        deep.penetration = true;
+        anthesis::HierarchyParams flags = deep;
+        flags.penetration = false;
+        const anthesis::PatchCollision full = anthesis::patch_collision(a, b, deep);
+        const anthesis::PatchCollision part = anthesis::patch_collision(a, b, flags);
+        INFO("pair " << n << ", depth " << deep.depth << ", clearance " << deep.clearance);
+        REQUIRE(part.collide == full.collide);
+        REQUIRE(part.points_a == full.points_a);
+        REQUIRE(part.points_b == full.points_b);
+        colliding += full.collide;
+        pruned += part.hull_tests < full.hull_tests;
+    }
+    CHECK(colliding > 150);
+    CHECK(pruned > 100);
+}
+
 TEST_CASE("collision: asking only for b's points gives b's points, and stops where asked") {
     // only_b_points skips node pairs whose b-region is flagged already; with known points
     // seeded they are skipped from the start; stop_at_b_points ends the search early. On

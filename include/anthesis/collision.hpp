@@ -475,6 +475,8 @@ struct HierarchyParams {
     double clearance = 0.0;
     // Whether colliding leaves get their penetration depth and direction (MPR): the
     // penalty response pushes along them; detection and the GA need only which regions.
+    // Without it, a node pair is not descended once the patches collide and both its
+    // regions' points are flagged (nothing below can flag more).
     bool penetration = true;
     // Whether only b's flagged points are wanted (with penetration off): a pair of nodes
     // whose b-region's points are all flagged already is not descended, since no leaf in
@@ -685,6 +687,14 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
     if (out.stopped || (params.only_b_points && !params.penetration &&
                         region_flagged(tb.node(b).sub, out.points_b))) {
         return;  // enough found, or nothing below can flag more of b
+    }
+    // Nothing below can change the answer either once the pair collides and both regions
+    // are flagged (no depth asked): stacked petals within the clearance of each other,
+    // where nearly every pair of leaves would be reached (a bud of 12 at depth 6: 2,250 s
+    // of detection for 6 frames before).
+    if (!params.penetration && out.collide && region_flagged(ta.node(a).sub, out.points_a) &&
+        region_flagged(tb.node(b).sub, out.points_b)) {
+        return;
     }
     const double margin = 0.5 * params.clearance;
     Box3 box_a = ta.node(a).box;
