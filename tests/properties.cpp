@@ -12,11 +12,11 @@
 // `anthesis-render --preset FILE --frame last` runs it again.
 //
 // Four test cases, each with its own seed, so CTest runs them in parallel: 100 sets each
-// in the Release suite (2 minutes of CPU in all, the slowest set near one), 3 under
+// in the Release suite (under 3 minutes of CPU in all, the slowest set near one), 3 under
 // AddressSanitizer (GCC defines __SANITIZE_ADDRESS__); ANTHESIS_PROPERTY_SETS (sets per
 // case) overrides either: ANTHESIS_PROPERTY_SETS=2500 runs the 10,000 (docs/RELIABILITY.md:
-// some 80 minutes of CPU a seed at most; sets with many petals and the GA are the slow
-// ones), printing how far it has got every 250 sets, and the slowest set at the end;
+// 500 to 900 s of CPU a seed; GA lives with large populations are the slow sets),
+// printing how far it has got every 250 sets, and the slowest set at the end;
 // ANTHESIS_PROPERTY_FROM=K starts at set K, to split or resume a run.
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
