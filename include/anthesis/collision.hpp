@@ -56,14 +56,28 @@ struct SupportBudget {
 };
 
 // Runs query() (a libccd call on objects that spend `budget`, its answer kept by the
-// query itself); false if it ran out of support points.
+// query itself, which is left as it was if the budget runs out).
 template <class Query>
-bool bounded_query(SupportBudget& budget, const Query& query) {
+void bounded_query(SupportBudget& budget, const Query& query) {
     if (setjmp(budget.exit) != 0) {
-        return false;
+        return;
     }
     query();
-    return true;
+}
+
+// MPR's depth and direction (moving obj2 along it ends the overlap) of two objects that
+// spend `budget`; depth 0 where they do not meet, or the query gave up.
+inline std::pair<double, Vec3> mpr_penetration(const void* obj1, const void* obj2, const ccd_t& ccd,
+                                               SupportBudget& budget) {
+    std::pair<double, Vec3> answer{0.0, Vec3::Zero()};
+    bounded_query(budget, [&] {
+        ccd_real_t depth = 0;
+        ccd_vec3_t dir, pos;
+        if (ccdMPRPenetration(obj1, obj2, &ccd, &depth, &dir, &pos) == 0) {
+            answer = {depth, Vec3(dir.v[0], dir.v[1], dir.v[2])};
+        }
+    });
+    return answer;
 }
 
 struct PointSet {
@@ -188,15 +202,7 @@ inline std::pair<double, Vec3> hull_penetration(const Vec3* a, int na, const Vec
     detail::SupportBudget budget;
     const detail::PointSet sa{a, na, 0.0, &budget}, sb{b, nb, 0.0, &budget};
     const ccd_t ccd = detail::ccd_setup();
-    std::pair<double, Vec3> answer{0.0, Vec3::Zero()};  // (and so if the query gives up)
-    detail::bounded_query(budget, [&] {
-        ccd_real_t depth = 0;
-        ccd_vec3_t dir, pos;
-        if (ccdMPRPenetration(&sa, &sb, &ccd, &depth, &dir, &pos) == 0) {
-            answer = {depth, Vec3(dir.v[0], dir.v[1], dir.v[2])};
-        }
-    });
-    return answer;
+    return detail::mpr_penetration(&sa, &sb, ccd, budget);
 }
 
 // ---- triangles ---------------------------------------------------------------------------

@@ -169,17 +169,10 @@ inline std::pair<double, Vec3> hull_obstacle_penetration(const Vec3* points, int
     const detail::SolidSupport solid{&o, 0.0, &budget};
     const detail::PointSet set{points, n, 0.0, &budget};
     const ccd_t ccd = detail::ccd_point_set_vs_solid();
-    std::pair<double, Vec3> answer{0.0, Vec3::Zero()};  // (and so if the query gives up)
-    detail::bounded_query(budget, [&] {
-        ccd_real_t depth = 0;
-        ccd_vec3_t dir, pos;
-        if (ccdMPRPenetration(&set, &solid, &ccd, &depth, &dir, &pos) == 0) {
-            // MPR's direction moves the second object (the solid) out of the first: the
-            // patch leaves the other way.
-            answer = {depth, Vec3(-dir.v[0], -dir.v[1], -dir.v[2])};
-        }
-    });
-    return answer;
+    // MPR's direction moves the second object (the solid) out of the first: the patch
+    // leaves the other way.
+    const auto [depth, dir] = detail::mpr_penetration(&set, &solid, ccd, budget);
+    return {depth, -dir};
 }
 
 // Whether a triangle mesh enters the obstacle: any triangle (GJK per triangle, boxes
