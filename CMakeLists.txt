@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ANTHESIS_WERROR "Treat warnings as errors" ON)
 option(ANTHESIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTHESIS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; make fuzz)" OFF)
+option(ANTHESIS_UNITY_BUILD "Compile the test files in unity groups (faster from clean)" ON)
 option(ANTHESIS_BUILD_APP "Build the app, the headless renderer, tests and benchmarks"
        ${PROJECT_IS_TOP_LEVEL})
 
@@ -65,8 +66,11 @@ if(ANTHESIS_WERROR)
     target_compile_options(anthesis_warnings INTERFACE -Werror)
 endif()
 if(ANTHESIS_SANITIZE)
+    # -g1: line tables only. The reports keep their file:line frames; full debug info (and
+    # GCC's variable tracking over the large instrumented functions) took a third of the
+    # build.
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                        -fno-omit-frame-pointer)
+                        -fno-omit-frame-pointer -g1)
     add_link_options(-fsanitize=address,undefined)
     # GCC 12's flow analysis under the sanitizers reports false "maybe uninitialized"
     # warnings inside libstdc++ (<regex>, std::function); the release build keeps them.
@@ -102,6 +106,9 @@ add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 add_library(anthesis_io STATIC src/io/atomic_file.cpp src/io/preset.cpp src/io/exporters.cpp
             src/io/gif_writer.cpp src/io/pov_writer.cpp src/io/scene.cpp src/io/obstacle_mesh.cpp)
 target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# One unity file: the readers and writers all instantiate nlohmann/json and the library.
+set_target_properties(anthesis_io PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
+                      UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
 
@@ -140,26 +147,63 @@ target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgu
 # ---- tests -------------------------------------------------------------------------------
 include(CTest)
 include(Catch)
-add_executable(anthesis-tests tests/main.cpp tests/bezier_patch.cpp tests/forward_difference.cpp
-               tests/opensubdiv.cpp tests/preset.cpp tests/exporters.cpp tests/render.cpp
-               tests/growth_function.cpp tests/phyllotaxis.cpp tests/kinematic_growth.cpp
-               tests/pov.cpp tests/mass_spring.cpp tests/petal_physics.cpp
-               tests/genetic_algorithm.cpp tests/collision.cpp tests/collision_avoidance.cpp
-               tests/obstacle.cpp tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp
-               tests/determinism.cpp tests/failures.cpp tests/properties.cpp tests/soak.cpp)
+# The test files compile in a few unity groups (docs/RELIABILITY.md, "How long make test
+# takes"): each file instantiates and optimises most of the simulation library again, which
+# under the sanitizers costs minutes a file; a group does it once. The groups are balanced
+# for two cores and keep related cases together; main.cpp (Catch's runner) stands alone.
+set(ANTHESIS_TEST_GROUPS
+    "geometry:tests/bezier_patch.cpp tests/forward_difference.cpp tests/opensubdiv.cpp tests/phyllotaxis.cpp tests/growth_function.cpp tests/genetic_algorithm.cpp tests/mass_spring.cpp"
+    "growth:tests/kinematic_growth.cpp tests/petal_physics.cpp tests/collision.cpp tests/collision_avoidance.cpp tests/obstacle.cpp"
+    "files:tests/preset.cpp tests/exporters.cpp tests/render.cpp tests/pov.cpp tests/failures.cpp"
+    "scenes:tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp"
+    "lives:tests/determinism.cpp tests/properties.cpp tests/soak.cpp")
+set(ANTHESIS_TEST_SOURCES tests/main.cpp)
+foreach(group ${ANTHESIS_TEST_GROUPS})
+    string(REPLACE ":" ";" parts "${group}")
+    list(GET parts 0 name)
+    list(GET parts 1 files)
+    separate_arguments(files UNIX_COMMAND "${files}")
+    set_source_files_properties(${files} PROPERTIES UNITY_GROUP ${name})
+    list(APPEND ANTHESIS_TEST_SOURCES ${files})
+endforeach()
+add_executable(anthesis-tests ${ANTHESIS_TEST_SOURCES})
+set_source_files_properties(tests/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            SKIP_PRECOMPILE_HEADERS ON)
+set_target_properties(anthesis-tests PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
+                      UNITY_BUILD_MODE GROUP)
+target_precompile_headers(anthesis-tests PRIVATE tests/support/precompiled.hpp)
 target_include_directories(anthesis-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets"
                            ANTHESIS_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
                       OpenSubdiv::osdCPU anthesis_warnings)
-catch_discover_tests(anthesis-tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Where each case runs (docs/RELIABILITY.md, "Where each case runs"). Catch tags become CTest
+# labels, one a group (Catch.cmake flattens PROPERTIES, so a list would not survive):
+# [slow] cases (seconds to minutes in Release) get the label `slow` and a high COST, so
+# that CTest starts them first and the short ones fill the other core; the rest are
+# `quick` (make test-quick). [release-only] cases are not registered in the sanitizer
+# build: each repeats, at a larger size, a code path that a case run there already covers.
+if(ANTHESIS_SANITIZE)
+    set(ANTHESIS_SPEC_SUFFIX "~[release-only]")
+else()
+    set(ANTHESIS_SPEC_SUFFIX "")
+endif()
+catch_discover_tests(anthesis-tests TEST_SPEC "~[slow]~[.]${ANTHESIS_SPEC_SUFFIX}"
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PROPERTIES LABELS quick)
+catch_discover_tests(anthesis-tests TEST_SPEC "[slow]${ANTHESIS_SPEC_SUFFIX}"
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                     PROPERTIES LABELS slow COST 1000)
 
 # ---- benchmarks --------------------------------------------------------------------------
 add_executable(anthesis-bench bench/main.cpp bench/common.cpp bench/tessellate.cpp
                bench/physics.cpp bench/collision.cpp bench/frame.cpp bench/lifecycle.cpp
                bench/garden.cpp bench/memory.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+# Two unity files (each benchmark file instantiates the whole simulation).
+set_target_properties(anthesis-bench PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
+                      UNITY_BUILD_BATCH_SIZE 5)
 target_link_libraries(anthesis-bench PRIVATE anthesis::sim anthesis_io benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})
@@ -201,3 +245,8 @@ set_tests_properties(app_fps PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_
 add_test(NAME determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/determinism.sh
          ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# Labels (see catch_discover_tests above): the command-line scripts and the file checks are
+# quick; the app's tests drive a window under Xvfb one at a time, and are left out of
+# `make test-quick`.
+set_tests_properties(cli failures fuzz_regress format determinism PROPERTIES LABELS "quick;script")
+set_tests_properties(app_smoke app_drag app_ga app_scene app_fps PROPERTIES LABELS "app")

@@ -4,7 +4,7 @@ ASAN_BUILD ?= build-asan
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test test-release test-asan bench fuzz format clean
+.PHONY: all deps configure build run test test-quick test-release test-asan bench fuzz format clean
 
 all: build
 
@@ -30,6 +30,12 @@ test: deps
 
 test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+# The edit-compile-test loop: the Release build, then the cases labelled quick (every case
+# but the [slow] ones and the app's window tests; a few minutes). docs/RELIABILITY.md lists
+# which case runs where.
+test-quick: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -L quick
 
 $(ASAN_BUILD)/CMakeCache.txt:
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTHESIS_SANITIZE=ON $(CMAKE_FLAGS)

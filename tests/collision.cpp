@@ -2,6 +2,7 @@
 #include "anthesis/kinematic_growth.hpp"
 #include "support/fcl_mesh.hpp"
 #include "support/patches.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -158,13 +159,13 @@ TEST_CASE("collision: hull_penetration returns on nets far apart in scale") {
     CHECK(r.second.allFinite());
 }
 
-TEST_CASE("collision: the hierarchy has no false negatives against the exact checker") {
+TEST_CASE("collision: the hierarchy has no false negatives against the exact checker", "[slow]") {
     // Depth 3 with 4 steps per leaf samples the same surface points as the exact checker
     // at 32 steps, and every leaf it skips had hulls apart, which hold their surfaces.
     std::mt19937_64 rng(21);
     int both = 0, hierarchy_only = 0, neither = 0, missed = 0, hull_false = 0, hull_clear = 0;
     long hull_tests = 0;
-    const int pairs = 2000;
+    const int pairs = anthesis::testing::sample_size(2000, 300);
     for (int n = 0; n < pairs; ++n) {
         const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
         const bool truth = exact(a, b, 32);
@@ -196,8 +197,8 @@ TEST_CASE("collision: the hierarchy has no false negatives against the exact che
                       << "; the top hull test alone says maybe for " << hull_false << " of "
                       << hull_clear << " clear pairs");
     CHECK(missed == 0);
-    CHECK(both > 300);  // the sample has plenty of both kinds
-    CHECK(neither > 300);
+    CHECK(both > pairs * 3 / 20);  // the sample has plenty of both kinds
+    CHECK(neither > pairs * 3 / 20);
     // At the same resolution the leaves are the exact test, so false positives are none.
     CHECK(hierarchy_only == 0);
 }
@@ -205,7 +206,7 @@ TEST_CASE("collision: the hierarchy has no false negatives against the exact che
 TEST_CASE("collision: the exact checker agrees with FCL on the same triangle sets") {
     std::mt19937_64 rng(8);
     int agree = 0, collide = 0;
-    const int pairs = 500;
+    const int pairs = anthesis::testing::sample_size(500, 100);
     for (int n = 0; n < pairs; ++n) {
         const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
         const anthesis::TriangleMesh ma = anthesis::patch_mesh(a, 16),
@@ -217,7 +218,7 @@ TEST_CASE("collision: the exact checker agrees with FCL on the same triangle set
     }
     INFO(agree << " of " << pairs << " agree; " << collide << " collide");
     CHECK(agree == pairs);
-    CHECK(collide > 100);
+    CHECK(collide > pairs / 5);
 }
 
 TEST_CASE("collision: flags fall on the colliding side of the patches") {

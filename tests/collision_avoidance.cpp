@@ -90,13 +90,13 @@ void check_figs_7_4_and_7_5(int petals) {
     CHECK(ran > 10);
 }
 
-TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 5 petals") {
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 5 petals", "[slow]") {
     check_figs_7_4_and_7_5(5);
 }
-TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 8 petals") {
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 8 petals", "[slow][release-only]") {
     check_figs_7_4_and_7_5(8);
 }
-TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 13 petals") {
+TEST_CASE("collision_avoidance: figs. 7.4 and 7.5 with 13 petals", "[slow][release-only]") {
     check_figs_7_4_and_7_5(13);
 }
 
@@ -116,7 +116,8 @@ TEST_CASE("collision_avoidance: the default flower, with gravity, grows clean wi
     CHECK(with.opening == Approx(without.opening).epsilon(0.05));
 }
 
-TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than penalty springs") {
+TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than penalty springs",
+          "[slow][release-only]") {
     const Run intended = run(preset("fig-7-4"));
     const Run ga = run(preset("fig-7-5"));
     const Run penalty = run(preset("fig-7-5", {"collision.response=penalty"}));
@@ -129,7 +130,8 @@ TEST_CASE("collision_avoidance: the GA keeps nearer the intended shape than pena
     CHECK(ga.colliding_frames == 0);
 }
 
-TEST_CASE("collision_avoidance: the same seed gives the same flower, another seed another") {
+TEST_CASE("collision_avoidance: the same seed gives the same flower, another seed another",
+          "[slow][release-only]") {
     const Parameters p = preset("fig-7-5");
     Parameters other = p;
     other.seed = p.seed + 1;

@@ -157,7 +157,7 @@ TEST_CASE("determinism: the default preset with collision avoidance gives the co
     check_golden("the default preset with collision.enabled=true (the GA)", p, kDefaultCollision);
 }
 
-TEST_CASE("determinism: fig-7-5 (the GA at work) gives the committed state hash") {
+TEST_CASE("determinism: fig-7-5 (the GA at work) gives the committed state hash", "[slow]") {
     const anthesis::Parameters p = preset("fig-7-5");
     REQUIRE(p.collision.enabled);
     // The GA must have run, or this would not cover it.

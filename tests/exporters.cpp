@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
+fs::path export_scratch(const std::string& name) {
     fs::path dir = fs::temp_directory_path() / ("anthesis-tests-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     return dir / name;
@@ -91,20 +91,20 @@ TEST_CASE("exporters: state file carries seeds, petals in world coordinates and 
 }
 
 TEST_CASE("exporters: a failed write leaves the previous file intact") {
-    const fs::path target = scratch("keep.txt");
+    const fs::path target = export_scratch("keep.txt");
     anthesis::io::write_file_atomically(target.string(), "first");
     CHECK(anthesis::io::read_file(target.string()) == "first");
     anthesis::io::write_file_atomically(target.string(), "second");
     CHECK(anthesis::io::read_file(target.string()) == "second");
 
     // A folder that does not exist: an error naming the file, nothing left behind.
-    const fs::path missing = scratch("no-such-dir") / "out.png";
+    const fs::path missing = export_scratch("no-such-dir") / "out.png";
     CHECK_THROWS_WITH(anthesis::io::write_file_atomically(missing.string(), "x"),
                       Catch::StartsWith(missing.string() + ": cannot write"));
     CHECK(!fs::exists(missing.parent_path()));
 
     // A target that cannot be replaced (a non-empty folder): the old content stays.
-    const fs::path dir = scratch("busy");
+    const fs::path dir = export_scratch("busy");
     fs::create_directories(dir / "inside");
     CHECK_THROWS(anthesis::io::write_file_atomically(dir.string(), "x"));
     CHECK(fs::is_directory(dir / "inside"));
@@ -115,7 +115,7 @@ TEST_CASE("exporters: a failed write leaves the previous file intact") {
 }
 
 TEST_CASE("exporters: the GIF reads back with its frame count, size and delays") {
-    const fs::path path = scratch("grow.gif");
+    const fs::path path = export_scratch("grow.gif");
     {
         anthesis::io::GifWriter gif(path.string(), 40, 30, 0.05);
         for (int k = 0; k < 6; ++k) {
@@ -155,7 +155,7 @@ TEST_CASE("exporters: the GIF reads back with its frame count, size and delays")
     DGifCloseFile(in, &error);
 
     // Abandoned before finish: no file, no temporary left.
-    const fs::path dropped = scratch("dropped.gif");
+    const fs::path dropped = export_scratch("dropped.gif");
     { anthesis::io::GifWriter gif(dropped.string(), 8, 8, 0.1); }
     CHECK(!fs::exists(dropped));
     for (const auto& entry : fs::directory_iterator(dropped.parent_path())) {
@@ -179,7 +179,7 @@ TEST_CASE("exporters: GIF gradients dither instead of banding") {
             px[3] = 255;
         }
     }
-    const fs::path path = scratch("gradient.gif");
+    const fs::path path = export_scratch("gradient.gif");
     {
         anthesis::io::GifWriter gif(path.string(), n, n, 0.1);
         gif.add(image);

@@ -1,6 +1,7 @@
 #include "anthesis/obstacle.hpp"
 #include "support/fcl_mesh.hpp"
 #include "support/patches.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -87,10 +88,11 @@ TEST_CASE("obstacle: a placement maps there and back, and obstacles into a flowe
     }
 }
 
-TEST_CASE("obstacle: the hierarchy has no false negatives and agrees with FCL") {
+TEST_CASE("obstacle: the hierarchy has no false negatives and agrees with FCL", "[slow]") {
     std::mt19937_64 rng(11);
     int meeting = 0, clear = 0, hull_maybe = 0, fcl_disagree = 0;
-    for (int n = 0; n < 600; ++n) {
+    const int cases = anthesis::testing::sample_size(600, 150);
+    for (int n = 0; n < cases; ++n) {
         const BezierPatch patch = random_petal(rng, 1.5);
         const Obstacle o = random_obstacle(rng);
         const anthesis::TriangleMesh mesh = anthesis::patch_mesh(patch, 32);
@@ -114,8 +116,8 @@ TEST_CASE("obstacle: the hierarchy has no false negatives and agrees with FCL") 
     }
     INFO(meeting << " meeting, " << clear << " clear; the top hull says maybe for " << hull_maybe
                  << " clear ones; FCL disagrees on " << fcl_disagree);
-    CHECK(meeting > 100);
-    CHECK(clear > 100);
+    CHECK(meeting > cases / 6);
+    CHECK(clear > cases / 6);
     CHECK(fcl_disagree == 0);
 }
 

@@ -23,7 +23,7 @@ json default_doc() {
     return anthesis::io::parse_json(anthesis::io::default_preset_text(), "default");
 }
 
-std::string error_of(const json& doc) {
+std::string preset_error_of(const json& doc) {
     try {
         anthesis::io::parameters_from_json(doc, "test.json");
     } catch (const PresetError& e) {
@@ -95,44 +95,45 @@ TEST_CASE("preset: every physics parameter round-trips and is reachable by --set
 TEST_CASE("preset: bad input names the file, the key and what was expected") {
     json doc = default_doc();
     doc["render"]["tessellation"] = 0;
-    CHECK(error_of(doc) ==
+    CHECK(preset_error_of(doc) ==
           "test.json: 'render.tessellation': expected an integer in 1..512, got 0");
 
     doc = default_doc();
     doc["render"]["tessellation"] = "many";
-    CHECK_THAT(error_of(doc),
+    CHECK_THAT(preset_error_of(doc),
                Catch::Contains("'render.tessellation'") && Catch::Contains("\"many\""));
 
     doc = default_doc();
     doc["petals"]["control_points"][5][1] = "x";
-    CHECK(error_of(doc) ==
+    CHECK(preset_error_of(doc) ==
           "test.json: 'petals.control_points[5][1]': expected a number, got \"x\"");
 
     doc = default_doc();
     doc["petals"]["control_points"].erase(15);
-    CHECK_THAT(error_of(doc), Catch::Contains("'petals.control_points': expected 16"));
+    CHECK_THAT(preset_error_of(doc), Catch::Contains("'petals.control_points': expected 16"));
 
     doc = default_doc();
     doc["render"]["tesselation"] = 64;  // misspelt
-    CHECK_THAT(error_of(doc), Catch::StartsWith("test.json: 'render.tesselation': unknown key"));
+    CHECK_THAT(preset_error_of(doc),
+               Catch::StartsWith("test.json: 'render.tesselation': unknown key"));
 
     doc = default_doc();
     doc.erase("petals");
-    CHECK(error_of(doc) == "test.json: 'petals': required field is missing");
+    CHECK(preset_error_of(doc) == "test.json: 'petals': required field is missing");
 
     doc = default_doc();
     doc["version"] = 2;  // from a newer Anthesis: it says so, and what this one reads
-    CHECK(error_of(doc) ==
+    CHECK(preset_error_of(doc) ==
           "test.json: 'version': this preset is from a newer Anthesis (preset version 2); this "
           "Anthesis reads preset version 1 (update Anthesis to open it)");
     doc["version"] = 0;
-    CHECK(error_of(doc) == "test.json: 'version': expected 1, got 0");
+    CHECK(preset_error_of(doc) == "test.json: 'version': expected 1, got 0");
     doc["version"] = "1";
-    CHECK(error_of(doc) == "test.json: 'version': expected 1, got \"1\"");
+    CHECK(preset_error_of(doc) == "test.json: 'version': expected 1, got \"1\"");
 
     doc = default_doc();
     doc["render"]["control_net"] = 1;
-    CHECK(error_of(doc) == "test.json: 'render.control_net': expected true or false, got 1");
+    CHECK(preset_error_of(doc) == "test.json: 'render.control_net': expected true or false, got 1");
 }
 
 TEST_CASE("preset: truncated, binary and missing files are refused clearly") {
@@ -209,23 +210,24 @@ TEST_CASE("preset: every shipped preset loads") {
 TEST_CASE("preset: growth channels are checked against their ranges") {
     json doc = default_doc();
     doc["petals"]["growth"]["length"]["initial"] = 0;
-    CHECK(error_of(doc) ==
+    CHECK(preset_error_of(doc) ==
           "test.json: 'petals.growth.length.initial': expected a number in (0, 10], got 0");
     doc = default_doc();
     doc["petals"]["growth"]["opening"].erase("rate");
-    CHECK(error_of(doc) == "test.json: 'petals.growth.opening.rate': required field is missing");
+    CHECK(preset_error_of(doc) ==
+          "test.json: 'petals.growth.opening.rate': required field is missing");
     doc = default_doc();
     doc["centre"]["seeds"] = -1;
-    CHECK_THAT(error_of(doc),
+    CHECK_THAT(preset_error_of(doc),
                Catch::StartsWith("test.json: 'centre.seeds': expected an integer in 0..5000"));
     doc = default_doc();
     doc["petals"]["shape"] = "user";
     doc["petals"].erase("control_points");
-    CHECK_THAT(error_of(doc),
+    CHECK_THAT(preset_error_of(doc),
                Catch::Contains("'petals.control_points': required field is missing"));
     doc = default_doc();
     doc["animation"]["interval"] = 0;
-    CHECK_THAT(error_of(doc),
+    CHECK_THAT(preset_error_of(doc),
                Catch::Contains("'animation.interval': expected a number in (0, 3600]"));
 }
 
@@ -416,7 +418,7 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
         json doc = default_doc();
         c.spoil(doc);
         INFO(c.what);
-        const std::string message = error_of(doc);
+        const std::string message = preset_error_of(doc);
         CHECK_THAT(message, Catch::StartsWith("test.json: ") && Catch::Contains(c.message));
     }
     CHECK(cases.size() >= 20);

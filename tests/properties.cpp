@@ -21,6 +21,7 @@
 #include "anthesis/parameter_ranges.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -39,11 +40,7 @@ namespace {
 using namespace anthesis;
 namespace R = anthesis::ranges;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSetsPerCase = 3;
-#else
-constexpr int kSetsPerCase = 100;
-#endif
+constexpr int kSetsPerCase = anthesis::testing::sample_size(100, 3);
 
 // ANTHESIS_PROPERTY_FROM: the first set to run (those before it are drawn, not run), so a
 // long run can be split across processes or resumed: sets FROM to FROM + SETS − 1.
@@ -571,16 +568,16 @@ TEST_CASE("property: the panel's gravity, clamped, always passes the validator",
     CHECK(shortened > 8000);  // 48 % of the cube lies outside the ball
 }
 
-TEST_CASE("property: random parameter sets, seed 1", "[properties]") {
+TEST_CASE("property: random parameter sets, seed 1", "[properties][slow]") {
     run_sets(1);
 }
-TEST_CASE("property: random parameter sets, seed 2", "[properties]") {
+TEST_CASE("property: random parameter sets, seed 2", "[properties][slow]") {
     run_sets(2);
 }
-TEST_CASE("property: random parameter sets, seed 3", "[properties]") {
+TEST_CASE("property: random parameter sets, seed 3", "[properties][slow]") {
     run_sets(3);
 }
-TEST_CASE("property: random parameter sets, seed 4", "[properties]") {
+TEST_CASE("property: random parameter sets, seed 4", "[properties][slow]") {
     run_sets(4);
 }
 

@@ -221,26 +221,29 @@ double reach(const Flower& fl, double sign) {
 }  // namespace
 
 // (Each scene's two runs are separate cases, so CTest runs them side by side.)
-TEST_CASE("scene: in a 3x3 bed the flowers meet without collision detection") {
+TEST_CASE("scene: in a 3x3 bed the flowers meet without collision detection",
+          "[slow][release-only]") {
     const SceneRun without = run_exact(bed_3x3(false));
     INFO("frames with flowers intersecting: " << without.between_flowers << " of 240");
     CHECK(without.between_flowers >= 24);
 }
 
-TEST_CASE("scene: in a 3x3 bed with collision detection the flowers never meet") {
+TEST_CASE("scene: in a 3x3 bed with collision detection the flowers never meet",
+          "[slow][release-only]") {
     const SceneRun with = run_exact(bed_3x3(true));
     CHECK(with.between_flowers == 0);
     CHECK(with.into_obstacles == 0);  // nor the ground
 }
 
-TEST_CASE("scene: a 13-petal flower grows into a wall without collision detection") {
+TEST_CASE("scene: a 13-petal flower grows into a wall without collision detection", "[slow]") {
     const SceneRun without = run_exact(wall_13(false));
     INFO("frames in the wall: " << without.into_obstacles);
     CHECK(without.into_obstacles >= 24);
     CHECK(reach(without.last[0], 1.0) > 5.0);  // through the face at x = 3
 }
 
-TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on its free side") {
+TEST_CASE("scene: a 13-petal flower against a wall never enters it and opens on its free side",
+          "[slow][release-only]") {
     const SceneRun with = run_exact(wall_13(true));
     CHECK(with.into_obstacles == 0);
     anthesis::Simulation alone(preset("default", {"petals.count=13"}));

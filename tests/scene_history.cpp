@@ -185,7 +185,7 @@ void require_same_frames(SceneSimulation& bounded, SceneSimulation& all, unsigne
     }
 }
 
-std::string error_of(const json& doc, const std::vector<std::string>& set = {}) {
+std::string scene_text_error_of(const json& doc, const std::vector<std::string>& set = {}) {
     try {
         io::parse_scene(doc.dump(), "scene.json", "", set);
     } catch (const io::PresetError& e) {
@@ -197,7 +197,7 @@ std::string error_of(const json& doc, const std::vector<std::string>& set = {}) 
 }  // namespace
 
 TEST_CASE("scene history: a bounded history keeps its bound, and every frame comes back the same",
-          "[scene][history]") {
+          "[scene][history][slow]") {
     SceneSimulation all(touching(0));
     SceneSimulation bounded(touching(kBound));
     // The frames computed in a row, forward: the same as with every frame kept.
@@ -317,13 +317,14 @@ TEST_CASE("scene history: scene files read, check and write animation.history",
         INFO(bad);
         json doc = base;
         doc["animation"]["history"] = json::parse(bad);
-        const std::string what = error_of(doc);
+        const std::string what = scene_text_error_of(doc);
         REQUIRE(what.find("scene.json: 'animation.history': expected ") == 0);
         REQUIRE(what.find(std::string("got ") + bad) != std::string::npos);
-        const std::string set = error_of(base, {std::string("animation.history=") + bad});
+        const std::string set =
+            scene_text_error_of(base, {std::string("animation.history=") + bad});
         REQUIRE(set.find("scene.json with --set: 'animation.history': expected ") == 0);
     }
-    REQUIRE(error_of([&] {
+    REQUIRE(scene_text_error_of([&] {
                 json doc = base;
                 doc["animation"]["history"] = 1;
                 return doc;

@@ -69,7 +69,7 @@ json sample_doc() {
     return doc;
 }
 
-std::string error_of(const json& doc, const std::string& folder = "") {
+std::string scene_error_of(const json& doc, const std::string& folder = "") {
     try {
         anthesis::io::scene_from_json(doc, "scene.json", folder);
     } catch (const PresetError& e) {
@@ -208,7 +208,7 @@ TEST_CASE("scene_io: a preset path starts at the scene file's folder") {
         anthesis::io::read_file((dir / "scene.json").string()), "scene.json");
     CHECK(anthesis::io::scene_from_json(doc, "scene.json", dir.string()).flowers.size() == 3);
     CHECK_THAT(
-        error_of(doc, "/nonexistent"),
+        scene_error_of(doc, "/nonexistent"),
         Catch::StartsWith("scene.json: 'flowers[0].preset': /nonexistent/presets/eight.json: "
                           "cannot read"));
     // An absolute path stays as it is.
@@ -391,12 +391,12 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
         CAPTURE(what);
         json doc = sample_doc();
         edit(doc);
-        const std::string error = error_of(doc, "/scenes");
+        const std::string error = scene_error_of(doc, "/scenes");
         CHECK_THAT(error, Catch::Contains(message));
         CHECK(error.find('\n') == std::string::npos);
     }
-    CHECK(error_of(sample_doc(), "/scenes").empty());
-    CHECK(error_of(json::array()) == "scene.json: '(top level)': expected an object, got []");
+    CHECK(scene_error_of(sample_doc(), "/scenes").empty());
+    CHECK(scene_error_of(json::array()) == "scene.json: '(top level)': expected an object, got []");
 
     // Files: missing, not JSON.
     CHECK_THROWS_WITH(anthesis::io::load_scene((dir / "missing.json").string()),

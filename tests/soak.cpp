@@ -18,6 +18,7 @@
 //   ANTHESIS_SOAK_STEPS overrides the step count.
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -32,13 +33,8 @@ namespace {
 
 using namespace anthesis;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSoakSteps = 6000;
-constexpr bool kAsan = true;
-#else
-constexpr int kSoakSteps = 100000;
-constexpr bool kAsan = false;
-#endif
+constexpr int kSoakSteps = anthesis::testing::sample_size(100000, 6000);
+constexpr bool kAsan = anthesis::testing::kSanitized;
 
 int soak_steps() {
     if (const char* v = std::getenv("ANTHESIS_SOAK_STEPS")) {
@@ -114,7 +110,7 @@ std::size_t rss_bytes() {
 }  // namespace
 
 TEST_CASE("history: a bounded history keeps its bound, and a dropped frame comes back the same",
-          "[history]") {
+          "[history][slow]") {
     const int frames = 48, bound = 6;
     Simulation all(default_with_collisions(frames, 0));
     Simulation bounded(default_with_collisions(frames, bound));
@@ -230,7 +226,7 @@ TEST_CASE("history: presets read, write and check animation.history", "[history]
 }
 
 TEST_CASE("soak: 100,000 steps of the default flower with collision detection, history 64",
-          "[soak]") {
+          "[soak][slow]") {
     const int bound = 64;
     Parameters p = default_with_collisions(1, bound);
     const int steps = soak_steps();
