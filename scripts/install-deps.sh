@@ -23,6 +23,8 @@ packages=(
     clang libclang-rt-14-dev
     # running and looking at the app without a monitor
     xvfb xauth x11-apps imagemagick libgl1-mesa-dri xdotool
+    # counting a screenshot's pixels in the app tests (tests/support/pixels.py)
+    python3
     # an independent renderer of the POV-Ray export, in tests and behind the app's Render button
     povray
 )

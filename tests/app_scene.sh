@@ -18,9 +18,8 @@ grey_fx='(max(r,max(g,b)) > 0.25 && max(r,max(g,b)) - min(r,min(g,b)) < 0.03 + 0
 petal_fx='(r > g && r >= b && r > 0.3) ? 1 : 0'
 # The grey's bounding box in the view of shot $1 as "cx cy" in window pixels, or nothing.
 grey_centre() {
-    convert "$tmp/$1.png" -crop "$view" +repage -fx "$grey_fx" -threshold 50% "$tmp/grey.png"
     local box
-    box=$(convert "$tmp/grey.png" -format '%@' info: 2>/dev/null)
+    box=$(box "$1" "$view" "$grey_fx")
     [[ "$box" =~ ^([0-9]+)x([0-9]+)\+([0-9]+)\+([0-9]+)$ ]] || return 1
     [ "${BASH_REMATCH[1]}" -lt 820 ] || return 1
     echo $((460 + BASH_REMATCH[3] + BASH_REMATCH[1] / 2)) $((10 + BASH_REMATCH[4] + BASH_REMATCH[2] / 2))

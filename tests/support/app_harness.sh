@@ -14,11 +14,14 @@ if ! declare -F fail >/dev/null; then
     }
 fi
 
+harness_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+
 shot() { import -window root "$tmp/$1.png"; }
-# Pixels of region WxH+X+Y of shot $1 meeting an -fx condition.
-count() {
-    convert "$tmp/$1.png" -crop "$2" +repage -fx "$3" -format '%[fx:int(mean*w*h+0.5)]' info:
-}
+# Pixels of region WxH+X+Y of shot $1 meeting an -fx condition (counted by pixels.py:
+# ImageMagick's -fx took 10 to 50 s a region).
+count() { "$harness_dir/pixels.py" count "$tmp/$1.png" "$2" "$3"; }
+# The bounding box (WxH+X+Y within the region) of those pixels; nothing when there are none.
+box() { "$harness_dir/pixels.py" box "$tmp/$1.png" "$2" "$3"; }
 # Pixels that differ (beyond 10 %) between shots $1 and $2 in region $3.
 differ() {
     convert "$tmp/$1.png" -crop "$3" +repage "$tmp/a.png"
