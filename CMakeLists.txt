@@ -158,10 +158,20 @@ set(ANTHESIS_TEST_GROUPS
     "scenes:tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp"
     "lives:tests/determinism.cpp tests/properties.cpp tests/soak.cpp")
 set(ANTHESIS_TEST_SOURCES tests/main.cpp)
+# Under the sanitizers a group costs minutes whatever its size (the instrumented library is
+# most of it), so there the five groups are compiled as two, one for each core.
+set(ANTHESIS_SANITIZED_GROUP_geometry one)
+set(ANTHESIS_SANITIZED_GROUP_growth two)
+set(ANTHESIS_SANITIZED_GROUP_files two)
+set(ANTHESIS_SANITIZED_GROUP_scenes one)
+set(ANTHESIS_SANITIZED_GROUP_lives one)
 foreach(group ${ANTHESIS_TEST_GROUPS})
     string(REPLACE ":" ";" parts "${group}")
     list(GET parts 0 name)
     list(GET parts 1 files)
+    if(ANTHESIS_SANITIZE)
+        set(name ${ANTHESIS_SANITIZED_GROUP_${name}})
+    endif()
     separate_arguments(files UNIX_COMMAND "${files}")
     set_source_files_properties(${files} PROPERTIES UNITY_GROUP ${name})
     list(APPEND ANTHESIS_TEST_SOURCES ${files})
@@ -169,6 +179,13 @@ endforeach()
 add_executable(anthesis-tests ${ANTHESIS_TEST_SOURCES})
 set_source_files_properties(tests/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             SKIP_PRECOMPILE_HEADERS ON)
+if(ANTHESIS_SANITIZE)
+    # Catch's runner (the whole of Catch's implementation) is not ours to check, and
+    # instrumented it took 4.6 minutes to compile: built plainly, linked into the sanitized
+    # suite as any uninstrumented library is.
+    set_source_files_properties(tests/main.cpp PROPERTIES COMPILE_OPTIONS
+                                "-fno-sanitize=all;-O1;-g0")
+endif()
 set_target_properties(anthesis-tests PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
                       UNITY_BUILD_MODE GROUP)
 target_precompile_headers(anthesis-tests PRIVATE tests/support/precompiled.hpp)
