@@ -66,9 +66,9 @@ if(ANTHESIS_WERROR)
     target_compile_options(anthesis_warnings INTERFACE -Werror)
 endif()
 if(ANTHESIS_SANITIZE)
-    # -g1: line tables only. The reports keep their file:line frames; full debug info (and
-    # GCC's variable tracking over the large instrumented functions) took a third of the
-    # build.
+    # -g1: line tables only. The reports keep their file:line frames, with less to write
+    # and link than full debug info (and no variable tracking over the large instrumented
+    # functions).
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer -g1)
     add_link_options(-fsanitize=address,undefined)
