@@ -9,7 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ANTHESIS_WERROR "Treat warnings as errors" ON)
 option(ANTHESIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ANTHESIS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; make fuzz)" OFF)
-option(ANTHESIS_UNITY_BUILD "Compile the test files in unity groups (faster from clean)" ON)
+option(ANTHESIS_UNITY_BUILD "Unity builds of the tests, anthesis_io and the benchmarks (faster from clean)" ON)
 option(ANTHESIS_BUILD_APP "Build the app, the headless renderer, tests and benchmarks"
        ${PROJECT_IS_TOP_LEVEL})
 

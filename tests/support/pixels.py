@@ -9,7 +9,7 @@ CONDITION is an ImageMagick -fx condition over r, g and b in [0, 1] (`&&`, `||`,
 `min`, and an optional trailing `? 1 : 0`), the form tests/support/app_harness.sh writes
 them in. ImageMagick interprets -fx once a pixel, 10 to 50 s a screenshot region on the
 2-core CI machine, which made the app's window tests most of the Release suite's time;
-this reads the region's bytes once (`convert ... rgb:-`) and tests each pixel in Python.
+this reads the region's bytes once (`convert ... ppm:-`) and tests each pixel in Python.
 """
 import re
 import subprocess
@@ -27,12 +27,12 @@ def main():
     m = re.fullmatch(r"(\d+)x(\d+)\+(\d+)\+(\d+)", region)
     if what not in ("count", "box") or not m:
         sys.exit("usage: pixels.py count|box FILE WxH+X+Y CONDITION")
-    raw = subprocess.run(["convert", path, "-crop", region, "+repage", "-depth", "8", "rgb:-"],
+    # One binary PPM of the crop (clipped to the image): "P6 W H 255" and the RGB bytes.
+    ppm = subprocess.run(["convert", path, "-crop", region, "+repage", "-depth", "8", "ppm:-"],
                          check=True, capture_output=True).stdout
-    # The crop is clipped to the image: its width is what convert wrote, row by row.
-    size = subprocess.run(["convert", path, "-crop", region, "+repage", "-format", "%w", "info:"],
-                          check=True, capture_output=True, text=True).stdout
-    width = int(size)
+    header = re.match(rb"P6\s+(\d+)\s+(\d+)\s+255\s", ppm)
+    width = int(header.group(1))
+    raw = ppm[header.end():]
     test = condition(cond)
     seen = {}
     n = 0
