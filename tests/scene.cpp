@@ -1,6 +1,7 @@
 #include "anthesis/scene.hpp"
 #include "io/exporters.hpp"
 #include "support/presets.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -164,16 +165,17 @@ TEST_CASE("scene: obstacles reach each flower in its own frame") {
 namespace {
 
 // Frames of a scene where the exact checker (32 steps) finds flowers meeting each other,
-// and frames where a petal enters an obstacle or the ground; and the last frame.
+// and frames where a petal enters an obstacle or the ground; and the last frame. Every
+// `stride`-th frame is checked (every frame unless given).
 struct SceneRun {
     int between_flowers = 0, into_obstacles = 0;
     std::vector<Flower> last;
 };
 
-SceneRun run_exact(const SceneParams& s) {
+SceneRun run_exact(const SceneParams& s, int stride = 1) {
     SceneSimulation sim(s);
     SceneRun r;
-    for (int k = 0; k < sim.frame_count(); ++k) {
+    for (int k = 0; k < sim.frame_count(); k += stride) {
         const auto contacts = anthesis::exact_scene_contacts(s, sim.frame(k), 32);
         bool flowers = false, obstacles = false;
         for (const auto& c : contacts) {
@@ -236,9 +238,12 @@ TEST_CASE("scene: in a 3x3 bed with collision detection the flowers never meet",
 }
 
 TEST_CASE("scene: a 13-petal flower grows into a wall without collision detection", "[slow]") {
-    const SceneRun without = run_exact(wall_13(false));
-    INFO("frames in the wall: " << without.into_obstacles);
-    CHECK(without.into_obstacles >= 24);
+    // Every frame in Release; every 4th under the sanitizers, where the exact checker is
+    // this case's whole cost (docs/RELIABILITY.md, "Where each case runs").
+    const int stride = anthesis::testing::sample_size(1, 4);
+    const SceneRun without = run_exact(wall_13(false), stride);
+    INFO("frames in the wall: " << without.into_obstacles << " of those checked");
+    CHECK(without.into_obstacles * stride >= 24);
     CHECK(reach(without.last[0], 1.0) > 5.0);  // through the face at x = 3
 }
 
