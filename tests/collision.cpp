@@ -252,7 +252,11 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
     for (int petals : {5, 8, 13}) {
         p.petal.count = petals;
         p.petal.nesting = 0.0;
-        const anthesis::FlowerGrowth loose(p);
+        anthesis::FlowerGrowth loose(p);
+        loose.nest.clear();  // the bud as the preset gives it, no pose (imbricate_bud's own)
+        loose.lean.clear();
+        loose.wrap.clear();
+        loose.narrow = 0.0;
         INFO(petals << " petals");
         CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0)).empty());
         p.petal.nesting = 0.02;

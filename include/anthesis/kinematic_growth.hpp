@@ -18,19 +18,66 @@
 
 namespace anthesis {
 
+// A petal's place in the bud (nest_bud): its scale about the receptacle's centre, and its
+// lean, degrees added to its opening. Both fade as the petal opens: the scale by nest_at,
+// the lean likewise (bud_opening), so the open flower is the same with or without them.
+// Its wrap, 0..1, bends it across its width around the flower's axis (each row onto the
+// circle about the axis through the row's middle, the cup across the width flattened),
+// so that nested petals lie on concentric arcs however far they overlap; it fades too.
+// Its narrowing, 0..1, takes that share off its width (a dense bud's petals are rolled
+// up), fading as well.
+struct BudPose {
+    double scale = 1.0;
+    double lean = 0.0;
+    double wrap = 0.0;
+    double narrow = 0.0;
+
+    BudPose() = default;
+    BudPose(double scale_, double lean_ = 0.0, double wrap_ = 0.0,  // NOLINT: from a scale
+            double narrow_ = 0.0)
+        : scale(scale_), lean(lean_), wrap(wrap_), narrow(narrow_) {}
+};
+
+// The opening a petal is drawn at for an opening channel value `opening`: the value plus
+// the bud's lean, faded as nest_at fades the scale (the lean times 1 − progress).
+inline double bud_opening(double lean, double initial, double final, double opening) {
+    if (lean == 0.0) {
+        return opening;
+    }
+    const double progress =
+        final == initial ? 0.0 : std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
+    return opening + lean * (1.0 - progress);
+}
+
 // The growth functions of one flower. A parameter change at time t continues each changed
 // channel from its value at t (GrowthFunction::change), so the past is kept.
 struct FlowerGrowth {
     std::array<GrowthFunction, 5> petal;
     std::array<GrowthFunction, 3> centre;
     // Per petal in priority order, the scale about the receptacle's centre that nests the
-    // bud (nest_bud); empty: every petal at 1.
-    std::vector<double> nest;
+    // bud and the lean (degrees added to the bud's opening) that keeps its tip from
+    // crossing the axis (nest_bud); empty: every petal at scale 1, lean 0.
+    std::vector<double> nest, lean, wrap;
+    double narrow = 0.0;  // every petal's (BudPose::narrow)
 
     double nest_of(int index) const {
         return index >= 0 && static_cast<std::size_t>(index) < nest.size()
                    ? nest[static_cast<std::size_t>(index)]
                    : 1.0;
+    }
+    double lean_of(int index) const {
+        return index >= 0 && static_cast<std::size_t>(index) < lean.size()
+                   ? lean[static_cast<std::size_t>(index)]
+                   : 0.0;
+    }
+    double wrap_of(int index) const {
+        return index >= 0 && static_cast<std::size_t>(index) < wrap.size()
+                   ? wrap[static_cast<std::size_t>(index)]
+                   : 0.0;
+    }
+    // All of them, as petal_point() takes them.
+    BudPose bud_of(int index) const {
+        return {nest_of(index), lean_of(index), wrap_of(index), narrow};
     }
 
     FlowerGrowth() = default;
@@ -120,20 +167,23 @@ using PointValues = std::array<ShapeValues, 16>;
 struct PetalPointContext {
     std::array<double, 16> weights{};
     double tip_length = 0.0;
+    std::array<double, 4> row_depth{};  // each row's mean depth (y), for the bud's wrap
 
     explicit PetalPointContext(const Parameters& params)
         : weights(growth_weights(params.petal.shape)) {
-        for (const Vec3& q : params.petal.control_points.p) {
-            tip_length = std::max(tip_length, q.z());
+        const auto& p = params.petal.control_points.p;
+        for (std::size_t k = 0; k < 16; ++k) {
+            tip_length = std::max(tip_length, p[k].z());
+            row_depth[k / 4] += 0.25 * p[k].y();
         }
     }
 };
 
 // Point k of petal_points() alone, with cos and sin of its opening angle (in radians, from
-// v[Opening] in degrees) given: points that share an angle share them.
+// bud_opening() of v[Opening] in degrees) given: points that share an angle share them.
 inline Vec3 petal_point(const Parameters& params, const PetalPointContext& context,
                         const PetalBase& base, std::size_t k, const ShapeValues& vk,
-                        double cos_open, double sin_open, double depth_scale, double nest) {
+                        double cos_open, double sin_open, double depth_scale, BudPose bud) {
     const PetalGrowthParams& g = params.petal.growth;
     auto relative = [&](PetalChannel c) {  // now over bud, less 1
         const double initial = g[c].initial;
@@ -147,29 +197,75 @@ inline Vec3 petal_point(const Parameters& params, const PetalPointContext& conte
     open.e_dep = open.e_len.cross(open.e_wid);
     const double w = context.weights[k];
     const Vec3& q = params.petal.control_points.p[k];
-    const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)),
+    const double opening = vk[static_cast<std::size_t>(PetalChannel::Opening)];
+    const double width_scale = bud.narrow == 0.0 ? 1.0
+                                                 : nest_at(1.0 - bud.narrow, open_channel.initial,
+                                                           open_channel.final_value, opening);
+    const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)) * width_scale,
                      q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
                      q.z() + w * relative(PetalChannel::Length) * context.tip_length);
-    const double scale = nest_at(nest, open_channel.initial, open_channel.final_value,
-                                 vk[static_cast<std::size_t>(PetalChannel::Opening)]);
-    return scale * (to_world(open, grown) - lift) + lift;
+    const double scale =
+        nest_at(bud.scale, open_channel.initial, open_channel.final_value, opening);
+    Vec3 at = to_world(open, grown);
+    if (bud.wrap != 0.0) {
+        // Wrapped: the row's middle at the row's mean depth, and the row bent onto the
+        // circle about the axis through it, its ends at their width over the distance from
+        // the axis (no less than half the base's) as angles, its inner points where a cubic
+        // follows that arc (4/3·tan(θ/4) along the end tangents).
+        const double wrap =
+            1.0 - nest_at(1.0 - bud.wrap, open_channel.initial, open_channel.final_value, opening);
+        const std::size_t row = k / 4, col = k % 4;
+        const double depth = grown.y() == 0.0 || q.y() == 0.0
+                                 ? context.row_depth[row]
+                                 : context.row_depth[row] * grown.y() / q.y();
+        const Vec3 middle = to_world(open, Vec3(0.0, depth, grown.z()));
+        const double radius = std::hypot(middle.x(), middle.y());
+        const double d = std::max(radius, 0.5 * std::hypot(base.origin.x(), base.origin.y()));
+        auto width_of = [&](std::size_t kk) {
+            return params.petal.control_points.p[kk].x() *
+                   (1.0 + context.weights[kk] * relative(PetalChannel::Width)) * width_scale;
+        };
+        const double phi_a = d > 0.0 ? width_of(4 * row) / d : 0.0;
+        const double phi_b = d > 0.0 ? width_of(4 * row + 3) / d : 0.0;
+        auto turned = [&](double phi, const Vec3& v) {
+            const double c = std::cos(phi), sn = std::sin(phi);
+            return Vec3(c * v.x() - sn * v.y(), sn * v.x() + c * v.y(), v.z());
+        };
+        const Vec3 along = radius > 0.0 ? Vec3(-middle.y(), middle.x(), 0.0) : Vec3::Zero();
+        const double reach = 4.0 / 3.0 * std::tan(0.25 * (phi_b - phi_a));
+        Vec3 wrapped;
+        if (col == 0 || col == 1) {
+            wrapped = turned(phi_a, middle) + (col == 1 ? reach : 0.0) * turned(phi_a, along);
+        } else {
+            wrapped = turned(phi_b, middle) - (col == 2 ? reach : 0.0) * turned(phi_b, along);
+        }
+        at = (1.0 - wrap) * at + wrap * wrapped;
+    }
+    return scale * (at - lift) + lift;
+}
+
+// The opening, in degrees, that petal_point() draws for channel values `vk`.
+inline double drawn_opening(const Parameters& params, const ShapeValues& vk, BudPose bud) {
+    const ChannelParams& open = params.petal.growth[PetalChannel::Opening];
+    return bud_opening(bud.lean, open.initial, open.final_value,
+                       vk[static_cast<std::size_t>(PetalChannel::Opening)]);
 }
 
 inline Vec3 petal_point(const Parameters& params, const PetalPointContext& context,
                         const PetalBase& base, std::size_t k, const ShapeValues& vk,
-                        double depth_scale = 1.0, double nest = 1.0) {
-    const double opening = deg_to_rad(vk[static_cast<std::size_t>(PetalChannel::Opening)]);
+                        double depth_scale = 1.0, BudPose bud = {}) {
+    const double opening = deg_to_rad(drawn_opening(params, vk, bud));
     return petal_point(params, context, base, k, vk, std::cos(opening), std::sin(opening),
-                       depth_scale, nest);
+                       depth_scale, bud);
 }
 
 inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
                                          const PointValues& v, double depth_scale = 1.0,
-                                         double nest = 1.0) {
+                                         BudPose bud = {}) {
     const PetalPointContext context(params);
     std::array<Vec3, 16> out;
     for (std::size_t k = 0; k < 16; ++k) {
-        out[k] = petal_point(params, context, base, k, v[k], depth_scale, nest);
+        out[k] = petal_point(params, context, base, k, v[k], depth_scale, bud);
     }
     return out;
 }
@@ -177,10 +273,10 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
 // Every point with the same channel values.
 inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
                                          const ShapeValues& v, double depth_scale = 1.0,
-                                         double nest = 1.0) {
+                                         BudPose bud = {}) {
     PointValues all;
     all.fill(v);
-    return petal_points(params, base, all, depth_scale, nest);
+    return petal_points(params, base, all, depth_scale, bud);
 }
 
 // The receptacle ring where the petals stand is the plane z = 0; the seed head rises from
@@ -223,7 +319,7 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
         PetalState petal;
         petal.index = b.index;
         petal.base_angle_deg = wrap_deg(b.angle_deg);
-        petal.patch.p = petal_points(params, b, shape, 1.0, growth.nest_of(b.index));
+        petal.patch.p = petal_points(params, b, shape, 1.0, growth.bud_of(b.index));
         petal.progress = progress;
         petal.value = value;
         flower.petals.push_back(petal);
@@ -315,6 +411,213 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
     return scale;
 }
 
+// A bud's petals as placed one by one in priority order, each tested against those placed
+// before it: by their boxes, then by the hierarchy (collision.hpp: the hulls of ever
+// smaller sub-patches, then the triangles of the leaves, at the exact checker's
+// resolution of kBudSteps), the search stopping at the first point found meeting.
+inline constexpr int kBudSteps = 32;  // the hierarchy's: depth 3, 4-step leaves
+
+class BudPlacement {
+  public:
+    // `gap` > 0: patches closer than that (cm) meet too.
+    explicit BudPlacement(double gap = 0.0) : gap_(gap) {}
+
+    // How many placed petals `patch` meets (counting stops at `most`); each one's index
+    // in the order placed is added to `which` when given.
+    int meets(const BezierPatch& patch, int most = 1 << 30, std::vector<int>* which = nullptr) {
+        candidate_.reset(patch);
+        candidate_box_ = patch.bounds();
+        const HierarchyParams hp{3, kBudSteps / 8, gap_, false, true, 1};
+        const Box3 grown(candidate_box_.min() - Vec3::Constant(gap_),
+                         candidate_box_.max() + Vec3::Constant(gap_));
+        int met = 0;
+        for (std::size_t q = 0; q < placed_.size() && met < most; ++q) {
+            if (boxes_[q].intersects(grown) &&
+                patch_collision(placed_[q], candidate_, hp).collide) {
+                ++met;
+                if (which != nullptr) {
+                    which->push_back(static_cast<int>(q));
+                }
+            }
+        }
+        return met;
+    }
+    bool clear(const BezierPatch& patch) { return meets(patch, 1) == 0; }
+    void place(const BezierPatch& patch) {
+        placed_.emplace_back(patch);
+        boxes_.push_back(patch.bounds());
+    }
+
+  private:
+    double gap_;
+    std::vector<PatchTree> placed_;
+    std::vector<Box3> boxes_;
+    PatchTree candidate_;
+    Box3 candidate_box_;
+};
+
+// Whether the bud with these poses has no two petals meeting (BudPlacement).
+inline bool bud_clear(const Parameters& params, const FlowerGrowth& growth,
+                      const std::vector<double>& scale, const std::vector<double>& lean) {
+    const auto bases = petal_bases_at(params, growth, 0.0);
+    const ShapeValues bud = shape_values(growth, 0.0);
+    BudPlacement placed;
+    for (std::size_t k = 0; k < bases.size(); ++k) {
+        BezierPatch patch;
+        patch.p =
+            petal_points(params, bases[k], bud, 1.0,
+                         {k < scale.size() ? scale[k] : 1.0, k < lean.size() ? lean[k] : 0.0});
+        if (!placed.clear(patch)) {
+            return false;
+        }
+        placed.place(patch);
+    }
+    return true;
+}
+
+// The least lean (degrees, a whole number, at most `most`) at which every control point
+// of the bud petal lies at least `margin` out from the axis on its own side: the petal
+// then leans in over the centre as far as it can without its tip crossing the axis.
+inline double axis_lean(const Parameters& params, const PetalBase& base, const ShapeValues& bud,
+                        double margin, double most) {
+    const Vec3 out(base.origin.x(), base.origin.y(), 0.0);
+    const Vec3 u = out.norm() > 0.0 ? Vec3(out.normalized()) : Vec3::UnitX();
+    for (double lean = 0.0; lean < most; lean += 1.0) {
+        const auto points = petal_points(params, base, bud, 1.0, {1.0, lean});
+        bool off = true;
+        for (const Vec3& q : points) {
+            off = off && q.x() * u.x() + q.y() * u.y() >= margin;
+        }
+        if (off) {
+            return lean;
+        }
+    }
+    return most;
+}
+
+// The bud made clear of intersections for any petal count, shape and opening (README,
+// "The bud"): an imbricate bud, each petal decided in priority order against the ones
+// before it. A petal whose tip would cross the axis leans out (axis_lean) until it stays
+// a little way off it. A petal that then meets none of the earlier ones stays as it is;
+// one that does goes inside them, like a shingle: scaled about the receptacle's centre
+// below the smallest scale of those it meets, as far as it must to meet none (scanned
+// 0.01 at a time, refined by bisection to 0.001), keeping kBudGap from them. Where that
+// would take it below 0.6 it leans out a little further (3° steps) and tries again, and
+// then down to a scale of 0.2. A petal that no pose clears takes the one meeting the
+// fewest earlier petals, and collision avoidance separates them.
+struct BudNesting {
+    std::vector<double> scale, lean, wrap;
+    double narrow = 0.0;
+};
+
+// How many layers deep the petals of a bud overlap about the axis at full width: the
+// count times the widest angle a row spans, over a full turn.
+inline double bud_layers(const Parameters& params, const FlowerGrowth& growth) {
+    if (params.petal.count <= 0) {
+        return 0.0;
+    }
+    const PetalBase base = petal_base_at(params, growth, 0, 0.0);
+    const auto points = petal_points(params, base, shape_values(growth, 0.0));
+    double widest = 0.0;
+    for (std::size_t row = 0; row < 4; ++row) {
+        double lo = 0.0, hi = 0.0;
+        const Vec3& m = points[4 * row];
+        const double a0 = std::atan2(m.y(), m.x());
+        for (std::size_t col = 0; col < 4; ++col) {
+            const Vec3& q = points[4 * row + col];
+            double a = std::atan2(q.y(), q.x()) - a0;
+            a = std::remainder(a, 2.0 * M_PI);
+            lo = std::min(lo, a);
+            hi = std::max(hi, a);
+        }
+        widest = std::max(widest, hi - lo);
+    }
+    return params.petal.count * widest / (2.0 * M_PI);
+}
+
+inline constexpr double kBudGap = 0.0;  // cm between the bud's nested petals
+
+inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& growth) {
+    const int n = params.petal.count;
+    const auto count = static_cast<std::size_t>(std::max(0, n));
+    BudNesting out{std::vector<double>(count, 1.0), std::vector<double>(count, 0.0),
+                   std::vector<double>(count, 0.0)};
+    const auto bases = petal_bases_at(params, growth, 0.0);
+    const ShapeValues bud = shape_values(growth, 0.0);
+    const ChannelParams& open = params.petal.growth[PetalChannel::Opening];
+    // Lean no further than the petal's final opening or upright-and-then-some.
+    const double most_lean = std::max(0.0, std::max(open.final_value, 90.0) - open.initial);
+    constexpr double kMargin = 0.08;  // of the base's distance from the axis
+    constexpr double kScan = 0.01, kFine = 0.001, kLeanStep = 3.0;
+    constexpr int kLeanSteps = 10;
+    // A bud more than kMostLayers deep rolls its petals up to that many.
+    constexpr double kMostLayers = 10.0;
+    const double layers = bud_layers(params, growth);
+    out.narrow = layers > kMostLayers ? 1.0 - kMostLayers / layers : 0.0;
+    BudPlacement placed(kBudGap);
+    for (std::size_t k = 0; k < bases.size(); ++k) {
+        const double r = std::hypot(bases[k].origin.x(), bases[k].origin.y());
+        const double lean0 = axis_lean(params, bases[k], bud, kMargin * r, most_lean);
+        auto patch_at = [&](double scale, double lean, double wrap) {
+            BezierPatch patch;
+            patch.p = petal_points(params, bases[k], bud, 1.0, {scale, lean, wrap, out.narrow});
+            return patch;
+        };
+        struct Pose {
+            double scale, lean, wrap;
+            int met;
+        };
+        std::optional<Pose> found;
+        Pose fewest{1.0, lean0, 0.0, 1 << 30};
+        auto try_pose = [&](double c, double lean) {
+            const int met = placed.meets(patch_at(c, lean, 1.0));
+            if (met < fewest.met) {
+                fewest = {c, lean, 1.0, met};
+            }
+            return met == 0;
+        };
+        for (double floor : {0.6, 0.2}) {
+            for (int j = 0; j <= kLeanSteps && !found; ++j) {
+                const double lean = std::min(most_lean, lean0 + kLeanStep * j);
+                std::vector<int> over;
+                if (placed.meets(patch_at(1.0, lean, 0.0), 1 << 30, &over) == 0) {
+                    found = Pose{1.0, lean, 0.0, 0};
+                    break;
+                }
+                double top = 1.0;  // inside every petal it meets at full size
+                for (int q : over) {
+                    top = std::min(top, out.scale[static_cast<std::size_t>(q)] - kFine);
+                }
+                double met_at = top + kFine;  // the smallest scale known to meet a petal
+                for (double c = top; c >= floor - 1e-12; c -= kScan) {
+                    if (try_pose(c, lean)) {
+                        double lo = c;
+                        while (met_at - lo > kFine && met_at <= top) {
+                            const double mid = 0.5 * (lo + met_at);
+                            (try_pose(mid, lean) ? lo : met_at) = mid;
+                        }
+                        found = Pose{lo, lean, 1.0, 0};
+                        break;
+                    }
+                    met_at = c;
+                }
+                if (lean >= most_lean) {
+                    break;
+                }
+            }
+            if (found) {
+                break;
+            }
+        }
+        const Pose pose = found ? *found : fewest;
+        out.scale[k] = pose.scale;
+        out.lean[k] = pose.lean;
+        out.wrap[k] = pose.wrap;
+        placed.place(patch_at(pose.scale, pose.lean, pose.wrap));
+    }
+    return out;
+}
+
 inline FlowerGrowth::FlowerGrowth(const Parameters& params) {
     for (std::size_t c = 0; c < petal.size(); ++c) {
         const ChannelParams& ch = params.petal.growth.channels[c];
@@ -324,7 +627,16 @@ inline FlowerGrowth::FlowerGrowth(const Parameters& params) {
         const ChannelParams& ch = params.centre.channels[c];
         centre[c] = GrowthFunction(ch.initial, ch.final_value, ch.rate);
     }
+    // The preset's nesting where it gives a clear bud (or the bud is clear as it stands),
+    // else the imbricate bud.
     nest = nest_bud(params, *this);
+    if (!bud_clear(params, *this, nest, {})) {
+        BudNesting b = imbricate_bud(params, *this);
+        nest = std::move(b.scale);
+        lean = std::move(b.lean);
+        wrap = std::move(b.wrap);
+        narrow = b.narrow;
+    }
 }
 
 // The bud: the flower at time 0.

@@ -92,7 +92,8 @@ struct PointTarget {
 struct TargetTime {
     double t = 0, t0 = 0, t1 = 0, dt = 0, back = 0;
     PetalBase base{}, base0{}, base1{};
-    double depth = 1, depth0 = 1, depth1 = 1, nest = 1;
+    double depth = 1, depth0 = 1, depth1 = 1;
+    BudPose nest;
     PetalPointContext context;
 
     TargetTime(const Parameters& params, const FlowerGrowth& growth, std::size_t petal, double time,
@@ -105,7 +106,7 @@ struct TargetTime {
           base(petal_base_at(params, growth, petal, time)),
           base0(petal_base_at(params, growth, petal, t0)),
           base1(petal_base_at(params, growth, petal, t1)),
-          nest(growth.nest_of(static_cast<int>(petal))),
+          nest(growth.bud_of(static_cast<int>(petal))),
           context(params) {
         const int order = static_cast<int>(petal);
         depth = life_stage(params.physics, order, t).depth;
@@ -125,7 +126,7 @@ inline PointTarget point_target(const Parameters& params, const FlowerGrowth& gr
         hi[c] = growth.petal[c].at(std::max(0.0, tt.t1 - lag[c])).value;
     }
     constexpr std::size_t kOpen = static_cast<std::size_t>(PetalChannel::Opening);
-    const double open_now = deg_to_rad(now[kOpen]);
+    const double open_now = deg_to_rad(drawn_opening(params, now, tt.nest));
     const double cos_now = std::cos(open_now), sin_now = std::sin(open_now);
     PointTarget out;
     out.position =

@@ -1,0 +1,161 @@
+// The bud (kinematic_growth.hpp imbricate_bud, README "The bud"): clear of intersections
+// for any petal count, shape and opening, without petals.nesting; closed and compact; and
+// the open flower the same with or without the bud's pose.
+#include "anthesis/simulation.hpp"
+#include "support/presets.hpp"
+#include "support/sanitizer.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using anthesis::BudPose;
+using anthesis::Flower;
+using anthesis::FlowerGrowth;
+using anthesis::Parameters;
+using anthesis::PetalChannel;
+using anthesis::Vec3;
+using anthesis::testing::preset;
+
+namespace {
+
+// The bud as the preset's shape alone gives it: no pose.
+Flower unposed_bud(const Parameters& p) {
+    FlowerGrowth g(p);
+    g.nest.clear();
+    g.lean.clear();
+    g.wrap.clear();
+    g.narrow = 0.0;
+    return anthesis::grow_kinematic(p, g, 0.0);
+}
+
+// How far a petal's tip (the middle of its top row) stands from the axis, and how high.
+double tip_radius(const anthesis::PetalState& petal) {
+    const Vec3 tip = 0.5 * (petal.patch.p[13] + petal.patch.p[14]);
+    return std::hypot(tip.x(), tip.y());
+}
+
+}  // namespace
+
+TEST_CASE("bud: clear for every petal count, shape and opening, without petals.nesting",
+          "[bud][slow]") {
+    // Release: counts from 1 to 89 (the Fibonacci ones and their neighbours), every shape,
+    // openings from −30° (leaning over the centre) to 90°. Under the sanitizers, a few.
+    const std::vector<int> counts = anthesis::testing::kSanitized
+                                        ? std::vector<int>{1, 13, 55}
+                                        : std::vector<int>{1, 2, 3, 5, 8, 12, 13, 21, 34, 55, 89};
+    const std::vector<std::string> shapes =
+        anthesis::testing::kSanitized ? std::vector<std::string>{"lanceolate", "cordate"}
+                                      : std::vector<std::string>{"ovate", "lanceolate", "cordate",
+                                                                 "spatulate", "asymmetrical"};
+    const std::vector<int> openings = anthesis::testing::kSanitized
+                                          ? std::vector<int>{-30, 0}
+                                          : std::vector<int>{-30, -12, 0, 30, 90};
+    int posed = 0, crossing = 0;
+    for (int n : counts) {
+        for (const std::string& shape : shapes) {
+            for (int opening : openings) {
+                const Parameters p =
+                    preset("default", {"petals.count=" + std::to_string(n), "petals.shape=" + shape,
+                                       "petals.growth.opening.initial=" + std::to_string(opening),
+                                       "petals.nesting=0"});
+                INFO(n << " " << shape << " petals opening at " << opening << " deg");
+                const FlowerGrowth g(p);
+                const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
+                // The exact checker at the hierarchy's resolution finds no pair.
+                CHECK(anthesis::exact_collisions(bud, 32).empty());
+                const bool was_crossing = !anthesis::exact_collisions(unposed_bud(p), 32).empty();
+                crossing += was_crossing ? 1 : 0;
+                if (!was_crossing) {
+                    // A bud clear as it stands is left as it is.
+                    CHECK(g.lean.empty());
+                    CHECK(g.wrap.empty());
+                    CHECK(g.narrow == 0.0);
+                    continue;
+                }
+                ++posed;
+                // Compact: a bud (an opening up to 30°) has no petal shrunk below 0.6 of
+                // its size (flat open petals, at 90°, nest by their scale alone), none
+                // leaning out past upright by more than the opening it started at.
+                for (std::size_t k = 0; k < g.nest.size(); ++k) {
+                    CHECK((opening > 30 || g.nest[k] >= 0.6 - 1e-9));
+                    CHECK(g.nest[k] >= 0.2 - 1e-9);
+                    CHECK(g.nest[k] <= 1.0);
+                    CHECK(g.lean[k] >= 0.0);
+                    CHECK(opening + g.lean[k] <= std::max(opening, 0) + 66.0);
+                }
+            }
+        }
+    }
+    // The cases really needed the pose: most of these buds cross as the shape gives them.
+    CHECK(posed == crossing);
+    CHECK(crossing * 2 > static_cast<int>(counts.size() * shapes.size() * openings.size()));
+}
+
+TEST_CASE("bud: every shipped preset's bud is clear and closed", "[bud]") {
+    for (const char* name : {"default", "daisy-13", "head-21", "rudbeckia", "life-cycle", "fig-7-5",
+                             "fig-4-11", "fig-6-4", "sunflower"}) {
+        INFO(name);
+        const Parameters p = preset(name);
+        const Flower bud = anthesis::grow_kinematic(p, FlowerGrowth(p), 0.0);
+        CHECK(anthesis::exact_collisions(bud, 32).empty());
+        // Closed: the petals' tips stand no further from the axis than their bases and
+        // the length of a petal leaning out at 40 degrees.
+        for (const auto& petal : bud.petals) {
+            const Vec3& base = petal.patch.p[0];
+            const double length = (0.5 * (petal.patch.p[13] + petal.patch.p[14]) - base).norm();
+            CHECK(tip_radius(petal) <= std::hypot(base.x(), base.y()) + length * std::sin(0.7));
+        }
+    }
+}
+
+TEST_CASE(
+    "bud: daisy-13 is imbricate: a petal over another is inside it, and the tips close "
+    "over the centre",
+    "[bud]") {
+    const Parameters p = preset("daisy-13");
+    REQUIRE(p.petal.nesting == 0.0);
+    const FlowerGrowth g(p);
+    const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
+    REQUIRE_FALSE(anthesis::exact_collisions(unposed_bud(p), 32).empty());  // as given: crossed
+    CHECK(anthesis::exact_collisions(bud, 32).empty());
+    int inside = 0;
+    for (std::size_t k = 1; k < g.nest.size(); ++k) {
+        inside += g.nest[k] < 1.0 ? 1 : 0;
+    }
+    CHECK(inside >= 6);  // shingles: the later petals inside the earlier ones
+    // The tips lean in over the centre (the preset's −12°): nearer the axis than the bases.
+    for (const auto& petal : bud.petals) {
+        const Vec3& base = petal.patch.p[0];
+        CHECK(tip_radius(petal) < std::hypot(base.x(), base.y()));
+    }
+}
+
+TEST_CASE("bud: the pose fades as the petal opens, and the open flower is as without it", "[bud]") {
+    using anthesis::bud_opening;
+    CHECK(bud_opening(20.0, -12.0, 82.0, -12.0) == Approx(8.0));    // the bud: all of it
+    CHECK(bud_opening(20.0, -12.0, 82.0, 35.0) == Approx(45.0));    // half open: half
+    CHECK(bud_opening(20.0, -12.0, 82.0, 82.0) == Approx(82.0));    // open: none
+    CHECK(bud_opening(20.0, -12.0, 82.0, 100.0) == Approx(100.0));  // beyond: none
+    CHECK(bud_opening(0.0, -12.0, 82.0, 10.0) == 10.0);
+    // A petal drawn at its final opening with the fullest pose is the unposed petal.
+    const Parameters p = preset("daisy-13");
+    const FlowerGrowth g(p);
+    const auto base = anthesis::petal_base_at(p, g, 3, 0.0);
+    anthesis::ShapeValues open = anthesis::shape_values(g, 0.0);
+    open[static_cast<std::size_t>(PetalChannel::Opening)] =
+        p.petal.growth[PetalChannel::Opening].final_value;
+    const auto posed = anthesis::petal_points(p, base, open, 1.0, BudPose{0.6, 30.0, 1.0, 0.5});
+    const auto plain = anthesis::petal_points(p, base, open);
+    for (std::size_t k = 0; k < 16; ++k) {
+        CHECK((posed[k] - plain[k]).norm() < 1e-12);
+    }
+    // Half way the pose is half gone: the point lies between bud pose and open.
+    open[static_cast<std::size_t>(PetalChannel::Opening)] = 35.0;
+    const auto half = anthesis::petal_points(p, base, open, 1.0, BudPose{0.6, 0.0, 0.0, 0.0});
+    const auto half_plain = anthesis::petal_points(p, base, open);
+    CHECK((half[13] - Vec3(0, 0, base.origin.z())).norm() ==
+          Approx(0.8 * (half_plain[13] - Vec3(0, 0, base.origin.z())).norm()));
+}
