@@ -218,6 +218,8 @@ add_executable(anthesis-bench bench/main.cpp bench/common.cpp bench/tessellate.c
                bench/physics.cpp bench/collision.cpp bench/frame.cpp bench/lifecycle.cpp
                bench/garden.cpp bench/memory.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(anthesis-bench PRIVATE
+                           ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
 # Two unity files (each benchmark file instantiates the whole simulation).
 set_target_properties(anthesis-bench PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
                       UNITY_BUILD_BATCH_SIZE 5)

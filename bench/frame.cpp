@@ -13,16 +13,24 @@
 //   the reference, all 239 frames (CPU time, the same work as an iteration);
 // - ga_runs: petals per frame the GA ran for (ga_best non-empty), over the whole life;
 // - sampled: the frames the timed iterations computed (≥ 239: every frame at least once).
+//
+// preset/<name>/ga:<0|1>: the same for a shipped preset (daisy-13, head-21, sunflower), with
+// its own bud (kinematic_growth.hpp imbricate_bud), and the profile of its reference life:
+// physics_ms and avoid_ms, a frame's mean growth-and-physics and collision avoidance
+// (Flower::cost, wall-clock, on top of one another), and the share of frames where a
+// petal of the exact checker's pairs (32 steps) intersects, intersecting_frames.
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/simulation.hpp"
 #include "common.hpp"
+#include "io/preset.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -35,6 +43,7 @@ struct Reference {
     anthesis::FlowerGrowth growth{anthesis::Parameters{}};
     std::vector<anthesis::Flower> frames;
     double mean_ms = 0.0, worst_ms = 0.0, ga_runs = 0.0;
+    double physics_ms = 0.0, avoid_ms = 0.0, intersecting = 0.0;
     std::size_t cursor = 0;  // where the cycle stands; carries over between runs
 };
 
@@ -51,45 +60,53 @@ int ga_runs(const anthesis::Flower& f) {
                                           [](const auto& p) { return !p.ga_best.empty(); }));
 }
 
+// Computes the reference life of `r.params` (set by the caller).
+void compute_reference(Reference& r, const char* name) {
+    const double start = thread_cpu_seconds();
+    r.growth = anthesis::FlowerGrowth(r.params);
+    r.frames.push_back(anthesis::physics_start(r.params, r.growth));
+    if (r.params.collision.enabled) {
+        anthesis::detect_collisions(r.params.collision, r.frames.back());
+    }
+    double total = 0.0;
+    int runs = 0;
+    for (int k = 1; k < r.params.animation.frames; ++k) {
+        const double t0 = thread_cpu_seconds();
+        anthesis::Flower next = step(r, r.frames.back(), k);
+        const anthesis::FlowerMesh mesh = anthesis::tessellate(next, r.params.render.tessellation);
+        benchmark::DoNotOptimize(mesh.vertices.data());
+        const double ms = 1e3 * (thread_cpu_seconds() - t0);
+        total += ms;
+        r.worst_ms = std::max(r.worst_ms, ms);
+        runs += ga_runs(next);
+        r.physics_ms += next.cost.simulate_ms;
+        r.avoid_ms += next.cost.avoid_ms;
+        r.frames.push_back(std::move(next));
+    }
+    const double steps = static_cast<double>(r.frames.size() - 1);
+    r.mean_ms = total / steps;
+    r.ga_runs = runs / steps;
+    r.physics_ms /= steps;
+    r.avoid_ms /= steps;
+    std::fprintf(stderr, "%s: the reference life took %.1f s (CPU)\n", name,
+                 thread_cpu_seconds() - start);
+}
+
 Reference& reference(int petals, bool ga) {
     static std::map<std::pair<int, bool>, Reference> cache;
     auto [it, fresh] = cache.try_emplace({petals, ga});
     Reference& r = it->second;
     if (fresh) {
-        const double start = thread_cpu_seconds();
         r.params = anthesis::bench::default_flower(petals, ga);
-        r.growth = anthesis::FlowerGrowth(r.params);
-        r.frames.push_back(anthesis::physics_start(r.params, r.growth));
-        if (r.params.collision.enabled) {
-            anthesis::detect_collisions(r.params.collision, r.frames.back());
-        }
-        double total = 0.0;
-        int runs = 0;
-        for (int k = 1; k < r.params.animation.frames; ++k) {
-            const double t0 = thread_cpu_seconds();
-            anthesis::Flower next = step(r, r.frames.back(), k);
-            const anthesis::FlowerMesh mesh =
-                anthesis::tessellate(next, r.params.render.tessellation);
-            benchmark::DoNotOptimize(mesh.vertices.data());
-            const double ms = 1e3 * (thread_cpu_seconds() - t0);
-            total += ms;
-            r.worst_ms = std::max(r.worst_ms, ms);
-            runs += ga_runs(next);
-            r.frames.push_back(std::move(next));
-        }
-        const double steps = static_cast<double>(r.frames.size() - 1);
-        r.mean_ms = total / steps;
-        r.ga_runs = runs / steps;
-        std::fprintf(stderr, "frame/petals:%d/ga:%d: the reference life took %.1f s (CPU)\n",
-                     petals, ga ? 1 : 0, thread_cpu_seconds() - start);
+        char name[64];
+        std::snprintf(name, sizeof name, "frame/petals:%d/ga:%d", petals, ga ? 1 : 0);
+        compute_reference(r, name);
     }
     return r;
 }
 
-void frame(benchmark::State& state) {
-    const int petals = static_cast<int>(state.range(0));
-    const bool ga = state.range(1) != 0;
-    Reference& r = reference(petals, ga);  // its cursor: the cycle goes on where it stopped
+// The timed cycle over a reference life.
+void run_frames(benchmark::State& state, Reference& r) {
     const std::size_t steps = r.frames.size() - 1;  // 239
     for (auto _ : state) {
         const std::size_t k = (97 * r.cursor++) % steps;
@@ -104,6 +121,37 @@ void frame(benchmark::State& state) {
     state.counters["sampled"] = static_cast<double>(state.iterations());
 }
 
+void frame(benchmark::State& state) {
+    const int petals = static_cast<int>(state.range(0));
+    const bool ga = state.range(1) != 0;
+    run_frames(state, reference(petals, ga));  // its cursor: the cycle goes on where it stopped
+}
+
+constexpr const char* kPresets[] = {"daisy-13", "head-21", "sunflower"};
+
+void preset_frame_at(benchmark::State& state, int which, bool ga) {
+    static std::map<std::pair<int, bool>, Reference> cache;
+    auto [it, fresh] = cache.try_emplace({which, ga});
+    Reference& r = it->second;
+    if (fresh) {
+        r.params = anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" +
+                                             kPresets[which] + ".json");
+        r.params.collision.enabled = ga;
+        char name[64];
+        std::snprintf(name, sizeof name, "preset/%s/ga:%d", kPresets[which], ga ? 1 : 0);
+        compute_reference(r, name);
+        int intersecting = 0;
+        for (const anthesis::Flower& f : r.frames) {
+            intersecting += anthesis::exact_collisions(f, 32).empty() ? 0 : 1;
+        }
+        r.intersecting = intersecting / static_cast<double>(r.frames.size());
+    }
+    run_frames(state, r);
+    state.counters["physics_ms"] = r.physics_ms;
+    state.counters["avoid_ms"] = r.avoid_ms;
+    state.counters["intersecting_frames"] = r.intersecting;
+}
+
 void frame_args(benchmark::internal::Benchmark* b) {
     b->ArgNames({"petals", "ga"});
     for (int ga : {0, 1}) {
@@ -116,3 +164,16 @@ void frame_args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(frame)->Name("frame")->Apply(frame_args)->Unit(benchmark::kMillisecond);
+
+// preset/<name>/ga:<0|1>, registered by name.
+const bool kPresetBenchmarks = [] {
+    for (int which = 0; which < 3; ++which) {
+        for (int ga : {0, 1}) {
+            benchmark::RegisterBenchmark(
+                (std::string("preset/") + kPresets[which] + "/ga:" + std::to_string(ga)).c_str(),
+                [which, ga](benchmark::State& state) { preset_frame_at(state, which, ga != 0); })
+                ->Unit(benchmark::kMillisecond);
+        }
+    }
+    return true;
+}();

@@ -535,7 +535,8 @@ inline double bud_layers(const Parameters& params, const FlowerGrowth& growth) {
     return params.petal.count * widest / (2.0 * M_PI);
 }
 
-inline constexpr double kBudGap = 0.0;  // cm between the bud's nested petals
+inline constexpr double kBudGap = 0.0;    // cm between the bud's nested petals
+inline constexpr double kBudRoom = 0.02;  // of the scale, further in than clear
 
 inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& growth) {
     const int n = params.petal.count;
@@ -568,7 +569,7 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
             int met;
         };
         std::optional<Pose> found;
-        Pose fewest{1.0, lean0, 0.0, 1 << 30};
+        Pose fewest{1.0, lean0, 1.0, 1 << 30};
         auto try_pose = [&](double c, double lean) {
             const int met = placed.meets(patch_at(c, lean, 1.0));
             if (met < fewest.met) {
@@ -580,8 +581,8 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
             for (int j = 0; j <= kLeanSteps && !found; ++j) {
                 const double lean = std::min(most_lean, lean0 + kLeanStep * j);
                 std::vector<int> over;
-                if (placed.meets(patch_at(1.0, lean, 0.0), 1 << 30, &over) == 0) {
-                    found = Pose{1.0, lean, 0.0, 0};
+                if (placed.meets(patch_at(1.0, lean, 1.0), 1 << 30, &over) == 0) {
+                    found = Pose{1.0, lean, 1.0, 0};
                     break;
                 }
                 double top = 1.0;  // inside every petal it meets at full size
@@ -595,6 +596,11 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
                         while (met_at - lo > kFine && met_at <= top) {
                             const double mid = 0.5 * (lo + met_at);
                             (try_pose(mid, lean) ? lo : met_at) = mid;
+                        }
+                        // Then kBudRoom further in, where that is clear too: room
+                        // for the first frames' small moves.
+                        if (lo - kBudRoom >= floor && try_pose(lo - kBudRoom, lean)) {
+                            lo -= kBudRoom;
                         }
                         found = Pose{lo, lean, 1.0, 0};
                         break;
