@@ -3,6 +3,7 @@
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
 #include "support/presets.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -174,4 +175,64 @@ TEST_CASE("collision_avoidance: the state carries genomes, colliding points and 
         CHECK(text.find("\"colliding_points\"") != std::string::npos);
     }
     CHECK(genome);
+}
+
+namespace {
+
+// The least growth progress of any point of any petal in any moving channel (length,
+// width, curvature, opening) at frame f: its clock held back by its lag.
+double least_progress(const Simulation& sim, const Flower& f) {
+    double least = 1.0;
+    for (const auto& petal : f.petals) {
+        const anthesis::PointLag lag = anthesis::lag_of(petal);
+        for (std::size_t c = 0; c < 4; ++c) {
+            const anthesis::GrowthFunction& g = sim.growth().petal[c];
+            if (g.at(0.0).value == g.at(1e9).value) {
+                continue;
+            }
+            for (std::size_t k = 0; k < 16; ++k) {
+                least = std::min(least, g.progress(f.time - lag[k][c]));
+            }
+        }
+    }
+    return least;
+}
+
+// A shipped preset pressed K: no frame of its life intersects (the exact checker at 32
+// steps, every frame), every point has grown at least 90% of the way in every channel
+// at the last frame, and it opens within 10° of the same preset without detection.
+// `frames` < 240: only the first frames, none intersecting (the sanitizers' sample).
+void check_preset_with_k(const std::string& name, int frames = 240) {
+    const std::string count = "animation.frames=" + std::to_string(frames);
+    const Parameters with_k = preset(name, {"collision.enabled=true", count});
+    const Parameters without_k = preset(name, {"collision.enabled=false", count});
+    Simulation sim(with_k);
+    const Run with = run(with_k), without = run(without_k);
+    const double least = least_progress(sim, sim.frame(sim.frame_count() - 1));
+    INFO(name << ": intersecting in " << with.colliding_frames << " frames with K ("
+              << without.colliding_frames << " without); opening " << with.opening << " deg with, "
+              << without.opening << " without; least progress " << least);
+    CHECK(with.colliding_frames == 0);
+    if (frames == 240) {
+        CHECK(least >= 0.9);
+        CHECK(std::abs(with.opening - without.opening) <= 10.0);
+    }
+}
+
+}  // namespace
+
+TEST_CASE(
+    "collision_avoidance: daisy-13 pressed K opens as far, with no intersecting frame "
+    "and every point grown",
+    "[slow]") {
+    // Under the sanitizers, its first 30 frames: the imbricate bud held and opening.
+    check_preset_with_k("daisy-13", anthesis::testing::sample_size(240, 30));
+}
+
+TEST_CASE(
+    "collision_avoidance: rudbeckia and head-21 pressed K open as far, with no "
+    "intersecting frame and every point grown",
+    "[slow][release-only]") {
+    check_preset_with_k("rudbeckia");
+    check_preset_with_k("head-21");
 }

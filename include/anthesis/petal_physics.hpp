@@ -321,6 +321,28 @@ inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double fric
 // `genome` (4 bits per point: length, width, curvature, opening; 0 holds that point's
 // growth in that channel for these steps and drops its growth force) comes from collision
 // avoidance, `extra` forces from the penalty response.
+// How firmly an imbricate bud (kinematic_growth.hpp imbricate_bud) holds a petal's points
+// to its shape: (1 − opening progress)², by the petal's slowest opening clock, 0 for a bud
+// that is not imbricate. The nested petals lie a few hundredths of a centimetre apart, and
+// a wrapped petal left to the net alone sags several tenths under its weight in the first
+// frames, into the petals around it; held (as a real bud's sepals and neighbours hold it)
+// it opens out of the bud first. Each point is drawn to its target by a goal spring of
+// this share of the hinge's stiffness.
+inline double bud_hold(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
+                       double t, const PointLag& lag) {
+    if (growth.wrap_of(static_cast<int>(petal)) == 0.0) {
+        return 0.0;
+    }
+    constexpr std::size_t kOpen = static_cast<std::size_t>(PetalChannel::Opening);
+    double most_lag = 0.0;
+    for (const auto& l : lag) {
+        most_lag = std::max(most_lag, l[kOpen]);
+    }
+    (void)params;
+    const double open = 1.0 - growth.petal[kOpen].progress(std::max(0.0, t - most_lag));
+    return open * open;
+}
+
 inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
                           PetalState& state, double t0, double h, int steps, const Push* push,
                           bool frozen = false, const std::vector<std::uint8_t>* genome = nullptr,
@@ -396,6 +418,7 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     }
                 }
             }
+            const double closed = bud_hold(params, growth, petal, t, lag);
             PetalTargets target;
             if (trial_targets != nullptr) {
                 for (std::size_t k = 0; k < 16; ++k) {
@@ -434,6 +457,10 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                 } else if (support.hinge[k] && phys.hinge > 0.0) {
                     net.goal[k] = target.position[k];
                     net.goal_stiffness[k] = phys.hinge * stage.stiffness;
+                } else if (closed > 0.0 && phys.hinge > 0.0) {
+                    // An imbricate bud holds its shape until it opens (bud_hold).
+                    net.goal[k] = target.position[k];
+                    net.goal_stiffness[k] = phys.hinge * stage.stiffness * closed;
                 }
             }
             for (std::size_t k = 0; k < 16; ++k) {
