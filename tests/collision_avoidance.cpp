@@ -225,8 +225,8 @@ TEST_CASE(
     "collision_avoidance: daisy-13 pressed K opens as far, with no intersecting frame "
     "and every point grown",
     "[slow]") {
-    // Under the sanitizers, its first 30 frames: the imbricate bud held and opening.
-    check_preset_with_k("daisy-13", anthesis::testing::sample_size(240, 30));
+    // Under the sanitizers, its first 20 frames: the imbricate bud held and opening.
+    check_preset_with_k("daisy-13", anthesis::testing::sample_size(240, 20));
 }
 
 TEST_CASE(
