@@ -236,3 +236,54 @@ TEST_CASE(
     check_preset_with_k("rudbeckia");
     check_preset_with_k("head-21");
 }
+
+TEST_CASE(
+    "collision_avoidance: a frame that starts with a petal inside another comes clear "
+    "within a few frames, and the flower grows on",
+    "[slow][release-only]") {
+    // daisy-13 pressed K at frame 100, with petal 5 put across its neighbour about the axis
+    // (its rows above the base moved onto the neighbour's, one edge raised and the other
+    // lowered, so the two surfaces cross along the middle): as a drag or typed points leave
+    // a start. Avoidance must not freeze it where it is.
+    const Parameters p = preset("daisy-13", {"collision.enabled=true"});
+    Simulation sim(p);
+    Flower f = sim.frame(100);
+    const std::size_t a = 5;
+    std::size_t b = 0;
+    double nearest = 360.0;
+    for (std::size_t q = 0; q < f.petals.size(); ++q) {
+        const double gap = std::abs(
+            std::remainder(f.petals[q].base_angle_deg - f.petals[a].base_angle_deg, 360.0));
+        if (q != a && gap < nearest) {
+            nearest = gap;
+            b = q;
+        }
+    }
+    for (std::size_t k = 4; k < 16; ++k) {
+        f.petals[a].patch.p[k] =
+            f.petals[b].patch.p[k] + Vec3(0, 0, 0.1 * (static_cast<double>(k % 4) - 1.5));
+    }
+    REQUIRE_FALSE(anthesis::exact_collisions(f, 32).empty());
+    const anthesis::FlowerGrowth& growth = sim.growth();
+    Flower cur = f;
+    int clear_from = -1;
+    for (int k = 101; k <= 140; ++k) {
+        cur = anthesis::physics_frame_avoiding(p, growth, cur, k * p.animation.interval, k);
+        const bool clear = anthesis::exact_collisions(cur, 32).empty();
+        if (clear && clear_from < 0) {
+            clear_from = k;
+        }
+        if (clear_from > 0) {
+            INFO("frame " << k);
+            CHECK(clear);  // once clear, it stays clear
+        }
+    }
+    CHECK(clear_from > 0);
+    CHECK(clear_from <= 105);
+    // It grows on: its opening goes on as the untouched flower's does.
+    const anthesis::PointLag lag = anthesis::lag_of(cur.petals[a]);
+    for (const auto& point : lag) {
+        CHECK(point[3] < 0.5);  // opening held for under half a second in all
+    }
+    CHECK(opening_deg(cur) == Approx(opening_deg(sim.frame(140))).margin(5.0));
+}
