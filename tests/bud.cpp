@@ -44,7 +44,7 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
     // Release: counts from 1 to 89 (the Fibonacci ones and their neighbours), every shape,
     // openings from −30° (leaning over the centre) to 90°. Under the sanitizers, a few.
     const std::vector<int> counts = anthesis::testing::kSanitized
-                                        ? std::vector<int>{13, 55}
+                                        ? std::vector<int>{13, 34}
                                         : std::vector<int>{1, 2, 3, 5, 8, 12, 13, 21, 34, 55, 89};
     const std::vector<std::string> shapes =
         anthesis::testing::kSanitized ? std::vector<std::string>{"lanceolate", "cordate"}
