@@ -24,10 +24,7 @@ namespace {
 // The bud as the preset's shape alone gives it: no pose.
 Flower unposed_bud(const Parameters& p) {
     FlowerGrowth g(p);
-    g.nest.clear();
-    g.lean.clear();
-    g.wrap.clear();
-    g.narrow = 0.0;
+    g.clear_pose();
     return anthesis::grow_kinematic(p, g, 0.0);
 }
 

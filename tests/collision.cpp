@@ -253,10 +253,7 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
         p.petal.count = petals;
         p.petal.nesting = 0.0;
         anthesis::FlowerGrowth loose(p);
-        loose.nest.clear();  // the bud as the preset gives it, no pose (imbricate_bud's own)
-        loose.lean.clear();
-        loose.wrap.clear();
-        loose.narrow = 0.0;
+        loose.clear_pose();  // the bud as the preset gives it, no pose (imbricate_bud's own)
         INFO(petals << " petals");
         CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0)).empty());
         p.petal.nesting = 0.02;

@@ -75,6 +75,13 @@ struct FlowerGrowth {
                    ? wrap[static_cast<std::size_t>(index)]
                    : 0.0;
     }
+    // The bud as the preset's shape alone gives it: no pose (tests, comparisons).
+    void clear_pose() {
+        nest.clear();
+        lean.clear();
+        wrap.clear();
+        narrow = 0.0;
+    }
     // All of them, as petal_point() takes them.
     BudPose bud_of(int index) const {
         return {nest_of(index), lean_of(index), wrap_of(index), narrow};

@@ -328,8 +328,8 @@ inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double fric
 // frames, into the petals around it; held (as a real bud's sepals and neighbours hold it)
 // it opens out of the bud first. Each point is drawn to its target by a goal spring of
 // this share of the hinge's stiffness.
-inline double bud_hold(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
-                       double t, const PointLag& lag) {
+inline double bud_hold(const FlowerGrowth& growth, std::size_t petal, double t,
+                       const PointLag& lag) {
     if (growth.wrap_of(static_cast<int>(petal)) == 0.0) {
         return 0.0;
     }
@@ -338,7 +338,6 @@ inline double bud_hold(const Parameters& params, const FlowerGrowth& growth, std
     for (const auto& l : lag) {
         most_lag = std::max(most_lag, l[kOpen]);
     }
-    (void)params;
     const double open = 1.0 - growth.petal[kOpen].progress(std::max(0.0, t - most_lag));
     return open * open;
 }
@@ -418,7 +417,7 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     }
                 }
             }
-            const double closed = bud_hold(params, growth, petal, t, lag);
+            const double closed = bud_hold(growth, petal, t, lag);
             PetalTargets target;
             if (trial_targets != nullptr) {
                 for (std::size_t k = 0; k < 16; ++k) {
