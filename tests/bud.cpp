@@ -34,6 +34,58 @@ double tip_radius(const anthesis::PetalState& petal) {
     return std::hypot(tip.x(), tip.y());
 }
 
+// How many pairs of the bud have a later petal outside an earlier one: a horizontal ray
+// from a point of the earlier petal, outwards from the axis, crosses the later one (beyond
+// 0.01 cm), the later one taken down by how much higher its base stands (the lift, which
+// opening keeps: petals that differ by it alone open alike). In an imbricate bud each
+// later petal lies inside the earlier ones it overlaps, so opening never has to take one
+// petal through another.
+int later_outside_earlier(const Flower& bud) {
+    std::vector<anthesis::TriangleMesh> meshes;
+    std::vector<anthesis::Box3> boxes;
+    for (const auto& petal : bud.petals) {
+        meshes.push_back(anthesis::patch_mesh(petal.patch, 16));
+        boxes.push_back(petal.patch.bounds());
+    }
+    int pairs = 0;
+    for (std::size_t i = 0; i < bud.petals.size(); ++i) {
+        for (std::size_t j = i + 1; j < bud.petals.size(); ++j) {
+            bool outside = false;
+            for (double s : {0.3, 0.5, 0.7, 0.9}) {
+                for (double t : {0.2, 0.5, 0.8}) {
+                    const Vec3 x = bud.petals[i].patch.evaluate(s, t);
+                    const Vec3 out(x.x(), x.y(), 0.0);
+                    if (outside || out.norm() < 1e-9) {
+                        continue;
+                    }
+                    const Vec3 lift(0.0, 0.0,
+                                    bud.petals[j].patch.p[0].z() - bud.petals[i].patch.p[0].z());
+                    const Vec3 near = x + lift + 0.01 * out.normalized();
+                    const Vec3 far = x + lift + 50.0 * out.normalized();
+                    anthesis::Box3 ray;
+                    ray.extend(near);
+                    ray.extend(far);
+                    if (!ray.intersects(boxes[j])) {
+                        continue;
+                    }
+                    const anthesis::TriangleMesh& m = meshes[j];
+                    for (const auto& tri : m.triangles) {
+                        if (anthesis::detail::segment_hits_triangle(
+                                near, far, m.vertices[static_cast<std::size_t>(tri[0])],
+                                m.vertices[static_cast<std::size_t>(tri[1])],
+                                m.vertices[static_cast<std::size_t>(tri[2])])) {
+                            outside = true;
+                            break;
+                        }
+                    }
+                }
+            }
+            pairs += outside ? 1 : 0;
+        }
+    }
+    return pairs;
+}
+
 }  // namespace
 
 TEST_CASE("bud: clear for every petal count, shape and opening, without petals.nesting",
@@ -73,16 +125,25 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
                     continue;
                 }
                 ++posed;
-                // Compact: a bud (an opening up to 30°) has no petal shrunk below 0.6 of
-                // its size (flat open petals, at 90°, nest by their scale alone), none
-                // leaning out past upright by more than the opening it started at.
+                // Imbricate: no later petal outside an earlier one (the bud before, leaning a
+                // later petal out past the earlier ones' tips, had 17 such pairs at 13
+                // petals, 90 at 89, and they could not open). Flat petals (90°) lie along
+                // the rays: they nest by their scale alone.
+                CHECK((opening > 30 || later_outside_earlier(bud) == 0));
+                // Compact: a bud (an opening up to 30°) has at most a third of its petals
+                // shrunk below 0.6 of their size and none below 0.35 (flat open petals, at
+                // 90°, nest by their scale alone), none leaning out past upright by more
+                // than the opening it started at.
+                int small = 0;
                 for (std::size_t k = 0; k < g.nest.size(); ++k) {
-                    CHECK((opening > 30 || g.nest[k] >= 0.6 - 1e-9));
+                    small += g.nest[k] < 0.6 ? 1 : 0;
+                    CHECK((opening > 30 || g.nest[k] >= 0.35));
                     CHECK(g.nest[k] >= 0.2 - 1e-9);
                     CHECK(g.nest[k] <= 1.0);
                     CHECK(g.lean[k] >= 0.0);
                     CHECK(opening + g.lean[k] <= std::max(opening, 0) + 66.0);
                 }
+                CHECK((opening > 30 || small * 3 <= n));
             }
         }
     }
@@ -123,6 +184,7 @@ TEST_CASE(
         inside += g.nest[k] < 1.0 ? 1 : 0;
     }
     CHECK(inside >= 6);  // shingles: the later petals inside the earlier ones
+    CHECK(later_outside_earlier(bud) == 0);
     // The tips lean in over the centre (the preset's −12°): nearer the axis than the bases.
     for (const auto& petal : bud.petals) {
         const Vec3& base = petal.patch.p[0];

@@ -8,7 +8,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 #include <string>
+#include <vector>
 
 using anthesis::Flower;
 using anthesis::Parameters;
@@ -198,25 +201,33 @@ double least_progress(const Simulation& sim, const Flower& f) {
     return least;
 }
 
-// A shipped preset pressed K: no frame of its life intersects (the exact checker at 32
-// steps, every frame), every point has grown at least 90% of the way in every channel
-// at the last frame, and it opens within 10° of the same preset without detection.
-// `frames` < 240: only the first frames, none intersecting (the sanitizers' sample).
-void check_preset_with_k(const std::string& name, int frames = 240) {
-    const std::string count = "animation.frames=" + std::to_string(frames);
-    const Parameters with_k = preset(name, {"collision.enabled=true", count});
-    const Parameters without_k = preset(name, {"collision.enabled=false", count});
+// A flower pressed K: no frame of its life intersects (the exact checker at 32 steps,
+// every frame), every point has grown at least 90% of the way in every channel at the
+// last frame, and it opens within 10° of the same flower without detection. `whole`
+// false: only the first frames, none intersecting (the sanitizers' sample).
+void check_flower_with_k(const Parameters& flower, bool whole) {
+    Parameters with_k = flower, without_k = flower;
+    with_k.collision.enabled = true;
+    without_k.collision.enabled = false;
     Simulation sim(with_k);
     const Run with = run(with_k), without = run(without_k);
     const double least = least_progress(sim, sim.frame(sim.frame_count() - 1));
-    INFO(name << ": intersecting in " << with.colliding_frames << " frames with K ("
-              << without.colliding_frames << " without); opening " << with.opening << " deg with, "
-              << without.opening << " without; least progress " << least);
+    INFO("intersecting in " << with.colliding_frames << " frames with K ("
+                            << without.colliding_frames << " without); opening " << with.opening
+                            << " deg with, " << without.opening << " without; least progress "
+                            << least);
     CHECK(with.colliding_frames == 0);
-    if (frames == 240) {
+    if (whole) {
         CHECK(least >= 0.9);
         CHECK(std::abs(with.opening - without.opening) <= 10.0);
     }
+}
+
+// A shipped preset pressed K, its whole life or its first `frames`.
+void check_preset_with_k(const std::string& name, int frames = 240) {
+    INFO(name);
+    check_flower_with_k(preset(name, {"animation.frames=" + std::to_string(frames)}),
+                        frames == 240);
 }
 
 }  // namespace
@@ -286,4 +297,47 @@ TEST_CASE(
         CHECK(point[3] < 0.5);  // opening held for under half a second in all
     }
     CHECK(opening_deg(cur) == Approx(opening_deg(sim.frame(140))).margin(5.0));
+}
+
+TEST_CASE(
+    "collision_avoidance: random flowers pressed K open as far, with no intersecting "
+    "frame and every point grown",
+    "[slow]") {
+    // Flowers a user might make from daisy-13 with no bud setting: any count, shape,
+    // growth rates, opening initial from −30° to 30° and seeds. Release: 8 of them, each
+    // over its whole life (120 frames of 0.1 s, every frame checked); under the
+    // sanitizers, one over its first 30 frames (the bud held and opening).
+    const int flowers = anthesis::testing::sample_size(8, 1);
+    const int frames = anthesis::testing::sample_size(120, 30);
+    const char* shapes[] = {"ovate", "lanceolate", "cordate", "spatulate", "asymmetrical"};
+    std::mt19937 rng(2026);
+    auto uniform = [&](double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(rng);
+    };
+    auto fixed = [](double v) {  // a JSON number with two decimals
+        char text[32];
+        std::snprintf(text, sizeof text, "%.2f", v);
+        return std::string(text);
+    };
+    for (int i = 0; i < flowers; ++i) {
+        const int count = std::uniform_int_distribution<int>(3, 34)(rng);
+        const std::vector<std::string> set = {
+            "petals.count=" + std::to_string(count),
+            std::string("petals.shape=\"") + shapes[rng() % 5] + "\"",
+            "petals.growth.opening.initial=" + fixed(uniform(-30.0, 30.0)),
+            "petals.growth.length.rate=" + fixed(uniform(0.8, 1.6)),
+            "petals.growth.width.rate=" + fixed(uniform(0.8, 1.6)),
+            "petals.growth.opening.rate=" + fixed(uniform(0.8, 1.6)),
+            "centre.seeds=" + std::to_string(std::uniform_int_distribution<int>(50, 450)(rng)),
+            "petals.nesting=0",
+            "animation.frames=" + std::to_string(frames),
+            "animation.interval=0.1",
+        };
+        std::string described;
+        for (const std::string& s : set) {
+            described += s + " ";
+        }
+        INFO("flower " << i << ": " << described);
+        check_flower_with_k(preset("daisy-13", set), frames == 120);
+    }
 }

@@ -505,7 +505,10 @@ inline double axis_lean(const Parameters& params, const PetalBase& base, const S
 // The bud made clear of intersections for any petal count, shape and opening (README,
 // "The bud"): an imbricate bud, each petal decided in priority order against the ones
 // before it. A petal whose tip would cross the axis leans out (axis_lean) until it stays
-// a little way off it. A petal that then meets none of the earlier ones stays as it is;
+// a little way off it. It is never larger than an earlier petal on its side of the axis
+// (their angular spans overlap), so it lies inside that one, never outside: a petal
+// outside an earlier one would have to pass through it to open. A petal that then meets
+// none of the earlier ones stays as it is;
 // one that does goes inside them, like a shingle: scaled about the receptacle's centre
 // below the smallest scale of those it meets, as far as it must to meet none (scanned
 // 0.01 at a time, refined by bisection to 0.001), keeping kBudGap from them. Where that
@@ -542,6 +545,29 @@ inline double bud_layers(const Parameters& params, const FlowerGrowth& growth) {
     return params.petal.count * widest / (2.0 * M_PI);
 }
 
+// The angles about the axis a patch spans, from its control points (whose hull holds the
+// surface): the middle and half the width, radians; a half width of π or more spans all.
+struct AngularSpan {
+    double middle = 0.0, half = 0.0;
+
+    bool overlaps(const AngularSpan& o) const {
+        return std::abs(std::remainder(middle - o.middle, 2.0 * M_PI)) < half + o.half;
+    }
+};
+
+inline AngularSpan angular_span(const BezierPatch& patch, double about) {
+    double lo = 0.0, hi = 0.0;
+    for (const Vec3& q : patch.p) {
+        if (std::hypot(q.x(), q.y()) < 1e-9) {
+            return {about, M_PI};  // a point on the axis: every side
+        }
+        const double a = std::remainder(std::atan2(q.y(), q.x()) - about, 2.0 * M_PI);
+        lo = std::min(lo, a);
+        hi = std::max(hi, a);
+    }
+    return {about + 0.5 * (lo + hi), 0.5 * (hi - lo)};
+}
+
 inline constexpr double kBudGap = 0.0;    // cm between the bud's nested petals
 inline constexpr double kBudRoom = 0.02;  // of the scale, further in than clear
 
@@ -563,6 +589,7 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
     const double layers = bud_layers(params, growth);
     out.narrow = layers > kMostLayers ? 1.0 - kMostLayers / layers : 0.0;
     BudPlacement placed(kBudGap);
+    std::vector<AngularSpan> spans;  // of the petals placed
     for (std::size_t k = 0; k < bases.size(); ++k) {
         const double r = std::hypot(bases[k].origin.x(), bases[k].origin.y());
         const double lean0 = axis_lean(params, bases[k], bud, kMargin * r, most_lean);
@@ -571,12 +598,23 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
             patch.p = petal_points(params, bases[k], bud, 1.0, {scale, lean, wrap, out.narrow});
             return patch;
         };
+        // Inside every earlier petal on its side of the axis, never outside one: a petal
+        // that stood outside an earlier one (a clear pose, leaning out past its tips) would
+        // have to pass through it to open. Scaling about the centre keeps the angles.
+        const double about = deg_to_rad(bases[k].angle_deg);
+        const AngularSpan span = angular_span(patch_at(1.0, lean0, 1.0), about);
+        double cap = 1.0;
+        for (std::size_t q = 0; q < spans.size(); ++q) {
+            if (span.overlaps(spans[q])) {
+                cap = std::min(cap, out.scale[q] - kFine);
+            }
+        }
         struct Pose {
             double scale, lean, wrap;
             int met;
         };
         std::optional<Pose> found;
-        Pose fewest{1.0, lean0, 1.0, 1 << 30};
+        Pose fewest{cap, lean0, 1.0, 1 << 30};
         auto try_pose = [&](double c, double lean) {
             const int met = placed.meets(patch_at(c, lean, 1.0));
             if (met < fewest.met) {
@@ -588,11 +626,11 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
             for (int j = 0; j <= kLeanSteps && !found; ++j) {
                 const double lean = std::min(most_lean, lean0 + kLeanStep * j);
                 std::vector<int> over;
-                if (placed.meets(patch_at(1.0, lean, 1.0), 1 << 30, &over) == 0) {
-                    found = Pose{1.0, lean, 1.0, 0};
+                if (cap >= floor && placed.meets(patch_at(cap, lean, 1.0), 1 << 30, &over) == 0) {
+                    found = Pose{cap, lean, 1.0, 0};
                     break;
                 }
-                double top = 1.0;  // inside every petal it meets at full size
+                double top = cap;  // inside every petal it meets there
                 for (int q : over) {
                     top = std::min(top, out.scale[static_cast<std::size_t>(q)] - kFine);
                 }
@@ -627,6 +665,7 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
         out.lean[k] = pose.lean;
         out.wrap[k] = pose.wrap;
         placed.place(patch_at(pose.scale, pose.lean, pose.wrap));
+        spans.push_back(angular_span(patch_at(pose.scale, pose.lean, pose.wrap), about));
     }
     return out;
 }
