@@ -25,7 +25,7 @@ namespace anthesis {
 // circle about the axis through the row's middle, the cup across the width flattened),
 // so that nested petals lie on concentric arcs however far they overlap; it fades too.
 // Its narrowing, 0..1, takes that share off its width (a dense bud's petals are rolled
-// up), fading as well.
+// up), fading late (unroll_at).
 struct BudPose {
     double scale = 1.0;
     double lean = 0.0;
@@ -128,6 +128,19 @@ inline double nest_at(double nest, double initial, double final, double opening)
     return 1.0 - (1.0 - nest) * (1.0 - progress);
 }
 
+// The share of its width a petal rolled narrower in the bud (BudPose::narrow) has at an
+// opening angle `opening`: 1 − narrow·(1 − progress²). It unrolls late, as a rolled petal
+// does once it has left the bud: widening early, a dense bud's petals pressed into each
+// other's room while they still stood together (a sunflower's 34 rays held back to 0.74
+// of their growth).
+inline double unroll_at(double narrow, double initial, double final, double opening) {
+    if (narrow == 0.0 || final == initial) {
+        return 1.0 - narrow;
+    }
+    const double progress = std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
+    return 1.0 - narrow * (1.0 - progress * progress);
+}
+
 // The values of a petal's length, width, curvature and opening channels at one moment
 // (the mass channel does not shape it).
 using ShapeValues = std::array<double, 4>;
@@ -206,8 +219,8 @@ inline Vec3 petal_point(const Parameters& params, const PetalPointContext& conte
     const Vec3& q = params.petal.control_points.p[k];
     const double opening = vk[static_cast<std::size_t>(PetalChannel::Opening)];
     const double width_scale = bud.narrow == 0.0 ? 1.0
-                                                 : nest_at(1.0 - bud.narrow, open_channel.initial,
-                                                           open_channel.final_value, opening);
+                                                 : unroll_at(bud.narrow, open_channel.initial,
+                                                             open_channel.final_value, opening);
     const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)) * width_scale,
                      q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
                      q.z() + w * relative(PetalChannel::Length) * context.tip_length);
