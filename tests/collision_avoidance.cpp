@@ -37,13 +37,14 @@ struct Run {
     std::vector<Flower> frames;
 };
 
-Run run(const Parameters& p) {
+// `check` false: the frames alone, not searched for intersections.
+Run run(const Parameters& p, bool check = true) {
     Simulation sim(p);
     Run r;
     for (int f = 0; f < sim.frame_count(); ++f) {
         const Flower& flower = sim.frame(f);
         // The exact checker at the hierarchy's resolution (depth 3, 4-step leaves: 32 steps).
-        r.colliding_frames += anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+        r.colliding_frames += !check || anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
         r.frames.push_back(flower);
     }
     r.opening = opening_deg(r.frames.back());
@@ -184,12 +185,12 @@ namespace {
 
 // The least growth progress of any point of any petal in any moving channel (length,
 // width, curvature, opening) at frame f: its clock held back by its lag.
-double least_progress(const Simulation& sim, const Flower& f) {
+double least_progress(const anthesis::FlowerGrowth& growth, const Flower& f) {
     double least = 1.0;
     for (const auto& petal : f.petals) {
         const anthesis::PointLag lag = anthesis::lag_of(petal);
         for (std::size_t c = 0; c < 4; ++c) {
-            const anthesis::GrowthFunction& g = sim.growth().petal[c];
+            const anthesis::GrowthFunction& g = growth.petal[c];
             if (g.at(0.0).value == g.at(1e9).value) {
                 continue;
             }
@@ -209,11 +210,9 @@ void check_flower_with_k(const Parameters& flower, bool whole) {
     Parameters with_k = flower, without_k = flower;
     with_k.collision.enabled = true;
     without_k.collision.enabled = false;
-    Simulation sim(with_k);
-    const Run with = run(with_k), without = run(without_k);
-    const double least = least_progress(sim, sim.frame(sim.frame_count() - 1));
-    INFO("intersecting in " << with.colliding_frames << " frames with K ("
-                            << without.colliding_frames << " without); opening " << with.opening
+    const Run with = run(with_k), without = run(without_k, false);
+    const double least = least_progress(anthesis::FlowerGrowth(with_k), with.frames.back());
+    INFO("intersecting in " << with.colliding_frames << " frames with K; opening " << with.opening
                             << " deg with, " << without.opening << " without; least progress "
                             << least);
     CHECK(with.colliding_frames == 0);
@@ -302,13 +301,12 @@ TEST_CASE(
 TEST_CASE(
     "collision_avoidance: random flowers pressed K open as far, with no intersecting "
     "frame and every point grown",
-    "[slow]") {
+    "[slow][release-only]") {
     // Flowers a user might make from daisy-13 with no bud setting: any count, shape,
-    // growth rates, opening initial from −30° to 30° and seeds. Release: 8 of them, each
-    // over its whole life (120 frames of 0.1 s, every frame checked); under the
-    // sanitizers, one over its first 30 frames (the bud held and opening).
-    const int flowers = anthesis::testing::sample_size(8, 1);
-    const int frames = anthesis::testing::sample_size(120, 30);
+    // growth rates, opening initial from −30° to 30° and seeds; 8 of them, each over its
+    // whole life (120 frames of 0.1 s, every frame checked). The sanitizers run the same
+    // bud and avoidance through daisy-13 pressed K.
+    const int flowers = 8, frames = 120;
     const char* shapes[] = {"ovate", "lanceolate", "cordate", "spatulate", "asymmetrical"};
     std::mt19937 rng(2026);
     auto uniform = [&](double lo, double hi) {
@@ -338,6 +336,6 @@ TEST_CASE(
             described += s + " ";
         }
         INFO("flower " << i << ": " << described);
-        check_flower_with_k(preset("daisy-13", set), frames == 120);
+        check_flower_with_k(preset("daisy-13", set), true);
     }
 }
