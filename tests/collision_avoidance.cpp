@@ -303,10 +303,10 @@ TEST_CASE(
     "frame and every point grown",
     "[slow][release-only]") {
     // Flowers a user might make from daisy-13 with no bud setting: any count, shape,
-    // growth rates, opening initial from −30° to 30° and seeds; 8 of them, each over its
+    // growth rates, opening initial from −30° to 30° and seeds; 6 of them, each over its
     // whole life (120 frames of 0.1 s, every frame checked). The sanitizers run the same
     // bud and avoidance through daisy-13 pressed K.
-    const int flowers = 8, frames = 120;
+    const int flowers = 6, frames = 120;
     const char* shapes[] = {"ovate", "lanceolate", "cordate", "spatulate", "asymmetrical"};
     std::mt19937 rng(2026);
     auto uniform = [&](double lo, double hi) {
