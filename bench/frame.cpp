@@ -18,7 +18,11 @@
 // its own bud (kinematic_growth.hpp imbricate_bud), and the profile of its reference life:
 // physics_ms and avoid_ms, a frame's mean growth-and-physics and collision avoidance
 // (Flower::cost, wall-clock, on top of one another), and the share of frames where a
-// petal of the exact checker's pairs (32 steps) intersects, intersecting_frames.
+// petal of the exact checker's pairs (32 steps) intersects, intersecting_frames; and
+// avoid_ms's profile (Flower::Cost), a frame's mean: query_ms in the hierarchy's queries
+// (box, hull and leaf tests), trial_ms stepping trial states (the GA's, holding's), and
+// the counts: pair_tests (petal pairs past the box test), hull_tests, triangle_tests and
+// trials (trial states stepped). The rest of avoid_ms is the GA's own bookkeeping.
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/simulation.hpp"
@@ -44,6 +48,9 @@ struct Reference {
     std::vector<anthesis::Flower> frames;
     double mean_ms = 0.0, worst_ms = 0.0, ga_runs = 0.0;
     double physics_ms = 0.0, avoid_ms = 0.0, intersecting = 0.0;
+    // avoid_ms's profile, a frame's mean (Flower::Cost).
+    double query_ms = 0.0, trial_ms = 0.0, pair_tests = 0.0, hull_tests = 0.0, triangle_tests = 0.0,
+           trials = 0.0;
     std::size_t cursor = 0;  // where the cycle stands; carries over between runs
 };
 
@@ -81,6 +88,12 @@ void compute_reference(Reference& r, const char* name) {
         runs += ga_runs(next);
         r.physics_ms += next.cost.simulate_ms;
         r.avoid_ms += next.cost.avoid_ms;
+        r.query_ms += next.cost.query_ms;
+        r.trial_ms += next.cost.trial_ms;
+        r.pair_tests += static_cast<double>(next.cost.pair_tests);
+        r.hull_tests += static_cast<double>(next.cost.hull_tests);
+        r.triangle_tests += static_cast<double>(next.cost.triangle_tests);
+        r.trials += static_cast<double>(next.cost.trials);
         r.frames.push_back(std::move(next));
     }
     const double steps = static_cast<double>(r.frames.size() - 1);
@@ -88,6 +101,10 @@ void compute_reference(Reference& r, const char* name) {
     r.ga_runs = runs / steps;
     r.physics_ms /= steps;
     r.avoid_ms /= steps;
+    for (double* v :
+         {&r.query_ms, &r.trial_ms, &r.pair_tests, &r.hull_tests, &r.triangle_tests, &r.trials}) {
+        *v /= steps;
+    }
     std::fprintf(stderr, "%s: the reference life took %.1f s (CPU)\n", name,
                  thread_cpu_seconds() - start);
 }
@@ -150,6 +167,12 @@ void preset_frame_at(benchmark::State& state, int which, bool ga) {
     state.counters["physics_ms"] = r.physics_ms;
     state.counters["avoid_ms"] = r.avoid_ms;
     state.counters["intersecting_frames"] = r.intersecting;
+    state.counters["query_ms"] = r.query_ms;
+    state.counters["trial_ms"] = r.trial_ms;
+    state.counters["pair_tests"] = r.pair_tests;
+    state.counters["hull_tests"] = r.hull_tests;
+    state.counters["triangle_tests"] = r.triangle_tests;
+    state.counters["trials"] = r.trials;
 }
 
 void frame_args(benchmark::internal::Benchmark* b) {

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -32,19 +33,24 @@ double opening_deg(const Flower& f) {
 }
 
 struct Run {
-    int colliding_frames = 0;
+    int colliding_frames = 0, checked_frames = 0;
     double opening = 0;
     std::vector<Flower> frames;
 };
 
-// `check` false: the frames alone, not searched for intersections.
-Run run(const Parameters& p, bool check = true) {
+// `check` false: the frames alone, not searched for intersections; else every
+// `every`-th frame searched (and the last).
+Run run(const Parameters& p, bool check = true, int every = 1) {
     Simulation sim(p);
     Run r;
     for (int f = 0; f < sim.frame_count(); ++f) {
         const Flower& flower = sim.frame(f);
-        // The exact checker at the hierarchy's resolution (depth 3, 4-step leaves: 32 steps).
-        r.colliding_frames += !check || anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+        if (check && (f % every == 0 || f == sim.frame_count() - 1)) {
+            // The exact checker at the hierarchy's resolution (depth 3, 4-step leaves: 32
+            // steps).
+            ++r.checked_frames;
+            r.colliding_frames += anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+        }
         r.frames.push_back(flower);
     }
     r.opening = opening_deg(r.frames.back());
@@ -75,12 +81,14 @@ void check_figs_7_4_and_7_5(int petals) {
     const Parameters tight = preset("fig-7-5", {count});
     REQUIRE_FALSE(loose.collision.enabled);
     REQUIRE(tight.collision.enabled);
-    const Run without = run(loose), with = run(tight);
+    // Under the sanitizers every other frame is searched.
+    const int every = anthesis::testing::sample_size(1, 2);
+    const Run without = run(loose, true, every), with = run(tight, true, every);
     INFO(petals << " petals: intersecting in " << without.colliding_frames << " of "
-                << without.frames.size() << " frames without, " << with.colliding_frames
+                << without.checked_frames << " frames without, " << with.colliding_frames
                 << " with; opening " << without.opening << " deg without, " << with.opening
                 << " with");
-    CHECK(without.colliding_frames >= static_cast<int>(without.frames.size()) / 5);
+    CHECK(without.colliding_frames >= without.checked_frames / 5);
     CHECK(with.colliding_frames == 0);
     CHECK(with.opening == Approx(without.opening).epsilon(0.15));
     // The bud started clean: it is nested.
@@ -112,10 +120,12 @@ TEST_CASE("collision_avoidance: the default flower, with gravity, grows clean wi
     const Parameters loose = preset("default");
     const Parameters tight = preset("default", {"collision.enabled=true"});
     REQUIRE(loose.physics.gravity.z() < 0.0);
-    const Run without = run(loose), with = run(tight);
-    INFO("intersecting in " << without.colliding_frames << " frames without, "
-                            << with.colliding_frames << " with; opening " << without.opening
-                            << " deg without, " << with.opening << " with");
+    // Under the sanitizers every 4th frame is searched.
+    const Run without = run(loose, false),
+              with = run(tight, true, anthesis::testing::sample_size(1, 4));
+    INFO("intersecting in " << with.colliding_frames << " of " << with.checked_frames
+                            << " frames with; opening " << without.opening << " deg without, "
+                            << with.opening << " with");
     CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
     CHECK(with.colliding_frames == 0);
     CHECK(with.opening == Approx(without.opening).epsilon(0.05));
@@ -172,7 +182,21 @@ TEST_CASE("collision_avoidance: the state carries genomes, colliding points and 
     Simulation sim(tight);
     bool genome = false;
     for (int f = 0; f < sim.frame_count() && !genome; ++f) {
-        const std::string text = anthesis::io::state_text(sim.frame(f), tight, sim.growth());
+        // The frame's cost profile counts what avoidance did: a GA run steps trial states
+        // and queries the hierarchy, whose pairs run hull tests; the parts fit in the whole.
+        const Flower& fl = sim.frame(f);
+        const bool ran = std::any_of(fl.petals.begin(), fl.petals.end(),
+                                     [](const auto& p) { return !p.ga_best.empty(); });
+        if (f > 0) {
+            CHECK(fl.cost.pair_tests >= 0);
+            CHECK(fl.cost.query_ms + fl.cost.trial_ms <= fl.cost.avoid_ms + 1e-9);
+        }
+        if (ran) {
+            CHECK(fl.cost.trials > 1);
+            CHECK(fl.cost.pair_tests > 0);
+            CHECK(fl.cost.hull_tests > 0);
+        }
+        const std::string text = anthesis::io::state_text(fl, tight, sim.growth());
         genome = text.find("\"genome\"") != std::string::npos &&
                  text.find("\"ga\"") != std::string::npos;
         CHECK(text.find("\"collisions\"") != std::string::npos);

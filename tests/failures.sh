@@ -29,10 +29,10 @@ JSON
 # Every export of anthesis-render: name, file name, options (TARGET: the file written).
 exports=(
     "png|f.png|--png TARGET --size 64x48"
-    "obj|f.obj|--frame 120 --obj TARGET --obj-seeds"
-    "state|f.json|--frame 60 --state TARGET"
+    "obj|f.obj|--frame 12 --obj TARGET --obj-seeds"
+    "state|f.json|--frame 6 --state TARGET"
     "gif|f.gif|--frames 0:5 --gif TARGET --size 64x48"
-    "pov|f.pov|--frame 120 --pov TARGET --size 64x48"
+    "pov|f.pov|--frame 12 --pov TARGET --size 64x48"
     "scene-state|s.json|--scene $tmp/two.json --frame last --state TARGET"
     "scene-obj|s.obj|--scene $tmp/two.json --frame last --obj TARGET"
 )

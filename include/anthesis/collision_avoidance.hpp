@@ -73,6 +73,15 @@ struct TrialCollision {
     // False when the search stopped at the points asked for (`points` is then at least
     // that many, not all).
     bool complete = true;
+    // What the search cost: pairs past the box test, sub-patch hull tests, leaf triangle
+    // tests (Flower::Cost).
+    long pair_tests = 0, hull_tests = 0, triangle_tests = 0;
+
+    void count(const PatchCollision& pc) {
+        ++pair_tests;
+        hull_tests += pc.hull_tests;
+        triangle_tests += pc.triangle_tests;
+    }
 
     void add(const PatchCollision& pc, bool flags_of_b) {
         for (std::size_t k = 0; k < 16; ++k) {
@@ -129,6 +138,7 @@ inline void collide_with_environment(PatchTree& tree, const Environment& env,
         }
         const PatchCollision pc = trial_pair(
             HierarchyCache::of(cache.environment, q, env.patches[q]), tree, hp, out, query);
+        out.count(pc);
         if (pc.collide) {
             out.with_patches.push_back(static_cast<int>(q));
             out.add(pc, true);
@@ -190,6 +200,7 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
         }
         const PatchCollision pc = trial_pair(HierarchyCache::of(trees.petals, q, decided[q].patch),
                                              trees.trial, hp, out, query);
+        out.count(pc);
         if (!pc.collide) {
             continue;
         }
@@ -287,18 +298,37 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
     };
     HierarchyCache trees;
+    // The hierarchy's queries, timed and counted into the frame's cost.
+    auto query = [&](const PetalState& state, std::size_t petal, TrialQuery q, int stop_at = 17) {
+        const Clock::time_point start = Clock::now();
+        TrialCollision th =
+            collide_with_decided(state, next.petals, petal, cp, env, &trees, q, stop_at);
+        next.cost.query_ms += ms_since(start);
+        next.cost.pair_tests += th.pair_tests;
+        next.cost.hull_tests += th.hull_tests;
+        next.cost.triangle_tests += th.triangle_tests;
+        return th;
+    };
     for (std::size_t p = 0; p < next.petals.size(); ++p) {
         const Clock::time_point simulate_start = Clock::now();
         const PetalState start = next.petals[p];
         // Made once the first trial collides: the targets every further trial shares.
         std::optional<TrialTargets> targets;
-        auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
+        auto step = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
             PetalState s = start;
             advance_petal(params, growth, p, s, previous.time, h, steps, push, false, genome, extra,
                           targets ? &*targets : nullptr);
             return s;
         };
-        PetalState chosen = grow(nullptr, nullptr);
+        // A trial state (the GA's, holding's, the penalty's): timed and counted.
+        auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
+            const Clock::time_point t0 = Clock::now();
+            PetalState s = step(genome, extra);
+            next.cost.trial_ms += ms_since(t0);
+            ++next.cost.trials;
+            return s;
+        };
+        PetalState chosen = step(nullptr, nullptr);
         chosen.genome.clear();
         chosen.ga_best.clear();
         chosen.ga_mean.clear();
@@ -309,8 +339,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         // meets no petal.
         const TrialQuery first_query =
             cp.response == CollisionResponse::Detect ? TrialQuery::Whole : TrialQuery::PointsOnly;
-        TrialCollision hit =
-            collide_with_decided(chosen, next.petals, p, cp, env, &trees, first_query);
+        TrialCollision hit = query(chosen, p, first_query);
         if (hit.points > 0) {
             targets.emplace(params, growth, p, lag_of(start), previous.time, h, steps);
         }
@@ -365,17 +394,16 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 s.ga_best = std::move(state.ga_best);
                 s.ga_mean = std::move(state.ga_mean);
                 state = std::move(s);
-                th = collide_with_decided(state, next.petals, p, cp, env, &trees,
-                                          TrialQuery::PointsOnly);
+                th = query(state, p, TrialQuery::PointsOnly);
             }
             if (th.points > 0) {  // still meeting something: which petals, in whole
-                th = collide_with_decided(state, next.petals, p, cp, env, &trees);
+                th = query(state, p, TrialQuery::Whole);
             }
         };
         if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
             const std::array<Vec3, 16> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
-            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees);
+            hit = query(chosen, p, TrialQuery::Whole);
         } else if (hit.points > 0) {
             const int adjacent = adjacent_decided(next.petals, p);
             const PetalState* adj_start =
@@ -406,8 +434,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 const int stop_at = terms.points_reaching(cp, cutoff);
                 Known k{terms.value(cp, 0), false};
                 if (stop_at > 0) {
-                    const TrialCollision th = collide_with_decided(
-                        trial, next.petals, p, cp, env, &trees, TrialQuery::PointsOnly, stop_at);
+                    const TrialCollision th = query(trial, p, TrialQuery::PointsOnly, stop_at);
                     k = {terms.value(cp, th.points), th.complete};
                 }
                 known.insert_or_assign(key, k);
@@ -425,8 +452,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             chosen.genome = result.best;
             chosen.ga_best = result.best_per_generation;
             chosen.ga_mean = result.mean_per_generation;
-            hit = collide_with_decided(chosen, next.petals, p, cp, env, &trees,
-                                       TrialQuery::PointsOnly);
+            hit = query(chosen, p, TrialQuery::PointsOnly);
             if (hit.points > 0) {
                 hold_in_place(chosen, hit);
             }

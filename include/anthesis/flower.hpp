@@ -12,13 +12,6 @@
 
 namespace anthesis {
 
-// 16 zero vectors (Eigen's vectors are not zeroed by {}).
-inline std::array<Vec3, 16> zero_points() {
-    std::array<Vec3, 16> z;
-    z.fill(Vec3::Zero());
-    return z;
-}
-
 struct PetalState {
     int index = 0;                // phyllotactic order, which is also the priority order
     double base_angle_deg = 0.0;  // the base's angle about the flower axis (+z)
@@ -103,9 +96,15 @@ struct Flower {
     Vec3 gravity = Vec3::Zero();                  // the physics model's gravity, cm/s²
     // What computing this frame cost, wall-clock ms: the petals' growth and physics, and the
     // collision avoidance on top of it (hierarchy tests, the GA's trial steps, holding).
-    // Diagnostics for the app's read-out; nothing depends on them.
+    // Within avoid_ms, its profile: query_ms in the hierarchy's queries and trial_ms
+    // stepping the GA's (and holding's) trial states; the queries' pairs past the box test
+    // (pair_tests), their sub-patch hull tests and leaf triangle tests, and the trial
+    // states stepped. Diagnostics for the app's read-out and the benchmarks; nothing
+    // depends on them.
     struct Cost {
         double simulate_ms = 0.0, avoid_ms = 0.0;
+        double query_ms = 0.0, trial_ms = 0.0;
+        long pair_tests = 0, hull_tests = 0, triangle_tests = 0, trials = 0;
     } cost;
 
     // The stretch read-out: the largest spring strain of any petal.

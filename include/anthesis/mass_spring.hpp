@@ -37,15 +37,17 @@ struct Spring {
 // The 16 masses of one petal, with its springs.
 struct PetalNet {
     static constexpr int kPoints = 16;
-    std::array<Vec3, kPoints> x{};  // positions, cm
-    std::array<Vec3, kPoints> v{};  // velocities, cm/s
+    // Every vector starts at zero: `{}` leaves Eigen's uninitialised, and a goal left so
+    // (NaN bits) made a goal stiffness of 0 times it NaN.
+    std::array<Vec3, kPoints> x = zero_points();  // positions, cm
+    std::array<Vec3, kPoints> v = zero_points();  // velocities, cm/s
     std::array<double, kPoints> mass{};
-    std::array<Vec3, kPoints>
-        external{};                      // forces pushed onto chosen points (the user, collisions)
+    std::array<Vec3, kPoints> external =
+        zero_points();                   // forces pushed onto chosen points (the user, collisions)
     std::array<bool, kPoints> pinned{};  // the base row: held on the receptacle
     // Zero-length springs pulling a point towards a moving goal: the petal's attachment
     // holding the points next to the base at their targets, and the user's drag.
-    std::array<Vec3, kPoints> goal{};
+    std::array<Vec3, kPoints> goal = zero_points();
     std::array<double, kPoints> goal_stiffness{};  // dyn/cm; 0 = no goal
     std::vector<Spring> springs;
 
