@@ -17,6 +17,7 @@
 namespace anthesis {
 
 using Vec3 = Eigen::Vector3d;
+using Box3 = Eigen::AlignedBox3d;
 
 // 16 zero vectors (Eigen's vectors are not zeroed by {}).
 inline std::array<Vec3, 16> zero_points() {
@@ -24,7 +25,6 @@ inline std::array<Vec3, 16> zero_points() {
     z.fill(Vec3::Zero());
     return z;
 }
-using Box3 = Eigen::AlignedBox3d;
 
 // The Bezier basis matrix of THESIS.md ch. 4, acting on [P0 P1 P2 P3]ᵀ.
 inline const Eigen::Matrix4d& bezier_basis() {

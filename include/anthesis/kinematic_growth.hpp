@@ -38,15 +38,19 @@ struct BudPose {
         : scale(scale_), lean(lean_), wrap(wrap_), narrow(narrow_) {}
 };
 
+// How far an opening channel with these end values has come at the angle `opening`,
+// 0..1 (0 for a channel that does not move): what the bud's pose fades with.
+inline double opening_progress(double initial, double final, double opening) {
+    return final == initial ? 0.0 : std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
+}
+
 // The opening a petal is drawn at for an opening channel value `opening`: the value plus
 // the bud's lean, faded as nest_at fades the scale (the lean times 1 − progress).
 inline double bud_opening(double lean, double initial, double final, double opening) {
     if (lean == 0.0) {
         return opening;
     }
-    const double progress =
-        final == initial ? 0.0 : std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
-    return opening + lean * (1.0 - progress);
+    return opening + lean * (1.0 - opening_progress(initial, final, opening));
 }
 
 // The growth functions of one flower. A parameter change at time t continues each changed
@@ -124,8 +128,7 @@ inline double nest_at(double nest, double initial, double final, double opening)
     if (nest == 1.0 || final == initial) {
         return nest;
     }
-    const double progress = std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
-    return 1.0 - (1.0 - nest) * (1.0 - progress);
+    return 1.0 - (1.0 - nest) * (1.0 - opening_progress(initial, final, opening));
 }
 
 // The share of its width a petal rolled narrower in the bud (BudPose::narrow) has at an
@@ -134,10 +137,7 @@ inline double nest_at(double nest, double initial, double final, double opening)
 // other's room while they still stood together (a sunflower's 34 rays held back to 0.74
 // of their growth).
 inline double unroll_at(double narrow, double initial, double final, double opening) {
-    if (narrow == 0.0 || final == initial) {
-        return 1.0 - narrow;
-    }
-    const double progress = std::clamp((opening - initial) / (final - initial), 0.0, 1.0);
+    const double progress = opening_progress(initial, final, opening);
     return 1.0 - narrow * (1.0 - progress * progress);
 }
 
@@ -218,9 +218,8 @@ inline Vec3 petal_point(const Parameters& params, const PetalPointContext& conte
     const double w = context.weights[k];
     const Vec3& q = params.petal.control_points.p[k];
     const double opening = vk[static_cast<std::size_t>(PetalChannel::Opening)];
-    const double width_scale = bud.narrow == 0.0 ? 1.0
-                                                 : unroll_at(bud.narrow, open_channel.initial,
-                                                             open_channel.final_value, opening);
+    const double width_scale =
+        unroll_at(bud.narrow, open_channel.initial, open_channel.final_value, opening);
     const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)) * width_scale,
                      q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
                      q.z() + w * relative(PetalChannel::Length) * context.tip_length);
@@ -677,8 +676,9 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
         out.scale[k] = pose.scale;
         out.lean[k] = pose.lean;
         out.wrap[k] = pose.wrap;
-        placed.place(patch_at(pose.scale, pose.lean, pose.wrap));
-        spans.push_back(angular_span(patch_at(pose.scale, pose.lean, pose.wrap), about));
+        const BezierPatch posed = patch_at(pose.scale, pose.lean, pose.wrap);
+        placed.place(posed);
+        spans.push_back(angular_span(posed, about));
     }
     return out;
 }
