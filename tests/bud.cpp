@@ -2,6 +2,7 @@
 // for any petal count, shape and opening, without petals.nesting; closed and compact; and
 // the open flower the same with or without the bud's pose.
 #include "anthesis/simulation.hpp"
+#include "support/head.hpp"
 #include "support/presets.hpp"
 #include "support/sanitizer.hpp"
 
@@ -217,4 +218,37 @@ TEST_CASE("bud: the pose fades as the petal opens, and the open flower is as wit
     const auto half_plain = anthesis::petal_points(p, base, open);
     CHECK((half[13] - Vec3(0, 0, base.origin.z())).norm() ==
           Approx(0.8 * (half_plain[13] - Vec3(0, 0, base.origin.z())).norm()));
+}
+
+TEST_CASE("head: no petal enters a seed or the receptacle, in any frame of the shipped presets",
+          "[bud][slow]") {
+    // The seed head is scaled to lie inside the ring where the petals stand
+    // (kinematic_growth.hpp head_fit): the spiral's seed N reaches past the petals' place
+    // N + 1 once the seeds are larger than its step there, and the nested bud draws its
+    // inner petals in. Before, the default flower's base rows sank 0.55 mm into the outer
+    // seeds at frame 152, daisy-13's and head-21's 0.3 mm. Pressed K, the presets are
+    // checked with their avoidance runs (collision_avoidance.cpp). Under the sanitizers:
+    // every 8th frame of two presets.
+    const std::vector<std::string> names =
+        anthesis::testing::kSanitized
+            ? std::vector<std::string>{"default", "head-21"}
+            : std::vector<std::string>{"default",   "daisy-13",   "head-21",  "rudbeckia",
+                                       "sunflower", "life-cycle", "fig-4-11", "fig-4-12",
+                                       "fig-6-4",   "fig-6-5",    "fig-7-4",  "fig-7-5",
+                                       "fig-7-5-8", "fig-7-5-13"};
+    const int stride = anthesis::testing::sample_size(1, 8);
+    for (const std::string& name : names) {
+        anthesis::Simulation sim(preset(name));
+        double deepest = 0.0;
+        int at = -1;
+        for (int f = 0; f < sim.frame_count(); f += stride) {
+            const double d = anthesis::testing::deepest_into_head(sim.frame(f));
+            if (d > deepest) {
+                deepest = d;
+                at = f;
+            }
+        }
+        INFO(name << ": " << deepest << " cm deep at frame " << at);
+        CHECK(deepest <= 1e-6);
+    }
 }

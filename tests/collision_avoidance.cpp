@@ -2,6 +2,7 @@
 #include "anthesis/simulation.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
+#include "support/head.hpp"
 #include "support/presets.hpp"
 #include "support/sanitizer.hpp"
 
@@ -35,6 +36,7 @@ double opening_deg(const Flower& f) {
 struct Run {
     int colliding_frames = 0, checked_frames = 0;
     double opening = 0;
+    double into_head = 0;  // the deepest any petal went into the head, in the frames checked
     std::vector<Flower> frames;
 };
 
@@ -50,6 +52,7 @@ Run run(const Parameters& p, bool check = true, int every = 1) {
             // steps).
             ++r.checked_frames;
             r.colliding_frames += anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+            r.into_head = std::max(r.into_head, anthesis::testing::deepest_into_head(flower));
         }
         r.frames.push_back(flower);
     }
@@ -227,9 +230,9 @@ double least_progress(const anthesis::FlowerGrowth& growth, const Flower& f) {
 }
 
 // A flower pressed K: no frame of its life intersects (the exact checker at 32 steps,
-// every frame), every point has grown at least 90% of the way in every channel at the
-// last frame, and it opens within 10° of the same flower without detection. `whole`
-// false: only the first frames, none intersecting (the sanitizers' sample).
+// every frame) nor enters the head, every point has grown at least 90% of the way in every channel
+// at the last frame, and it opens within 10° of the same flower without detection. `whole` false:
+// only the first frames, none intersecting (the sanitizers' sample).
 void check_flower_with_k(const Parameters& flower, bool whole) {
     Parameters with_k = flower, without_k = flower;
     with_k.collision.enabled = true;
@@ -238,8 +241,9 @@ void check_flower_with_k(const Parameters& flower, bool whole) {
     const double least = least_progress(anthesis::FlowerGrowth(with_k), with.frames.back());
     INFO("intersecting in " << with.colliding_frames << " frames with K; opening " << with.opening
                             << " deg with, " << without.opening << " without; least progress "
-                            << least);
+                            << least << "; " << with.into_head << " cm into the head");
     CHECK(with.colliding_frames == 0);
+    CHECK(with.into_head <= 1e-6);
     if (whole) {
         CHECK(least >= 0.9);
         CHECK(std::abs(with.opening - without.opening) <= 10.0);
@@ -269,6 +273,16 @@ TEST_CASE(
     "[slow][release-only]") {
     check_preset_with_k("rudbeckia");
     check_preset_with_k("head-21");
+}
+
+TEST_CASE(
+    "collision_avoidance: sunflower pressed K opens as far, with no intersecting frame and "
+    "every point grown",
+    "[slow][release-only]") {
+    // 34 rays that must layer: petals the GA holds in the bud fall behind, and only
+    // catching up (collision.catch_up) lets them open as far as the rest. With catch-up 0
+    // this flower ends at 82° against 97.6° without K.
+    check_preset_with_k("sunflower");
 }
 
 TEST_CASE(

@@ -39,16 +39,16 @@ struct Checkpoint {
 // soon a change shows. The default preset's frame 239 is also in tests/determinism.sh.
 // Update them ONLY when a change to the simulation's results is intended (see mismatch()).
 const std::vector<Checkpoint> kDefault = {
-    {0, 0x121893c2b66c6972ULL},   {1, 0x845de0635e0c8b79ULL},   {60, 0x488183e148e3fe6aULL},
-    {120, 0x9799a53f5a683af7ULL}, {180, 0xf893accaf8f6b5ebULL}, {239, 0x2644852c3da3d165ULL},
+    {0, 0x341c112d2bfd8f0eULL},   {1, 0x385104c480b4336fULL},   {60, 0x03815ebde80b18c6ULL},
+    {120, 0xe24215a442e67bc6ULL}, {180, 0x46b210f9655ac58cULL}, {239, 0xa01438399bb1c709ULL},
 };
 const std::vector<Checkpoint> kDefaultCollision = {
-    {0, 0x121893c2b66c6972ULL},   {1, 0x845de0635e0c8b79ULL},   {60, 0x488183e148e3fe6aULL},
-    {120, 0x8e60aa9073318895ULL}, {180, 0x9b403453cc95a294ULL}, {239, 0xa45f3b2f1fdfbb54ULL},
+    {0, 0x341c112d2bfd8f0eULL},   {1, 0x385104c480b4336fULL},   {60, 0x03815ebde80b18c6ULL},
+    {120, 0xda791ac6009ae083ULL}, {180, 0x0972628ab5c8191bULL}, {239, 0x372b66986990ae8eULL},
 };
 const std::vector<Checkpoint> kFig75 = {
-    {0, 0x79257fad2a2686e8ULL},   {1, 0x557be9be9148f590ULL},   {60, 0x2b81305d58dfebbaULL},
-    {120, 0x25305e0c676af2b1ULL}, {180, 0x6ba1df2b217f1013ULL}, {239, 0x2230aada48f4322bULL},
+    {0, 0x61277c5b6b4b35d0ULL},   {1, 0xd8be50715cfbfeb5ULL},   {60, 0x875c506a68042aa5ULL},
+    {120, 0x2cd0852d51feeff0ULL}, {180, 0x2631af6d6f692bdbULL}, {239, 0xed32fd46dd531ef0ULL},
 };
 
 // What a failed comparison says: which run, the first checkpoint that differs (and the

@@ -11,7 +11,7 @@ bin=$1
 scenes=$(cd "$(dirname "$0")/../assets/scenes" && pwd)
 # The default preset after its 240 frames, as in tests/determinism.cpp (kDefault, frame
 # 239). Update both ONLY when a change to the simulation's results is intended.
-golden="state hash frame 239: 2644852c3da3d165"
+golden="state hash frame 239: a01438399bb1c709"
 for program in anthesis-render anthesis; do
     if [ ! -x "$bin/$program" ]; then
         echo "determinism: skipped: $bin/$program is not built"

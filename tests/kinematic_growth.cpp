@@ -143,8 +143,10 @@ TEST_CASE("kinematic_growth: the centre grows with its own channels") {
     const Flower& bud = sim.frame(0);
     const Flower& open = sim.frame(239);
     REQUIRE(bud.seeds.size() == 150);
-    CHECK(bud.seeds[0].radius == Approx(0.04));
-    CHECK(open.seeds[0].radius > 0.085);
+    const double fit = anthesis::head_fit(sim.parameters(), sim.growth(), 0.0);
+    CHECK(bud.seeds[0].radius == Approx(0.04 * fit));  // the initial radius, brought in
+    CHECK(open.seeds[0].radius >
+          0.085 * anthesis::head_fit(sim.parameters(), sim.growth(), open.time));
     // r / √k is the spacing D; the centre seed is the highest (the cone).
     const double d = std::hypot(open.seeds[99].position.x(), open.seeds[99].position.y()) / 10.0;
     CHECK(std::hypot(open.seeds[24].position.x(), open.seeds[24].position.y()) / 5.0 ==
@@ -211,4 +213,66 @@ TEST_CASE("petal_shape: the thesis's shapes") {
     for (const auto& [shape, name] : anthesis::kPetalShapeNames) {
         CHECK(anthesis::shape_from_name(name) == shape);
     }
+}
+
+namespace {
+
+// The smallest distance from the axis of any petal's base-row control point: the ring
+// where the petals stand (a straight base row is tangent to it, a wrapped one lies on it).
+double base_ring(const Flower& f) {
+    double ring = 1e300;
+    for (const auto& petal : f.petals) {
+        for (std::size_t k = 0; k < 4; ++k) {
+            ring = std::min(ring, std::hypot(petal.patch.p[k].x(), petal.patch.p[k].y()));
+        }
+    }
+    return ring;
+}
+
+// How far the seed head reaches from the axis: its outermost sphere's far side.
+double head_reach(const Flower& f) {
+    double reach = 0;
+    for (const anthesis::Seed& s : f.seeds) {
+        reach = std::max(reach, std::hypot(s.position.x(), s.position.y()) + s.radius);
+    }
+    return reach;
+}
+
+}  // namespace
+
+TEST_CASE("kinematic_growth: the seed head lies inside the ring where the petals stand") {
+    // The spiral's seed N at D·√N, radius r, reaches past the petals' place N + 1 once r is
+    // more than the spiral's step there, and the nested bud draws its inner petals in: the
+    // head is scaled about the axis (positions and radii) to end kHeadGap inside the
+    // innermost base, or kept as it is where it fits.
+    for (const char* name : {"", "head-21", "sunflower", "rudbeckia"}) {
+        INFO(name);
+        const std::string path =
+            *name == 0 ? std::string() : std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json";
+        Parameters p = anthesis::io::load_preset(path, {"physics.enabled=false"});
+        Simulation sim(p);
+        bool fitted = false;
+        for (int f : {0, 40, 80, 120, 160, 239}) {
+            INFO("frame " << f);
+            const Flower& fl = sim.frame(f);
+            const double fit = anthesis::head_fit(p, sim.growth(), fl.time);
+            const double plain_rim =
+                sim.growth().centre[0].at(fl.time).value * std::sqrt(p.centre.seeds) +
+                sim.growth().centre[2].at(fl.time).value;
+            CHECK(head_reach(fl) == Approx(fit * plain_rim).epsilon(1e-9));
+            CHECK(head_reach(fl) <= base_ring(fl) - anthesis::kHeadGap + 1e-9);
+            if (fit < 1.0) {
+                fitted = true;  // and brought in no further than it must
+                CHECK(head_reach(fl) == Approx(base_ring(fl) - anthesis::kHeadGap).margin(2e-3));
+            }
+        }
+        CHECK(fitted);
+    }
+    // A head that fits already is the spiral's own: 4 small seeds in the open flower.
+    Simulation small(
+        anthesis::io::load_preset("", {"centre.seeds=4", "centre.growth.seed_radius.initial=0.01",
+                                       "centre.growth.seed_radius.final=0.01"}));
+    const Flower& last = small.frame(small.frame_count() - 1);
+    CHECK(anthesis::head_fit(small.parameters(), small.growth(), last.time) == 1.0);
+    CHECK(last.seeds[0].radius == small.growth().centre[2].at(last.time).value);
 }

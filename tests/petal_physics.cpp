@@ -6,7 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 using anthesis::Flower;
 using anthesis::Parameters;
@@ -290,4 +293,59 @@ TEST_CASE("petal_physics: every bud shape opens outwards under gravity, unstretc
             CHECK(petal.strain <= p.physics.stretch_limit + 1e-3);
         }
     }
+}
+
+TEST_CASE(
+    "petal_physics: held growth is made up at the catch-up rate, and the trials' tables "
+    "step the same clocks") {
+    Parameters p = preset("default", {"collision.enabled=true"});
+    Simulation sim(p);
+    const anthesis::FlowerGrowth& growth = sim.growth();
+    const Flower& start = sim.frame(60);
+    const int steps = 4;
+    const double h = p.animation.interval / steps;
+    std::vector<std::uint8_t> hold(64, 1), free(64, 1);
+    hold[5 * 4 + 3] = 0;  // point 5's opening held, its other channels and points free
+    hold[9 * 4 + 0] = 0;  // and point 9's length
+    for (const double rate : {0.0, 0.5, 1.0, 3.0}) {
+        INFO("catch-up " << rate);
+        p.collision.catch_up = rate;
+        anthesis::PetalState s = start.petals[0];
+        REQUIRE(s.lag.empty());
+        anthesis::advance_petal(p, growth, 0, s, start.time, h, steps, nullptr, false, &hold);
+        anthesis::PointLag lag = anthesis::lag_of(s);
+        CHECK(lag[5][3] == Approx(steps * h).epsilon(1e-12));  // a held clock stands still
+        CHECK(lag[9][0] == Approx(steps * h).epsilon(1e-12));
+        CHECK(lag[5][0] == 0.0);
+        // Free again: each step takes rate·h off, never below 0.
+        const double t1 = start.time + steps * h;
+        anthesis::PetalState once = s;
+        anthesis::advance_petal(p, growth, 0, once, t1, h, steps, nullptr, false, &free);
+        lag = anthesis::lag_of(once);
+        const double expect = std::max(0.0, steps * h - rate * steps * h);
+        CHECK(lag[5][3] == Approx(expect).margin(1e-12));
+        CHECK(lag[9][0] == Approx(expect).margin(1e-12));
+        if (expect == 0.0) {
+            CHECK(once.lag.empty());  // all caught up: nothing kept
+        }
+        // The GA's trials read their targets from a table made once per frame; stepping
+        // with it must give the state stepped without it, bit for bit, for any choice.
+        for (const auto* genome : {&hold, &free}) {
+            anthesis::TrialTargets table(p, growth, 0, anthesis::lag_of(s), t1, h, steps);
+            anthesis::PetalState a = s, b = s;
+            anthesis::advance_petal(p, growth, 0, a, t1, h, steps, nullptr, false, genome);
+            anthesis::advance_petal(p, growth, 0, b, t1, h, steps, nullptr, false, genome, nullptr,
+                                    &table);
+            for (std::size_t k = 0; k < 16; ++k) {
+                CHECK(a.patch.p[k] == b.patch.p[k]);
+            }
+            CHECK(a.lag == b.lag);
+        }
+    }
+    // One step held, one free at rate 1: caught up within that step.
+    p.collision.catch_up = 1.0;
+    anthesis::PetalState s = start.petals[0];
+    anthesis::advance_petal(p, growth, 0, s, start.time, h, 1, nullptr, false, &hold);
+    anthesis::advance_petal(p, growth, 0, s, start.time + h, h, 1, nullptr, false, &free);
+    CHECK(s.lag.empty());
 }

@@ -241,6 +241,10 @@ Parameters random_parameters(std::mt19937_64& rng) {
     col.ga.selection = chance(rng, 0.5) ? Selection::Tournament : Selection::Roulette;
     col.ga.tournament = draw_count(rng, R::kTournament);
     col.ga.stall = draw_count(rng, R::kStall);
+    // Drawn from a copy of the stream, so the sets drawn before catch-up existed (the ones
+    // a long run found, by their index) stay as they were.
+    std::mt19937_64 side = rng;
+    col.catch_up = chance(side, 0.5) ? 1.0 : draw(side, R::kCatchUp);
     return p;
 }
 

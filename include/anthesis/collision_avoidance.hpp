@@ -379,7 +379,11 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 PetalState s = grow(&g, nullptr);
                 std::array<bool, 16> put_back{};
                 for (std::size_t k = 0; k < 16; ++k) {
-                    if (held[k] && (!support.pinned[k] || s.detached)) {
+                    // The last pass holds the base row too: it follows the receptacle
+                    // as the head grows, and a petal held whole against an obstacle would
+                    // be carried into it by its base (a 13-petal flower pressed against
+                    // a wall crept 1e-5 cm a frame into it).
+                    if (held[k] && (!support.pinned[k] || s.detached || pass == 16)) {
                         s.patch.p[k] = start.patch.p[k];
                         s.velocity[k].setZero();
                         put_back[k] = true;

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace anthesis {
@@ -298,6 +299,35 @@ inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBa
     return petal_points(params, base, all, depth_scale, bud);
 }
 
+// How much the seed head is scaled about the axis at time t so that it lies inside the ring
+// where the petals stand: the spiral's seed N at D·√N reaches a radius r further out, past
+// the petals' place N + 1 once the seeds are larger than the spiral's step there, and the
+// nested bud draws its inner petals' bases in towards the axis (nest_at). The head's rim
+// (D·√N + r) is brought to the innermost base less kHeadGap; 1 where it is inside already.
+inline constexpr double kHeadGap = 0.01;  // cm between the head's rim and the petals' bases
+inline double head_fit(const Parameters& params, const FlowerGrowth& growth, double time) {
+    const int n_seeds = params.centre.seeds;
+    if (n_seeds <= 0 || params.petal.count <= 0) {
+        return 1.0;
+    }
+    const double rim = growth.centre[0].at(time).value * std::sqrt(static_cast<double>(n_seeds)) +
+                       growth.centre[2].at(time).value;
+    if (rim <= 0.0) {
+        return 1.0;
+    }
+    const ChannelParams& open = params.petal.growth[PetalChannel::Opening];
+    const double opening =
+        growth.petal[static_cast<std::size_t>(PetalChannel::Opening)].at(time).value;
+    double ring = std::numeric_limits<double>::infinity();
+    const std::vector<PetalBase> bases = petal_bases_at(params, growth, time);
+    for (std::size_t i = 0; i < bases.size(); ++i) {
+        const double nest =
+            nest_at(growth.nest_of(static_cast<int>(i)), open.initial, open.final_value, opening);
+        ring = std::min(ring, nest * std::hypot(bases[i].origin.x(), bases[i].origin.y()));
+    }
+    return std::clamp((ring - kHeadGap) / rim, 0.0, 1.0);
+}
+
 // The receptacle ring where the petals stand is the plane z = 0; the seed head rises from
 // it to a cone of height h·N at the centre (seed k at z = h·(N + 1 − k)), so a larger h
 // gives a cone flower such as Rudbeckia.
@@ -309,12 +339,13 @@ inline std::vector<Seed> seeds_at(const Parameters& params, const FlowerGrowth& 
     SpiralParams head;
     head.D = growth.centre[0].at(time).value;
     head.h = 0.0;
+    const double fit = head_fit(params, growth, time);
     std::vector<Seed> seeds;
     seeds.reserve(static_cast<std::size_t>(n_seeds));
     for (int k = 1; k <= n_seeds; ++k) {
         Vec3 p = organ_position(SpiralModel::Vogel, k, head);
         p.z() = cone * (n_seeds + 1 - k);
-        seeds.push_back({p, seed_radius});
+        seeds.push_back({Vec3(fit * p.x(), fit * p.y(), p.z()), fit * seed_radius});
     }
     return seeds;
 }

@@ -102,6 +102,7 @@ inline constexpr IntRange kLeafSteps{1, 32};
 inline constexpr Range kClearance{0.0, 1.0};      // cm
 inline constexpr Range kFitnessWeight{0.0, 1e9};  // k1, k2, k3
 inline constexpr Range kPenalty{0.0, 1e8};        // dyn/cm
+inline constexpr Range kCatchUp{0.0, 10.0};       // extra clock speed while behind
 inline constexpr IntRange kPopulation{2, 4096};
 inline constexpr IntRange kGenerations{1, 100000};
 inline constexpr Range kProbability{0.0, 1.0};  // crossover, mutation, opposite

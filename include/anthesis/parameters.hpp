@@ -187,17 +187,21 @@ struct CollisionParams {
     double k2 = 1.0;          // weight of S2, velocity matching with the adjacent petal (per cm)
     double k3 = 0.01;         // weight of S3, flower centring (per cm)
     double penalty = 2000.0;  // the penalty response's stiffness, dyn per cm of penetration
+    // Held growth is made up: a point's clock that the GA held back runs this much faster
+    // than the flower's while it is free (1: up to twice as fast), until it has caught up.
+    // 0 keeps the thesis's plain delay, where a petal held early never reaches its goal.
+    double catch_up = 1.0;
     // The GA runs per petal per frame, so it is kept small: 16 genomes, at most 12
     // generations, stopping after 4 without a better best.
     GaParams ga{16, 12, 0.9, 1.0 / 64.0, 0.1, 4, Selection::Tournament, 2, 4};
     bool operator==(const CollisionParams& o) const {
         return enabled == o.enabled && response == o.response && depth == o.depth &&
                clearance == o.clearance && leaf_steps == o.leaf_steps && k1 == o.k1 && k2 == o.k2 &&
-               k3 == o.k3 && penalty == o.penalty && ga.population == o.ga.population &&
-               ga.generations == o.ga.generations && ga.crossover == o.ga.crossover &&
-               ga.mutation == o.ga.mutation && ga.opposite == o.ga.opposite &&
-               ga.selection == o.ga.selection && ga.tournament == o.ga.tournament &&
-               ga.stall == o.ga.stall;
+               k3 == o.k3 && penalty == o.penalty && catch_up == o.catch_up &&
+               ga.population == o.ga.population && ga.generations == o.ga.generations &&
+               ga.crossover == o.ga.crossover && ga.mutation == o.ga.mutation &&
+               ga.opposite == o.ga.opposite && ga.selection == o.ga.selection &&
+               ga.tournament == o.ga.tournament && ga.stall == o.ga.stall;
     }
 };
 

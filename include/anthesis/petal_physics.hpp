@@ -115,6 +115,13 @@ struct TargetTime {
     }
 };
 
+// A free clock's lag after a step that makes up `by` seconds of it: none once what is
+// left is rounding (the steps that held it added h each, the ones that free it take h·rate
+// each, and the sums differ in the last bits), so a petal caught up keeps no lag.
+inline double caught_up(double lag, double by) {
+    return lag > by * (1.0 + 1e-9) ? lag - by : 0.0;
+}
+
 // Point k's target, its clocks `lag` (per channel, s) behind the flower's.
 inline PointTarget point_target(const Parameters& params, const FlowerGrowth& growth,
                                 const TargetTime& tt, std::size_t k,
@@ -211,11 +218,10 @@ class TrialTargets {
         const std::size_t slot = (static_cast<std::size_t>(n) * 16 + k) * 16 + (held & 15U);
         if (!known_[slot]) {
             std::array<double, 4> lag = lag0_[k];
+            const double catch_up = params_.collision.catch_up * h_;
             for (std::size_t c = 0; c < 4; ++c) {
-                if ((held >> c) & 1U) {
-                    for (int i = 0; i <= n; ++i) {  // as advance_petal adds h per step
-                        lag[c] += h_;
-                    }
+                for (int i = 0; i <= n; ++i) {  // as advance_petal does step by step
+                    lag[c] = ((held >> c) & 1U) != 0 ? lag[c] + h_ : caught_up(lag[c], catch_up);
                 }
             }
             table_[slot] =
@@ -408,11 +414,14 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             np.viscous_damping = phys.fall.drag;
         } else {
             const bool gated = genome != nullptr && genome->size() == 64;
-            if (gated && !frozen) {  // held points' clocks stand still for this step
+            if (!frozen) {  // held points' clocks stand still for this step, free ones catch up
+                const double catch_up = params.collision.catch_up * h;
                 for (std::size_t k = 0; k < 16; ++k) {
                     for (std::size_t c = 0; c < 4; ++c) {
-                        if ((*genome)[k * 4 + c] == 0) {
+                        if (gated && (*genome)[k * 4 + c] == 0) {
                             lag[k][c] += h;
+                        } else {
+                            lag[k][c] = caught_up(lag[k][c], catch_up);
                         }
                     }
                 }

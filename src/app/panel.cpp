@@ -927,6 +927,10 @@ void collision_section(AppState& state) {
                       "Weight of S3 = sum |V_i . V_c|, per cm: points move perpendicular to "
                       "the horizontal line through the flower centre, so bases stay close and "
                       "tops open along it (flower centring, very small, default 0.01)");
+    changed |= slider("Catch-up", col.catch_up, ranges::kCatchUp, "%.2f", false,
+                      "Growth the GA held back is made up: a held point's clock runs this much "
+                      "faster than the flower's while it is free, until it has caught up (1 = "
+                      "up to twice as fast, default; 0 = a petal held early stays behind)");
     ImGui::PopItemWidth();
     if (!is_ga) {
         ImGui::EndDisabled();
