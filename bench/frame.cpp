@@ -22,7 +22,8 @@
 // avoid_ms's profile (Flower::Cost), a frame's mean: query_ms in the hierarchy's queries
 // (box, hull and leaf tests), trial_ms stepping trial states (the GA's, holding's), and
 // the counts: pair_tests (petal pairs past the box test), hull_tests, triangle_tests and
-// trials (trial states stepped). The rest of avoid_ms is the GA's own bookkeeping.
+// trials (trial states stepped), kept (petals that kept last frame's clear genome, no
+// search). The rest of avoid_ms is the GA's own bookkeeping.
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/simulation.hpp"
@@ -50,7 +51,7 @@ struct Reference {
     double physics_ms = 0.0, avoid_ms = 0.0, intersecting = 0.0;
     // avoid_ms's profile, a frame's mean (Flower::Cost).
     double query_ms = 0.0, trial_ms = 0.0, pair_tests = 0.0, hull_tests = 0.0, triangle_tests = 0.0,
-           trials = 0.0;
+           trials = 0.0, kept = 0.0;
     std::size_t cursor = 0;  // where the cycle stands; carries over between runs
 };
 
@@ -94,6 +95,7 @@ void compute_reference(Reference& r, const char* name) {
         r.hull_tests += static_cast<double>(next.cost.hull_tests);
         r.triangle_tests += static_cast<double>(next.cost.triangle_tests);
         r.trials += static_cast<double>(next.cost.trials);
+        r.kept += static_cast<double>(next.cost.kept);
         r.frames.push_back(std::move(next));
     }
     const double steps = static_cast<double>(r.frames.size() - 1);
@@ -101,8 +103,8 @@ void compute_reference(Reference& r, const char* name) {
     r.ga_runs = runs / steps;
     r.physics_ms /= steps;
     r.avoid_ms /= steps;
-    for (double* v :
-         {&r.query_ms, &r.trial_ms, &r.pair_tests, &r.hull_tests, &r.triangle_tests, &r.trials}) {
+    for (double* v : {&r.query_ms, &r.trial_ms, &r.pair_tests, &r.hull_tests, &r.triangle_tests,
+                      &r.trials, &r.kept}) {
         *v /= steps;
     }
     std::fprintf(stderr, "%s: the reference life took %.1f s (CPU)\n", name,
@@ -173,6 +175,7 @@ void preset_frame_at(benchmark::State& state, int which, bool ga) {
     state.counters["hull_tests"] = r.hull_tests;
     state.counters["triangle_tests"] = r.triangle_tests;
     state.counters["trials"] = r.trials;
+    state.counters["kept"] = r.kept;
 }
 
 void frame_args(benchmark::internal::Benchmark* b) {

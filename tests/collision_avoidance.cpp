@@ -208,6 +208,50 @@ TEST_CASE("collision_avoidance: the state carries genomes, colliding points and 
     CHECK(genome);
 }
 
+TEST_CASE(
+    "collision_avoidance: a petal whose last genome still keeps it clear keeps it, and "
+    "with keep_genome off the GA runs every time",
+    "[slow]") {
+    // fig-7-5 under the sanitizers: its first 120 frames (the GA acts from the start).
+    const int frames = anthesis::testing::sample_size(240, 120);
+    for (const bool keep : {true, false}) {
+        INFO("keep_genome " << keep);
+        const Parameters p =
+            preset("fig-7-5", {"animation.frames=" + std::to_string(frames),
+                               std::string("collision.keep_genome=") + (keep ? "true" : "false")});
+        Simulation sim(p);
+        long kept = 0, searched = 0;
+        for (int f = 1; f < sim.frame_count(); ++f) {
+            const Flower& before = sim.frame(f - 1);
+            const Flower& fl = sim.frame(f);
+            long kept_here = 0;
+            for (std::size_t q = 0; q < fl.petals.size(); ++q) {
+                const auto& petal = fl.petals[q];
+                if (petal.genome.size() != 64) {
+                    continue;
+                }
+                if (!petal.ga_best.empty()) {
+                    ++searched;
+                    continue;
+                }
+                // Kept: last frame's genome, and it left the petal clear of everything.
+                ++kept_here;
+                CHECK(petal.genome == before.petals[q].genome);
+                CHECK(std::none_of(petal.colliding.begin(), petal.colliding.end(),
+                                   [](bool b) { return b; }));
+            }
+            CHECK(fl.cost.kept == kept_here);
+            kept += kept_here;
+        }
+        CHECK(searched > 0);
+        if (keep) {
+            CHECK(kept > 0);
+        } else {
+            CHECK(kept == 0);  // the thesis's way: every genome from a search
+        }
+    }
+}
+
 namespace {
 
 // The least growth progress of any point of any petal in any moving channel (length,

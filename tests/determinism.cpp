@@ -48,7 +48,7 @@ const std::vector<Checkpoint> kDefaultCollision = {
 };
 const std::vector<Checkpoint> kFig75 = {
     {0, 0x61277c5b6b4b35d0ULL},   {1, 0xd8be50715cfbfeb5ULL},   {60, 0x875c506a68042aa5ULL},
-    {120, 0x2cd0852d51feeff0ULL}, {180, 0x2631af6d6f692bdbULL}, {239, 0xed32fd46dd531ef0ULL},
+    {120, 0x2cd0852d51feeff0ULL}, {180, 0x96ad8d099c8334c2ULL}, {239, 0xba97dbe8a7f56097ULL},
 };
 
 // What a failed comparison says: which run, the first checkpoint that differs (and the

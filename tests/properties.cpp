@@ -245,6 +245,7 @@ Parameters random_parameters(std::mt19937_64& rng) {
     // a long run found, by their index) stay as they were.
     std::mt19937_64 side = rng;
     col.catch_up = chance(side, 0.5) ? 1.0 : draw(side, R::kCatchUp);
+    col.keep_genome = chance(side, 0.7);
     return p;
 }
 

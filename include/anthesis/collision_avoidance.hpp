@@ -408,7 +408,25 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             const std::array<Vec3, 16> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
             hit = query(chosen, p, TrialQuery::Whole);
-        } else if (hit.points > 0) {
+        }
+        // Resting contact: a petal that lies on another keeps meeting it when free, frame
+        // after frame, and the choice that cleared it last frame mostly clears it again.
+        // That choice is tried first and kept if it does (collision.keep_genome); the GA
+        // searches only when it no longer does.
+        if (hit.points > 0 && cp.response == CollisionResponse::GeneticAlgorithm &&
+            cp.keep_genome && start.genome.size() == 64) {
+            PetalState kept = grow(&start.genome, nullptr);
+            TrialCollision th = query(kept, p, TrialQuery::PointsOnly);
+            if (th.points == 0) {
+                chosen = std::move(kept);
+                chosen.genome = start.genome;
+                chosen.ga_best.clear();  // no search this frame
+                chosen.ga_mean.clear();
+                hit = th;
+                ++next.cost.kept;
+            }
+        }
+        if (hit.points > 0 && cp.response == CollisionResponse::GeneticAlgorithm) {
             const int adjacent = adjacent_decided(next.petals, p);
             const PetalState* adj_start =
                 adjacent >= 0 ? &previous.petals[static_cast<std::size_t>(adjacent)] : nullptr;

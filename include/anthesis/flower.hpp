@@ -105,6 +105,7 @@ struct Flower {
         double simulate_ms = 0.0, avoid_ms = 0.0;
         double query_ms = 0.0, trial_ms = 0.0;
         long pair_tests = 0, hull_tests = 0, triangle_tests = 0, trials = 0;
+        long kept = 0;  // petals that kept the last frame's genome (still clear): no search
     } cost;
 
     // The stretch read-out: the largest spring strain of any petal.

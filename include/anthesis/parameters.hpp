@@ -191,6 +191,10 @@ struct CollisionParams {
     // than the flower's while it is free (1: up to twice as fast), until it has caught up.
     // 0 keeps the thesis's plain delay, where a petal held early never reaches its goal.
     double catch_up = 1.0;
+    // A petal whose last frame's genome still keeps it clear keeps it, with no search
+    // (resting contact, where the GA would run every frame to find much the same); false
+    // runs the GA every frame it meets something, as the thesis does.
+    bool keep_genome = true;
     // The GA runs per petal per frame, so it is kept small: 16 genomes, at most 12
     // generations, stopping after 4 without a better best.
     GaParams ga{16, 12, 0.9, 1.0 / 64.0, 0.1, 4, Selection::Tournament, 2, 4};
@@ -198,10 +202,11 @@ struct CollisionParams {
         return enabled == o.enabled && response == o.response && depth == o.depth &&
                clearance == o.clearance && leaf_steps == o.leaf_steps && k1 == o.k1 && k2 == o.k2 &&
                k3 == o.k3 && penalty == o.penalty && catch_up == o.catch_up &&
-               ga.population == o.ga.population && ga.generations == o.ga.generations &&
-               ga.crossover == o.ga.crossover && ga.mutation == o.ga.mutation &&
-               ga.opposite == o.ga.opposite && ga.selection == o.ga.selection &&
-               ga.tournament == o.ga.tournament && ga.stall == o.ga.stall;
+               keep_genome == o.keep_genome && ga.population == o.ga.population &&
+               ga.generations == o.ga.generations && ga.crossover == o.ga.crossover &&
+               ga.mutation == o.ga.mutation && ga.opposite == o.ga.opposite &&
+               ga.selection == o.ga.selection && ga.tournament == o.ga.tournament &&
+               ga.stall == o.ga.stall;
     }
 };
 

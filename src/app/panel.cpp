@@ -931,6 +931,11 @@ void collision_section(AppState& state) {
                       "Growth the GA held back is made up: a held point's clock runs this much "
                       "faster than the flower's while it is free, until it has caught up (1 = "
                       "up to twice as fast, default; 0 = a petal held early stays behind)");
+    changed |= ImGui::Checkbox("Keep a clear genome", &col.keep_genome);
+    tooltip(
+        "A petal whose last frame's genome still keeps it clear keeps it, with no search "
+        "(resting contact); off, the GA runs every frame the petal meets something, as in "
+        "the thesis (about twice the time on head-21 and sunflower)");
     ImGui::PopItemWidth();
     if (!is_ga) {
         ImGui::EndDisabled();
@@ -986,6 +991,21 @@ void collision_section(AppState& state) {
     tooltip(
         "Control points whose regions of the hierarchy collide; with Show control points "
         "(C) their markers are red");
+    std::string kept;
+    for (std::size_t p = 0; p < shown.petals.size(); ++p) {
+        if (shown.petals[p].ga_best.empty() && shown.petals[p].genome.size() == 64) {
+            kept += (kept.empty() ? "" : ", ") + std::to_string(p);
+        }
+    }
+    if (!kept.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("Kept the last frame's genome, still clear (no search): petal %s",
+                            kept.c_str());
+        ImGui::PopTextWrapPos();
+        if (ran.empty()) {
+            return;
+        }
+    }
     if (ran.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(!(col.enabled || scene_detects)

@@ -180,6 +180,7 @@ void read_collision(const json& collision_json, const std::string& source, Colli
     read_range_field(f, "k3", source, ranges::kFitnessWeight, out.k3);
     read_range_field(f, "penalty", source, ranges::kPenalty, out.penalty);
     read_range_field(f, "catch_up", source, ranges::kCatchUp, out.catch_up);
+    read_bool_field(f, "keep_genome", source, out.keep_genome);
     if (const json* v = f.optional("ga")) {
         Fields g(*v, f.key("ga"), source);
         if (const json* x = g.optional("population")) {
@@ -216,6 +217,7 @@ json collision_json(const CollisionParams& c) {
             {"k3", c.k3},
             {"penalty", c.penalty},
             {"catch_up", c.catch_up},
+            {"keep_genome", c.keep_genome},
             {"ga",
              {{"population", c.ga.population},
               {"generations", c.ga.generations},
