@@ -44,11 +44,11 @@ const std::vector<Checkpoint> kDefault = {
 };
 const std::vector<Checkpoint> kDefaultCollision = {
     {0, 0x341c112d2bfd8f0eULL},   {1, 0x385104c480b4336fULL},   {60, 0x03815ebde80b18c6ULL},
-    {120, 0xda791ac6009ae083ULL}, {180, 0x0972628ab5c8191bULL}, {239, 0x372b66986990ae8eULL},
+    {120, 0xc135e3794a0816d5ULL}, {180, 0x1fdfe7a9798ba537ULL}, {239, 0x1cb39d21f06ed79eULL},
 };
 const std::vector<Checkpoint> kFig75 = {
     {0, 0x61277c5b6b4b35d0ULL},   {1, 0xd8be50715cfbfeb5ULL},   {60, 0x875c506a68042aa5ULL},
-    {120, 0x2cd0852d51feeff0ULL}, {180, 0x96ad8d099c8334c2ULL}, {239, 0xba97dbe8a7f56097ULL},
+    {120, 0x2cd0852d51feeff0ULL}, {180, 0x5e6d95f4c8f6f239ULL}, {239, 0x34cba6edc3aa235bULL},
 };
 
 // What a failed comparison says: which run, the first checkpoint that differs (and the

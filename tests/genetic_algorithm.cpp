@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 
 using anthesis::GaParams;
@@ -185,6 +187,27 @@ TEST_CASE("genetic_algorithm: stops when the best stalls or the target is reache
     CHECK(seeded.generations == 0);  // the seed already meets the target
     CHECK(seeded.best == Genome(8, 1));
     CHECK(seeded.evaluations == 8);
+}
+
+TEST_CASE("genetic_algorithm: gains within the stall tolerance count as stalled") {
+    // Fitness: a thousandth per set bit. Every generation finds a slightly better best, so
+    // with no tolerance the stall rule never fires early; with a tolerance of 1 no gain
+    // counts and the run stops after `stall` generations, as on a flat fitness.
+    GaParams p;
+    p.population = 16;
+    p.generations = 40;
+    p.stall = 5;
+    const auto tiny = [](const Genome& g) {
+        return 1e-3 * static_cast<double>(std::count(g.begin(), g.end(), 1));
+    };
+    std::mt19937_64 a(3), b(3);
+    p.tolerance = 0.0;
+    const auto strict = anthesis::run_ga(64, p, tiny, a);
+    p.tolerance = 1.0;
+    const auto loose = anthesis::run_ga(64, p, tiny, b);
+    CHECK(strict.generations > 5);
+    CHECK(loose.generations == 5);
+    CHECK(loose.best_fitness >= strict.best_fitness);
 }
 
 TEST_CASE("genetic_algorithm: a fitness that stops at the cutoff gives the same run") {

@@ -246,6 +246,7 @@ Parameters random_parameters(std::mt19937_64& rng) {
     std::mt19937_64 side = rng;
     col.catch_up = chance(side, 0.5) ? 1.0 : draw(side, R::kCatchUp);
     col.keep_genome = chance(side, 0.7);
+    col.ga.tolerance = chance(side, 0.5) ? 0.1 : draw(side, R::kStallTolerance, true);
     return p;
 }
 

@@ -29,9 +29,10 @@ struct GaParams {
     double opposite = 0.1;         // probability per child of turning one group over
     int group = 4;                 // bits per group (a control point's four channels)
     Selection selection = Selection::Tournament;
-    int tournament = 2;  // contestants per tournament
-    int stall = 8;       // stop after this many generations without a better
-                         // best (0: never)
+    int tournament = 2;      // contestants per tournament
+    int stall = 8;           // stop after this many generations without a better
+                             // best (0: never)
+    double tolerance = 0.0;  // a best better by no more than this counts as stalled
     double target = -std::numeric_limits<double>::infinity();  // stop once reached
 };
 
@@ -223,7 +224,7 @@ inline GaResult run_ga(int bits, const GaParams& p, const BoundedFitness& fitnes
         const double before = result.best_fitness;
         record();
         result.generations = gen;
-        stalled = result.best_fitness < before ? 0 : stalled + 1;
+        stalled = result.best_fitness < before - p.tolerance ? 0 : stalled + 1;
         if (p.stall > 0 && stalled >= p.stall) {
             break;
         }

@@ -108,5 +108,6 @@ inline constexpr IntRange kGenerations{1, 100000};
 inline constexpr Range kProbability{0.0, 1.0};  // crossover, mutation, opposite
 inline constexpr IntRange kTournament{1, 64};
 inline constexpr IntRange kStall{0, 100000};
+inline constexpr Range kStallTolerance{0.0, 1e9};  // fitness units
 
 }  // namespace anthesis::ranges

@@ -913,6 +913,9 @@ void collision_section(AppState& state) {
     int_slider("Stall", ga.stall, ranges::kStall, true,
                "Stop after this many generations without a better best (0: never; run all "
                "the generations)");
+    changed |= slider("Stall tolerance", ga.tolerance, ranges::kStallTolerance, "%.3g", true,
+                      "A best better by no more than this (in F) counts as no better for the "
+                      "stall rule (default 0.1; 0: any gain resets it)");
     ImGui::PopItemWidth();
 
     subheading("Fitness F = k1*S1 + k2*S2 + k3*S3 (minimised)");

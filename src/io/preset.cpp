@@ -201,6 +201,9 @@ void read_collision(const json& collision_json, const std::string& source, Colli
         if (const json* x = g.optional("stall")) {
             out.ga.stall = read_range(*x, g.key("stall"), source, ranges::kStall);
         }
+        if (const json* x = g.optional("tolerance")) {
+            out.ga.tolerance = read_range(*x, g.key("tolerance"), source, ranges::kStallTolerance);
+        }
         g.finish();
     }
     f.finish();
@@ -226,7 +229,8 @@ json collision_json(const CollisionParams& c) {
               {"opposite", c.ga.opposite},
               {"selection", enum_name(c.ga.selection, kSelectionNames)},
               {"tournament", c.ga.tournament},
-              {"stall", c.ga.stall}}}};
+              {"stall", c.ga.stall},
+              {"tolerance", c.ga.tolerance}}}};
 }
 
 json spring_type_json(const SpringTypeParams& s) {
