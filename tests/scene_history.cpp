@@ -266,6 +266,10 @@ TEST_CASE("scene history: a bounded history keeps its bound, and every frame com
     change(next, kFrames - 4);
     // (The late flower's growth changes from its own start: a frame of its bud before it is
     // recomputed with the growth functions as they were.)
+    // The margin of the flowers' boxes decides which flowers meet which: a change of it
+    // alone re-computes too (it was ignored).
+    next.margin = 0.0;
+    change(next, kFrames - 6);
     next.ground.height = -1.5;
     next.flowers[2].params.physics.damping = 2.5;
     next.flowers[2].params.petal.growth[PetalChannel::Length].rate = 1.5;

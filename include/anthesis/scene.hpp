@@ -277,7 +277,8 @@ class SceneSimulation {
     const std::vector<double>& flower_seconds() const { return seconds_; }
 
     // New scene parameters from frame k: a change of flowers' growth rates and final
-    // values, or of the physics, collision settings, obstacles or placements, re-computes
+    // values, or of the physics, collision settings, obstacles, placements or the margin
+    // of the flowers' boxes (which flowers decide against which), re-computes
     // from frame k; a change of structure (flower count, a flower's bud or counts, the
     // timeline) from frame 0. The frame count only trims or extends, the history only
     // bounds. Returns the first frame that changed.
@@ -301,7 +302,7 @@ class SceneSimulation {
         }
         // The runs and growth functions from frame k, worked out beside the ones before it.
         Setting after{std::move(next), now_.runs, now_.growth};
-        bool changed = after.scene.collision != was.collision ||
+        bool changed = after.scene.collision != was.collision || after.scene.margin != was.margin ||
                        !(after.scene.ground == was.ground) ||
                        after.scene.obstacles != was.obstacles;
         for (std::size_t i = 0; i < after.scene.flowers.size(); ++i) {
