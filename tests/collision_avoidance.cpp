@@ -212,9 +212,12 @@ TEST_CASE(
     "collision_avoidance: a petal whose last genome still keeps it clear keeps it, and "
     "with keep_genome off the GA runs every time",
     "[slow]") {
-    // fig-7-5 under the sanitizers: its first 120 frames (the GA acts from the start).
-    const int frames = anthesis::testing::sample_size(240, 120);
-    for (const bool keep : {true, false}) {
+    // fig-7-5's whole life (the GA first runs at frame 124); under the sanitizers with
+    // keep_genome on only.
+    const int frames = 240;
+    const std::vector<bool> keeps =
+        anthesis::testing::kSanitized ? std::vector<bool>{true} : std::vector<bool>{true, false};
+    for (const bool keep : keeps) {
         INFO("keep_genome " << keep);
         const Parameters p =
             preset("fig-7-5", {"animation.frames=" + std::to_string(frames),
