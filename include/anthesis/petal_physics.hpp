@@ -122,6 +122,13 @@ inline double caught_up(double lag, double by) {
     return lag > by * (1.0 + 1e-9) ? lag - by : 0.0;
 }
 
+// A point channel's lag after one step of h: a held clock stands still (its lag grows by
+// h), a free one makes up `rate`·h of it (collision.catch_up). advance_petal and the
+// trials' tables both step clocks by this one rule.
+inline double stepped_lag(double lag, bool held, double h, double rate) {
+    return held ? lag + h : caught_up(lag, rate * h);
+}
+
 // Point k's target, its clocks `lag` (per channel, s) behind the flower's.
 inline PointTarget point_target(const Parameters& params, const FlowerGrowth& growth,
                                 const TargetTime& tt, std::size_t k,
@@ -218,10 +225,10 @@ class TrialTargets {
         const std::size_t slot = (static_cast<std::size_t>(n) * 16 + k) * 16 + (held & 15U);
         if (!known_[slot]) {
             std::array<double, 4> lag = lag0_[k];
-            const double catch_up = params_.collision.catch_up * h_;
             for (std::size_t c = 0; c < 4; ++c) {
                 for (int i = 0; i <= n; ++i) {  // as advance_petal does step by step
-                    lag[c] = ((held >> c) & 1U) != 0 ? lag[c] + h_ : caught_up(lag[c], catch_up);
+                    lag[c] = stepped_lag(lag[c], ((held >> c) & 1U) != 0, h_,
+                                         params_.collision.catch_up);
                 }
             }
             table_[slot] =
@@ -415,14 +422,10 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
         } else {
             const bool gated = genome != nullptr && genome->size() == 64;
             if (!frozen) {  // held points' clocks stand still for this step, free ones catch up
-                const double catch_up = params.collision.catch_up * h;
                 for (std::size_t k = 0; k < 16; ++k) {
                     for (std::size_t c = 0; c < 4; ++c) {
-                        if (gated && (*genome)[k * 4 + c] == 0) {
-                            lag[k][c] += h;
-                        } else {
-                            lag[k][c] = caught_up(lag[k][c], catch_up);
-                        }
+                        lag[k][c] = stepped_lag(lag[k][c], gated && (*genome)[k * 4 + c] == 0, h,
+                                                params.collision.catch_up);
                     }
                 }
             }
