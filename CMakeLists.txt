@@ -140,7 +140,9 @@ if(ANTHESIS_SANITIZE)
     target_compile_options(anthesis_imgui_backends PRIVATE -fno-sanitize=bounds)
 endif()
 
-add_executable(anthesis src/app/main.cpp src/app/panel.cpp)
+add_executable(anthesis src/app/main.cpp src/app/panel/panel.cpp src/app/panel/widgets.cpp
+               src/app/panel/physics.cpp src/app/panel/timeline.cpp src/app/panel/collision.cpp
+               src/app/panel/scene.cpp src/app/panel/dialogs.cpp)
 target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
                       OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB anthesis_warnings)
 

@@ -1,0 +1,149 @@
+// The open and save dialogs, and the export progress window.
+#include "app/panel/sections.hpp"
+
+#include "app/actions.hpp"
+#include "io/frame_pattern.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <string>
+
+namespace anthesis::app {
+
+namespace {
+
+// A modal asking for a file path (Enter accepts, Escape cancels), optionally listing the
+// recent presets to pick from.
+void path_dialog(AppState& state, const char* title, const char* prompt, const char* accept,
+                 bool show_recent, void (*action)(AppState&, const std::string&)) {
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    ImGui::TextUnformatted(prompt);
+    ImGui::SetNextItemWidth(420.0f);
+    if (ImGui::IsWindowAppearing()) {
+        ImGui::SetKeyboardFocusHere();
+    }
+    const bool enter =
+        ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (show_recent && !state.recent.paths().empty()) {
+        ImGui::TextDisabled("Recent:");
+        for (const std::string& p : state.recent.paths()) {
+            if (ImGui::Selectable(p.c_str(), p == state.path_input)) {
+                state.path_input = p;
+            }
+        }
+    }
+    if (ImGui::Button(accept) || enter) {
+        action(state, state.path_input);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+}  // namespace
+
+// Queues a long export or generation over the whole animation.
+void start_job(AppState& state, Job::Kind kind, const std::string& path) {
+    auto job = std::make_unique<Job>();
+    job->kind = kind;
+    job->path = path;
+    job->last = state.frame_count() - 1;
+    job->width = state.export_width;
+    job->height = state.export_height;
+    state.job = std::move(job);
+}
+
+void draw_dialogs(AppState& state) {
+    if (state.open_dialog) {
+        ImGui::OpenPopup("Open preset");
+        state.path_input = state.preset_path;
+        state.open_dialog = false;
+    }
+    if (state.save_dialog) {
+        ImGui::OpenPopup("Save preset as");
+        state.path_input = state.preset_path.empty() ? "my-flower.json" : state.preset_path;
+        state.save_dialog = false;
+    }
+    if (state.open_scene_dialog) {
+        ImGui::OpenPopup("Open scene");
+        state.path_input = state.scene ? state.scene->path : "";
+        state.open_scene_dialog = false;
+    }
+    if (state.save_scene_dialog) {
+        ImGui::OpenPopup("Save scene as");
+        state.path_input =
+            state.scene && !state.scene->path.empty() ? state.scene->path : "my-scene.json";
+        state.save_scene_dialog = false;
+    }
+    if (state.add_flower_dialog) {
+        ImGui::OpenPopup("Add flower from preset");
+        state.path_input.clear();
+        state.add_flower_dialog = false;
+    }
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    path_dialog(state, "Open preset", "Preset file (JSON):", "Open", true, open_preset);
+    path_dialog(state, "Save preset as", "Save every parameter to (JSON):", "Save", false,
+                save_preset_to);
+    path_dialog(state, "Open scene", "Scene file (JSON):", "Open", false,
+                [](AppState& s, const std::string& path) { open_scene(s, path); });
+    path_dialog(state, "Save scene as",
+                state.scene ? "Save the scene, every flower whole, to (JSON):"
+                            : "Save this flower as a one-flower scene to (JSON):",
+                "Save", false, save_scene_to);
+    path_dialog(state, "Add flower from preset", "Preset file (JSON; empty: the default):", "Add",
+                true, add_flower_from);
+    if (state.povray.running()) {
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::Begin("POV-Ray", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+        ImGui::Text("Rendering %s ...", state.povray.image().c_str());
+        ImGui::ProgressBar(-1.0f * static_cast<float>(ImGui::GetTime()), ImVec2(320.0f, 0.0f),
+                           "POV-Ray is rendering");
+        if (ImGui::Button("Cancel")) {
+            state.povray.cancel();
+            state.say("Render cancelled; no image was left");
+        }
+        ImGui::End();
+    }
+    if (state.show_render && state.render_texture != 0) {
+        ImGui::SetNextWindowSize(ImVec2(static_cast<float>(state.render_width) + 20.0f,
+                                        static_cast<float>(state.render_height) + 60.0f),
+                                 ImGuiCond_Appearing);
+        ImGui::Begin("POV-Ray render", &state.show_render);
+        ImGui::TextUnformatted(state.render_path.c_str());
+        const ImVec2 avail = ImGui::GetContentRegionAvail();
+        const float scale = std::min(avail.x / static_cast<float>(state.render_width),
+                                     avail.y / static_cast<float>(state.render_height));
+        ImGui::Image(
+            reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(state.render_texture)),
+            ImVec2(state.render_width * scale, state.render_height * scale));
+        ImGui::End();
+    }
+    if (state.job) {
+        const Job& job = *state.job;
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+        ImGui::Begin("Working", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+        const char* what = job.kind == Job::Kind::Gif           ? "Writing the GIF"
+                           : job.kind == Job::Kind::PngSequence ? "Writing PNG frames"
+                                                                : "Generating all frames";
+        ImGui::Text("%s: frame %d of %d", what, job.next, job.last + 1);
+        ImGui::ProgressBar(static_cast<float>(job.next) / static_cast<float>(job.last + 1),
+                           ImVec2(320.0f, 0.0f));
+        if (ImGui::Button("Cancel")) {
+            state.job.reset();  // a GIF in progress removes its temporary file
+            state.say("Cancelled; nothing half-written was left");
+        }
+        ImGui::End();
+    }
+}
+
+}  // namespace anthesis::app

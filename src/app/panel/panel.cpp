@@ -1,0 +1,453 @@
+// The Dear ImGui control panel: the window, its file and view sections, and the sections that
+// edit one flower; each other section has its own file in app/panel/.
+#include "app/panel/sections.hpp"
+
+#include "app/actions.hpp"
+#include "app/panel.hpp"
+#include "io/frame_pattern.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace anthesis::app {
+
+// "Largest spring strain: 3.2 % (limit 10 %)" for the frame shown.
+std::string strain_text(const Flower& flower, const PhysicsParams& physics) {
+    if (!flower.physics) {
+        return "kinematic model: no springs";
+    }
+    char text[96];
+    if (physics.stretch_limit > 0.0) {
+        std::snprintf(text, sizeof text, "Largest spring strain: %.1f %% (limit %.3g %%)",
+                      100.0 * flower.max_strain(), 100.0 * physics.stretch_limit);
+    } else {
+        std::snprintf(text, sizeof text, "Largest spring strain: %.1f %% (no limit)",
+                      100.0 * flower.max_strain());
+    }
+    return text;
+}
+
+namespace {
+
+constexpr ChannelRow kPetalRows[5] = {
+    {"length", "factor of the bud's length", "How long the petal grows", ranges::kPetalChannels[0]},
+    {"width", "factor of the bud's width", "How wide the petal grows", ranges::kPetalChannels[1]},
+    {"curvature", "factor of the bud's depth", "How cupped the petal is; below 1 it flattens",
+     ranges::kPetalChannels[2]},
+    {"open", "degrees at the base hinge",
+     "The flower's opening: negative leans petals over the centre, 90 lies flat",
+     ranges::kPetalChannels[3]},
+    {"mass", "grams", "The petal's mass, which grows to its maximum", ranges::kPetalChannels[4]},
+};
+
+constexpr ChannelRow kCentreRows[3] = {
+    {"spacing D", "cm", "Seed spacing: seed k sits at r = D*sqrt(k)", ranges::kCentreChannels[0]},
+    {"cone h", "cm per seed", "Cone height: the centre rises h per seed above the rim",
+     ranges::kCentreChannels[1]},
+    {"seed radius", "cm", "Radius of each seed sphere", ranges::kCentreChannels[2]},
+};
+
+// Where the window's frame time goes (issue 8): the frame rate, then each stage as the mean
+// over the last app frames with the worst of them (frame_stats.hpp).
+void frame_time_readout(const AppState& state) {
+    const StageTotals& t = state.stage_means;
+    ImGui::Text("Frame %.2f ms (%.0f fps), worst %.2f ms", t.mean(Stage::Frame), t.fps(),
+                t.max(Stage::Frame));
+    tooltip(
+        "Time for one whole frame of the window: the mean over the last 60 frames, the "
+        "frame rate from it, and the slowest of those frames.");
+    if (!ImGui::TreeNodeEx("Frame time by stage, mean / worst ms",
+                           ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    static constexpr std::array<const char*, kStages> kStageTips{
+        "Growth and physics of the frames computed this app frame (Flower::cost; a scene sums "
+        "its flowers, which may run on several threads at once, so the sum can exceed the "
+        "frame); frames played back from those kept cost nothing",
+        "Collision avoidance on top of the physics in those frames: hierarchy tests, the "
+        "genetic algorithm's trial steps, holding points (0 with collision detection off)",
+        "Forward differencing of the petals into triangles (a scene's flowers merged first); "
+        "only when the frame shown or the view's options change",
+        "Handing the triangles, control nets, points, arrows and seeds (and a scene's "
+        "obstacles) to OpenGL: glBufferData, CPU clock",
+        "The GL draw calls of the view and the panel, until glFinish returns (CPU clock): "
+        "llvmpipe, the software OpenGL, renders when the commands are flushed, so this is the "
+        "rendering itself. The view (4x multisampled) is rendered again only when it changes; "
+        "else its last picture is copied",
+        "glfwSwapBuffers: the picture handed to the window (under Xvfb a copy to the X server)",
+        "The rest of the frame: events, building the panel, the window title",
+        "The whole frame"};
+    const ImGuiTableFlags flags = ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg;
+    if (ImGui::BeginTable("stages", 4, flags)) {
+        // Two stages a row: the first four down the left, the rest down the right.
+        constexpr std::size_t kRows = 4;
+        for (std::size_t row = 0; row < kRows; ++row) {
+            ImGui::TableNextRow();
+            for (std::size_t half = 0; half < 2; ++half) {
+                const std::size_t k = half * kRows + row;
+                if (k + 1 >= kStages) {  // the whole frame is the line above
+                    continue;
+                }
+                const auto stage = static_cast<Stage>(k);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(kStageNames[k]);
+                tooltip(kStageTips[k]);
+                ImGui::TableNextColumn();
+                ImGui::Text("%7.2f /%7.2f", t.mean(stage), t.max(stage));
+                tooltip(kStageTips[k]);
+            }
+        }
+        ImGui::EndTable();
+    }
+    ImGui::TreePop();
+}
+
+// The sections that edit one flower (in a scene, the selected one): growth rates, petal
+// options, centre growth, physics, collision avoidance and the growth curves.
+void per_flower_sections(AppState& state) {
+    if (ImGui::CollapsingHeader("Petal growth rates", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (channel_table("petal_growth", kPetalRows, state.params.petal.growth.channels.data(),
+                          5)) {
+            state.commit();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Petal options", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int petals = state.params.petal.count;
+        if (ImGui::SliderInt("Petals", &petals, ranges::kPetals.lo, ranges::kPetals.hi)) {
+            state.params.petal.count = std::clamp(petals, ranges::kPetals.lo, ranges::kPetals.hi);
+            state.commit();
+        }
+        tooltip("Number of petals, placed by phyllotaxis after the last seed (1 to 89)");
+        if (!is_fibonacci(state.params.petal.count)) {
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                               "%d is not a Fibonacci number: petals are spaced by the golden "
+                               "angle and the flower will be asymmetrical.",
+                               state.params.petal.count);
+        } else {
+            ImGui::TextDisabled("divergence %.2f deg between successive petals",
+                                petal_divergence_deg(state.params.petal.count));
+        }
+        int seeds = state.params.centre.seeds;
+        if (ImGui::SliderInt("Seeds", &seeds, ranges::kSeeds.lo, ranges::kSeeds.hi, "%d",
+                             ImGuiSliderFlags_Logarithmic)) {
+            state.params.centre.seeds = std::clamp(seeds, ranges::kSeeds.lo, ranges::kSeeds.hi);
+            state.commit();
+        }
+        tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");
+        int shape = static_cast<int>(state.params.petal.shape);
+        const char* shapes[6];
+        for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
+            shapes[k] = kPetalShapeNames[k].second.data();
+        }
+        if (ImGui::Combo("Shape", &shape, shapes, 6)) {
+            state.params.petal.shape = static_cast<PetalShape>(shape);
+            if (state.params.petal.shape != PetalShape::User) {
+                state.params.petal.control_points = petal_shape(state.params.petal.shape);
+            }
+            state.commit();
+        }
+        tooltip(
+            "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
+            "points; 'user' keeps what the matrix editor holds.");
+    }
+
+    if (ImGui::CollapsingHeader("Flower centre growth")) {
+        if (channel_table("centre_growth", kCentreRows, state.params.centre.channels.data(), 3)) {
+            state.commit();
+        }
+    }
+
+    {
+        // The stretch read-out rides in the header, so it shows with the section closed.
+        const Flower& shown = state.edited();
+        char header[80];
+        if (!state.sim_error().empty()) {
+            std::snprintf(header, sizeof header, "Physics: diverged###Physics");
+        } else if (shown.physics) {
+            std::snprintf(header, sizeof header, "Physics: strain %.1f %%###Physics",
+                          100.0 * shown.max_strain());
+        } else {
+            std::snprintf(header, sizeof header, "Physics: off (kinematic)###Physics");
+        }
+        if (ImGui::CollapsingHeader(header)) {
+            physics_section(state);
+        }
+    }
+
+    {
+        const char* header =
+            state.params.collision.enabled || (state.scene && state.scene->params.collision)
+                ? "Collision avoidance (GA): on###Collision"
+                : "Collision avoidance (GA): off###Collision";
+        if (ImGui::CollapsingHeader(header)) {
+            collision_section(state);
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Growth curves")) {
+        growth_curves(state);
+    }
+}
+}  // namespace
+
+void draw_panel(AppState& state) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(430, ImGui::GetIO().DisplaySize.y - 20.0f),
+                             ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Anthesis")) {  // collapsed: nothing to draw, nothing covered
+        state.panel_width = 0.0f;
+        ImGui::End();
+        return;
+    }
+
+    frame_time_readout(state);
+    ImGui::Text("Tessellation %.3f ms, %zu vertices, %zu triangles", state.tessellate_ms,
+                state.vertex_count, state.triangle_count);
+    tooltip("CPU time of the last forward-differencing pass over the petal.");
+    if (state.scene) {
+        scene_cost(state);
+    }
+    ImGui::Separator();
+
+    if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (state.scene) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::Text("Scene: %s, %s, %s",
+                        state.scene->path.empty() ? "not saved" : state.scene->path.c_str(),
+                        counted(state.scene->params.flowers.size(), "flower").c_str(),
+                        counted(state.scene->params.obstacles.size(), "obstacle").c_str());
+            ImGui::PopTextWrapPos();
+        } else {
+            ImGui::Text("Preset: %s",
+                        state.preset_path.empty() ? "built-in default" : state.preset_path.c_str());
+        }
+        if (ImGui::Button("Open... (Ctrl+O)")) {
+            state.open_dialog = true;
+        }
+        tooltip(state.scene
+                    ? "Load a preset (JSON): the scene is left for that one flower"
+                    : "Load a preset (JSON); you can also drop a preset file on the window");
+        ImGui::SameLine();
+        if (ImGui::Button(state.scene ? "Save scene (Ctrl+S)" : "Save (Ctrl+S)")) {
+            state.save_requested = true;
+        }
+        tooltip(state.scene ? "Save the scene to its file (asks for a name the first time)"
+                            : "Save every parameter to the current preset file (asks for a name "
+                              "the first time)");
+        ImGui::SameLine();
+        if (ImGui::Button(state.scene ? "Save flower as..." : "Save as...")) {
+            state.save_dialog = true;
+        }
+        tooltip(state.scene ? "Save the selected flower's parameters as a preset"
+                            : "Save every parameter to a new preset file");
+        if (ImGui::Button("Open scene...")) {
+            state.open_scene_dialog = true;
+        }
+        tooltip("Load a scene file (JSON): several flowers, obstacles and the ground");
+        ImGui::SameLine();
+        if (ImGui::Button("Save scene as...")) {
+            state.save_scene_dialog = true;
+        }
+        tooltip(state.scene ? "Save the scene, every flower written whole, to a new file"
+                            : "Save this flower as a one-flower scene file");
+        if (!state.message.empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(state.message_is_error ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
+                                                      : ImVec4(0.6f, 0.9f, 0.6f, 1.0f),
+                               "%s", state.message.c_str());
+            ImGui::PopTextWrapPos();
+        }
+    }
+
+    if (ImGui::CollapsingHeader("Render, Display, GIF")) {
+        ImGui::SetNextItemWidth(90.0f);
+        ImGui::InputInt("##w", &state.export_width, 0);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(90.0f);
+        ImGui::InputInt("Image size", &state.export_height, 0);
+        state.export_width = std::clamp(state.export_width, 16, 8192);
+        state.export_height = std::clamp(state.export_height, 16, 8192);
+        tooltip("Width and height in pixels of exported images");
+        const bool busy = state.job != nullptr;
+        if (busy) {
+            ImGui::BeginDisabled();
+        }
+        if (ImGui::Button("Render")) {
+            state.render_requested = true;
+        }
+        tooltip(
+            "Render the current frame with POV-Ray (its own bicubic patches) at the image "
+            "size; the scene is kept beside the image as a .pov file");
+        ImGui::SameLine();
+        if (ImGui::Button("Display")) {
+            start_job(state, Job::Kind::GenerateFrames, "");
+        }
+        tooltip("Generate all frames, then show them one by one (the thesis's display step)");
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##gif", &state.gif_path);
+        ImGui::SameLine();
+        if (ImGui::Button("GIF")) {
+            start_job(state, Job::Kind::Gif, state.gif_path);
+        }
+        tooltip("Join all frames into an animated GIF, one frame per time interval");
+        ImGui::SetNextItemWidth(220.0f);
+        ImGui::InputText("##png", &state.png_pattern);
+        ImGui::SameLine();
+        if (ImGui::Button("PNG frames")) {
+            const std::string error =
+                io::check_frame_pattern("PNG frames", state.png_pattern, true);
+            if (!error.empty()) {
+                state.say(error, true);
+            } else {
+                start_job(state, Job::Kind::PngSequence, state.png_pattern);
+            }
+        }
+        tooltip("Write every frame as a PNG; the name needs a frame number such as %04d");
+        if (busy) {
+            ImGui::EndDisabled();
+        }
+        if (state.scene) {
+            if (ImGui::Checkbox("Enable collision detection", &state.scene->params.collision)) {
+                state.commit_scene();
+            }
+        } else if (ImGui::Checkbox("Enable collision detection", &state.params.collision.enabled)) {
+            state.commit();
+        }
+        tooltip(
+            "Genetic-algorithm collision avoidance (thesis ch. 7): petals hold the growth "
+            "that would make them meet; settings in \"Collision avoidance (GA)\". Key: K");
+        if (state.params.collision.enabled && !state.params.physics.enabled) {
+            ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f),
+                               "Avoidance needs the physics model; detection still runs");
+        }
+        ImGui::TextDisabled("P saves a screenshot of the view");
+    }
+
+    if (ImGui::CollapsingHeader("Animation frames", ImGuiTreeNodeFlags_DefaultOpen)) {
+        timeline(state);
+    }
+
+    {
+        char header[96];
+        if (state.scene) {
+            std::snprintf(header, sizeof header, "Scene: %s, %s###Scene",
+                          counted(state.scene->params.flowers.size(), "flower").c_str(),
+                          counted(state.scene->params.obstacles.size(), "obstacle").c_str());
+        } else {
+            std::snprintf(header, sizeof header, "Scene: one flower###Scene");
+        }
+        if (ImGui::CollapsingHeader(header, state.scene ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+            scene_section(state);
+        }
+    }
+    if (state.scene) {  // the sections below edit one flower: the selected one
+        ImGui::Spacing();
+        if (state.scene->selected < 0) {
+            ImGui::TextDisabled("No flower selected: add one in the Scene section");
+        } else {
+            ImGui::TextColored(
+                ImVec4(0.95f, 0.8f, 0.45f, 1.0f), "Editing flower %s",
+                flower_label(state.scene->params, static_cast<std::size_t>(state.scene->selected))
+                    .c_str());
+        }
+    }
+    const bool flower_sections = !state.scene || state.scene->selected >= 0;
+    if (flower_sections) {
+        per_flower_sections(state);
+    }
+
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+        if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
+            state.options.control_net = state.params.render.control_net;
+        }
+        tooltip(
+            "Show the patch's control net: lines joining the 16 control points by rows "
+            "and columns (thesis app. A, \"Bicubic patch\"). Key: B");
+        ImGui::SameLine();
+        if (ImGui::Checkbox("Show control points", &state.params.render.control_points)) {
+            state.options.control_points = state.params.render.control_points;
+        }
+        tooltip(
+            "Mark the 16 control points, the masses of the petal (thesis app. A, \"show "
+            "control points\"). Key: C");
+        if (state.params.render.control_points) {
+            ImGui::SameLine();
+            ImGui::Checkbox("Colliding red", &state.show_colliding);
+            tooltip(
+                "Draw the markers of control points whose regions collide (collision "
+                "detection, key K) red");
+        }
+        if (ImGui::Checkbox("Show forces (G)", &state.options.forces)) {
+            state.geometry_dirty = true;
+        }
+        tooltip(
+            "Arrows at every mass: the growth forces of length, width, curvature and opening, "
+            "gravity m*g, and your pull on a dragged point (thesis fig. 6.3). Key: G");
+        if (state.options.forces) {
+            force_legend(state);
+        }
+        if (state.params.render.control_points) {
+            ImGui::TextDisabled(state.params.physics.enabled
+                                    ? "Drag a control point to pull it (left button)"
+                                    : "Dragging a point needs the physics model");
+        }
+        int steps = state.params.render.tessellation;
+        if (ImGui::SliderInt("Tessellation", &steps, kMinSteps, kMaxSteps, "%d steps",
+                             ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+            state.params.render.tessellation = steps;
+            state.geometry_dirty = true;  // drawing only: the simulation is unchanged
+        }
+        tooltip(
+            "Forward-differencing steps per side of each patch, 1 to 512 (thesis app. "
+            "A.2). More steps: a smoother surface and more vertices.");
+        if (ImGui::Button("Frame flower (F)")) {
+            state.frame_requested = true;
+        }
+        tooltip("Point the camera at the whole flower and fit it in the view.");
+    }
+
+    if (flower_sections && ImGui::CollapsingHeader("Control points (cm)")) {
+        ImGui::TextWrapped(
+            "The bud petal's 16 control points, one matrix per axis: x across "
+            "the width, y the depth (curvature), z along the length.");
+        BezierPatch& patch = state.params.petal.control_points;
+        bool changed = control_point_table("x (width)", 0, patch);
+        changed |= control_point_table("y (depth)", 1, patch);
+        changed |= control_point_table("z (length)", 2, patch);
+        if (changed) {
+            state.params.petal.shape = PetalShape::User;  // edited by hand now
+            state.commit();
+        }
+        if (ImGui::Button("Reset to preset")) {
+            state.params.petal.control_points = state.defaults.petal.control_points;
+            state.params.petal.shape = state.defaults.petal.shape;
+            state.commit();
+        }
+        tooltip("Put back the control points of the preset the app started with.");
+    }
+
+    if (ImGui::CollapsingHeader("Controls")) {
+        ImGui::BulletText("Left drag: orbit   Right or Shift+left drag: pan");
+        ImGui::BulletText("Wheel: zoom   F: frame the flower");
+        ImGui::BulletText("Space: play/pause   Left/Right: step   Home/End: bud/open");
+        ImGui::BulletText("B: control net   C: control points   G: forces   Ctrl+Q: quit");
+        ImGui::BulletText("K: collision detection and avoidance (the GA) on/off");
+        ImGui::BulletText("Left drag on a control point (C): pull it (physics, one flower)");
+        ImGui::BulletText("Scene: Shift+left drag moves the flower or obstacle nearest the");
+        ImGui::TextUnformatted("      cursor (else the one selected) on the ground; right");
+        ImGui::TextUnformatted("      drag pans; K: the scene's collision detection");
+    }
+    state.panel_width = ImGui::GetWindowPos().x + ImGui::GetWindowWidth();
+    ImGui::End();
+}
+
+}  // namespace anthesis::app
