@@ -5,86 +5,108 @@
 // (the default), each frame is integrated from the one before it; a change to the physics
 // parameters at frame k also re-computes from frame k.
 //
-// animation.history bounds how many frames are kept (0: all, the default): beyond it, the
-// kept frame farthest from the one just computed is dropped (never the bud, frame 0, nor a
-// frame relax() settled), and a dropped frame asked for again is recomputed from the
-// nearest kept frame before it, with the parameters, growth functions and push it was
-// first computed with (an update() keeps those of the frames before it): the same state,
-// bit for bit, as with every frame kept (the computation is deterministic; the GA's random
-// numbers come from the seed and the frame).
+// animation.history bounds how many frames are kept (0: all, the default), by the rules of
+// frame_history.hpp: a dropped frame asked for again is recomputed from the nearest kept
+// frame before it, with the parameters, growth functions and push it was first computed
+// with, the same state bit for bit as with every frame kept.
 #pragma once
 
 #include "anthesis/collision_avoidance.hpp"
+#include "anthesis/frame_history.hpp"
 #include "anthesis/petal_physics.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <iterator>
-#include <map>
 #include <optional>
-#include <set>
 #include <string>
 
 namespace anthesis {
 
-// A bounded frame history (Simulation, SceneSimulation): drops the kept frames farthest
-// from frame `near` until no more than `bound` are kept (0: no bound), never the bud
-// (frame 0), `near` itself or a frame `pinned` holds.
-template <typename Frame, typename Pinned>
-void drop_farthest(std::map<int, Frame>& frames, int bound, int near, const Pinned& pinned) {
-    const auto most = static_cast<std::size_t>(std::max(0, bound));
-    auto droppable = [&](int frame) { return frame != 0 && frame != near && !pinned(frame); };
-    while (most > 0 && frames.size() > most) {
-        // The farthest is the first droppable frame from one end or the other.
-        auto low = frames.begin();
-        while (low != frames.end() && !droppable(low->first)) {
-            ++low;
-        }
-        if (low == frames.end()) {
-            return;
-        }
-        auto high = std::prev(frames.end());
-        while (!droppable(high->first)) {
-            --high;
-        }
-        frames.erase(std::abs(high->first - near) > std::abs(low->first - near) ? high : low);
+// Why a simulation stopped at frame k (time t): its physics diverged. `flower`, in a scene
+// of several, names the flower whose control points left every bound (−1: the only one).
+inline std::string divergence_message(int frame, double time, int flower = -1) {
+    char at[64];
+    std::snprintf(at, sizeof at, "%d (t = %g s)", frame, time);
+    // (appended piece by piece: GCC 12 warns falsely on "…" + to_string)
+    std::string message = "the simulation diverged at frame ";
+    message += at;
+    message += ": ";
+    if (flower >= 0) {
+        message += "flower ";
+        message += std::to_string(flower);
+        message += "'s ";
     }
+    message +=
+        "control points left every bound; use the implicit integrator, more substeps "
+        "or softer springs";
+    return message;
 }
 
-// A frame lookup in a frame history (Simulation, SceneSimulation): frame k clamped to the
-// frames there are, and after an error to those computed.
-inline int frame_to_show(int k, int count, bool failed, int computed) {
-    k = std::clamp(k, 0, count - 1);
-    return failed ? std::min(k, computed - 1) : k;
+// Every control point finite and within 100 m of the flower.
+inline bool within_bounds(const Flower& f) {
+    for (const PetalState& p : f.petals) {
+        for (const Vec3& q : p.patch.p) {
+            if (!q.allFinite() || q.norm() > 1e4) {
+                return false;
+            }
+        }
+    }
+    return true;
 }
-// The first frame to compute on the way to frame k, which is not kept: the one after the
-// last kept frame before it.
-template <typename Frame>
-int first_missing(const std::map<int, Frame>& frames, int k) {
-    const auto after = frames.lower_bound(k);
-    return after == frames.begin() ? 0 : std::prev(after)->first + 1;
+
+// Frame `frame`, at time t, of a flower with parameters `params` and growth functions
+// `growth`: from the frame before it (`previous`; nullptr for the bud), under the user's
+// push (nullptr: none), against `env` (a scene's other flowers, obstacles and ground in
+// the flower's own frame; nullptr: nothing). Where collision detection is on, the frame
+// holds the collisions found (by the avoidance, or detected after the step). A step that
+// leaves every bound sets `error`; the frame is then not to be kept.
+inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
+                           double t, const Flower* previous, const Push* push, std::string& error,
+                           const Environment* env = nullptr) {
+    Flower f;
+    if (!params.physics.enabled) {
+        f = grow_kinematic(params, growth, t, frame);
+    } else if (previous == nullptr) {
+        f = physics_start(params, growth);
+    } else {
+        const bool avoid =
+            params.collision.enabled && params.collision.response != CollisionResponse::Detect;
+        f = avoid ? physics_frame_avoiding(params, growth, *previous, t, frame, push, env)
+                  : physics_frame(params, growth, *previous, t, frame, push);
+        if (!within_bounds(f)) {
+            error = divergence_message(frame, t);
+            return f;
+        }
+        if (avoid) {
+            return f;  // the avoidance found the collisions
+        }
+    }
+    if (params.collision.enabled) {
+        detect_collisions(params.collision, f, env);
+    }
+    return f;
 }
 
 class Simulation {
   public:
-    explicit Simulation(const Parameters& params) : params_(params), growth_(params) {}
+    explicit Simulation(const Parameters& params)
+        : history_(Setting{params, FlowerGrowth(params)}) {}
 
-    const Parameters& parameters() const { return params_; }
-    int frame_count() const { return params_.animation.frames; }
-    double time_of(int frame) const { return frame * params_.animation.interval; }
+    const Parameters& parameters() const { return history_.now().params; }
+    int frame_count() const { return parameters().animation.frames; }
+    double time_of(int frame) const { return frame * parameters().animation.interval; }
     // The growth functions as they stand, with every change made so far.
-    const FlowerGrowth& growth() const { return growth_; }
+    const FlowerGrowth& growth() const { return history_.now().growth; }
     // Frames computed so far, in a row from the bud: one more than the latest frame
     // computed. Each of them is kept or, with a bounded history, recomputed when asked for.
-    int computed_frames() const { return computed_; }
+    int computed_frames() const { return history_.computed(); }
     // Frames whose state is held: computed_frames(), or fewer with animation.history.
-    int kept_frames() const { return static_cast<int>(frames_.size()); }
-    bool is_kept(int k) const { return frames_.count(k) != 0; }
+    int kept_frames() const { return history_.kept(); }
+    bool is_kept(int k) const { return history_.is_kept(k); }
     // The bytes the kept frames hold (each frame's own size and its vectors' capacity).
     std::size_t history_bytes() const {
         std::size_t bytes = 0;
-        for (const auto& [k, f] : frames_) {
+        for (const auto& [k, f] : history_.frames()) {
             bytes += frame_bytes(f);
         }
         return bytes;
@@ -101,93 +123,43 @@ class Simulation {
     }
 
     // The flower at frame k (clamped to the animation), computing any frames up to it that
-    // are not yet known, or recomputing it from the nearest kept frame before it. The
+    // are not yet known, or recomputing it from the nearest kept frame before it (with the
+    // parameters and the push it had; a new one with them as they are now). The
     // reference stays valid while frames are added, until that frame is dropped (an
     // update(), or with animation.history once that many other frames were computed).
     // If the physics diverges (an explicit integrator at too coarse a step), computing
     // stops there: error() says why and frame() returns the last good frame.
     const Flower& frame(int k) {
-        k = frame_to_show(k, frame_count(), !error_.empty(), computed_);
-        if (const auto it = frames_.find(k); it != frames_.end()) {
-            return it->second;
-        }
-        for (int next = first_missing(frames_, k); next <= k; ++next) {
-            // A frame computed before is computed again with the parameters and the push it
-            // had; a new one with them as they are now.
-            const auto past = past_.upper_bound(next);
-            const Parameters& params = past == past_.end() ? params_ : past->second.params;
-            const FlowerGrowth& growth = past == past_.end() ? growth_ : past->second.growth;
-            const Push* push = nullptr;
-            if (next < recorded_) {
-                const auto p = pushes_.find(next);
-                push = p != pushes_.end() ? &p->second : nullptr;
-            } else {
-                if (push_) {
-                    push = &pushes_.insert_or_assign(next, *push_).first->second;
-                }
-                recorded_ = next + 1;
-            }
-            Flower f;
-            if (!params.physics.enabled) {
-                f = grow_kinematic(params, growth, time_of(next), next);
-                if (params.collision.enabled) {
-                    detect_collisions(params.collision, f);
-                }
-            } else if (next == 0) {
-                f = physics_start(params, growth);
-                if (params.collision.enabled) {
-                    detect_collisions(params.collision, f);
-                }
-            } else {
-                const Flower& previous = frames_.at(next - 1);
-                const bool avoid = params.collision.enabled &&
-                                   params.collision.response != CollisionResponse::Detect;
-                f = avoid ? physics_frame_avoiding(params, growth, previous, time_of(next), next,
-                                                   push)
-                          : physics_frame(params, growth, previous, time_of(next), next, push);
-                if (params.collision.enabled && !avoid) {
-                    detect_collisions(params.collision, f);
-                }
-                if (!bounded(f)) {
-                    char message[256];
-                    std::snprintf(message, sizeof message,
-                                  "the simulation diverged at frame %d (t = %g s): control "
-                                  "points left every bound; use the implicit integrator, more "
-                                  "substeps or softer springs",
-                                  next, time_of(next));
-                    error_ = message;
-                    drop_from(next);
-                    break;
-                }
-            }
-            frames_.insert_or_assign(next, std::move(f));
-            computed_ = std::max(computed_, next + 1);
-            drop_beyond_history(next);
-        }
-        return frames_.at(std::min(k, computed_ - 1));
+        return history_.frame(k, frame_count(), parameters().animation.history,
+                              [&](int next, const Setting& at, const Push* push,
+                                  const Flower* previous, std::string& error) {
+                                  return flower_frame(at.params, at.growth, next, time_of(next),
+                                                      previous, push, error);
+                              });
     }
 
     // Why frames stopped being computed; empty while all is well.
-    const std::string& error() const { return error_; }
+    const std::string& error() const { return history_.error(); }
 
     // The user's push on one control point (THESIS.md ch. 6, human intervention): frames
     // computed from now on feel it, until it is cleared.
-    void set_push(const std::optional<Push>& push) { push_ = push; }
-    const std::optional<Push>& push() const { return push_; }
+    void set_push(const std::optional<Push>& push) { history_.set_push(push); }
+    const std::optional<Push>& push() const { return history_.push(); }
 
     // Lets frame k's nets settle for one frame's worth of steps with time held (the flower
     // paused while a point is dragged); frames after k are dropped, to be grown again from
-    // the new state. Does nothing in the kinematic model.
+    // the new state, and frame k is never dropped to keep the history's bound. Does
+    // nothing in the kinematic model.
     void relax(int k) {
-        if (!params_.physics.enabled) {
+        const Setting& now = history_.now();
+        if (!now.params.physics.enabled) {
             return;
         }
         const Flower& current = frame(k);
-        k = current.frame;
-        frames_.at(k) = physics_relax(params_, growth_, current, params_.animation.interval,
-                                      push_ ? &*push_ : nullptr);
-        drop_from(k + 1);
-        settled_.insert(k);  // no step from frame k - 1 gives it again: never dropped
+        const std::optional<Push>& push = history_.push();
+        history_.settle(current.frame,
+                        physics_relax(now.params, now.growth, current,
+                                      now.params.animation.interval, push ? &*push : nullptr));
     }
 
     // New parameters, effective from frame k. Growth rates and final values change from
@@ -196,38 +168,32 @@ class Simulation {
     // The frame count only trims or extends, the history only bounds. Returns the first
     // frame that changed.
     // The frames before k stay as they were computed: with a bounded history, one of them
-    // dropped is recomputed with the parameters and growth functions it was first computed
-    // with, kept for as long as such a frame may be asked for (one copy per change at a
-    // new frame), so a bounded history gives the frames an unbounded one does.
+    // dropped is recomputed with the parameters, growth functions and push it was first
+    // computed with (frame_history.hpp), so a bounded history gives the frames an
+    // unbounded one does.
     int update(const Parameters& next, int from_frame) {
         from_frame = std::clamp(from_frame, 0, std::max(0, frame_count() - 1));
         int first_changed = frame_count();
-        if (structure_differs(params_, next)) {
-            growth_ = FlowerGrowth(next);
-            drop_from(0);
+        const Setting& was = history_.now();
+        if (structure_differs(was.params, next)) {
+            history_.restart(Setting{next, FlowerGrowth(next)});
             first_changed = 0;
         } else {
-            Setting was{params_, growth_};
-            if (growth_.change(time_of(from_frame), params_, next) ||
-                params_.physics != next.physics || !(params_.collision == next.collision)) {
-                first_changed = std::min(from_frame, computed_);
-                drop_from(first_changed, from_frame);  // the pushes before from_frame stay
-                // The frames from the last change (or the bud) up to here were computed with
-                // the setting as it was: kept for them (frame 0 alone is never recomputed).
-                const int since = past_.empty() ? 0 : past_.rbegin()->first;
-                if (first_changed > std::max(since, 1)) {
-                    past_.emplace(first_changed, std::move(was));
-                }
+            Setting after{next, was.growth};
+            if (after.growth.change(time_of(from_frame), was.params, next) ||
+                was.params.physics != next.physics || !(was.params.collision == next.collision)) {
+                first_changed = history_.change_from(from_frame, std::move(after));
+            } else {
+                history_.now() = std::move(after);  // nothing any frame is computed from
             }
         }
-        params_ = next;
         if (first_changed < frame_count()) {
-            error_.clear();
+            history_.clear_error();
         }
         if (computed_frames() > frame_count()) {
-            drop_from(frame_count());
+            history_.drop_from(frame_count());
         }
-        drop_beyond_history(from_frame);
+        history_.drop_beyond(parameters().animation.history, from_frame);
         return first_changed;
     }
 
@@ -259,66 +225,16 @@ class Simulation {
     }
 
     // Every control point finite and within 100 m of the flower.
-    static bool bounded(const Flower& f) {
-        for (const PetalState& p : f.petals) {
-            for (const Vec3& q : p.patch.p) {
-                if (!q.allFinite() || q.norm() > 1e4) {
-                    return false;
-                }
-            }
-        }
-        return true;
-    }
+    static bool bounded(const Flower& f) { return within_bounds(f); }
 
   private:
-    // Forgets frames k and on (kept or not): they are computed anew with the parameters as
-    // they are now, with the pushes they were computed with up to frame pushes_from, with
-    // the push of the moment after it.
-    void drop_from(int k, int pushes_from = -1) {
-        pushes_from = std::max(k, pushes_from);
-        frames_.erase(frames_.lower_bound(k), frames_.end());
-        pushes_.erase(pushes_.lower_bound(pushes_from), pushes_.end());
-        settled_.erase(settled_.lower_bound(k), settled_.end());
-        computed_ = std::min(computed_, k);
-        recorded_ = std::min(recorded_, pushes_from);
-        // The setting that computed frame k − 1 now ends at k; those after it go.
-        if (auto it = past_.upper_bound(k); it != past_.end()) {
-            const int since = it == past_.begin() ? 0 : std::prev(it)->first;
-            Setting kept = std::move(it->second);
-            past_.erase(it, past_.end());
-            if (k > std::max(since, 1)) {
-                past_.emplace(k, std::move(kept));
-            }
-        }
-    }
-
-    // With animation.history, drops the kept frames farthest from frame `near` until no
-    // more are kept than it allows: never the bud, `near` itself or a settled frame.
-    void drop_beyond_history(int near) {
-        drop_farthest(frames_, params_.animation.history, near,
-                      [&](int frame) { return settled_.count(frame) != 0; });
-    }
-
     // What frames are computed with: the parameters and the growth functions.
     struct Setting {
         Parameters params;
         FlowerGrowth growth;
     };
 
-    Parameters params_;
-    FlowerGrowth growth_;
-    // The settings earlier frames were computed with, by the frame each ended before (an
-    // update() from then on); frames after the last are computed with params_, growth_.
-    std::map<int, Setting> past_;
-    // By frame: adding or dropping frames never moves the others, so a reference that
-    // frame() returned stays valid until that frame is dropped.
-    std::map<int, Flower> frames_;
-    int computed_ = 0;            // frames 0 .. computed_ - 1 have been computed
-    int recorded_ = 0;            // frames 0 .. recorded_ - 1 are computed with the pushes recorded
-    std::map<int, Push> pushes_;  // the push each frame was computed with, where there was one
-    std::set<int> settled_;       // frames relax() settled
-    std::optional<Push> push_;
-    std::string error_;
+    FrameHistory<Flower, Setting, Push> history_;
 };
 
 }  // namespace anthesis
