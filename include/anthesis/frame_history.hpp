@@ -1,5 +1,5 @@
 // The frame history of a simulation (one flower, simulation.hpp, or a scene,
-// scene.hpp): the state of every frame computed so far, so the timeline scrubs
+// scene_simulation.hpp): the state of every frame computed so far, so the timeline scrubs
 // both ways without recomputing, and the rules for keeping it bounded and for changing
 // what the frames are computed with part way through.
 //

@@ -27,7 +27,7 @@
 #pragma once
 
 #include "anthesis/flower.hpp"
-#include "anthesis/scene.hpp"
+#include "anthesis/scene_types.hpp"
 
 #include <bit>
 #include <cstdint>
