@@ -13,9 +13,16 @@
 //   changes: the frames before each change, dropped, come back as they were computed.
 //   After a change of structure, the same as a fresh unbounded simulation of the new scene.
 // - Scene files read, check and write animation.history; --set sets it.
+// - A scene of one flower is its Simulation, bit for bit, through a push, relax(), updates
+//   and a bounded history (the default preset, daisy-13 with the GA, the kinematic model,
+//   divergence); a push on one flower of several pulls that flower alone, and
+//   scene_forces() draws it.
 #include "anthesis/scene.hpp"
+#include "anthesis/simulation.hpp"
+#include "anthesis/state_hash.hpp"
 #include "io/scene.hpp"
 #include "support/presets.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -25,6 +32,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -350,4 +358,311 @@ TEST_CASE("scene history: scene files read, check and write animation.history",
     REQUIRE(loaded == 16);
     s.history = 0;
     REQUIRE(io::scene_to_json(s)["animation"]["history"] == 0);
+}
+
+// ---- a scene of one flower is the flower ---------------------------------------------------
+//
+// A scene of one flower at the identity placement with no delay computes Simulation's
+// states, bit for bit (the state hash and every other field), frame by frame: the same
+// pushes (set while playing, cleared later), relax() calls, update()s of growth rates
+// from the frame reached and from an earlier one, and bounded histories (scrubbed, so
+// dropped frames are computed again with the setting and the push they had).
+
+namespace {
+
+// The scene of `p`'s flower alone, standing at the origin unturned, unscaled, undelayed.
+SceneParams one_flower_scene(const Parameters& p) {
+    SceneParams s;
+    s.frames = p.animation.frames;
+    s.interval = p.animation.interval;
+    s.history = p.animation.history;
+    s.threads = 1;
+    SceneFlower f;
+    f.params = p;
+    s.flowers = {f};
+    return s;
+}
+
+// The calls a user makes, to a Simulation and to the scene of its flower alike.
+void set_push_on(Simulation& s, const std::optional<Push>& push) {
+    s.set_push(push);
+}
+void set_push_on(SceneSimulation& s, const std::optional<Push>& push) {
+    s.set_push(push ? std::optional<ScenePush>(ScenePush{0, *push}) : std::nullopt);
+}
+// (each keeps its own bound)
+void update_to(Simulation& s, Parameters p, int from) {
+    p.animation.history = s.parameters().animation.history;
+    s.update(p, from);
+}
+void update_to(SceneSimulation& s, const Parameters& p, int from) {
+    SceneParams next = s.parameters();
+    next.flowers[0].params = p;
+    s.update(next, from);
+}
+SceneFrame scene_frame_of(Simulation& s, int k) {
+    const Flower& f = s.frame(k);
+    return SceneFrame{f.frame, f.time, {f}, {}};
+}
+const SceneFrame& scene_frame_of(SceneSimulation& s, int k) {
+    return s.frame(k);
+}
+
+// What a life is given: a push on `push` from frame push_from to push_to (set while the
+// frames are played forward, as the app's drag sets it), frame relax_pushed settled under
+// it and frame relax_free after it is released, growth rates changed at frame update_at
+// once it is reached, and again from the earlier frame `rewind` once the last frame is
+// reached (the push before it replayed from its record, the one after it lost alike).
+struct OneFlowerLife {
+    int push_from = 0, push_to = 0, relax_pushed = 0, relax_free = 0, update_at = 0;
+    int rewind = 0;
+    Push push;
+};
+
+// A Simulation of `p` (unbounded: the reference), one bounded by `bound`, and scenes of
+// its flower alone, unbounded and bounded, given the same life: every frame of each the
+// reference's, as it is played, and after the rewind, and then the `spots` asked again.
+void require_one_flower_alike(const Parameters& p, const OneFlowerLife& life, int bound,
+                              const std::vector<int>& spots) {
+    Parameters bounded = p;
+    bounded.animation.history = bound;
+    Simulation alone(p), alone_bounded(bounded);
+    SceneSimulation scene(one_flower_scene(p)), scene_bounded(one_flower_scene(bounded));
+    auto on_all = [&](const auto& call) {
+        call(alone);
+        call(alone_bounded);
+        call(scene);
+        call(scene_bounded);
+    };
+    auto require_alike = [&](int k) {
+        INFO("frame " << k);
+        const SceneFrame expected = scene_frame_of(alone, k);
+        REQUIRE(expected.flowers[0].frame == k);
+        const std::uint64_t hash = state_hash(expected.flowers[0]);
+        for (const SceneFrame* got :
+             {&scene_frame_of(scene, k), &scene_frame_of(scene_bounded, k)}) {
+            REQUIRE(got->flowers.size() == 1);
+            REQUIRE(state_hash(got->flowers[0]) == hash);
+            REQUIRE(difference(*got, expected) == "");
+        }
+        REQUIRE(state_hash(alone_bounded.frame(k)) == hash);
+        REQUIRE(scene.error() == alone.error());
+        REQUIRE(scene_bounded.computed_frames() == alone_bounded.computed_frames());
+        REQUIRE(scene_bounded.kept_frames() == alone_bounded.kept_frames());
+        REQUIRE(scene_bounded.kept_frames() <= std::max(bound, 2));
+    };
+    Parameters faster = p;
+    faster.petal.growth[PetalChannel::Length].rate *= 1.5;
+    faster.petal.growth[PetalChannel::Opening].rate *= 0.8;
+    const int last = p.animation.frames - 1;
+    for (int k = 0; k <= last; ++k) {
+        if (k == life.push_from) {
+            on_all([&](auto& s) { set_push_on(s, life.push); });
+        }
+        if (k == life.push_to) {
+            on_all([&](auto& s) { set_push_on(s, std::nullopt); });
+        }
+        require_alike(k);
+        if (k == life.relax_pushed || k == life.relax_free) {
+            on_all([&](auto& s) { s.relax(k); });
+            require_alike(k);
+        }
+        if (k == life.update_at) {
+            on_all([&](auto& s) { update_to(s, faster, k); });
+        }
+    }
+    Parameters slower = faster;
+    slower.petal.growth[PetalChannel::Width].rate *= 0.7;
+    on_all([&](auto& s) { update_to(s, slower, life.rewind); });
+    REQUIRE(scene.computed_frames() == life.rewind);
+    // Every frame again from the rewind on, then frames here and there (dropped ones, of
+    // the bounded histories, computed again from the nearest kept before each).
+    for (int k = life.rewind; k <= last; ++k) {
+        require_alike(k);
+    }
+    for (int k : spots) {
+        require_alike(k);
+    }
+    REQUIRE(scene_bounded.is_kept(life.relax_pushed));  // settled: never dropped
+    REQUIRE(alone_bounded.is_kept(life.relax_pushed));
+}
+
+}  // namespace
+
+namespace {
+
+// A life of 240 frames: a push from frame 40 to 90, frame 60 settled under it and frame 100
+// after it, growth rates changed at frame 130 and then from frame 75 (inside the push:
+// frames 40..74 keep theirs, 75.. are computed free); and the frames asked for again.
+OneFlowerLife whole_life(const Push& push) {
+    OneFlowerLife life;
+    life.push_from = 40;
+    life.relax_pushed = 60;
+    life.push_to = 90;
+    life.relax_free = 100;
+    life.update_at = 130;
+    life.rewind = 75;
+    life.push = push;
+    return life;
+}
+const std::vector<int> kWholeLifeSpots = {45, 60, 61,  39,  40,  74,  75,  1,
+                                          89, 90, 100, 131, 130, 239, 150, 59};
+
+}  // namespace
+
+TEST_CASE(
+    "scene history: a scene of one flower is its Simulation, bit for bit: the default "
+    "preset's 240 frames with a push, relax(), updates and a bounded history",
+    "[scene][history]") {
+    const Parameters p = testing::preset("default");
+    REQUIRE(p.animation.frames == 240);
+    REQUIRE(p.physics.enabled);
+    const OneFlowerLife life = whole_life(Push{1, 14, Vec3(0.5, -0.3, 4.0), 3000.0});
+    require_one_flower_alike(p, life, 8, kWholeLifeSpots);
+    // The push shows (or the life would not test it): frame 60 differs from a flower left
+    // alone.
+    Simulation untouched(p);
+    SceneSimulation pushed(one_flower_scene(p));
+    pushed.frame(39);
+    pushed.set_push(ScenePush{0, life.push});
+    REQUIRE(state_hash(pushed.frame(60).flowers[0]) != state_hash(untouched.frame(60)));
+}
+
+TEST_CASE(
+    "scene history: a scene of one flower is its Simulation, bit for bit, with collision "
+    "avoidance: the default preset (the GA at work) and daisy-13",
+    "[scene][history][slow]") {
+    // The default flower's petals meet from frame 87 on, and the GA holds them back; the
+    // daisy's 13 never do, but each frame takes the avoidance's path all the same (in
+    // Release only: under the sanitizers the default flower covers that path).
+    const std::vector<std::string> names = testing::kSanitized
+                                               ? std::vector<std::string>{"default"}
+                                               : std::vector<std::string>{"default", "daisy-13"};
+    for (const std::string& name : names) {
+        INFO(name);
+        const Parameters p = testing::preset(name, {"collision.enabled=true"});
+        REQUIRE(p.animation.frames == 240);
+        REQUIRE(p.physics.enabled);
+        REQUIRE(p.collision.response == CollisionResponse::GeneticAlgorithm);
+        require_one_flower_alike(p, whole_life(Push{3, 15, Vec3(0.2, 0.4, 2.5), 3000.0}), 6,
+                                 kWholeLifeSpots);
+        if (name == "default") {
+            SceneSimulation scene(one_flower_scene(p));
+            int ga = 0;
+            for (int k = 0; k < p.animation.frames; ++k) {
+                for (const PetalState& petal : scene.frame(k).flowers[0].petals) {
+                    ga += petal.ga_best.empty() ? 0 : 1;
+                }
+            }
+            REQUIRE(ga > 0);
+        }
+    }
+}
+
+TEST_CASE(
+    "scene history: a scene of one flower diverges where its Simulation does, and says so "
+    "in its words; the kinematic model alike",
+    "[scene][history]") {
+    const Parameters p = testing::preset(
+        "default", {"physics.integrator=symplectic", "physics.springs.structural.stiffness=1000000",
+                    "physics.stretch_limit=0", "physics.substeps=1"});
+    Simulation alone(p);
+    SceneSimulation scene(one_flower_scene(p));
+    const Flower& last = alone.frame(p.animation.frames - 1);
+    const SceneFrame& scene_last = scene.frame(p.animation.frames - 1);
+    REQUIRE_FALSE(alone.error().empty());
+    REQUIRE(scene.error() == alone.error());
+    REQUIRE(scene.computed_frames() == alone.computed_frames());
+    REQUIRE(scene_last.frame == last.frame);
+    REQUIRE(state_hash(scene_last.flowers[0]) == state_hash(last));
+    // Of several flowers, the one that diverged is named.
+    SceneParams two = one_flower_scene(p);
+    two.flowers.push_back(two.flowers[0]);
+    two.flowers[0].params = testing::preset("default");
+    two.flowers[1].placement.offset = Vec3(40.0, 0.0, 0.0);
+    SceneSimulation both(two);
+    both.frame(p.animation.frames - 1);
+    REQUIRE(both.computed_frames() == alone.computed_frames());
+    REQUIRE(both.error().find("the simulation diverged at frame ") == 0);
+    REQUIRE(both.error().find(": flower 1's control points left every bound") != std::string::npos);
+
+    // Collision detection on frame 0, the bud, as on every other (a clearance makes the
+    // buds' nested petals count as touching); the kinematic model, bounded to 3 frames.
+    const Parameters touching_bud =
+        testing::preset("default", {"collision.enabled=true", "collision.clearance=0.2"});
+    Simulation bud(touching_bud);
+    SceneSimulation bud_scene(one_flower_scene(touching_bud));
+    REQUIRE_FALSE(bud.frame(0).collisions.empty());
+    REQUIRE(difference(bud_scene.frame(0), scene_frame_of(bud, 0)) == "");
+    Parameters kinematic =
+        testing::preset("fig-4-11", {"collision.enabled=true", "collision.clearance=0.2"});
+    REQUIRE_FALSE(kinematic.physics.enabled);
+    kinematic.animation.frames = 30;
+    kinematic.animation.history = 3;
+    Simulation k_alone(kinematic);
+    SceneSimulation k_scene(one_flower_scene(kinematic));
+    for (int k : scrub_order(kinematic.animation.frames, 2)) {
+        INFO("frame " << k);
+        REQUIRE(difference(k_scene.frame(k), scene_frame_of(k_alone, k)) == "");
+    }
+    REQUIRE_FALSE(k_alone.frame(0).collisions.empty());
+    k_scene.relax(10);  // nothing to settle
+    REQUIRE(k_scene.computed_frames() == kinematic.animation.frames);
+}
+
+TEST_CASE(
+    "scene history: a push on one flower of two pulls that flower alone, in its own frame; "
+    "scene_forces draws it",
+    "[scene][history]") {
+    // Two default flowers far apart, the second placed, turned and scaled: pushed, it
+    // grows as its Simulation pushed the same way in its own frame; the other as its
+    // Simulation with nothing pushed.
+    Parameters p = testing::preset("default");
+    p.animation.frames = 30;
+    SceneParams s = one_flower_scene(p);
+    s.flowers.push_back(s.flowers[0]);
+    s.flowers[1].params.seed = 11;
+    s.flowers[1].placement = {Vec3(50.0, 10.0, 0.0), 70.0, 1.5};
+    SceneSimulation scene(s);
+    Simulation first(s.flowers[0].params), second(s.flowers[1].params);
+    const Push push{2, 15, Vec3(-0.4, 0.2, 3.0), 2000.0};
+    for (int k = 0; k < p.animation.frames; ++k) {
+        if (k == 10) {
+            scene.set_push(ScenePush{1, push});
+            second.set_push(push);
+        }
+        if (k == 20) {  // every flower settles, the pushed one under the push
+            scene.relax(k - 1);
+            first.relax(k - 1);
+            second.relax(k - 1);
+        }
+        INFO("frame " << k);
+        const SceneFrame& f = scene.frame(k);
+        REQUIRE(state_hash(f.flowers[0]) == state_hash(first.frame(k)));
+        REQUIRE(state_hash(f.flowers[1]) == state_hash(second.frame(k)));
+    }
+    REQUIRE(scene.push().has_value());
+    REQUIRE(scene.push()->flower == 1);
+    // The forces drawn: each flower's, in merged() order, the push on the pushed flower.
+    const int k = p.animation.frames - 1;
+    const std::vector<PetalForces> forces = scene_forces(scene, k);
+    const std::vector<PetalForces> a =
+        flower_forces(first.parameters(), first.growth(), first.frame(k));
+    const std::vector<PetalForces> b =
+        flower_forces(second.parameters(), second.growth(), second.frame(k), &push);
+    REQUIRE(forces.size() == merged(s, scene.frame(k)).petals.size());
+    REQUIRE(forces.size() == a.size() + b.size());
+    for (std::size_t j = 0; j < forces.size(); ++j) {
+        INFO("petal " << j);
+        const PetalForces& want = j < a.size() ? a[j] : b[j - a.size()];
+        REQUIRE(same_bits(forces[j].mass, want.mass));
+        REQUIRE(same_bits(forces[j].push, want.push));
+        for (std::size_t c = 0; c < 4; ++c) {
+            REQUIRE(same_bits(forces[j].growth[c], want.growth[c]));
+        }
+    }
+    REQUIRE(forces[a.size() + 2].push[15].norm() > 0.0);  // the pull shows
+    REQUIRE(forces[2].push[15].norm() == 0.0);
+    scene.set_push(std::nullopt);
+    REQUIRE(scene_forces(scene, k)[a.size() + 2].push[15].norm() == 0.0);
 }

@@ -9,14 +9,14 @@
 // graph in flower order gives rounds; a flower is decided against the flowers of earlier
 // rounds at their new states and the others where they were. Flowers of one round do not
 // interact, so they run in parallel, and the result is the same for any number of
-// threads.
+// threads. Each flower's frame is computed by the rule Simulation uses (flower_frame):
+// a scene of one flower at the identity placement with no delay gives Simulation's states,
+// bit for bit, with the same pushes, relax() calls and updates.
 //
-// SceneParams::history bounds how many frames are kept (0: all, the default), as
-// animation.history does for one flower (simulation.hpp): beyond it, the kept frame
-// farthest from the one just computed is dropped (never the bud, frame 0), and a dropped
-// frame asked for again is recomputed from the nearest kept frame before it, with the
-// parameters it was first computed with (an update() keeps those of the frames before
-// it): the same state, bit for bit, as with every frame kept.
+// The user may push one control point of one flower and let a frame settle under it with
+// time held (set_push(), relax()), as for a flower alone. SceneParams::history bounds how
+// many frames are kept, as animation.history does for one flower: frame_history.hpp
+// holds the frames and the rules for both.
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
@@ -34,8 +34,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
-#include <iterator>
-#include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -45,24 +44,22 @@ namespace anthesis {
 
 class SceneSimulation {
   public:
-    explicit SceneSimulation(SceneParams params) {
-        now_.scene = std::move(params);
-        prepare();
-    }
+    explicit SceneSimulation(SceneParams params)
+        : history_(prepared(std::move(params))), seconds_(parameters().flowers.size(), 0.0) {}
 
-    const SceneParams& parameters() const { return now_.scene; }
-    int frame_count() const { return now_.scene.frames; }
-    double time_of(int frame) const { return frame * now_.scene.interval; }
+    const SceneParams& parameters() const { return history_.now().scene; }
+    int frame_count() const { return parameters().frames; }
+    double time_of(int frame) const { return frame * parameters().interval; }
     // Frames computed so far, in a row from the bud: one more than the latest frame
     // computed. Each of them is kept or, with a bounded history, recomputed when asked for.
-    int computed_frames() const { return computed_; }
+    int computed_frames() const { return history_.computed(); }
     // Frames whose state is held: computed_frames(), or fewer with a history.
-    int kept_frames() const { return static_cast<int>(frames_.size()); }
-    bool is_kept(int k) const { return frames_.count(k) != 0; }
+    int kept_frames() const { return history_.kept(); }
+    bool is_kept(int k) const { return history_.is_kept(k); }
     // The bytes the kept frames hold (each frame's own size and its vectors' capacity).
     std::size_t history_bytes() const {
         std::size_t bytes = 0;
-        for (const auto& [k, f] : frames_) {
+        for (const auto& [k, f] : history_.frames()) {
             bytes += sizeof(SceneFrame) + f.contacts.capacity() * sizeof(SceneContact) +
                      (f.flowers.capacity() - f.flowers.size()) * sizeof(Flower);
             for (const Flower& flower : f.flowers) {
@@ -73,44 +70,57 @@ class SceneSimulation {
     }
     // Each flower's parameters as the scene runs them (the scene's timeline and collision
     // switch applied).
-    const Parameters& flower_parameters(std::size_t i) const { return now_.runs[i]; }
-    const FlowerGrowth& growth(std::size_t i) const { return now_.growth[i]; }
+    const Parameters& flower_parameters(std::size_t i) const { return history_.now().runs[i]; }
+    const FlowerGrowth& growth(std::size_t i) const { return history_.now().growth[i]; }
 
     // Scene frame k (clamped), computing any frames up to it that are not yet known, or
-    // recomputing it from the nearest kept frame before it, with the parameters it was
-    // first computed with (see update()). The reference stays valid while frames are
-    // added, until that frame is dropped (an update(), or with a history once that many
-    // other frames were computed).
+    // recomputing it from the nearest kept frame before it, with the parameters and the
+    // push it was first computed with (see update()). The reference stays valid while
+    // frames are added, until that frame is dropped (an update(), a relax() of an earlier
+    // frame, or with a history once that many other frames were computed). If a flower's
+    // physics diverges, computing stops there: error() says why and frame() returns the
+    // last good frame.
     const SceneFrame& frame(int k) {
-        k = frame_to_show(k, frame_count(), !error_.empty(), computed_);
-        if (const auto it = frames_.find(k); it != frames_.end()) {
-            return it->second;
-        }
-        for (int next = first_missing(frames_, k); next <= k; ++next) {
-            const Setting& at = setting_of(next);
-            SceneFrame f = next == 0 ? start(at) : step(at, frames_.at(next - 1), next);
-            // (The bud, frame 0, is always kept: there is then a last good frame to show. A
-            // frame computed again is as it was the first time: it never diverges anew.)
-            for (std::size_t i = 0; next > 0 && i < f.flowers.size(); ++i) {
-                if (!Simulation::bounded(f.flowers[i])) {
-                    // (appended piece by piece: GCC 12 warns falsely on "…" + to_string)
-                    error_ = "flower ";
-                    error_ += std::to_string(i);
-                    error_ += " diverged at frame ";
-                    error_ += std::to_string(next);
-                    error_ += ": use the implicit integrator, more substeps or softer springs";
-                }
-            }
-            if (!error_.empty()) {
-                break;
-            }
-            frames_.insert_or_assign(next, std::move(f));
-            computed_ = std::max(computed_, next + 1);
-            drop_beyond_history(next);
-        }
-        return frames_.at(std::min(k, computed_ - 1));
+        return history_.frame(k, frame_count(), parameters().history,
+                              [&](int next, const Setting& at, const ScenePush* push,
+                                  const SceneFrame* previous, std::string& error) {
+                                  return next == 0 ? start(at)
+                                                   : step(at, *previous, next, push, error);
+                              });
     }
-    const std::string& error() const { return error_; }
+    const std::string& error() const { return history_.error(); }
+
+    // The user's push on one control point of one flower (the human intervention; the
+    // target in that flower's own frame), as Simulation::set_push for a flower alone:
+    // frames computed from now on feel it, until it is cleared. A push on a flower the
+    // scene does not have, or on a kinematic one, pulls nothing.
+    void set_push(const std::optional<ScenePush>& push) { history_.set_push(push); }
+    const std::optional<ScenePush>& push() const { return history_.push(); }
+
+    // Lets every physics flower of frame k settle for one frame's worth of steps with time
+    // held (the pushed one under the push; the scene paused while a point is dragged);
+    // frames after k are dropped, to be grown again from the new states, and frame k is
+    // never dropped to keep the history's bound. The contacts between flowers are found
+    // again; each flower's own collisions stay as its step found them (as for a flower
+    // alone). Does nothing where every flower is kinematic.
+    void relax(int k) {
+        const Setting& now = history_.now();
+        const SceneFrame& current = frame(k);
+        SceneFrame settled = current;
+        bool any = false;
+        for (std::size_t i = 0; i < settled.flowers.size(); ++i) {
+            const Parameters& p = now.runs[i];
+            if (p.physics.enabled) {
+                settled.flowers[i] = physics_relax(p, now.growth[i], current.flowers[i],
+                                                   p.animation.interval, push_on(push(), i));
+                any = true;
+            }
+        }
+        if (any) {
+            detect_all(now, settled);
+            history_.settle(current.frame, std::move(settled));
+        }
+    }
 
     // CPU seconds each flower took in the last frame computed (or computed again: the
     // app's read-out of how the cost divides across flowers); not part of the state.
@@ -123,12 +133,13 @@ class SceneSimulation {
     // timeline) from frame 0. The frame count only trims or extends, the history only
     // bounds. Returns the first frame that changed.
     // The frames before k stay as they were computed: with a bounded history, one of them
-    // dropped is recomputed with the parameters (and growth functions) it was first
-    // computed with, kept for as long as such a frame may be asked for, so a bounded
-    // history gives the frames an unbounded one does after any updates.
+    // dropped is recomputed with the parameters (and growth functions) and the push it
+    // was first computed with (frame_history.hpp), so a bounded history gives the frames
+    // an unbounded one does after any updates.
     int update(SceneParams next, int from_frame) {
         from_frame = std::clamp(from_frame, 0, std::max(0, frame_count() - 1));
-        const SceneParams& was = now_.scene;
+        const Setting& now = history_.now();
+        const SceneParams& was = now.scene;
         bool restart = next.flowers.size() != was.flowers.size() || next.interval != was.interval;
         for (std::size_t i = 0; !restart && i < next.flowers.size(); ++i) {
             restart =
@@ -136,12 +147,13 @@ class SceneSimulation {
                 next.flowers[i].delay != was.flowers[i].delay;
         }
         if (restart) {
-            now_.scene = std::move(next);
-            prepare();
+            history_.restart(prepared(std::move(next)));
+            history_.clear_error();
+            seconds_.assign(parameters().flowers.size(), 0.0);
             return 0;
         }
         // The runs and growth functions from frame k, worked out beside the ones before it.
-        Setting after{std::move(next), now_.runs, now_.growth};
+        Setting after{std::move(next), now.runs, now.growth};
         bool changed = after.scene.collision != was.collision || after.scene.margin != was.margin ||
                        !(after.scene.ground == was.ground) ||
                        after.scene.obstacles != was.obstacles;
@@ -149,26 +161,21 @@ class SceneSimulation {
             Parameters run = run_params(after.scene, after.scene.flowers[i]);
             const int lf = local_frame(after.scene, after.scene.flowers[i], from_frame);
             changed =
-                after.growth[i].change(lf * after.scene.interval, now_.runs[i], run) || changed;
+                after.growth[i].change(lf * after.scene.interval, now.runs[i], run) || changed;
             changed = changed || !(after.scene.flowers[i] == was.flowers[i]);
             after.runs[i] = std::move(run);
         }
         const int first = changed ? from_frame : frame_count();
         if (changed) {
-            drop_from(from_frame);
-            // Frames from the last change (or the bud) up to here were computed with the
-            // setting as it was: kept for them (frame 0 alone is never recomputed).
-            const int since = past_.empty() ? 0 : past_.rbegin()->first;
-            if (computed_ > std::max(since, 1)) {
-                past_.emplace(computed_, std::move(now_));
-            }
-            error_.clear();
+            history_.change_from(from_frame, std::move(after));
+            history_.clear_error();
+        } else {
+            history_.now() = std::move(after);  // nothing any frame is computed from
         }
-        now_ = std::move(after);
-        if (computed_ > frame_count()) {
-            drop_from(frame_count());
+        if (computed_frames() > frame_count()) {
+            history_.drop_from(frame_count());
         }
-        drop_beyond_history(from_frame);
+        history_.drop_beyond(parameters().history, from_frame);
         return first;
     }
 
@@ -180,7 +187,7 @@ class SceneSimulation {
     // flower for every flower.
     Environment environment(std::size_t i, const std::vector<const Flower*>& states,
                             const std::vector<Box3>* boxes = nullptr) const {
-        return environment_in(now_, i, states, boxes);
+        return environment_in(history_.now(), i, states, boxes);
     }
 
   private:
@@ -200,47 +207,22 @@ class SceneSimulation {
         return p;
     }
 
-    // Everything computed from the scene's start, with the flowers' parameters as they are.
-    void prepare() {
-        frames_.clear();
-        past_.clear();
-        computed_ = 0;
-        error_.clear();
-        now_.runs.clear();
-        now_.growth.clear();
-        for (const SceneFlower& f : now_.scene.flowers) {
-            now_.runs.push_back(run_params(now_.scene, f));
-            now_.growth.emplace_back(now_.runs.back());
+    // The setting of `scene` from its start, with the flowers' parameters as they are.
+    static Setting prepared(SceneParams scene) {
+        Setting s{std::move(scene), {}, {}};
+        for (const SceneFlower& f : s.scene.flowers) {
+            s.runs.push_back(run_params(s.scene, f));
+            s.growth.emplace_back(s.runs.back());
         }
-        seconds_.assign(now_.scene.flowers.size(), 0.0);
+        return s;
     }
 
-    // The setting frame k was (or is to be) computed with.
-    const Setting& setting_of(int k) const {
-        const auto it = past_.upper_bound(k);
-        return it == past_.end() ? now_ : it->second;
+    // The push on flower i, if `push` is on it.
+    static const Push* push_on(const ScenePush* push, std::size_t i) {
+        return push != nullptr && push->flower == i ? &push->push : nullptr;
     }
-
-    // Forgets frames k and on (kept or not): they are computed anew, with the setting as
-    // it is now.
-    void drop_from(int k) {
-        frames_.erase(frames_.lower_bound(k), frames_.end());
-        computed_ = std::min(computed_, k);
-        // The setting that computed frame k − 1 now ends at k; those after it go.
-        if (auto it = past_.upper_bound(k); it != past_.end()) {
-            const int since = it == past_.begin() ? 0 : std::prev(it)->first;
-            Setting kept = std::move(it->second);
-            past_.erase(it, past_.end());
-            if (k > std::max(since, 1)) {
-                past_.emplace(k, std::move(kept));
-            }
-        }
-    }
-
-    // With a history, drops the kept frames farthest from frame `near` until no more are
-    // kept than it allows: never the bud or `near` itself.
-    void drop_beyond_history(int near) {
-        drop_farthest(frames_, now_.scene.history, near, [](int) { return false; });
+    static const Push* push_on(const std::optional<ScenePush>& push, std::size_t i) {
+        return push_on(push ? &*push : nullptr, i);
     }
 
     // The environment of flower i in setting s (environment(), above).
@@ -283,49 +265,52 @@ class SceneSimulation {
         return box;
     }
 
-    static Flower flower_start(const Setting& s, std::size_t i) {
-        const Parameters& p = s.runs[i];
-        return p.physics.enabled ? physics_start(p, s.growth[i])
-                                 : grow_kinematic(p, s.growth[i], 0.0, 0);
-    }
-
+    // Every flower's bud (its own frame 0), with collision detection where it is on against
+    // the other buds, the obstacles and the ground, as a flower alone has it.
     static SceneFrame start(const Setting& s) {
+        const std::size_t n = s.scene.flowers.size();
         SceneFrame f;
-        for (std::size_t i = 0; i < s.scene.flowers.size(); ++i) {
-            f.flowers.push_back(flower_start(s, i));
+        for (std::size_t i = 0; i < n; ++i) {
+            const Parameters& p = s.runs[i];
+            f.flowers.push_back(p.physics.enabled ? physics_start(p, s.growth[i])
+                                                  : grow_kinematic(p, s.growth[i], 0.0, 0));
+        }
+        // (Detection sets only a flower's flags, never the patches the others meet.)
+        std::vector<const Flower*> states(n);
+        std::vector<Box3> boxes(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            states[i] = &f.flowers[i];
+            boxes[i] = world_box(s, i, f.flowers[i]);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const Parameters& p = s.runs[i];
+            if (p.collision.enabled) {
+                const Environment env = environment_in(s, i, states, &boxes);
+                detect_collisions(p.collision, f.flowers[i], env.empty() ? nullptr : &env);
+            }
         }
         detect_all(s, f);
         return f;
     }
 
-    // Flower i at scene frame k from its state at k − 1, against `states`.
+    // Flower i at scene frame k from its state at k − 1, against `states`, under `push`
+    // (nullptr: none): its own frame, behind the scene's by its delay; before its delay has
+    // passed, its bud.
     static Flower flower_step(const Setting& s, std::size_t i, const Flower& previous, int k,
-                              const std::vector<const Flower*>& states,
-                              const std::vector<Box3>& boxes) {
+                              const Push* push, const std::vector<const Flower*>& states,
+                              const std::vector<Box3>& boxes, std::string& error) {
         const Parameters& p = s.runs[i];
-        const FlowerGrowth& g = s.growth[i];
         const int lf = local_frame(s.scene, s.scene.flowers[i], k);
         const Environment env = environment_in(s, i, states, &boxes);
-        const Environment* e = env.empty() ? nullptr : &env;
-        Flower f;
-        if (lf == 0) {
-            f = flower_start(s, i);
-            f.frame = 0;
-        } else if (!p.physics.enabled) {
-            f = grow_kinematic(p, g, lf * p.animation.interval, lf);
-        } else if (p.collision.enabled && p.collision.response != CollisionResponse::Detect) {
-            return physics_frame_avoiding(p, g, previous, lf * p.animation.interval, lf, nullptr,
-                                          e);
-        } else {
-            f = physics_frame(p, g, previous, lf * p.animation.interval, lf);
-        }
-        if (p.collision.enabled) {
-            detect_collisions(p.collision, f, e);
-        }
-        return f;
+        return flower_frame(p, s.growth[i], lf, lf * p.animation.interval,
+                            lf == 0 ? nullptr : &previous, push, error,
+                            env.empty() ? nullptr : &env);
     }
 
-    SceneFrame step(const Setting& s, const SceneFrame& prev, int k) {
+    // Scene frame k from frame k − 1; where a flower diverges, sets `error` (naming the
+    // first such flower in a scene of several).
+    SceneFrame step(const Setting& s, const SceneFrame& prev, int k, const ScenePush* push,
+                    std::string& error) {
         const std::size_t n = s.scene.flowers.size();
         SceneFrame next;
         next.frame = k;
@@ -355,6 +340,7 @@ class SceneSimulation {
             states[i] = &prev.flowers[i];
         }
         seconds_.assign(n, 0.0);
+        std::vector<std::string> diverged(n);   // each flower's, written by its own job
         std::vector<Box3> state_boxes = boxes;  // world_box() of each of `states`
         for (int r = 0; r < rounds; ++r) {
             std::vector<std::size_t> members;
@@ -366,14 +352,21 @@ class SceneSimulation {
             run_parallel(members.size(), [&](std::size_t m) {
                 const std::size_t i = members[m];
                 const auto t0 = std::chrono::steady_clock::now();
-                // Each flower keeps its own frame and time (behind the scene's by its delay).
-                next.flowers[i] = flower_step(s, i, prev.flowers[i], k, states, state_boxes);
+                next.flowers[i] = flower_step(s, i, prev.flowers[i], k, push_on(push, i), states,
+                                              state_boxes, diverged[i]);
                 seconds_[i] =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             });
             for (std::size_t i : members) {
                 states[i] = &next.flowers[i];
                 state_boxes[i] = world_box(s, i, next.flowers[i]);
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!diverged[i].empty()) {
+                // (a flower alone says it as Simulation does)
+                error = divergence_message(k, time_of(k), n > 1 ? static_cast<int>(i) : -1);
+                return next;
             }
         }
         detect_all(s, next);
@@ -385,7 +378,7 @@ class SceneSimulation {
     void run_parallel(std::size_t count, const Job& job) const {
         const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
         const std::size_t workers = std::min<std::size_t>(
-            count, now_.scene.threads > 0 ? static_cast<std::size_t>(now_.scene.threads) : hw);
+            count, parameters().threads > 0 ? static_cast<std::size_t>(parameters().threads) : hw);
         if (workers <= 1) {
             for (std::size_t m = 0; m < count; ++m) {
                 job(m);
@@ -460,15 +453,7 @@ class SceneSimulation {
         }
     }
 
-    Setting now_;  // the setting as it is: frames from past_'s last key on are computed with it
-    // By the frame where each stopped: the setting frames before it (from the key before)
-    // were computed with. Only frames computed so far: no key beyond computed_.
-    std::map<int, Setting> past_;
-    // By frame: adding or dropping frames never moves the others, so a reference that
-    // frame() returned stays valid until that frame is dropped.
-    std::map<int, SceneFrame> frames_;
-    int computed_ = 0;  // frames 0 .. computed_ - 1 have been computed
-    std::string error_;
+    FrameHistory<SceneFrame, Setting, ScenePush> history_;
     std::vector<double> seconds_;
 };
 

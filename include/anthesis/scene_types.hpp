@@ -1,13 +1,14 @@
 // What a scene is and what its frames hold: the flowers, each with its parameters, where
 // it stands (a Placement: offset, turn about +z, uniform scale) and its delay; the
 // obstacles and the ground; the contacts found between them; a frame's flowers, each in
-// its own frame. scene_simulation.hpp computes the frames, garden.hpp places many flowers
-// from a seed.
+// its own frame; and the user's push on one flower. scene_simulation.hpp computes the
+// frames, garden.hpp places many flowers from a seed.
 #pragma once
 
 #include "anthesis/flower.hpp"
 #include "anthesis/obstacle.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/petal_physics.hpp"
 #include "anthesis/simulation.hpp"
 
 #include <algorithm>
@@ -117,5 +118,12 @@ inline Flower merged(const SceneParams& scene, const SceneFrame& frame) {
     }
     return all;
 }
+
+// The user's push on one control point of one flower (MODEL.md, scenes): petal, point and
+// target in that flower's own frame, as Simulation takes it for a flower alone.
+struct ScenePush {
+    std::size_t flower = 0;
+    Push push;
+};
 
 }  // namespace anthesis

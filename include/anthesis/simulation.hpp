@@ -8,7 +8,8 @@
 // animation.history bounds how many frames are kept (0: all, the default), by the rules of
 // frame_history.hpp: a dropped frame asked for again is recomputed from the nearest kept
 // frame before it, with the parameters, growth functions and push it was first computed
-// with, the same state bit for bit as with every frame kept.
+// with, the same state bit for bit as with every frame kept. A scene of one flower at the
+// identity placement with no delay (scene_simulation.hpp) gives the same states.
 #pragma once
 
 #include "anthesis/collision_avoidance.hpp"
@@ -59,7 +60,8 @@ inline bool within_bounds(const Flower& f) {
 // push (nullptr: none), against `env` (a scene's other flowers, obstacles and ground in
 // the flower's own frame; nullptr: nothing). Where collision detection is on, the frame
 // holds the collisions found (by the avoidance, or detected after the step). A step that
-// leaves every bound sets `error`; the frame is then not to be kept.
+// leaves every bound sets `error`; the frame is then not to be kept. The one rule for a
+// flower's frames: Simulation's and each flower's of a scene.
 inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
                            double t, const Flower* previous, const Push* push, std::string& error,
                            const Environment* env = nullptr) {

@@ -270,21 +270,15 @@ int main(int argc, char** argv) {
         // The arrows of the forces on the masses, when drawn: the flower's, or every scene
         // flower's in the merged order (a frame keeps no forces: they are worked out again).
         auto forces_of = [&](const anthesis::Flower& flower, const anthesis::SceneFrame* at) {
-            std::vector<anthesis::PetalForces> out;
             if (!options.forces) {
-                return out;
+                return std::vector<anthesis::PetalForces>();
             }
-            if (at == nullptr) {
-                const std::optional<anthesis::Push>& push = sim->push();
-                return anthesis::flower_forces(sim->parameters(), sim->growth(), flower,
-                                               push ? &*push : nullptr);
+            if (at != nullptr) {
+                return anthesis::scene_forces(*scene_sim, *at);
             }
-            for (std::size_t i = 0; i < at->flowers.size(); ++i) {
-                const std::vector<anthesis::PetalForces> one = anthesis::flower_forces(
-                    scene_sim->flower_parameters(i), scene_sim->growth(i), at->flowers[i]);
-                out.insert(out.end(), one.begin(), one.end());
-            }
-            return out;
+            const std::optional<anthesis::Push>& push = sim->push();
+            return anthesis::flower_forces(sim->parameters(), sim->growth(), flower,
+                                           push ? &*push : nullptr);
         };
         for (int frame = first; frame <= last; ++frame) {
             if (g_interrupted != 0) {
