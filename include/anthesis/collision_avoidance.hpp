@@ -279,13 +279,6 @@ inline FitnessTerms fitness_terms(const PetalState& start, const PetalState& tri
     return t;
 }
 
-// F = k1·S1 + k2·S2 + k3·S3 of a trial state grown from `start`.
-inline double avoidance_fitness(const CollisionParams& cp, const TrialCollision& hit,
-                                const PetalState& start, const PetalState& trial,
-                                const PetalState* adjacent_start, const PetalState* adjacent_now) {
-    return fitness_terms(start, trial, adjacent_start, adjacent_now).value(cp, hit.points);
-}
-
 // Grows every petal of `next` (a copy of `previous` with progress updated) over one frame
 // of `steps` steps of h, deciding the petals in priority order as described above.
 inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowth& growth,

@@ -645,15 +645,6 @@ inline bool has_avx512() {
 
 }  // namespace detail
 
-// Whether tessellate takes the SIMD path on this machine.
-inline bool tessellate_uses_simd() {
-#if ANTHESIS_FD_AVX2
-    return detail::has_avx2_fma();
-#else
-    return false;
-#endif
-}
-
 // Interleaved float vertices for one VBO (kFloatsPerVertex per vertex); `out` must hold
 // vertex_count(steps_s, steps_t) · kFloatsPerVertex floats.
 inline void tessellate(const BezierPatch& patch, int steps_s, int steps_t, float* out) {

@@ -58,27 +58,6 @@ struct PetalTargets {
                                                          zero_points(), zero_points()};
 };
 
-// Each point's channel values at time t, its clock held back by its lag.
-inline PointValues point_values(const FlowerGrowth& growth, double t, const PointLag* lag) {
-    PointValues v;
-    bool any = false;
-    if (lag != nullptr) {
-        for (const auto& l : *lag) {
-            any = any || l[0] != 0.0 || l[1] != 0.0 || l[2] != 0.0 || l[3] != 0.0;
-        }
-    }
-    if (!any) {
-        v.fill(shape_values(growth, t));
-        return v;
-    }
-    for (std::size_t k = 0; k < 16; ++k) {
-        for (std::size_t c = 0; c < 4; ++c) {
-            v[k][c] = growth.petal[c].at(std::max(0.0, t - (*lag)[k][c])).value;
-        }
-    }
-    return v;
-}
-
 // One point's target (PetalTargets, per point): a point's target depends on its own clocks
 // only, so the GA's trials, which differ in which clocks they hold, share them (TrialTargets).
 struct PointTarget {
