@@ -1,11 +1,11 @@
 // Collision avoidance in the growing flower (THESIS.md ch. 7, DESIGN.md "The GA controls
 // growth itself"). Each frame the petals are decided one at a time in phyllotactic
 // priority order, against the petals already decided (and those still to come, where they
-// are): a petal first tries to grow everywhere; if the hierarchy (collision.hpp) finds it
-// meeting another petal, a genetic
-// algorithm chooses its genome — 4 bits per control point, 1 letting that point grow in
-// that channel (length, width, curvature, opening) for the frame, 0 holding it — to
-// minimise F = k1·S1 + k2·S2 + k3·S3 on a trial step:
+// are): a petal first tries to grow everywhere; if the hierarchy (hull_hierarchy.hpp)
+// finds it meeting another petal, a genetic algorithm chooses its genome — 4 bits per
+// control point, 1 letting that point grow in that channel (length, width, curvature,
+// opening) for the frame, 0 holding it — to minimise F = k1·S1 + k2·S2 + k3·S3 on a trial
+// step:
 //   S1 — the control points whose regions collide;
 //   S2 — Σ |D_i − D_j|, D the distance a point moves over the frame and j the same point
 //        of the adjacent decided petal (velocity matching);
@@ -15,8 +15,8 @@
 // direction, with a force proportional to the penetration (for comparison).
 #pragma once
 
-#include "anthesis/collision.hpp"
 #include "anthesis/genetic_algorithm.hpp"
+#include "anthesis/hull_hierarchy.hpp"
 #include "anthesis/obstacle.hpp"
 #include "anthesis/petal_physics.hpp"
 
@@ -94,7 +94,7 @@ struct TrialCollision {
     }
 };
 
-// The hierarchy's trees (collision.hpp PatchTree) of one frame's patches, kept while each
+// The hierarchy's trees (hull_hierarchy.hpp PatchTree) of one frame's patches, kept while each
 // patch stays as it is — a tree found to be of another patch (its petal has moved) is
 // rebuilt. While one petal is decided the other petals and the environment stand still,
 // so every trial of the GA splits and tessellates only the trial petal.

@@ -4,12 +4,15 @@
 // radius.
 #pragma once
 
-#include "anthesis/collision.hpp"
+#include "anthesis/exact_check.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/growth_function.hpp"
+#include "anthesis/hull_hierarchy.hpp"
+#include "anthesis/hull_query.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/petal_shape.hpp"
 #include "anthesis/phyllotaxis.hpp"
+#include "anthesis/triangle_mesh.hpp"
 
 #include <algorithm>
 #include <array>
@@ -462,7 +465,7 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
 }
 
 // A bud's petals as placed one by one in priority order, each tested against those placed
-// before it: by their boxes, then by the hierarchy (collision.hpp: the hulls of ever
+// before it: by their boxes, then by the hierarchy (hull_hierarchy.hpp: the hulls of ever
 // smaller sub-patches, then the triangles of the leaves, at the exact checker's
 // resolution of kBudSteps), the search stopping at the first point found meeting.
 inline constexpr int kBudSteps = 32;  // the hierarchy's: depth 3, 4-step leaves

@@ -1,15 +1,17 @@
 // Obstacles in a scene (THESIS.md ch. 1, 7: the GA avoids collisions "among the flower
 // organs and the environments"): spheres, boxes turned about the vertical, and the ground
 // plane. A petal meets an obstacle where its surface enters the solid. The same hierarchy
-// as petal–petal (collision.hpp): a box test, the convex hull of the (sub-)patch's control
+// as petal–petal (hull_hierarchy.hpp): a box test, the convex hull of the (sub-)patch's control
 // points against the solid with libccd's GJK, de Casteljau subdivision, and at the leaves
 // forward-differenced triangles, each tested against the solid with GJK (exact for a
 // triangle against a sphere or box, up to GJK's tolerance). The ground is a half-space:
 // a hull or triangle meets it when one of its points lies at or below it.
 #pragma once
 
-#include "anthesis/collision.hpp"
+#include "anthesis/hull_hierarchy.hpp"
+#include "anthesis/hull_query.hpp"
 #include "anthesis/phyllotaxis.hpp"
+#include "anthesis/triangle_mesh.hpp"
 
 #include <ccd/ccd.h>
 
@@ -117,7 +119,7 @@ namespace detail {
 struct SolidSupport {
     const Obstacle* obstacle;
     double margin;
-    SupportBudget* budget;  // as a point set's (collision.hpp, bounded_query)
+    SupportBudget* budget;  // as a point set's (hull_query.hpp, bounded_query)
 };
 
 inline void solid_support(const void* object, const ccd_vec3_t* dir, ccd_vec3_t* out) {
