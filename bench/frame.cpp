@@ -26,6 +26,7 @@
 // search). The rest of avoid_ms is the GA's own bookkeeping.
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
+#include "anthesis/flower_mesh.hpp"
 #include "anthesis/simulation.hpp"
 #include "common.hpp"
 #include "io/preset.hpp"

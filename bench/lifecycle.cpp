@@ -6,6 +6,7 @@
 // what it held before; bench/memory.cpp counts it) and process_max_rss_MB (the process's
 // peak resident set so far, getrusage: whatever ran before in the same process counts).
 #include "anthesis/flower.hpp"
+#include "anthesis/flower_mesh.hpp"
 #include "anthesis/simulation.hpp"
 #include "common.hpp"
 

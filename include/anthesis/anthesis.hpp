@@ -3,6 +3,7 @@
 
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/flower.hpp"
+#include "anthesis/flower_mesh.hpp"
 #include "anthesis/forward_difference.hpp"
 #include "anthesis/growth_function.hpp"
 #include "anthesis/implicit_euler.hpp"

@@ -4,8 +4,8 @@
 // parameter sets across it. Units as in parameters.hpp.
 #pragma once
 
-#include "anthesis/forward_difference.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/surface_walk.hpp"
 
 #include <array>
 

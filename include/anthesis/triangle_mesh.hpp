@@ -4,7 +4,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
-#include "anthesis/forward_difference.hpp"
+#include "anthesis/surface_walk.hpp"
 
 #include <array>
 #include <cstddef>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "anthesis/flower.hpp"
+#include "anthesis/flower_mesh.hpp"
 #include "anthesis/obstacle.hpp"
 #include "anthesis/petal_physics.hpp"
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "anthesis/flower.hpp"
+#include "anthesis/flower_mesh.hpp"
 #include "anthesis/obstacle.hpp"
 #include "render/camera.hpp"
 

@@ -2,7 +2,7 @@
 // for the exact checkers.
 #pragma once
 
-#include "anthesis/collision.hpp"
+#include "anthesis/triangle_mesh.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 
