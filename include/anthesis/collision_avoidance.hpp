@@ -15,16 +15,26 @@
 // direction, with a force proportional to the penetration (for comparison).
 #pragma once
 
+#include "anthesis/bezier_patch.hpp"
+#include "anthesis/flower.hpp"
 #include "anthesis/genetic_algorithm.hpp"
 #include "anthesis/hull_hierarchy.hpp"
+#include "anthesis/kinematic_growth.hpp"
 #include "anthesis/obstacle.hpp"
-#include "anthesis/petal_physics.hpp"
+#include "anthesis/parameters.hpp"
+#include "anthesis/petal_step.hpp"
+#include "anthesis/petal_targets.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace anthesis {
