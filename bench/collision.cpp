@@ -36,7 +36,7 @@ anthesis::Parameters fig_7_5(int petals, bool avoid) {
 std::pair<anthesis::BezierPatch, anthesis::BezierPatch> touching_pair() {
     anthesis::Simulation sim(fig_7_5(5, false));
     const anthesis::Flower& f = sim.frame(150);
-    const auto pairs = anthesis::exact_collisions(f, 32);
+    const auto pairs = anthesis::exact_collisions(f);
     const auto [a, b] = pairs.empty() ? std::pair{0, 1} : pairs.front();
     return {f.petals[static_cast<std::size_t>(a)].patch,
             f.petals[static_cast<std::size_t>(b)].patch};

@@ -162,7 +162,7 @@ void preset_frame_at(benchmark::State& state, int which, bool ga) {
         compute_reference(r, name);
         int intersecting = 0;
         for (const anthesis::Flower& f : r.frames) {
-            intersecting += anthesis::exact_collisions(f, 32).empty() ? 0 : 1;
+            intersecting += anthesis::exact_collisions(f).empty() ? 0 : 1;
         }
         r.intersecting = intersecting / static_cast<double>(r.frames.size());
     }

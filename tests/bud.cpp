@@ -115,8 +115,8 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
                 const FlowerGrowth g(p);
                 const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
                 // The exact checker at the hierarchy's resolution finds no pair.
-                CHECK(anthesis::exact_collisions(bud, 32).empty());
-                const bool was_crossing = !anthesis::exact_collisions(unposed_bud(p), 32).empty();
+                CHECK(anthesis::exact_collisions(bud).empty());
+                const bool was_crossing = !anthesis::exact_collisions(unposed_bud(p)).empty();
                 crossing += was_crossing ? 1 : 0;
                 if (!was_crossing) {
                     // A bud clear as it stands is left as it is.
@@ -159,7 +159,7 @@ TEST_CASE("bud: every shipped preset's bud is clear and closed", "[bud]") {
         INFO(name);
         const Parameters p = preset(name);
         const Flower bud = anthesis::grow_kinematic(p, FlowerGrowth(p), 0.0);
-        CHECK(anthesis::exact_collisions(bud, 32).empty());
+        CHECK(anthesis::exact_collisions(bud).empty());
         // Closed: the petals' tips stand no further from the axis than their bases and
         // the length of a petal leaning out at 40 degrees.
         for (const auto& petal : bud.petals) {
@@ -178,8 +178,8 @@ TEST_CASE(
     REQUIRE(p.petal.nesting == 0.0);
     const FlowerGrowth g(p);
     const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
-    REQUIRE_FALSE(anthesis::exact_collisions(unposed_bud(p), 32).empty());  // as given: crossed
-    CHECK(anthesis::exact_collisions(bud, 32).empty());
+    REQUIRE_FALSE(anthesis::exact_collisions(unposed_bud(p)).empty());  // as given: crossed
+    CHECK(anthesis::exact_collisions(bud).empty());
     int inside = 0;
     for (std::size_t k = 1; k < g.nest.size(); ++k) {
         inside += g.nest[k] < 1.0 ? 1 : 0;

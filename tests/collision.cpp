@@ -168,7 +168,7 @@ TEST_CASE("collision: the hierarchy has no false negatives against the exact che
     const int pairs = anthesis::testing::sample_size(2000, 300);
     for (int n = 0; n < pairs; ++n) {
         const BezierPatch a = random_petal(rng, 1.5), b = random_petal(rng, 1.5);
-        const bool truth = exact(a, b, 32);
+        const bool truth = exact(a, b, anthesis::kExactCheckSteps);
         const anthesis::PatchCollision h = anthesis::patch_collision(a, b);
         // The top-level hull test alone: its "maybe"s that are not collisions.
         hull_false += !truth && anthesis::hulls_overlap(a.p.data(), 16, b.p.data(), 16);
@@ -255,7 +255,9 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
         anthesis::FlowerGrowth loose(p);
         loose.clear_pose();  // the bud as the preset gives it, no pose (imbricate_bud's own)
         INFO(petals << " petals");
-        CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0)).empty());
+        CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0),
+                                               anthesis::kNestSteps)
+                        .empty());
         p.petal.nesting = 0.02;
         const anthesis::FlowerGrowth nested(p);
         REQUIRE(nested.nest.size() == static_cast<std::size_t>(petals));
@@ -264,14 +266,16 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
             CHECK(nested.nest[k] <= nested.nest[k - 1] - 0.02 + 1e-12);
             CHECK(nested.nest[k] >= 0.2);
         }
-        CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0)).empty());
+        CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0),
+                                         anthesis::kNestSteps)
+                  .empty());
     }
 }
 
 namespace {
 
 // The bud nested the plain way: every scale on the step's grid tried in turn, each against
-// every earlier petal with the exact checker at 24 steps (nest_bud before its pre-tests
+// every earlier petal with the exact checker at kNestSteps (nest_bud before its pre-tests
 // and its coarse scan).
 std::vector<double> nest_every_step(const anthesis::Parameters& params,
                                     const anthesis::FlowerGrowth& growth) {
@@ -284,7 +288,7 @@ std::vector<double> nest_every_step(const anthesis::Parameters& params,
         while (true) {
             BezierPatch patch;
             patch.p = anthesis::petal_points(params, bases[k], bud, 1.0, c);
-            anthesis::TriangleTree tree(anthesis::patch_mesh(patch, 24));
+            anthesis::TriangleTree tree(anthesis::patch_mesh(patch, anthesis::kNestSteps));
             bool clear = true;
             for (const auto& e : placed) {
                 clear = clear && !tree.intersects(e);
@@ -325,7 +329,9 @@ TEST_CASE("collision: nest_bud's pre-tests and coarse scan nest as trying every 
                     finer += k > 0 && plain[k] < plain[k - 1] - 2 * step;  // scanned past one
                 }
             }
-            CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0)).empty());
+            CHECK(anthesis::exact_collisions(anthesis::grow_kinematic(p, nested, 0.0),
+                                             anthesis::kNestSteps)
+                      .empty());
         }
     }
     CHECK(finer > 2);  // the fine steps did need scanning, and the bisection found the same

@@ -51,7 +51,7 @@ Run run(const Parameters& p, bool check = true, int every = 1) {
             // The exact checker at the hierarchy's resolution (depth 3, 4-step leaves: 32
             // steps).
             ++r.checked_frames;
-            r.colliding_frames += anthesis::exact_collisions(flower, 32).empty() ? 0 : 1;
+            r.colliding_frames += anthesis::exact_collisions(flower).empty() ? 0 : 1;
             r.into_head = std::max(r.into_head, anthesis::testing::deepest_into_head(flower));
         }
         r.frames.push_back(flower);
@@ -95,7 +95,7 @@ void check_figs_7_4_and_7_5(int petals) {
     CHECK(with.colliding_frames == 0);
     CHECK(with.opening == Approx(without.opening).epsilon(0.15));
     // The bud started clean: it is nested.
-    CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
+    CHECK(anthesis::exact_collisions(with.frames.front()).empty());
     // The GA did run, and its genomes held some growth.
     int ran = 0;
     for (const Flower& f : with.frames) {
@@ -129,7 +129,7 @@ TEST_CASE("collision_avoidance: the default flower, with gravity, grows clean wi
     INFO("intersecting in " << with.colliding_frames << " of " << with.checked_frames
                             << " frames with; opening " << without.opening << " deg without, "
                             << with.opening << " with");
-    CHECK(anthesis::exact_collisions(with.frames.front(), 32).empty());
+    CHECK(anthesis::exact_collisions(with.frames.front()).empty());
     CHECK(with.colliding_frames == 0);
     CHECK(with.opening == Approx(without.opening).epsilon(0.05));
 }
@@ -165,7 +165,7 @@ TEST_CASE("collision_avoidance: the same seed gives the same flower, another see
     CHECK(differs);
     // Each is collision-free all the same.
     for (int f = 0; f < c.frame_count(); f += 5) {
-        CHECK(anthesis::exact_collisions(c.frame(f), 32).empty());
+        CHECK(anthesis::exact_collisions(c.frame(f)).empty());
     }
 }
 
@@ -177,7 +177,7 @@ TEST_CASE("collision_avoidance: the state carries genomes, colliding points and 
         const Flower& fl = detect.frame(f);
         // The hierarchy (depth 3, 4-step leaves) samples the surfaces as the exact checker
         // does at 32 steps, so at that resolution they find the same pairs.
-        CHECK(fl.collisions == anthesis::exact_collisions(fl, 32));
+        CHECK(fl.collisions == anthesis::exact_collisions(fl));
         frames_with_pairs += fl.collisions.empty() ? 0 : 1;
     }
     CHECK(frames_with_pairs > 0);
@@ -358,13 +358,13 @@ TEST_CASE(
         f.petals[a].patch.p[k] =
             f.petals[b].patch.p[k] + Vec3(0, 0, 0.1 * (static_cast<double>(k % 4) - 1.5));
     }
-    REQUIRE_FALSE(anthesis::exact_collisions(f, 32).empty());
+    REQUIRE_FALSE(anthesis::exact_collisions(f).empty());
     const anthesis::FlowerGrowth& growth = sim.growth();
     Flower cur = f;
     int clear_from = -1;
     for (int k = 101; k <= 140; ++k) {
         cur = anthesis::physics_frame_avoiding(p, growth, cur, k * p.animation.interval, k);
-        const bool clear = anthesis::exact_collisions(cur, 32).empty();
+        const bool clear = anthesis::exact_collisions(cur).empty();
         if (clear && clear_from < 0) {
             clear_from = k;
         }

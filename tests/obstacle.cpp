@@ -95,7 +95,7 @@ TEST_CASE("obstacle: the hierarchy has no false negatives and agrees with FCL", 
     for (int n = 0; n < cases; ++n) {
         const BezierPatch patch = random_petal(rng, 1.5);
         const Obstacle o = random_obstacle(rng);
-        const anthesis::TriangleMesh mesh = anthesis::patch_mesh(patch, 32);
+        const anthesis::TriangleMesh mesh = anthesis::patch_mesh(patch, anthesis::kExactCheckSteps);
         const bool exact = anthesis::mesh_meets_obstacle(mesh, o);
         const anthesis::PatchCollision pc = anthesis::patch_obstacle_collision(patch, o);
         fcl_disagree += exact != fcl_meets(mesh, o) ? 1 : 0;

@@ -328,7 +328,8 @@ double stretch_excess(const Parameters& p, const FlowerGrowth& growth, std::size
         net.set_rest_lengths(petal_targets(p, growth, index, fall_time(p.physics, order)).position);
     } else {
         const PointLag lag = lag_of(s);
-        net.set_rest_lengths(petal_targets(p, growth, index, s.step_time, 1e-3, &lag).position);
+        net.set_rest_lengths(
+            petal_targets(p, growth, index, s.step_time, kTargetStep, &lag).position);
     }
     net.x = s.patch.p;
     // A spring's length is known to the rounding of its ends' coordinates, some ε·|x|: a

@@ -176,7 +176,8 @@ SceneRun run_exact(const SceneParams& s, int stride = 1) {
     SceneSimulation sim(s);
     SceneRun r;
     for (int k = 0; k < sim.frame_count(); k += stride) {
-        const auto contacts = anthesis::exact_scene_contacts(s, sim.frame(k), 32);
+        const auto contacts =
+            anthesis::exact_scene_contacts(s, sim.frame(k), anthesis::kExactCheckSteps);
         bool flowers = false, obstacles = false;
         for (const auto& c : contacts) {
             (c.other_flower >= 0 ? flowers : obstacles) = true;

@@ -19,9 +19,12 @@ namespace anthesis {
 using Vec3 = Eigen::Vector3d;
 using Box3 = Eigen::AlignedBox3d;
 
-// 16 zero vectors (Eigen's vectors are not zeroed by {}).
-inline std::array<Vec3, 16> zero_points() {
-    std::array<Vec3, 16> z;
+// The control points of a bicubic patch: a 4 × 4 net.
+inline constexpr int kPatchPoints = 16;
+
+// kPatchPoints zero vectors (Eigen's vectors are not zeroed by {}).
+inline std::array<Vec3, kPatchPoints> zero_points() {
+    std::array<Vec3, kPatchPoints> z;
     z.fill(Vec3::Zero());
     return z;
 }
@@ -48,10 +51,10 @@ struct SurfacePoint {
 
 struct BezierPatch {
     // Row-major: p[i * 4 + j] is P[i][j].
-    std::array<Vec3, 16> p;
+    std::array<Vec3, kPatchPoints> p;
 
     BezierPatch() { p.fill(Vec3::Zero()); }
-    explicit BezierPatch(const std::array<Vec3, 16>& points) : p(points) {}
+    explicit BezierPatch(const std::array<Vec3, kPatchPoints>& points) : p(points) {}
 
     Vec3& operator()(int i, int j) { return p[static_cast<std::size_t>(i * 4 + j)]; }
     const Vec3& operator()(int i, int j) const { return p[static_cast<std::size_t>(i * 4 + j)]; }

@@ -72,7 +72,7 @@ struct Environment {
 // around the flower.
 struct TrialCollision {
     int points = 0;  // S1: its control points whose regions collide
-    std::array<bool, 16> flags{};
+    std::array<bool, kPatchPoints> flags{};
     std::vector<int> with;  // the decided petals it meets
     // In a scene: the environment's patches (indices into Environment::patches) and
     // obstacles it meets, and whether it meets the ground.
@@ -94,7 +94,7 @@ struct TrialCollision {
     }
 
     void add(const PatchCollision& pc, bool flags_of_b) {
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             flags[k] = flags[k] || (flags_of_b ? pc.points_b[k] : pc.points_a[k]);
         }
         if (pc.depth > depth) {
@@ -184,12 +184,10 @@ inline void collide_with_environment(const BezierPatch& patch, const Environment
     collide_with_environment(cache.trial, env, hp, out, cache);
 }
 
-inline TrialCollision collide_with_decided(const PetalState& trial,
-                                           const std::vector<PetalState>& decided,
-                                           std::size_t petal, const CollisionParams& cp,
-                                           const Environment* env = nullptr,
-                                           HierarchyCache* cache = nullptr,
-                                           TrialQuery query = TrialQuery::Whole, int stop_at = 17) {
+inline TrialCollision collide_with_decided(
+    const PetalState& trial, const std::vector<PetalState>& decided, std::size_t petal,
+    const CollisionParams& cp, const Environment* env = nullptr, HierarchyCache* cache = nullptr,
+    TrialQuery query = TrialQuery::Whole, int stop_at = kPatchPoints + 1) {
     TrialCollision out;
     // Only the trial's points are wanted, unless the penalty response needs the depth;
     // with PointsOnly the search may stop once `stop_at` points are flagged.
@@ -197,9 +195,9 @@ inline TrialCollision collide_with_decided(const PetalState& trial,
     if (penalty) {
         query = TrialQuery::Whole;
     }
-    const HierarchyParams hp{cp.depth,     cp.leaf_steps,
-                             cp.clearance, penalty,
-                             !penalty,     query == TrialQuery::PointsOnly ? stop_at : 17};
+    const HierarchyParams hp{
+        cp.depth, cp.leaf_steps, cp.clearance,
+        penalty,  !penalty,      query == TrialQuery::PointsOnly ? stop_at : kPatchPoints + 1};
     HierarchyCache local;
     HierarchyCache& trees = cache != nullptr ? *cache : local;
     trees.trial.reset(trial.patch);
@@ -254,18 +252,18 @@ struct FitnessTerms {
     double value(const CollisionParams& cp, int s1) const {
         return cp.k1 * s1 + cp.k2 * s2 + cp.k3 * s3;
     }
-    // The least S1 that makes F at least `cutoff`, or 17 (more than a petal has) if none
-    // does; F grows with S1 when k1 ≥ 0 (rounding keeps that order).
+    // The least S1 that makes F at least `cutoff`, or kPatchPoints + 1 (more than a petal has) if
+    // none does; F grows with S1 when k1 ≥ 0 (rounding keeps that order).
     int points_reaching(const CollisionParams& cp, double cutoff) const {
         if (!(cp.k1 >= 0.0)) {
-            return 17;
+            return kPatchPoints + 1;
         }
-        for (int s1 = 0; s1 <= 16; ++s1) {
+        for (int s1 = 0; s1 <= kPatchPoints; ++s1) {
             if (value(cp, s1) >= cutoff) {
                 return s1;
             }
         }
-        return 17;
+        return kPatchPoints + 1;
     }
 };
 
@@ -274,7 +272,7 @@ inline FitnessTerms fitness_terms(const PetalState& start, const PetalState& tri
                                   const PetalState* adjacent_now) {
     FitnessTerms t;
     double &s2 = t.s2, &s3 = t.s3;
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         const Vec3 moved = trial.patch.p[k] - start.patch.p[k];
         if (adjacent_start != nullptr && adjacent_now != nullptr) {
             const double other = (adjacent_now->patch.p[k] - adjacent_start->patch.p[k]).norm();
@@ -302,7 +300,8 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
     };
     HierarchyCache trees;
     // The hierarchy's queries, timed and counted into the frame's cost.
-    auto query = [&](const PetalState& state, std::size_t petal, TrialQuery q, int stop_at = 17) {
+    auto query = [&](const PetalState& state, std::size_t petal, TrialQuery q,
+                     int stop_at = kPatchPoints + 1) {
         const Clock::time_point start = Clock::now();
         TrialCollision th =
             collide_with_decided(state, next.petals, petal, cp, env, &trees, q, stop_at);
@@ -317,14 +316,14 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         const PetalState start = next.petals[p];
         // Made once the first trial collides: the targets every further trial shares.
         std::optional<TrialTargets> targets;
-        auto step = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
+        auto step = [&](const Genome* genome, const std::array<Vec3, kPatchPoints>* extra) {
             PetalState s = start;
             advance_petal(params, growth, p, s, previous.time, h, steps, push, false, genome, extra,
                           targets ? &*targets : nullptr);
             return s;
         };
         // A trial state (the GA's, holding's, the penalty's): timed and counted.
-        auto grow = [&](const Genome* genome, const std::array<Vec3, 16>* extra) {
+        auto grow = [&](const Genome* genome, const std::array<Vec3, kPatchPoints>* extra) {
             const Clock::time_point t0 = Clock::now();
             PetalState s = step(genome, extra);
             next.cost.trial_ms += ms_since(t0);
@@ -348,10 +347,10 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         }
         // Penalty springs on the offending points, out along the separating direction.
         auto penalty_of = [&](const TrialCollision& th) {
-            std::array<Vec3, 16> extra = zero_points();
+            std::array<Vec3, kPatchPoints> extra = zero_points();
             const Vec3 dir =
                 th.direction.norm() > 0 ? Vec3(th.direction.normalized()) : Vec3::Zero();
-            for (std::size_t k = 0; k < 16; ++k) {
+            for (std::size_t k = 0; k < kPatchPoints; ++k) {
                 if (th.flags[k]) {
                     extra[k] = cp.penalty * th.depth * dir;
                 }
@@ -367,26 +366,27 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         // petal (the last resort) is clear too: no frame ever intersects.
         auto hold_in_place = [&](PetalState& state, TrialCollision& th) {
             const PetalSupport support = petal_support(params.petal.shape);
-            Genome g = state.genome.size() == 64 ? state.genome : Genome(64, 1);
-            std::array<bool, 16> held{}, over{};
+            Genome g = state.genome.size() == kGenomeBits ? state.genome : Genome(kGenomeBits, 1);
+            std::array<bool, kPatchPoints> held{}, over{};
             bool stretched = false;
-            for (int pass = 0; pass <= 16 && (th.points > 0 || stretched); ++pass) {
-                for (std::size_t k = 0; k < 16; ++k) {
-                    held[k] = held[k] || th.flags[k] || over[k] || pass == 16;  // last: all
+            for (int pass = 0; pass <= kPatchPoints && (th.points > 0 || stretched); ++pass) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
+                    held[k] =
+                        held[k] || th.flags[k] || over[k] || pass == kPatchPoints;  // last: all
                 }
-                for (std::size_t k = 0; k < 16; ++k) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     for (std::size_t c = 0; c < 4 && held[k]; ++c) {
-                        g[k * 4 + c] = 0;
+                        g[k * kGenomeChannels + c] = 0;
                     }
                 }
                 PetalState s = grow(&g, nullptr);
-                std::array<bool, 16> put_back{};
-                for (std::size_t k = 0; k < 16; ++k) {
+                std::array<bool, kPatchPoints> put_back{};
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     // The last pass holds the base row too: it follows the receptacle
                     // as the head grows, and a petal held whole against an obstacle would
                     // be carried into it by its base (a 13-petal flower pressed against
                     // a wall crept 1e-5 cm a frame into it).
-                    if (held[k] && (!support.pinned[k] || s.detached || pass == 16)) {
+                    if (held[k] && (!support.pinned[k] || s.detached || pass == kPatchPoints)) {
                         s.patch.p[k] = start.patch.p[k];
                         s.velocity[k].setZero();
                         put_back[k] = true;
@@ -408,7 +408,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             }
         };
         if (hit.points > 0 && cp.response == CollisionResponse::Penalty) {
-            const std::array<Vec3, 16> extra = penalty_of(hit);
+            const std::array<Vec3, kPatchPoints> extra = penalty_of(hit);
             chosen = grow(nullptr, &extra);
             hit = query(chosen, p, TrialQuery::Whole);
         }
@@ -417,7 +417,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
         // That choice is tried first and kept if it does (collision.keep_genome); the GA
         // searches only when it no longer does.
         if (hit.points > 0 && cp.response == CollisionResponse::GeneticAlgorithm &&
-            cp.keep_genome && start.genome.size() == 64) {
+            cp.keep_genome && start.genome.size() == kGenomeBits) {
             PetalState kept = grow(&start.genome, nullptr);
             TrialCollision th = query(kept, p, TrialQuery::PointsOnly);
             if (th.points == 0) {
@@ -447,7 +447,7 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
             std::unordered_map<std::uint64_t, Known> known;
             auto fitness = [&](const Genome& g, double cutoff) {
                 std::uint64_t key = 0;
-                for (std::size_t b = 0; b < g.size() && b < 64; ++b) {
+                for (std::size_t b = 0; b < g.size() && b < kGenomeBits; ++b) {
                     key |= static_cast<std::uint64_t>(g[b] & 1U) << b;
                 }
                 const auto it = known.find(key);
@@ -466,13 +466,13 @@ inline void grow_avoiding_collisions(const Parameters& params, const FlowerGrowt
                 return k.f;
             };
             std::mt19937_64 rng(frame_seed(params.seed, next.frame, static_cast<int>(p)));
-            std::vector<Genome> seeds{Genome(64, 1)};
-            if (start.genome.size() == 64) {
+            std::vector<Genome> seeds{Genome(kGenomeBits, 1)};
+            if (start.genome.size() == kGenomeBits) {
                 seeds.push_back(start.genome);
             }
             GaParams ga = cp.ga;
             ga.group = 4;
-            const GaResult result = run_ga(64, ga, fitness, rng, seeds);
+            const GaResult result = run_ga(kGenomeBits, ga, fitness, rng, seeds);
             chosen = grow(&result.best, nullptr);
             chosen.genome = result.best;
             chosen.ga_best = result.best_per_generation;
@@ -532,7 +532,7 @@ inline void detect_collisions(const CollisionParams& cp, Flower& flower,
             const PatchCollision pc = patch_collision(pa.patch, pb.patch, hp);
             if (pc.collide) {
                 flower.collisions.emplace_back(static_cast<int>(a), static_cast<int>(b));
-                for (std::size_t k = 0; k < 16; ++k) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     pa.colliding[k] = pa.colliding[k] || pc.points_a[k];
                     pb.colliding[k] = pb.colliding[k] || pc.points_b[k];
                 }

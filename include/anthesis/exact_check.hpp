@@ -127,8 +127,14 @@ class TriangleTree {
     std::vector<Node> nodes_;
 };
 
+// The exact checker's forward-differencing steps per side of a petal: the surfaces sampled
+// as the hierarchy samples them by default (2^3 sub-patches a side at depth 3, 4-step
+// leaves), the resolution at which "no collision" is claimed.
+inline constexpr int kExactCheckSteps = 32;
+
 // The exact checker: which petal pairs of a flower intersect, at `steps` per side.
-inline std::vector<std::pair<int, int>> exact_collisions(const Flower& flower, int steps = 24) {
+inline std::vector<std::pair<int, int>> exact_collisions(const Flower& flower,
+                                                         int steps = kExactCheckSteps) {
     std::vector<TriangleTree> trees;
     trees.reserve(flower.petals.size());
     for (const PetalState& p : flower.petals) {

@@ -28,7 +28,7 @@ struct PetalState {
     // points are not kept (a frame's history is most of the memory an animation holds):
     // point_masses(), growth_forces() and push_force() in petal_physics.hpp work out what
     // the last step applied from these.
-    std::array<Vec3, 16> velocity = zero_points();
+    std::array<Vec3, kPatchPoints> velocity = zero_points();
     double strain = 0.0;
     double step_time = 0.0;
     bool detached = false;
@@ -42,12 +42,17 @@ struct PetalState {
     // fitness per generation (empty when it did not run).
     std::vector<std::array<double, 4>> lag;
     std::vector<std::uint8_t> genome;
-    std::array<bool, 16> colliding{};
+    std::array<bool, kPatchPoints> colliding{};
     std::vector<double> ga_best, ga_mean;
 };
 
+// A genome (PetalState::genome): one bit per control point and growing channel (length,
+// width, curvature, opening), point k's channel c at k · kGenomeChannels + c.
+inline constexpr int kGenomeChannels = 4;
+inline constexpr int kGenomeBits = kPatchPoints * kGenomeChannels;
+
 // Each point's lag per channel (PetalState::lag), zeros while none was ever held.
-using PointLag = std::array<std::array<double, 4>, 16>;
+using PointLag = std::array<std::array<double, 4>, kPatchPoints>;
 
 inline PointLag lag_of(const PetalState& state) {
     PointLag lag{};
@@ -75,10 +80,10 @@ inline void set_lag(PetalState& state, const PointLag& lag) {
 // growth forces u·a_grow of the length, width, curvature and opening channels and the
 // user's push (dyn). All zero in the kinematic model.
 struct PetalForces {
-    std::array<double, 16> mass{};
-    std::array<std::array<Vec3, 16>, 4> growth{zero_points(), zero_points(), zero_points(),
-                                               zero_points()};
-    std::array<Vec3, 16> push = zero_points();
+    std::array<double, kPatchPoints> mass{};
+    std::array<std::array<Vec3, kPatchPoints>, 4> growth{zero_points(), zero_points(),
+                                                         zero_points(), zero_points()};
+    std::array<Vec3, kPatchPoints> push = zero_points();
 };
 
 struct Seed {

@@ -41,15 +41,15 @@ struct HierarchyParams {
     bool only_b_points = false;
     // With only_b_points: the descent stops (PatchCollision::stopped) once this many of b's
     // points are flagged — enough for a caller that needs only to know S1 reached it.
-    int stop_at_b_points = 17;
+    int stop_at_b_points = kPatchPoints + 1;
 };
 
 // What the hierarchy found for one pair of patches.
 struct PatchCollision {
     bool collide = false;
-    std::array<bool, 16> points_a{}, points_b{};  // control points whose regions collide
-    double depth = 0.0;                           // the deepest leaf-hull penetration found
-    Vec3 direction = Vec3::Zero();                // moving b along it separates the deepest leaves
+    std::array<bool, kPatchPoints> points_a{}, points_b{};  // control points whose regions collide
+    double depth = 0.0;             // the deepest leaf-hull penetration found
+    Vec3 direction = Vec3::Zero();  // moving b along it separates the deepest leaves
     int hull_tests = 0;
     long triangle_tests = 0;
     bool stopped = false;  // HierarchyParams::stop_at_b_points was reached: points_b partial
@@ -76,7 +76,7 @@ inline FlagRange flag_range(const SubPatch& sp) {
     auto hi = [](double u) { return std::clamp(static_cast<int>(std::ceil(u * 3.0 - 0.5)), 0, 3); };
     return {lo(sp.s0), std::max(lo(sp.s0), hi(sp.s1)), lo(sp.t0), std::max(lo(sp.t0), hi(sp.t1))};
 }
-inline void flag_region(const SubPatch& sp, std::array<bool, 16>& flags) {
+inline void flag_region(const SubPatch& sp, std::array<bool, kPatchPoints>& flags) {
     const FlagRange r = flag_range(sp);
     for (int i = r.i0; i <= r.i1; ++i) {
         for (int j = r.j0; j <= r.j1; ++j) {
@@ -85,7 +85,7 @@ inline void flag_region(const SubPatch& sp, std::array<bool, 16>& flags) {
     }
 }
 // Whether every point of the region is flagged already.
-inline bool region_flagged(const SubPatch& sp, const std::array<bool, 16>& flags) {
+inline bool region_flagged(const SubPatch& sp, const std::array<bool, kPatchPoints>& flags) {
     const FlagRange r = flag_range(sp);
     for (int i = r.i0; i <= r.i1; ++i) {
         for (int j = r.j0; j <= r.j1; ++j) {
@@ -262,8 +262,8 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
         return;
     }
     ++out.hull_tests;
-    if (!hulls_overlap(ta.node(a).sub.patch.p.data(), 16, tb.node(b).sub.patch.p.data(), 16,
-                       margin)) {
+    if (!hulls_overlap(ta.node(a).sub.patch.p.data(), kPatchPoints, tb.node(b).sub.patch.p.data(),
+                       kPatchPoints, margin)) {
         return;
     }
     const bool leaf_a = ta.node(a).sub.level >= params.depth,
@@ -282,8 +282,8 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
                 return;
             }
             if (params.penetration) {
-                const auto [depth, dir] =
-                    hull_penetration(sa.patch.p.data(), 16, sb.patch.p.data(), 16);
+                const auto [depth, dir] = hull_penetration(sa.patch.p.data(), kPatchPoints,
+                                                           sb.patch.p.data(), kPatchPoints);
                 if (depth > out.depth) {
                     out.depth = depth;
                     out.direction = dir;
@@ -322,7 +322,7 @@ inline PatchCollision patch_collision(PatchTree& a, PatchTree& b,
 // only in their regions is not descended): points_b comes out as known ∪ what the whole
 // descent flags, while collide says only whether a leaf outside them was found.
 inline PatchCollision patch_collision(PatchTree& a, PatchTree& b, const HierarchyParams& params,
-                                      const std::array<bool, 16>& known) {
+                                      const std::array<bool, kPatchPoints>& known) {
     PatchCollision out;
     out.points_b = known;
     detail::descend(a, 0, b, 0, params, out);

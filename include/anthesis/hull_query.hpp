@@ -166,7 +166,7 @@ inline bool hulls_overlap(const Vec3* a, int na, const Vec3* b, int nb, double m
     // Two control nets of a patch (4×4, row-major), nearly flat once subdivided and often
     // stacked one over the other (nested petals): the axis that parts them is then a
     // normal, which the diagonals' cross product gives.
-    if (na == 16 && nb == 16) {
+    if (na == kPatchPoints && nb == kPatchPoints) {
         for (const Vec3* net : {a, b}) {
             const Vec3 normal = (net[15] - net[0]).cross(net[12] - net[3]);
             if (normal.squaredNorm() > 0.0 && detail::apart_along(a, na, b, nb, normal, margin)) {

@@ -184,19 +184,19 @@ inline PetalBase petal_base_at(const Parameters& params, const FlowerGrowth& gro
 // over the centre.
 // Per control point, its own channel values: in the collision-avoiding model each point
 // grows on its own clock (DESIGN.md "Per-point growth state").
-using PointValues = std::array<ShapeValues, 16>;
+using PointValues = std::array<ShapeValues, kPatchPoints>;
 
 // What placing a petal's points needs of the parameters, worked out once: the growth
 // weights of the shape and the bud's tip height.
 struct PetalPointContext {
-    std::array<double, 16> weights{};
+    std::array<double, kPatchPoints> weights{};
     double tip_length = 0.0;
     std::array<double, 4> row_depth{};  // each row's mean depth (y), for the bud's wrap
 
     explicit PetalPointContext(const Parameters& params)
         : weights(growth_weights(params.petal.shape)) {
         const auto& p = params.petal.control_points.p;
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             tip_length = std::max(tip_length, p[k].z());
             row_depth[k / 4] += 0.25 * p[k].y();
         }
@@ -282,21 +282,21 @@ inline Vec3 petal_point(const Parameters& params, const PetalPointContext& conte
                        depth_scale, bud);
 }
 
-inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
-                                         const PointValues& v, double depth_scale = 1.0,
-                                         BudPose bud = {}) {
+inline std::array<Vec3, kPatchPoints> petal_points(const Parameters& params, const PetalBase& base,
+                                                   const PointValues& v, double depth_scale = 1.0,
+                                                   BudPose bud = {}) {
     const PetalPointContext context(params);
-    std::array<Vec3, 16> out;
-    for (std::size_t k = 0; k < 16; ++k) {
+    std::array<Vec3, kPatchPoints> out;
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         out[k] = petal_point(params, context, base, k, v[k], depth_scale, bud);
     }
     return out;
 }
 
 // Every point with the same channel values.
-inline std::array<Vec3, 16> petal_points(const Parameters& params, const PetalBase& base,
-                                         const ShapeValues& v, double depth_scale = 1.0,
-                                         BudPose bud = {}) {
+inline std::array<Vec3, kPatchPoints> petal_points(const Parameters& params, const PetalBase& base,
+                                                   const ShapeValues& v, double depth_scale = 1.0,
+                                                   BudPose bud = {}) {
     PointValues all;
     all.fill(v);
     return petal_points(params, base, all, depth_scale, bud);
@@ -380,10 +380,15 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
     return flower;
 }
 
+// The exact checker's steps per side in nest_bud: coarser than kExactCheckSteps, the
+// resolution every preset's nested bud was found clear at (a finer one would nest some
+// buds differently).
+inline constexpr int kNestSteps = 24;
+
 // Nests the bud in priority order (THESIS.md ch. 7: the bud must start free of
 // intersections): each petal is scaled about the receptacle's centre, at least
 // `petals.nesting` smaller than the one before it and further, in steps of that size, until
-// it meets none of the earlier petals (the exact checker at 24 steps). Scales stop at 0.2;
+// it meets none of the earlier petals (the exact checker at kNestSteps). Scales stop at 0.2;
 // a bud that cannot be nested by then is left as it is there.
 // A candidate is tested against an earlier petal by their boxes, then the hulls of their
 // control nets (apart hulls hold apart surfaces), and only then by the exact checker, each
@@ -409,7 +414,7 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
     std::vector<Placed> placed;
     auto tree_of = [](std::optional<TriangleTree>& tree, const BezierPatch& patch) {
         if (!tree) {
-            tree.emplace(patch_mesh(patch, 24));
+            tree.emplace(patch_mesh(patch, kNestSteps));
         }
         return &*tree;
     };
@@ -423,7 +428,8 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
             candidate.tree.reset();
             for (Placed& e : placed) {
                 if (e.box.intersects(candidate.box) &&
-                    hulls_overlap(e.patch.p.data(), 16, candidate.patch.p.data(), 16) &&
+                    hulls_overlap(e.patch.p.data(), kPatchPoints, candidate.patch.p.data(),
+                                  kPatchPoints) &&
                     tree_of(candidate.tree, candidate.patch)
                         ->intersects(*tree_of(e.tree, e.patch))) {
                     return false;
@@ -468,7 +474,7 @@ inline std::vector<double> nest_bud(const Parameters& params, const FlowerGrowth
 // before it: by their boxes, then by the hierarchy (hull_hierarchy.hpp: the hulls of ever
 // smaller sub-patches, then the triangles of the leaves, at the exact checker's
 // resolution of kBudSteps), the search stopping at the first point found meeting.
-inline constexpr int kBudSteps = 32;  // the hierarchy's: depth 3, 4-step leaves
+inline constexpr int kBudSteps = kExactCheckSteps;  // the hierarchy's: depth 3, 4-step leaves
 
 class BudPlacement {
   public:

@@ -36,7 +36,7 @@ struct Spring {
 
 // The 16 masses of one petal, with its springs.
 struct PetalNet {
-    static constexpr int kPoints = 16;
+    static constexpr int kPoints = kPatchPoints;
     // Every vector starts at zero: `{}` leaves Eigen's uninitialised, and a goal left so
     // (NaN bits) made a goal stiffness of 0 times it NaN.
     std::array<Vec3, kPoints> x = zero_points();  // positions, cm

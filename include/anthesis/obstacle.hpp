@@ -90,14 +90,14 @@ struct Placement {
     // A patch's control points mapped (an affine map moves a Bezier surface with them).
     BezierPatch apply(const BezierPatch& p) const {
         BezierPatch out;
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             out.p[k] = apply(p.p[k]);
         }
         return out;
     }
     BezierPatch invert(const BezierPatch& p) const {
         BezierPatch out;
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             out.p[k] = invert(p.p[k]);
         }
         return out;
@@ -268,21 +268,21 @@ inline PatchCollision patch_obstacle_collision(PatchTree& tree, const Obstacle& 
     const double margin = params.clearance;
     detail::descend_solid(
         tree, 0, o.bounds(), params, out,
-        [&](const Vec3* p) { return hull_meets_obstacle(p, 16, o, margin); },
+        [&](const Vec3* p) { return hull_meets_obstacle(p, kPatchPoints, o, margin); },
         [&](const TriangleMesh& mesh, PatchCollision& pc) {
             return mesh_meets_obstacle(mesh, o, 0.0, &pc.triangle_tests);
         },
-        [&](const Vec3* p) { return hull_obstacle_penetration(p, 16, o); });
+        [&](const Vec3* p) { return hull_obstacle_penetration(p, kPatchPoints, o); });
     return out;
 }
 
-// The same against the ground: the ground's box is everything below its height.
 inline PatchCollision patch_obstacle_collision(const BezierPatch& patch, const Obstacle& o,
                                                const HierarchyParams& params = {}) {
     PatchTree tree(patch);
     return patch_obstacle_collision(tree, o, params);
 }
 
+// The same against the ground: the ground's box is everything below its height.
 inline PatchCollision patch_ground_collision(PatchTree& tree, const Ground& g,
                                              const HierarchyParams& params = {}) {
     PatchCollision out;
@@ -293,13 +293,13 @@ inline PatchCollision patch_ground_collision(PatchTree& tree, const Ground& g,
     const Box3 below(Vec3(-kFar, -kFar, -kFar), Vec3(kFar, kFar, g.height));
     detail::descend_solid(
         tree, 0, below, params, out,
-        [&](const Vec3* p) { return min_z(p, 16) <= g.height + params.clearance; },
+        [&](const Vec3* p) { return min_z(p, kPatchPoints) <= g.height + params.clearance; },
         [&](const TriangleMesh& mesh, PatchCollision&) {
             return !mesh.vertices.empty() &&
                    min_z(mesh.vertices.data(), static_cast<int>(mesh.vertices.size())) <= g.height;
         },
         [&](const Vec3* p) {
-            return std::pair<double, Vec3>{g.height - min_z(p, 16), Vec3::UnitZ()};
+            return std::pair<double, Vec3>{g.height - min_z(p, kPatchPoints), Vec3::UnitZ()};
         });
     return out;
 }

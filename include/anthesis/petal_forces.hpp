@@ -24,8 +24,9 @@ namespace anthesis {
 // made, has the masses at t = 0 and no growth force, as before.
 
 // Each point's mass at the petal's last step.
-inline std::array<double, 16> point_masses(const Parameters& params, const FlowerGrowth& growth,
-                                           const PetalState& state) {
+inline std::array<double, kPatchPoints> point_masses(const Parameters& params,
+                                                     const FlowerGrowth& growth,
+                                                     const PetalState& state) {
     return point_masses(growth.petal[4].at(state.step_time).value, params.physics.mass_bias);
 }
 
@@ -33,12 +34,12 @@ inline std::array<double, 16> point_masses(const Parameters& params, const Flowe
 // the kinematic model, for a fallen petal, for a channel whose growth force is switched off
 // (PhysicsParams::growth_forces), for a point whose channel the genome held, and while time
 // is held (a frame physics_relax settled: its net only answers the forces on it).
-inline std::array<std::array<Vec3, 16>, 4> growth_forces(const Parameters& params,
-                                                         const FlowerGrowth& growth,
-                                                         std::size_t petal,
-                                                         const PetalState& state) {
-    std::array<std::array<Vec3, 16>, 4> force{zero_points(), zero_points(), zero_points(),
-                                              zero_points()};
+inline std::array<std::array<Vec3, kPatchPoints>, 4> growth_forces(const Parameters& params,
+                                                                   const FlowerGrowth& growth,
+                                                                   std::size_t petal,
+                                                                   const PetalState& state) {
+    std::array<std::array<Vec3, kPatchPoints>, 4> force{zero_points(), zero_points(), zero_points(),
+                                                        zero_points()};
     const PhysicsParams& phys = params.physics;
     const bool any = phys.growth_forces[0] || phys.growth_forces[1] || phys.growth_forces[2] ||
                      phys.growth_forces[3];
@@ -46,15 +47,16 @@ inline std::array<std::array<Vec3, 16>, 4> growth_forces(const Parameters& param
         return force;
     }
     const PointLag lag = lag_of(state);
-    const PetalTargets target = petal_targets(params, growth, petal, state.step_time, 1e-3, &lag);
-    const std::array<double, 16> mass = point_masses(params, growth, state);
-    const bool gated = state.genome.size() == 64;
+    const PetalTargets target =
+        petal_targets(params, growth, petal, state.step_time, kTargetStep, &lag);
+    const std::array<double, kPatchPoints> mass = point_masses(params, growth, state);
+    const bool gated = state.genome.size() == kGenomeBits;
     for (std::size_t c = 0; c < 4; ++c) {
         if (!phys.growth_forces[c]) {
             continue;
         }
-        for (std::size_t k = 0; k < 16; ++k) {
-            if (gated && state.genome[k * 4 + c] == 0) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
+            if (gated && state.genome[k * kGenomeChannels + c] == 0) {
                 continue;
             }
             force[c][k] = mass[k] * target.acceleration[c][k];
@@ -70,11 +72,11 @@ inline std::array<std::array<Vec3, 16>, 4> growth_forces(const Parameters& param
 // since setting or clearing a push re-settles that frame). It pulls on the point where the
 // frame has it: where collision avoidance held a point in place (hold_in_place), that is
 // where the frame began, not where the net's step had taken it.
-inline std::array<Vec3, 16> push_force(const Push* push, std::size_t petal,
-                                       const PetalState& state) {
-    std::array<Vec3, 16> force = zero_points();
+inline std::array<Vec3, kPatchPoints> push_force(const Push* push, std::size_t petal,
+                                                 const PetalState& state) {
+    std::array<Vec3, kPatchPoints> force = zero_points();
     if (push != nullptr && push->petal == static_cast<int>(petal) && push->point >= 0 &&
-        push->point < 16) {
+        push->point < kPatchPoints) {
         const std::size_t k = static_cast<std::size_t>(push->point);
         force[k] = push->stiffness * (push->target - state.patch.p[k]);
     }

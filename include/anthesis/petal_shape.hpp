@@ -127,8 +127,8 @@ inline BezierPatch petal_shape(PetalShape shape) {
 // then 2/3, 1/3, and the base row 0, which stays on the receptacle). In the diamond
 // arrangement the base is the corner P00 and the tip the corner P33, so the weight is the
 // index distance from P00: (i + j)/6.
-inline std::array<double, 16> growth_weights(PetalShape shape) {
-    std::array<double, 16> w{};
+inline std::array<double, kPatchPoints> growth_weights(PetalShape shape) {
+    std::array<double, kPatchPoints> w{};
     for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 4; ++j) {
             w[static_cast<std::size_t>(i * 4 + j)] =

@@ -25,9 +25,9 @@ namespace anthesis {
 
 // The petal's mass shared over its points: the four inner points weigh (1 + bias) times
 // the twelve on the border. Never below 1 µg, so the implicit system stays definite.
-inline std::array<double, 16> point_masses(double petal_mass, double bias) {
-    std::array<double, 16> m{};
-    const double total_weight = 16.0 + 4.0 * bias;
+inline std::array<double, kPatchPoints> point_masses(double petal_mass, double bias) {
+    std::array<double, kPatchPoints> m{};
+    const double total_weight = kPatchPoints + 4.0 * bias;
     for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 4; ++j) {
             const bool inner = i >= 1 && i <= 2 && j >= 1 && j <= 2;
@@ -42,14 +42,14 @@ inline std::array<double, 16> point_masses(double petal_mass, double bias) {
 // P00 of a cordate petal) and which the hinge holds: those up to a third of the way to
 // the tip (row 1; in the diamond arrangement P01, P10, P02, P11, P20).
 struct PetalSupport {
-    std::array<bool, 16> pinned{};
-    std::array<bool, 16> hinge{};
+    std::array<bool, kPatchPoints> pinned{};
+    std::array<bool, kPatchPoints> hinge{};
 };
 
 inline PetalSupport petal_support(PetalShape shape) {
-    const std::array<double, 16> w = growth_weights(shape);
+    const std::array<double, kPatchPoints> w = growth_weights(shape);
     PetalSupport s;
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         s.pinned[k] = w[k] == 0.0;
         s.hinge[k] = w[k] > 0.0 && w[k] <= 1.0 / 3.0 + 1e-12;
     }
@@ -82,7 +82,7 @@ inline NetParams net_params(const PhysicsParams& p, double stiffness_scale) {
 // its sliding speed. A pinned point (a base on the receptacle) is the receptacle's to
 // move, not the ground's.
 inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double friction) {
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         if (net.x[k].z() <= ground.height && ground.holds[k] && !net.pinned[k]) {
             net.x[k].z() = ground.height;
             net.v[k].z() = std::max(0.0, net.v[k].z());
@@ -122,7 +122,7 @@ inline double bud_hold(const FlowerGrowth& growth, std::size_t petal, double t,
 inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, std::size_t petal,
                           PetalState& state, double t0, double h, int steps, const Push* push,
                           bool frozen = false, const std::vector<std::uint8_t>* genome = nullptr,
-                          const std::array<Vec3, 16>* extra = nullptr,
+                          const std::array<Vec3, kPatchPoints>* extra = nullptr,
                           TrialTargets* trial_targets = nullptr) {
     if (trial_targets != nullptr &&
         (frozen || !trial_targets->matches(petal, lag_of(state), t0, h, steps))) {
@@ -138,20 +138,21 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
     net.springs = PetalNet::springs_of(net_params(phys, 1.0));
     const std::size_t pushed = push != nullptr && push->petal == order
                                    ? static_cast<std::size_t>(push->point)
-                                   : std::size_t{16};
-    std::optional<std::array<Vec3, 16>> fallen_rest;  // a fallen petal keeps its last shape
+                                   : std::size_t{kPatchPoints};
+    // A fallen petal keeps its last shape.
+    std::optional<std::array<Vec3, kPatchPoints>> fallen_rest;
     // A held channel stops moving its point at once: the velocity its growth gave the point
     // is taken away (otherwise the net's momentum would carry the point on).
-    if (genome != nullptr && genome->size() == 64 && !frozen &&
+    if (genome != nullptr && genome->size() == kGenomeBits && !frozen &&
         !life_stage(phys, order, t0).detached && t0 > 0.0) {
         std::optional<PetalTargets> computed;
         if (trial_targets == nullptr) {
-            computed = petal_targets(params, growth, petal, t0, 1e-3, &lag);
+            computed = petal_targets(params, growth, petal, t0, kTargetStep, &lag);
         }
         const PetalTargets& now = computed ? *computed : trial_targets->start();
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             for (std::size_t c = 0; c < 4; ++c) {
-                if ((*genome)[k * 4 + c] == 0 && !support.pinned[k]) {
+                if ((*genome)[k * kGenomeChannels + c] == 0 && !support.pinned[k]) {
                     net.v[k] -= now.channel_velocity[c][k];
                 }
             }
@@ -169,13 +170,13 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             s.damping = type.damping;
         }
         net.mass = point_masses(growth.petal[4].at(t).value, phys.mass_bias);
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             net.external[k].setZero();
             net.goal_stiffness[k] = 0.0;
             net.goal[k] = net.x[k];
             net.pinned[k] = false;
         }
-        std::array<Vec3, 16> rest_shape;  // the points the rest lengths are taken from
+        std::array<Vec3, kPatchPoints> rest_shape;  // the points the rest lengths are taken from
         if (stage.detached) {
             if (!fallen_rest) {
                 fallen_rest = petal_targets(params, growth, petal, fall_time(phys, order)).position;
@@ -184,27 +185,28 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
             rest_shape = *fallen_rest;
             np.viscous_damping = phys.fall.drag;
         } else {
-            const bool gated = genome != nullptr && genome->size() == 64;
+            const bool gated = genome != nullptr && genome->size() == kGenomeBits;
             if (!frozen) {  // held points' clocks stand still for this step, free ones catch up
-                for (std::size_t k = 0; k < 16; ++k) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     for (std::size_t c = 0; c < 4; ++c) {
-                        lag[k][c] = stepped_lag(lag[k][c], gated && (*genome)[k * 4 + c] == 0, h,
-                                                params.collision.catch_up);
+                        lag[k][c] =
+                            stepped_lag(lag[k][c], gated && (*genome)[k * kGenomeChannels + c] == 0,
+                                        h, params.collision.catch_up);
                     }
                 }
             }
             const double closed = bud_hold(growth, petal, t, lag);
             PetalTargets target;
             if (trial_targets != nullptr) {
-                for (std::size_t k = 0; k < 16; ++k) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     unsigned held = 0;
                     for (std::size_t c = 0; c < 4 && gated; ++c) {
-                        held |= (*genome)[k * 4 + c] == 0 ? 1U << c : 0U;
+                        held |= (*genome)[k * kGenomeChannels + c] == 0 ? 1U << c : 0U;
                     }
                     set_point_target(target, k, trial_targets->at(n, k, held));
                 }
             } else {
-                target = petal_targets(params, growth, petal, t, 1e-3, &lag);
+                target = petal_targets(params, growth, petal, t, kTargetStep, &lag);
             }
             net.set_rest_lengths(target.position);
             rest_shape = target.position;
@@ -212,8 +214,8 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                 if (!phys.growth_forces[c] || frozen) {
                     continue;
                 }
-                for (std::size_t k = 0; k < 16; ++k) {
-                    if (gated && (*genome)[k * 4 + c] == 0) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
+                    if (gated && (*genome)[k * kGenomeChannels + c] == 0) {
                         continue;
                     }
                     // (growth_forces() works the same force out again for the frame.)
@@ -221,11 +223,11 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                 }
             }
             if (extra != nullptr) {
-                for (std::size_t k = 0; k < 16; ++k) {
+                for (std::size_t k = 0; k < kPatchPoints; ++k) {
                     net.external[k] += (*extra)[k];
                 }
             }
-            for (std::size_t k = 0; k < 16; ++k) {
+            for (std::size_t k = 0; k < kPatchPoints; ++k) {
                 if (support.pinned[k]) {  // the base rides on the growing receptacle
                     net.pinned[k] = true;
                     net.x[k] = target.position[k];
@@ -238,25 +240,26 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
                     net.goal_stiffness[k] = phys.hinge * stage.stiffness * closed;
                 }
             }
-            for (std::size_t k = 0; k < 16; ++k) {
+            for (std::size_t k = 0; k < kPatchPoints; ++k) {
                 if (net.pinned[k]) {
                     net.v[k] = frozen ? Vec3::Zero() : target.velocity[k];
                 }
             }
         }
-        if (pushed < 16 && !net.pinned[pushed]) {  // two goal springs make one between them
+        // Two goal springs make one between them.
+        if (pushed < kPatchPoints && !net.pinned[pushed]) {
             const double k0 = net.goal_stiffness[pushed], k1 = push->stiffness;
             net.goal[pushed] = (k0 * net.goal[pushed] + k1 * push->target) / (k0 + k1);
             net.goal_stiffness[pushed] = k0 + k1;
         }
-        const std::array<Vec3, 16> pinned_v = net.v;
+        const std::array<Vec3, kPatchPoints> pinned_v = net.v;
         const GroundPlane ground = GroundPlane::under(net, phys.fall.ground);
         if (phys.integrator == Integrator::Implicit) {
             implicit_euler_step(net, np, h);
         } else {
             symplectic_euler_step(net, np, h);
         }
-        for (std::size_t k = 0; k < 16; ++k) {
+        for (std::size_t k = 0; k < kPatchPoints; ++k) {
             if (net.pinned[k]) {
                 net.v[k] = pinned_v[k];
             }
@@ -290,8 +293,8 @@ inline void advance_petal(const Parameters& params, const FlowerGrowth& growth, 
 // limit, and sets `over` (if given) to the points at the ends of such springs.
 inline bool limit_held_points(const Parameters& params, const FlowerGrowth& growth,
                               std::size_t petal, PetalState& state,
-                              const std::array<bool, 16>& held,
-                              std::array<bool, 16>* over = nullptr) {
+                              const std::array<bool, kPatchPoints>& held,
+                              std::array<bool, kPatchPoints>* over = nullptr) {
     const PhysicsParams& phys = params.physics;
     if (over != nullptr) {
         over->fill(false);
@@ -301,15 +304,16 @@ inline bool limit_held_points(const Parameters& params, const FlowerGrowth& grow
     }
     const int order = static_cast<int>(petal);
     const PointLag lag = lag_of(state);
-    const std::array<Vec3, 16> rest =
-        state.detached ? petal_targets(params, growth, petal, fall_time(phys, order)).position
-                       : petal_targets(params, growth, petal, state.step_time, 1e-3, &lag).position;
+    const std::array<Vec3, kPatchPoints> rest =
+        state.detached
+            ? petal_targets(params, growth, petal, fall_time(phys, order)).position
+            : petal_targets(params, growth, petal, state.step_time, kTargetStep, &lag).position;
     const PetalSupport support = petal_support(params.petal.shape);
     PetalNet net;
     net.springs = PetalNet::springs_of(net_params(phys, 1.0));
     net.set_rest_lengths(rest);
     net.x = state.patch.p;
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         net.pinned[k] = held[k] || (support.pinned[k] && !state.detached);
     }
     // (The points are where a step left them: on or above it.)

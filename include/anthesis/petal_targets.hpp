@@ -19,16 +19,20 @@
 
 namespace anthesis {
 
+// The step, s, of the central differences in time that give the targets' velocities and
+// accelerations.
+inline constexpr double kTargetStep = 1e-3;
+
 // Targets of one petal's 16 points at time t: positions, velocities, and the acceleration
 // each of the length, width, curvature and opening channels gives them on its own, by
 // central differences (one-sided at t = 0, where the accelerations are taken as zero).
 struct PetalTargets {
-    std::array<Vec3, 16> position = zero_points(), velocity = zero_points();
-    std::array<std::array<Vec3, 16>, 4> acceleration{zero_points(), zero_points(), zero_points(),
-                                                     zero_points()};
+    std::array<Vec3, kPatchPoints> position = zero_points(), velocity = zero_points();
+    std::array<std::array<Vec3, kPatchPoints>, 4> acceleration{zero_points(), zero_points(),
+                                                               zero_points(), zero_points()};
     // The part of each point's velocity that each channel's growth gives it.
-    std::array<std::array<Vec3, 16>, 4> channel_velocity{zero_points(), zero_points(),
-                                                         zero_points(), zero_points()};
+    std::array<std::array<Vec3, kPatchPoints>, 4> channel_velocity{zero_points(), zero_points(),
+                                                                   zero_points(), zero_points()};
 };
 
 // One point's target (PetalTargets, per point): a point's target depends on its own clocks
@@ -49,7 +53,7 @@ struct TargetTime {
     PetalPointContext context;
 
     TargetTime(const Parameters& params, const FlowerGrowth& growth, std::size_t petal, double time,
-               double step = 1e-3)
+               double step = kTargetStep)
         : t(time),
           t0(std::max(0.0, time - step)),
           t1(time + step),
@@ -131,12 +135,12 @@ inline void set_point_target(PetalTargets& targets, std::size_t k, const PointTa
 }
 
 inline PetalTargets petal_targets(const Parameters& params, const FlowerGrowth& growth,
-                                  std::size_t petal, double t, double dt = 1e-3,
+                                  std::size_t petal, double t, double dt = kTargetStep,
                                   const PointLag* lag = nullptr) {
     const TargetTime tt(params, growth, petal, t, dt);
     PetalTargets out;
     const std::array<double, 4> none{};
-    for (std::size_t k = 0; k < 16; ++k) {
+    for (std::size_t k = 0; k < kPatchPoints; ++k) {
         set_point_target(out, k,
                          point_target(params, growth, tt, k, lag != nullptr ? (*lag)[k] : none));
     }
@@ -158,7 +162,7 @@ class TrialTargets {
           t0_(t0),
           h_(h),
           steps_(steps),
-          known_(static_cast<std::size_t>(std::max(0, steps)) * 256, false),
+          known_(static_cast<std::size_t>(std::max(0, steps)) * kPatchPoints * kHeldChoices, false),
           table_(known_.size()) {
         times_.reserve(static_cast<std::size_t>(std::max(0, steps)));
         for (int n = 0; n < steps; ++n) {
@@ -174,7 +178,8 @@ class TrialTargets {
     // Point k's target after step n (0-based) with the channels in `held` (bit c: channel
     // c) held since the frame began.
     const PointTarget& at(int n, std::size_t k, unsigned held) {
-        const std::size_t slot = (static_cast<std::size_t>(n) * 16 + k) * 16 + (held & 15U);
+        const std::size_t slot = (static_cast<std::size_t>(n) * kPatchPoints + k) * kHeldChoices +
+                                 (held & (kHeldChoices - 1));
         if (!known_[slot]) {
             std::array<double, 4> lag = lag0_[k];
             for (std::size_t c = 0; c < 4; ++c) {
@@ -193,12 +198,15 @@ class TrialTargets {
     // The targets at the frame's start with the start's lags.
     const PetalTargets& start() {
         if (!start_) {
-            start_ = petal_targets(params_, growth_, petal_, t0_, 1e-3, &lag0_);
+            start_ = petal_targets(params_, growth_, petal_, t0_, kTargetStep, &lag0_);
         }
         return *start_;
     }
 
   private:
+    // The choices of which of a point's channels are held: one bit a channel.
+    static constexpr unsigned kHeldChoices = 1U << kGenomeChannels;
+
     const Parameters& params_;
     const FlowerGrowth& growth_;
     std::size_t petal_;
