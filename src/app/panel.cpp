@@ -819,10 +819,11 @@ void collision_section(AppState& state) {
     const ImVec4 bad(1.0f, 0.4f, 0.35f, 1.0f), good(0.6f, 0.9f, 0.6f, 1.0f);
     ImGui::TextColored(state.exact_pairs.empty() ? good : bad,
                        "Intersecting petal pairs (exact): %zu", state.exact_pairs.size());
-    tooltip(
-        "The ground truth for the frame shown: every pair of petals whose surfaces (24 "
-        "forward-differencing steps a side) intersect, by an exact triangle test. Computed "
-        "once per frame shown.");
+    tooltip(("The ground truth for the frame shown: every pair of petals whose surfaces (" +
+             std::to_string(kExactCheckSteps) +
+             " forward-differencing steps a side) intersect, by an exact triangle test. Computed "
+             "once per frame shown.")
+                .c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("(%.1f ms)", state.exact_ms);
     if (!state.exact_pairs.empty()) {
