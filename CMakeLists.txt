@@ -251,6 +251,11 @@ foreach(target fuzz_preset fuzz_scene fuzz_set)
 endforeach()
 add_test(NAME fuzz_regress COMMAND anthesis-fuzz-regress ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz)
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
+# Every library header compiles on its own, with the compiler and Eigen of this build.
+get_target_property(ANTHESIS_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET ANTHESIS_EIGEN_DIRS 0 ANTHESIS_EIGEN_DIR)
+add_test(NAME headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/headers.sh ${CMAKE_CXX_COMPILER}
+         ${ANTHESIS_EIGEN_DIR})
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${CMAKE_CURRENT_BINARY_DIR})
@@ -267,5 +272,6 @@ set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # Labels (see catch_discover_tests above): the command-line scripts and the file checks are
 # quick; the app's tests drive a window under Xvfb one at a time, and are left out of
 # `make test-quick`.
-set_tests_properties(cli failures fuzz_regress format determinism PROPERTIES LABELS "quick;script")
+set_tests_properties(cli failures fuzz_regress format headers determinism
+                     PROPERTIES LABELS "quick;script")
 set_tests_properties(app_smoke app_drag app_ga app_scene app_fps PROPERTIES LABELS "app")
