@@ -256,6 +256,9 @@ get_target_property(ANTHESIS_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTOR
 list(GET ANTHESIS_EIGEN_DIRS 0 ANTHESIS_EIGEN_DIR)
 add_test(NAME headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/headers.sh ${CMAKE_CXX_COMPILER}
          ${ANTHESIS_EIGEN_DIR})
+# A minute or more of compiling (each header parses Eigen again): started first, beside the
+# unit cases, as the [slow] ones are.
+set_tests_properties(headers PROPERTIES COST 1000)
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${CMAKE_CURRENT_BINARY_DIR})
