@@ -1,4 +1,5 @@
 #include "anthesis/obstacle.hpp"
+#include "anthesis/exact_check.hpp"
 #include "support/fcl_mesh.hpp"
 #include "support/patches.hpp"
 #include "support/sanitizer.hpp"
