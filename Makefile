@@ -58,7 +58,7 @@ fuzz: deps
 	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) scripts/fuzz.sh build-fuzz
 
 format:
-	clang-format -i $$(find include src tests bench -name '*.cpp' -o -name '*.hpp')
+	clang-format -i $$(find include src tests bench -name '*.cpp' -o -name '*.hpp' -o -name '*.inc')
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
