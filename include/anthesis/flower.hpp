@@ -2,7 +2,7 @@
 // Bezier patches in world coordinates and its seeds as spheres, at one frame.
 #pragma once
 
-#include "anthesis/forward_difference.hpp"
+#include "anthesis/bezier_patch.hpp"
 
 #include <algorithm>
 #include <array>
@@ -28,7 +28,7 @@ struct PetalState {
     // points are not kept (a frame's history is most of the memory an animation holds):
     // point_masses(), growth_forces() and push_force() in petal_physics.hpp work out what
     // the last step applied from these.
-    std::array<Vec3, 16> velocity = zero_points();
+    std::array<Vec3, kPatchPoints> velocity = zero_points();
     double strain = 0.0;
     double step_time = 0.0;
     bool detached = false;
@@ -42,12 +42,17 @@ struct PetalState {
     // fitness per generation (empty when it did not run).
     std::vector<std::array<double, 4>> lag;
     std::vector<std::uint8_t> genome;
-    std::array<bool, 16> colliding{};
+    std::array<bool, kPatchPoints> colliding{};
     std::vector<double> ga_best, ga_mean;
 };
 
+// A genome (PetalState::genome): one bit per control point and growing channel (length,
+// width, curvature, opening), point k's channel c at k · kGenomeChannels + c.
+inline constexpr int kGenomeChannels = 4;
+inline constexpr int kGenomeBits = kPatchPoints * kGenomeChannels;
+
 // Each point's lag per channel (PetalState::lag), zeros while none was ever held.
-using PointLag = std::array<std::array<double, 4>, 16>;
+using PointLag = std::array<std::array<double, 4>, kPatchPoints>;
 
 inline PointLag lag_of(const PetalState& state) {
     PointLag lag{};
@@ -75,10 +80,10 @@ inline void set_lag(PetalState& state, const PointLag& lag) {
 // growth forces u·a_grow of the length, width, curvature and opening channels and the
 // user's push (dyn). All zero in the kinematic model.
 struct PetalForces {
-    std::array<double, 16> mass{};
-    std::array<std::array<Vec3, 16>, 4> growth{zero_points(), zero_points(), zero_points(),
-                                               zero_points()};
-    std::array<Vec3, 16> push = zero_points();
+    std::array<double, kPatchPoints> mass{};
+    std::array<std::array<Vec3, kPatchPoints>, 4> growth{zero_points(), zero_points(),
+                                                         zero_points(), zero_points()};
+    std::array<Vec3, kPatchPoints> push = zero_points();
 };
 
 struct Seed {
@@ -131,36 +136,5 @@ struct Flower {
         return box;
     }
 };
-
-// Every petal tessellated into one vertex and index buffer (one draw call), with where
-// each petal's vertices and triangles start, so exporters can write one group per petal.
-struct FlowerMesh {
-    int steps = 0;
-    std::vector<float> vertices;         // kFloatsPerVertex per vertex
-    std::vector<std::uint32_t> indices;  // triangles
-    std::vector<std::size_t> petal_first_vertex;
-    std::vector<std::size_t> petal_first_index;
-
-    std::size_t vertex_count() const { return vertices.size() / kFloatsPerVertex; }
-};
-
-inline FlowerMesh tessellate(const Flower& flower, int steps) {
-    check_steps(steps, "tessellate (flower)");
-    FlowerMesh mesh;
-    mesh.steps = steps;
-    const std::size_t per_petal = vertex_count(steps, steps);
-    mesh.vertices.resize(per_petal * kFloatsPerVertex * flower.petals.size());
-    mesh.indices.reserve(static_cast<std::size_t>(steps) * steps * 6 * flower.petals.size());
-    mesh.petal_first_vertex.reserve(flower.petals.size());
-    mesh.petal_first_index.reserve(flower.petals.size());
-    for (std::size_t k = 0; k < flower.petals.size(); ++k) {
-        mesh.petal_first_vertex.push_back(k * per_petal);
-        mesh.petal_first_index.push_back(mesh.indices.size());
-        tessellate(flower.petals[k].patch, steps, steps,
-                   mesh.vertices.data() + k * per_petal * kFloatsPerVertex);
-        append_grid_indices(steps, steps, static_cast<std::uint32_t>(k * per_petal), mesh.indices);
-    }
-    return mesh;
-}
 
 }  // namespace anthesis
