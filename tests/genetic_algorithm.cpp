@@ -177,6 +177,7 @@ TEST_CASE("genetic_algorithm: stops when the best stalls or the target is reache
     p.population = 8;
     p.generations = 1000;
     p.stall = 5;
+    p.tolerance = 0.0;  // any gain resets the stall count
     std::mt19937_64 rng(1);
     const auto flat = anthesis::run_ga(
         8, p, [](const Genome&) { return 1.0; }, rng);
@@ -230,6 +231,7 @@ TEST_CASE("genetic_algorithm: a fitness that stops at the cutoff gives the same 
             p.population = 12;
             p.generations = 25;
             p.stall = seed % 2 == 0 ? 0 : 5;
+            p.tolerance = 0.0;  // the stall rule counts every gain, however small
             p.selection = selection;
             std::mt19937_64 a(static_cast<std::uint64_t>(seed)), b(a);
             const auto plain = anthesis::run_ga(48, p, rugged, a, {Genome(48, 1)});

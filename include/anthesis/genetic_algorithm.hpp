@@ -21,19 +21,26 @@ using Genome = std::vector<std::uint8_t>;  // one 0/1 per bit
 
 enum class Selection { Tournament, Roulette };
 
+// The defaults are those of collision avoidance (CollisionParams::ga, the one GA Anthesis
+// runs, and so the presets' collision.ga), given here once. It runs per petal per frame, so
+// it is kept small: 16 genomes, at most 12 generations, stopping after 4 without a best
+// better by more than 0.1 (a tenth of a cm of S2, a thousandth of one colliding point's
+// k1: once the petal is clear, the generations after only polish the velocity matching by
+// hundredths).
 struct GaParams {
-    int population = 24;           // individuals, 2..4096
-    int generations = 30;          // at most, per run, 1..100000
+    int population = 16;           // individuals, 2..4096
+    int generations = 12;          // at most, per run, 1..100000
     double crossover = 0.9;        // probability that a pair of parents is crossed
     double mutation = 1.0 / 64.0;  // probability per bit of a flip
     double opposite = 0.1;         // probability per child of turning one group over
     int group = 4;                 // bits per group (a control point's four channels)
     Selection selection = Selection::Tournament;
     int tournament = 2;      // contestants per tournament
-    int stall = 8;           // stop after this many generations without a better
+    int stall = 4;           // stop after this many generations without a better
                              // best (0: never)
-    double tolerance = 0.0;  // a best better by no more than this counts as stalled
+    double tolerance = 0.1;  // a best better by no more than this counts as stalled
     double target = -std::numeric_limits<double>::infinity();  // stop once reached
+    bool operator==(const GaParams&) const = default;
 };
 
 // Uniform numbers from the generator's raw output (the standard distributions are not

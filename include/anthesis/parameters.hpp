@@ -195,21 +195,8 @@ struct CollisionParams {
     // (resting contact, where the GA would run every frame to find much the same); false
     // runs the GA every frame it meets something, as the thesis does.
     bool keep_genome = true;
-    // The GA runs per petal per frame, so it is kept small: 16 genomes, at most 12
-    // generations, stopping after 4 without a best better by more than 0.1 (a tenth of a
-    // cm of S2, a thousandth of one colliding point's k1: once the petal is clear, the
-    // generations after only polish the velocity matching by hundredths).
-    GaParams ga{16, 12, 0.9, 1.0 / 64.0, 0.1, 4, Selection::Tournament, 2, 4, 0.1};
-    bool operator==(const CollisionParams& o) const {
-        return enabled == o.enabled && response == o.response && depth == o.depth &&
-               clearance == o.clearance && leaf_steps == o.leaf_steps && k1 == o.k1 && k2 == o.k2 &&
-               k3 == o.k3 && penalty == o.penalty && catch_up == o.catch_up &&
-               keep_genome == o.keep_genome && ga.population == o.ga.population &&
-               ga.generations == o.ga.generations && ga.crossover == o.ga.crossover &&
-               ga.mutation == o.ga.mutation && ga.opposite == o.ga.opposite &&
-               ga.selection == o.ga.selection && ga.tournament == o.ga.tournament &&
-               ga.stall == o.ga.stall && ga.tolerance == o.ga.tolerance;
-    }
+    GaParams ga;  // the defaults of genetic_algorithm.hpp, which are this GA's
+    bool operator==(const CollisionParams&) const = default;
 };
 
 struct Parameters {
