@@ -15,13 +15,12 @@ namespace {
 using anthesis::Vec3;
 
 // The fig. 7.5 flower (assets/presets/fig-7-5.json, built here so the benchmark needs no
-// files): the narrow nested bud, widening and flattening faster than it opens.
+// files): the narrow nested bud, widening and flattening faster than it opens, with the
+// softer bending springs of the thesis's figures.
 anthesis::Parameters fig_7_5(int petals, bool avoid) {
     anthesis::Parameters p;
-    for (Vec3& q : p.petal.control_points.p) {
-        q.x() *= 0.5;
-        q.y() *= 0.5;
-    }
+    p.petal.control_points = anthesis::slender_ovate_petal();
+    p.physics.flexion.stiffness = 1500.0;
     p.petal.count = petals;
     p.petal.nesting = 0.02;
     p.petal.growth[anthesis::PetalChannel::Opening] = {0.0, 30.0, 0.6};

@@ -39,16 +39,19 @@ bool fcl_collide(const anthesis::TriangleMesh& a, const anthesis::TriangleMesh& 
     return result.isCollision();
 }
 
-// A narrow, upright bud: the default petal at half its width and depth, opening from 0°,
-// kinematic.
+// A narrow, upright bud: the ovate petal at half its width and depth, opening from 0°,
+// kinematic (the width and depth growing as in the ovate presets).
 anthesis::Parameters narrow_bud() {
     anthesis::Parameters p;
     p.physics.enabled = false;
+    p.petal.control_points = anthesis::petal_shape(anthesis::PetalShape::Ovate);
     for (Vec3& q : p.petal.control_points.p) {
         q.x() *= 0.5;
         q.y() *= 0.5;
     }
-    p.petal.growth[anthesis::PetalChannel::Opening].initial = 0.0;
+    p.petal.growth[anthesis::PetalChannel::Width] = {1.0, 1.45, 1.1};
+    p.petal.growth[anthesis::PetalChannel::Curvature] = {1.0, 0.45, 1.0};
+    p.petal.growth[anthesis::PetalChannel::Opening] = {0.0, 70.0, 1.1};
     return p;
 }
 

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 
 using anthesis::io::PresetError;
 using nlohmann::json;
@@ -21,6 +23,45 @@ namespace {
 
 json default_doc() {
     return anthesis::io::parse_json(anthesis::io::default_preset_text(), "default");
+}
+
+// The keys (as a preset writes them, "petals.growth.width.final") where two preset
+// documents differ, each with both values. Numbers are compared as written, so 0 and −0
+// differ too (the state hash would tell them apart).
+void differences(const json& a, const json& b, const std::string& path,
+                 std::vector<std::string>& out) {
+    auto key = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+    if (a.is_object() && b.is_object()) {
+        for (auto it = a.begin(); it != a.end(); ++it) {
+            if (b.contains(it.key())) {
+                differences(*it, b[it.key()], key(it.key()), out);
+            } else {
+                out.push_back(key(it.key()) + ": only in the first");
+            }
+        }
+        for (auto it = b.begin(); it != b.end(); ++it) {
+            if (!a.contains(it.key())) {
+                out.push_back(key(it.key()) + ": only in the second");
+            }
+        }
+    } else if (a.is_array() && b.is_array() && a.size() == b.size()) {
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            differences(a[k], b[k], path + "[" + std::to_string(k) + "]", out);
+        }
+    } else if (a.dump() != b.dump()) {
+        out.push_back(path + ": " + a.dump() + " against " + b.dump());
+    }
+}
+
+std::vector<std::string> differences(const anthesis::Parameters& a, const json& b) {
+    std::vector<std::string> out;
+    differences(anthesis::io::parameters_to_json(a), b, "", out);
+    return out;
+}
+
+anthesis::Parameters from_text(const std::string& text) {
+    return anthesis::io::parameters_from_json(anthesis::io::parse_json(text, "min.json"),
+                                              "min.json");
 }
 
 std::string preset_error_of(const json& doc) {
@@ -50,6 +91,70 @@ TEST_CASE("preset: the built-in default loads and round-trips") {
     CHECK(q.render.tessellation == p.render.tessellation);
     CHECK(q.physics == p.physics);
     CHECK(p.physics.enabled);  // the default flower grows with physics
+}
+
+TEST_CASE("preset: Parameters{} is the shipped default preset, field by field") {
+    // The struct's defaults are what a preset's left-out field means, and default.json is
+    // the flower users see and the golden hashes hash: they must be the same, every field
+    // (but the description, a label for people: Parameters{} has none).
+    const std::string path = std::string(ANTHESIS_PRESET_DIR) + "/default.json";
+    const anthesis::Parameters shipped = anthesis::io::load_preset(path);
+    const anthesis::Parameters defaults;
+    CHECK_FALSE(shipped.description.empty());
+    CHECK(defaults.description.empty());
+    json expected = anthesis::io::parameters_to_json(shipped);
+    expected["description"] = "";
+    for (const std::string& d : differences(defaults, expected)) {
+        FAIL_CHECK("Parameters{} and default.json differ at " << d);
+    }
+    // And the parts the preset does not write (the GA's group and target) by their ==.
+    CHECK(defaults.physics == shipped.physics);
+    CHECK(defaults.collision == shipped.collision);
+    CHECK(defaults.collision.ga == anthesis::GaParams{});
+    // The built-in default is that file.
+    CHECK(anthesis::io::default_preset_text() == anthesis::io::read_file(path));
+}
+
+TEST_CASE("preset: sections and fields left out keep their defaults") {
+    const json defaults = anthesis::io::parameters_to_json(anthesis::Parameters{});
+    using Strings = std::vector<std::string>;
+    // The version alone is the default flower.
+    CHECK(differences(from_text(R"({"version": 1})"), defaults) == Strings{});
+    // Only the animation: everything else is the default.
+    json expected = defaults;
+    expected["animation"]["frames"] = 12;
+    expected["animation"]["interval"] = 0.1;
+    CHECK(differences(from_text(R"({"version": 1, "animation": {"frames": 12, "interval": 0.1}})"),
+                      expected) == Strings{});
+    // Any one section alone.
+    for (auto it = defaults.begin(); it != defaults.end(); ++it) {
+        INFO("only " << it.key());
+        const json doc{{"version", 1}, {it.key(), *it}};
+        CHECK(differences(anthesis::io::parameters_from_json(doc, "one.json"), defaults) ==
+              Strings{});
+    }
+    // One field inside a section (a channel's, a spring's, the GA's): its neighbours keep
+    // their defaults.
+    expected = defaults;
+    expected["petals"]["growth"]["width"]["final"] = 2.0;
+    expected["centre"]["growth"]["spacing"]["rate"] = 0.5;
+    expected["physics"]["springs"]["flexion"]["stiffness"] = 100.0;
+    expected["physics"]["fall"]["drag"] = 3.0;
+    expected["collision"]["ga"]["stall"] = 9;
+    CHECK(differences(from_text(R"({"version": 1,
+        "petals": {"growth": {"width": {"final": 2.0}}},
+        "centre": {"growth": {"spacing": {"rate": 0.5}}},
+        "physics": {"springs": {"flexion": {"stiffness": 100.0}}, "fall": {"drag": 3.0}},
+        "collision": {"ga": {"stall": 9}}})"),
+                      expected) == Strings{});
+    // A named shape without points brings its own; the default's points are left.
+    const anthesis::Parameters lanceolate =
+        from_text(R"({"version": 1, "petals": {"shape": "lanceolate"}})");
+    CHECK(lanceolate.petal.shape == anthesis::PetalShape::Lanceolate);
+    CHECK(lanceolate.petal.control_points.p ==
+          anthesis::petal_shape(anthesis::PetalShape::Lanceolate).p);
+    CHECK(from_text(R"({"version": 1, "petals": {"count": 8}})").petal.control_points.p ==
+          anthesis::Parameters{}.petal.control_points.p);
 }
 
 TEST_CASE("preset: every physics parameter round-trips and is reachable by --set") {
@@ -118,8 +223,8 @@ TEST_CASE("preset: bad input names the file, the key and what was expected") {
                Catch::StartsWith("test.json: 'render.tesselation': unknown key"));
 
     doc = default_doc();
-    doc.erase("petals");
-    CHECK(preset_error_of(doc) == "test.json: 'petals': required field is missing");
+    doc.erase("version");  // the one field every preset needs
+    CHECK(preset_error_of(doc) == "test.json: 'version': required field is missing");
 
     doc = default_doc();
     doc["version"] = 2;  // from a newer Anthesis: it says so, and what this one reads
@@ -213,9 +318,9 @@ TEST_CASE("preset: growth channels are checked against their ranges") {
     CHECK(preset_error_of(doc) ==
           "test.json: 'petals.growth.length.initial': expected a number in (0, 10], got 0");
     doc = default_doc();
-    doc["petals"]["growth"]["opening"].erase("rate");
+    doc["petals"]["growth"]["opening"]["rate"] = json::object();
     CHECK(preset_error_of(doc) ==
-          "test.json: 'petals.growth.opening.rate': required field is missing");
+          "test.json: 'petals.growth.opening.rate': expected a number, got {}");
     doc = default_doc();
     doc["centre"]["seeds"] = -1;
     CHECK_THAT(preset_error_of(doc),
@@ -339,8 +444,7 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'animation.frames': expected an integer"},
         {"negative interval", [](json& d) { d["animation"]["interval"] = -1; },
          "'animation.interval': expected a number in (0, 3600]"},
-        {"petals missing", [](json& d) { d.erase("petals"); },
-         "'petals': required field is missing"},
+        {"petals not an object", [](json& d) { d["petals"] = 5; }, "'petals': expected an object"},
         {"too many petals", [](json& d) { d["petals"]["count"] = 90; },
          "'petals.count': expected an integer in 1..89, got 90"},
         {"unknown shape", [](json& d) { d["petals"]["shape"] = "round"; },
@@ -363,8 +467,8 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
          "'petals.growth.width.rate': expected a number in [0, 100]"},
         {"opening out of range", [](json& d) { d["petals"]["growth"]["opening"]["final"] = 400; },
          "'petals.growth.opening.final': expected a number in [-90, 180]"},
-        {"channel without final", [](json& d) { d["petals"]["growth"]["mass"].erase("final"); },
-         "'petals.growth.mass.final': required field is missing"},
+        {"channel not an object", [](json& d) { d["petals"]["growth"]["mass"] = 1; },
+         "'petals.growth.mass': expected an object, got 1"},
         {"seed radius zero", [](json& d) { d["centre"]["growth"]["seed_radius"]["initial"] = 0; },
          "'centre.growth.seed_radius.initial': expected a number in (0, 5]"},
         {"too many seeds", [](json& d) { d["centre"]["seeds"] = 6000; },

@@ -1,5 +1,8 @@
 // Every user-settable parameter, with its default and unit. Presets (src/io) read and
-// write this struct; the library never touches files.
+// write this struct; the library never touches files. The defaults are the shipped default
+// preset's (assets/presets/default.json, every field but the description: tests/preset.cpp
+// compares them field by field), so a preset's left-out field means what the default
+// flower has.
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
@@ -31,17 +34,28 @@ inline constexpr std::array<std::string_view, 5> kPetalChannelNames{"length", "w
 
 struct PetalGrowthParams {
     std::array<ChannelParams, 5> channels{{
-        {1.0, 1.6, 1.2},     // length factor
-        {1.0, 1.45, 1.1},    // width factor
-        {1.0, 0.45, 1.0},    // curvature (depth) factor: below 1, the petal flattens
-        {-12.0, 70.0, 1.1},  // opening angle, degrees
-        {0.2, 1.0, 1.0},     // mass, g
+        {1.0, 1.6, 1.2},   // length factor
+        {1.0, 2.9, 1.1},   // width factor
+        {1.0, 0.9, 1.0},   // curvature (depth) factor: below 1, the petal flattens
+        {0.0, 70.0, 1.1},  // opening angle, degrees
+        {0.2, 1.0, 1.0},   // mass, g
     }};
     ChannelParams& operator[](PetalChannel c) { return channels[static_cast<std::size_t>(c)]; }
     const ChannelParams& operator[](PetalChannel c) const {
         return channels[static_cast<std::size_t>(c)];
     }
 };
+
+// The default bud petal (the default preset's): the ovate shape at half its width and depth,
+// a slender petal that nests in the bud. The merged base's −0 is written 0, as in the file.
+inline BezierPatch slender_ovate_petal() {
+    BezierPatch patch = petal_shape(PetalShape::Ovate);
+    for (Vec3& q : patch.p) {
+        q.x() = q.x() == 0.0 ? 0.0 : 0.5 * q.x();
+        q.y() = q.y() == 0.0 ? 0.0 : 0.5 * q.y();
+    }
+    return patch;
+}
 
 struct PetalParams {
     int count = 5;                         // petals, placed by phyllotaxis, 1..89
@@ -52,10 +66,10 @@ struct PetalParams {
     // The scale fades as the petal opens (kinematic_growth.hpp nest_at). It needs a bud
     // that can nest (narrow petals that do not lean over the axis); the default and the
     // collision presets use it.
-    double nesting = 0.0;
+    double nesting = 0.02;
     // The bud petal's 16 control points, row by row from the base, in centimetres, in the
     // petal's frame: x across the width, y the depth (towards the axis), z along the length.
-    BezierPatch control_points = petal_shape(PetalShape::Ovate);
+    BezierPatch control_points = slender_ovate_petal();
     PetalGrowthParams growth;
 };
 
@@ -148,7 +162,7 @@ struct PhysicsParams {
     int substeps = 4;  // integration steps per frame; time step = interval / substeps
     SpringTypeParams structural{true, 4000.0, 20.0};
     SpringTypeParams shear{true, 2000.0, 10.0};
-    SpringTypeParams flexion{true, 1500.0, 10.0};
+    SpringTypeParams flexion{true, 6000.0, 10.0};
     // The points next to the base are held at their targets by this stiffness: the petal's
     // attachment, which carries the opening angle (dyn/cm).
     double hinge = 3000.0;

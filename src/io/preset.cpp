@@ -67,9 +67,9 @@ void read_channel(Fields& parent, const std::string& name, const std::string& so
         return;
     }
     Fields f(*v, parent.key(name), source);
-    out.initial = read_range(f.require("initial"), f.key("initial"), source, limits.initial());
-    out.final_value = read_range(f.require("final"), f.key("final"), source, limits.final_value());
-    out.rate = read_range(f.require("rate"), f.key("rate"), source, ranges::kChannelRate);
+    read_range_field(f, "initial", source, limits.initial(), out.initial);
+    read_range_field(f, "final", source, limits.final_value(), out.final_value);
+    read_range_field(f, "rate", source, ranges::kChannelRate, out.rate);
     f.finish();
 }
 
@@ -320,9 +320,8 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         anim.finish();
     }
 
-    {
-        const json& petals_json = top.require("petals");
-        Fields petals(petals_json, "petals", source);
+    if (const json* petals_json = top.optional("petals")) {
+        Fields petals(*petals_json, "petals", source);
         if (const json* v = petals.optional("count")) {
             params.petal.count = read_range(*v, petals.key("count"), source, ranges::kPetals);
         }
@@ -338,8 +337,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
                 fail(source, petals.key("shape"), "one of " + names, *v);
             }
             params.petal.shape = *shape_from_name(v->get<std::string>());
+            // A named shape brings its own points (unless the preset gives them).
+            params.petal.control_points = petal_shape(params.petal.shape);
         }
-        params.petal.control_points = petal_shape(params.petal.shape);
         if (const json* cps = petals.optional("control_points")) {
             const std::string key = petals.key("control_points");
             if (!cps->is_array() || cps->size() != 16) {

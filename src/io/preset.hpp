@@ -1,8 +1,10 @@
 // Presets: JSON files holding every parameter (DESIGN.md "Preset and state files").
 //
-// Loading is strict: a wrong type, a missing field, a value out of range, a non-finite
-// number or an unknown key is an error whose message names the file, the key and what
-// was expected. Nothing is applied unless the whole preset is valid.
+// Any section or key left out keeps its default (Parameters{}, the default preset's values);
+// only "version" is required (and control_points with shape "user"). Loading is strict: a
+// wrong type, a value out of range, a non-finite number or an unknown key is an error whose
+// message names the file, the key and what was expected (a number too large for a double,
+// also its line and column). Nothing is applied unless the whole preset is valid.
 #pragma once
 
 #include "anthesis/parameters.hpp"
@@ -24,7 +26,8 @@ struct PresetError : std::runtime_error {
 // The built-in default preset (assets/presets/default.json, compiled in).
 const std::string& default_preset_text();
 
-// Parses preset text; `source` names it in error messages (a path, or "built-in default").
+// Parses preset (or scene) text; `source` names it in error messages (a path, or "built-in
+// default").
 nlohmann::json parse_json(const std::string& text, const std::string& source);
 
 // Applies one "--set key.path=value" override to a preset document. The value is read
