@@ -334,6 +334,13 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
          "scene.json: 'flowers[1].scale': expected a number in (0, 100], got 0"},
         {"scale 101", [](json& d) { d["flowers"][1]["scale"] = 101; },
          "scene.json: 'flowers[1].scale': expected a number in (0, 100], got 101"},
+        {"yaw past the range", [](json& d) { d["flowers"][1]["yaw"] = 2e6; },
+         "scene.json: 'flowers[1].yaw': expected a number in [-1e+06, 1e+06], got 2000000.0"},
+        {"ground far below", [](json& d) { d["ground"]["height"] = -2e5; },
+         "scene.json: 'ground.height': expected a number in [-100000, 100000], got -200000.0"},
+        {"obstacle far away", [](json& d) { d["obstacles"][0]["centre"][1] = 1e6; },
+         "scene.json: 'obstacles[0].centre[1]': expected a number in [-100000, 100000], got "
+         "1000000.0"},
         {"negative delay", [](json& d) { d["flowers"][1]["delay"] = -1; },
          "scene.json: 'flowers[1].delay': expected a number in [0, 1e+06], got -1"},
         {"negative seed", [](json& d) { d["flowers"][0]["seed"] = -3; },

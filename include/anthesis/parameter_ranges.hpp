@@ -1,7 +1,7 @@
-// The range of every user-settable parameter, in one place: the preset validator
-// (src/io/preset.cpp) refuses a value outside it, the app's panel (src/app/panel.cpp)
-// clamps its sliders to it, and the property test (tests/properties.cpp) draws random
-// parameter sets across it. Units as in parameters.hpp.
+// The range of every user-settable parameter, in one place: the preset and scene validators
+// (src/io/preset.cpp, src/io/scene.cpp) refuse a value outside it, the app's panel
+// (src/app/panel.cpp) clamps its sliders to it, and the property test (tests/properties.cpp)
+// draws random parameter sets across it. Units as in parameters.hpp.
 #pragma once
 
 #include "anthesis/forward_difference.hpp"
@@ -109,5 +109,47 @@ inline constexpr Range kProbability{0.0, 1.0};  // crossover, mutation, opposite
 inline constexpr IntRange kTournament{1, 64};
 inline constexpr IntRange kStall{0, 100000};
 inline constexpr Range kStallTolerance{0.0, 1e9};  // fitness units
+
+// ---- scenes -----------------------------------------------------------------------------
+// What a scene file may hold (src/io/scene.cpp refuses a value outside it), and the spans of
+// the panel's scene section (src/app/panel.cpp), named ...Slider (sliders and drags alike):
+// each inside the file's range, narrower so that a slider stays usable. A value read from a
+// file may lie beyond its slider (a phyllotaxis garden turns its flowers 137.5° apart, far
+// past one turn); the panel clamps it only when that slider is moved.
+// The scene's timeline: animation.frames, .interval and .history as a preset's (kFrames,
+// kInterval, kHistory, kHistoryLeast).
+inline constexpr IntRange kThreads{0, 256};  // worker threads; 0: every core
+// cm: each coordinate of a flower's position and of an obstacle's centre.
+inline constexpr Range kSceneCoordinate{-1e5, 1e5};
+inline constexpr Range kSceneCoordinateSlider{-1000.0, 1000.0};  // Position, Centre
+// Degrees: a flower's turn about the vertical and a box's.
+inline constexpr Range kYaw{-1e6, 1e6};
+inline constexpr Range kYawSlider{-180.0, 180.0};
+// A flower's scale, and each end of a garden's scale range.
+inline constexpr Range kFlowerScale{0.0, 100.0, true};
+inline constexpr Range kFlowerScaleSlider{0.1, 10.0};  // Scale, the garden's Scale range
+// s: a flower's delay and a garden's largest delay. The panel's Delay slider spans the
+// scene's duration (0 .. interval·(frames − 1), at least one interval), so has no constant.
+inline constexpr Range kDelay{0.0, 1e6};
+inline constexpr Range kGardenDelaySlider{0.0, 3600.0};  // the garden's Delay up to
+// cm: a sphere's radius, and each of a box's width, depth and height.
+inline constexpr Range kSphereRadius{0.0, 1e5, true};
+inline constexpr Range kSphereRadiusSlider{0.05, 100.0};
+inline constexpr Range kBoxSize{0.0, 1e5, true};
+inline constexpr Range kBoxSizeSlider{0.05, 200.0};  // the panel keeps each half at least 0.025
+// cm: the ground plane's height (world z).
+inline constexpr Range kGroundHeight{-1e5, 1e5};
+inline constexpr Range kGroundHeightSlider{-1000.0, 1000.0};
+// The garden generator: how many flowers, how far apart, the random layout's area and the
+// phyllotaxis layout's dome (cm), the layout's seed.
+inline constexpr IntRange kGardenCount{1, 1000};
+inline constexpr IntRange kGardenCountSlider{1, 100};
+inline constexpr Range kGardenSpacing{0.0, 1e5, true};
+inline constexpr Range kGardenSpacingSlider{0.5, 200.0};
+inline constexpr Range kGardenArea{0.0, 1e5, true};  // width and depth
+inline constexpr Range kGardenAreaSlider{1.0, 1000.0};
+inline constexpr Range kGardenDome{-1e5, 1e5};  // no slider: a file's only
+// A file takes any non-negative 64-bit seed; the panel's integer field, 0 to a million.
+inline constexpr IntRange kGardenSeedSlider{0, 1000000};
 
 }  // namespace anthesis::ranges

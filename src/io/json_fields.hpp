@@ -4,10 +4,12 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/parameter_ranges.hpp"
 #include "io/preset.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -184,6 +186,26 @@ inline void read_number_field(Fields& f, const std::string& key, const std::stri
                               double lo, double hi, double& out, bool open_low = false) {
     if (const json* v = f.optional(key)) {
         out = read_in(*v, f.key(key), source, lo, hi, open_low);
+    }
+}
+
+// The same within one of the ranges of parameter_ranges.hpp.
+inline double read_range(const json& v, const std::string& key, const std::string& source,
+                         const ranges::Range& r) {
+    return read_in(v, key, source, r.lo, r.hi, r.open_low);
+}
+inline int read_range(const json& v, const std::string& key, const std::string& source,
+                      const ranges::IntRange& r) {
+    return read_int(v, key, source, r.lo, r.hi);
+}
+inline void read_range_field(Fields& f, const std::string& key, const std::string& source,
+                             const ranges::Range& r, double& out) {
+    read_number_field(f, key, source, r.lo, r.hi, out, r.open_low);
+}
+inline void read_range_field(Fields& f, const std::string& key, const std::string& source,
+                             const ranges::IntRange& r, int& out) {
+    if (const json* v = f.optional(key)) {
+        out = read_range(*v, f.key(key), source, r);
     }
 }
 

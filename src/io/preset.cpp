@@ -46,20 +46,6 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
 
 namespace {
 
-// Reads a number within one of the ranges of parameter_ranges.hpp.
-double read_range(const json& v, const std::string& key, const std::string& source,
-                  const ranges::Range& r) {
-    return read_in(v, key, source, r.lo, r.hi, r.open_low);
-}
-int read_range(const json& v, const std::string& key, const std::string& source,
-               const ranges::IntRange& r) {
-    return read_int(v, key, source, r.lo, r.hi);
-}
-void read_range_field(Fields& f, const std::string& key, const std::string& source,
-                      const ranges::Range& r, double& out) {
-    read_number_field(f, key, source, r.lo, r.hi, out, r.open_low);
-}
-
 void read_channel(Fields& parent, const std::string& name, const std::string& source,
                   const ranges::ChannelRange& limits, ChannelParams& out) {
     const json* v = parent.optional(name);

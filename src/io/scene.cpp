@@ -27,13 +27,6 @@ constexpr std::array<std::pair<ObstacleShape, std::string_view>, 2> kShapeNames{
     {ObstacleShape::Box, "box"},
 }};
 
-constexpr double kFar = 1e5;        // cm: the largest coordinate, radius or size taken
-constexpr double kAngle = 1e6;      // degrees: the largest turn taken (gardens turn far)
-constexpr double kLongest = 1e6;    // s: the longest delay
-constexpr double kLargest = 100.0;  // the largest scale of a flower
-constexpr int kMostFlowers = 1000;  // in a garden
-constexpr int kMostThreads = 256;
-
 json vec_json(const Vec3& v) {
     return {v.x(), v.y(), v.z()};
 }
@@ -114,12 +107,13 @@ Placement read_placement(Fields& f, const std::string& source) {
     if (const json* v = f.optional("position")) {
         at.offset = read_vec3(*v, f.key("position"), source);
         for (int k = 0; k < 3; ++k) {
-            read_in((*v)[static_cast<std::size_t>(k)],
-                    f.key("position") + "[" + std::to_string(k) + "]", source, -kFar, kFar);
+            read_range((*v)[static_cast<std::size_t>(k)],
+                       f.key("position") + "[" + std::to_string(k) + "]", source,
+                       ranges::kSceneCoordinate);
         }
     }
-    read_number_field(f, "yaw", source, -kAngle, kAngle, at.yaw_deg);
-    read_number_field(f, "scale", source, 0.0, kLargest, at.scale, true);
+    read_range_field(f, "yaw", source, ranges::kYaw, at.yaw_deg);
+    read_range_field(f, "scale", source, ranges::kFlowerScale, at.scale);
     return at;
 }
 
@@ -140,7 +134,7 @@ SceneFlower read_flower(const json& v, const std::string& path, const std::strin
         flower.preset = from;
     }
     flower.placement = read_placement(f, source);
-    read_number_field(f, "delay", source, 0.0, kLongest, flower.delay);
+    read_range_field(f, "delay", source, ranges::kDelay, flower.delay);
     if (const json* s = f.optional("seed")) {
         flower.params.seed = read_seed(*s, f.key("seed"), source);
     }
@@ -155,26 +149,24 @@ std::vector<SceneFlower> read_garden(const json& v, const std::string& source,
     if (const json* x = f.optional("layout")) {
         g.layout = read_enum(*x, f.key("layout"), source, kLayoutNames);
     }
-    if (const json* x = f.optional("count")) {
-        g.count = read_int(*x, f.key("count"), source, 1, kMostFlowers);
-    }
-    read_number_field(f, "spacing", source, 0.0, kFar, g.spacing, true);
-    read_number_field(f, "width", source, 0.0, kFar, g.width, true);
-    read_number_field(f, "depth", source, 0.0, kFar, g.depth, true);
+    read_range_field(f, "count", source, ranges::kGardenCount, g.count);
+    read_range_field(f, "spacing", source, ranges::kGardenSpacing, g.spacing);
+    read_range_field(f, "width", source, ranges::kGardenArea, g.width);
+    read_range_field(f, "depth", source, ranges::kGardenArea, g.depth);
     if (const json* x = f.optional("scale")) {
         const std::string key = f.key("scale");
         if (!x->is_array() || x->size() != 2) {
             fail(source, key, "[smallest, largest]", *x);
         }
-        g.scale_min = read_in((*x)[0], key + "[0]", source, 0.0, kLargest, true);
-        g.scale_max = read_in((*x)[1], key + "[1]", source, 0.0, kLargest, true);
+        g.scale_min = read_range((*x)[0], key + "[0]", source, ranges::kFlowerScale);
+        g.scale_max = read_range((*x)[1], key + "[1]", source, ranges::kFlowerScale);
         if (g.scale_max < g.scale_min) {
             fail(source, key + "[1]", "a number at least " + shown((*x)[0]) + " (the smallest)",
                  (*x)[1]);
         }
     }
-    read_number_field(f, "delay", source, 0.0, kLongest, g.delay_max);
-    read_number_field(f, "dome", source, -kFar, kFar, g.dome);
+    read_range_field(f, "delay", source, ranges::kDelay, g.delay_max);
+    read_range_field(f, "dome", source, ranges::kGardenDome, g.dome);
     read_bool_field(f, "turn", source, g.turn);
     if (const json* x = f.optional("seed")) {
         g.seed = read_seed(*x, f.key("seed"), source);
@@ -201,11 +193,12 @@ Obstacle read_obstacle(const json& v, const std::string& path, const std::string
     o.shape = read_enum(f.require("shape"), f.key("shape"), source, kShapeNames);
     o.centre = read_vec3(f.require("centre"), f.key("centre"), source);
     for (int k = 0; k < 3; ++k) {
-        read_in(f.require("centre")[static_cast<std::size_t>(k)],
-                f.key("centre") + "[" + std::to_string(k) + "]", source, -kFar, kFar);
+        read_range(f.require("centre")[static_cast<std::size_t>(k)],
+                   f.key("centre") + "[" + std::to_string(k) + "]", source,
+                   ranges::kSceneCoordinate);
     }
     if (o.shape == ObstacleShape::Sphere) {
-        o.radius = read_in(f.require("radius"), f.key("radius"), source, 0.0, kFar, true);
+        o.radius = read_range(f.require("radius"), f.key("radius"), source, ranges::kSphereRadius);
     } else {
         const json& size = f.require("size");
         const std::string key = f.key("size");
@@ -213,10 +206,11 @@ Obstacle read_obstacle(const json& v, const std::string& path, const std::string
             fail(source, key, "[width, depth, height]", size);
         }
         for (int k = 0; k < 3; ++k) {
-            o.half[k] = 0.5 * read_in(size[static_cast<std::size_t>(k)],
-                                      key + "[" + std::to_string(k) + "]", source, 0.0, kFar, true);
+            o.half[k] =
+                0.5 * read_range(size[static_cast<std::size_t>(k)],
+                                 key + "[" + std::to_string(k) + "]", source, ranges::kBoxSize);
         }
-        read_number_field(f, "yaw", source, -kAngle, kAngle, o.yaw_deg);
+        read_range_field(f, "yaw", source, ranges::kYaw, o.yaw_deg);
     }
     f.finish();
     return o;
@@ -295,14 +289,11 @@ SceneParams scene_from_json(const json& doc, const std::string& source, const st
     }
     if (const json* v = top.optional("animation")) {
         Fields anim(*v, "animation", source);
-        if (const json* x = anim.optional("frames")) {
-            scene.frames = read_int(*x, anim.key("frames"), source, 1, 100000);
-        }
-        read_number_field(anim, "interval", source, 0.0, 3600.0, scene.interval, true);
+        read_range_field(anim, "frames", source, ranges::kFrames, scene.frames);
+        read_range_field(anim, "interval", source, ranges::kInterval, scene.interval);
         if (const json* x = anim.optional("history")) {
             // As a preset's animation.history: 0 or absent keeps every frame.
-            const int history =
-                read_int(*x, anim.key("history"), source, ranges::kHistory.lo, ranges::kHistory.hi);
+            const int history = read_range(*x, anim.key("history"), source, ranges::kHistory);
             if (history != 0 && history < ranges::kHistoryLeast) {
                 fail(source, anim.key("history"),
                      "0 (keep every frame) or an integer in " +
@@ -320,12 +311,12 @@ SceneParams scene_from_json(const json& doc, const std::string& source, const st
         c.finish();
     }
     if (const json* v = top.optional("threads")) {
-        scene.threads = read_int(*v, "threads", source, 0, kMostThreads);
+        scene.threads = read_range(*v, "threads", source, ranges::kThreads);
     }
     if (const json* v = top.optional("ground")) {
         Fields g(*v, "ground", source);
         read_bool_field(g, "enabled", source, scene.ground.enabled);
-        read_number_field(g, "height", source, -kFar, kFar, scene.ground.height);
+        read_range_field(g, "height", source, ranges::kGroundHeight, scene.ground.height);
         g.finish();
     }
     const json* flowers = top.optional("flowers");
