@@ -157,6 +157,37 @@ TEST_CASE("preset: sections and fields left out keep their defaults") {
           anthesis::Parameters{}.petal.control_points.p);
 }
 
+TEST_CASE("preset: a number too large for a double names its key and line") {
+    // README's example.
+    const std::string text =
+        "{\n  \"version\": 1,\n  \"description\": \"too long a step\",\n"
+        "  \"animation\": { \"frames\": 240, \"interval\": 1e999 }\n}\n";
+    const std::string message =
+        ": 'animation.interval': expected a finite number, got 1e999 (out of range; line 4, "
+        "column 45)";
+    CHECK_THROWS_WITH(anthesis::io::parse_json(text, "my.json"), "my.json" + message);
+    // A file of it, through load_preset.
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("anthesis-big-" + std::to_string(::getpid()) + ".json"))
+                                 .string();
+    anthesis::io::write_file_atomically(path, text);
+    CHECK_THROWS_WITH(anthesis::io::load_preset(path), path + message);
+    std::remove(path.c_str());
+    // In an array, below zero, and a number of 400 digits.
+    CHECK_THROWS_WITH(anthesis::io::parse_json("{\"version\": 1, \"petals\": {\"control_points\": "
+                                               "[[0, 0, 0],\n  [1, -1e400, 2]]}}",
+                                               "cp.json"),
+                      "cp.json: 'petals.control_points[1][1]': expected a finite number, got "
+                      "-1e400 (out of range; line 2, column 7)");
+    CHECK_THROWS_WITH(
+        anthesis::io::parse_json("{\"seed\": 1" + std::string(400, '0') + "}", "s.json"),
+        "s.json: 'seed': expected a finite number, got " + std::string("1") + std::string(56, '0') +
+            "... (out of range; line 1, column 10)");
+    CHECK_THROWS_WITH(anthesis::io::parse_json("1e999", "n.json"),
+                      "n.json: '(top level)': expected a finite number, got 1e999 (out of range; "
+                      "line 1, column 1)");
+}
+
 TEST_CASE("preset: every physics parameter round-trips and is reachable by --set") {
     anthesis::Parameters p = anthesis::io::load_preset(
         "", {"physics.integrator=symplectic", "physics.substeps=9", "physics.gravity=[1,2,-3]",

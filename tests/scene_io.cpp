@@ -413,6 +413,33 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
                       Catch::Contains("cut.json: not valid JSON"));
 }
 
+TEST_CASE("scene_io: a number too large for a double names its key and line") {
+    // In the scene's own keys, in an inline preset (its path within the scene), and in a
+    // preset file the scene refers to (that file's own key and line).
+    CHECK_THROWS_WITH(anthesis::io::parse_scene("{\"version\": 1,\n  \"ground\": {\"enabled\": "
+                                                "true, \"height\": -1e999},\n  \"flowers\": [{}]}",
+                                                "scene.json", ""),
+                      "scene.json: 'ground.height': expected a finite number, got -1e999 (out of "
+                      "range; line 2, column 41)");
+    CHECK_THROWS_WITH(
+        anthesis::io::parse_scene(
+            "{\"version\": 1, \"flowers\": [{}, {\"preset\": {\"version\": 1,\n"
+            "  \"animation\": {\"interval\": 1e999}}}]}",
+            "scene.json", ""),
+        "scene.json: 'flowers[1].preset.animation.interval': expected a finite number, got "
+        "1e999 (out of range; line 2, column 29)");
+    const fs::path preset = scratch("big-preset.json");
+    anthesis::io::write_file_atomically(preset.string(),
+                                        "{\"version\": 1,\n\"petals\": {\"nesting\": 1e999}}\n");
+    CHECK_THROWS_WITH(
+        anthesis::io::parse_scene(
+            "{\"version\": 1, \"flowers\": [{\"preset\": \"big-preset.json\"}]}", "scene.json",
+            scratch_dir().string()),
+        "scene.json: 'flowers[0].preset': " + preset.string() +
+            ": 'petals.nesting': expected a finite number, got 1e999 (out of range; line 2, "
+            "column 23)");
+}
+
 TEST_CASE("scene_io: the state file has every flower, its placement and the contacts") {
     json doc = sample_doc();
     doc.erase("garden");

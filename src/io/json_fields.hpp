@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace anthesis::io::fields {
 
@@ -59,6 +60,92 @@ inline std::string join(const std::string& path, const std::string& key) {
 // "flowers" and 2 → "flowers[2]".
 inline std::string element(const std::string& path, std::size_t index) {
     return path + "[" + std::to_string(index) + "]";
+}
+
+// Where reading JSON text stopped: the key path of the value being read ("(top level)" when
+// none), its line and column (from 1, where the value starts) and its text. nlohmann's
+// number overflow (a number too large for a double, 1e999) names neither key nor place, so
+// the text is read again with this SAX handler, which follows only the path.
+struct TextPlace {
+    std::string key = "(top level)";
+    std::size_t line = 1, column = 1;
+    std::string token;
+};
+
+class PathFollower : public nlohmann::json_sax<json> {
+  public:
+    explicit PathFollower(const std::string& text) : text_(text) {}
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override {
+        levels_.push_back({true, 0, {}});
+        return true;
+    }
+    bool key(string_t& name) override {
+        levels_.back().key = name;
+        return true;
+    }
+    bool end_object() override {
+        levels_.pop_back();
+        return value();
+    }
+    bool start_array(std::size_t) override {
+        levels_.push_back({false, 0, {}});
+        return true;
+    }
+    bool end_array() override {
+        levels_.pop_back();
+        return value();
+    }
+    // `position` is the byte just past the token that failed.
+    bool parse_error(std::size_t position, const std::string& last_token,
+                     const nlohmann::detail::exception&) override {
+        std::string path;
+        for (const Level& l : levels_) {
+            path = l.object ? join(path, l.key) : element(path, l.index);
+        }
+        if (!path.empty()) {
+            place_.key = path;
+        }
+        place_.token = last_token;
+        const std::size_t start =
+            std::min(text_.size(), position - std::min(position, last_token.size()));
+        const std::string_view before(text_.data(), start);
+        place_.line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+        const std::size_t newline = before.rfind('\n');
+        place_.column = start - (newline == std::string_view::npos ? 0 : newline + 1) + 1;
+        return false;
+    }
+
+    const TextPlace& place() const { return place_; }
+
+  private:
+    struct Level {
+        bool object;
+        std::size_t index;  // in an array: the element being read
+        std::string key;    // in an object: the key being read
+    };
+    bool value() {
+        if (!levels_.empty() && !levels_.back().object) {
+            ++levels_.back().index;
+        }
+        return true;
+    }
+    const std::string& text_;
+    std::vector<Level> levels_;
+    TextPlace place_;
+};
+
+inline TextPlace place_of_failure(const std::string& text) {
+    PathFollower follower(text);
+    (void)json::sax_parse(text, &follower);
+    return follower.place();
 }
 
 // The fields of one JSON object: each read marks a key as known, and finish() reports any

@@ -32,11 +32,22 @@ json parse_json(const std::string& text, const std::string& source) {
         throw PresetError(source + ": not valid JSON (" +
                           (colon == std::string::npos ? what : what.substr(colon)) + ")");
     } catch (const json::out_of_range& e) {
-        // A number too large for a double (1e400): "... number overflow parsing '1e400'".
-        const std::string what = e.what();
-        const auto at = what.find("number overflow");
-        throw PresetError(source + ": not valid JSON (" +
-                          (at == std::string::npos ? what : what.substr(at)) + ")");
+        // A number too large for a double (1e400): nlohmann says only "number overflow
+        // parsing '1e400'"; the key and the line are found by reading the text again.
+        const TextPlace at = place_of_failure(text);
+        if (at.token.empty()) {
+            const std::string what = e.what();
+            const auto overflow = what.find("number overflow");
+            throw PresetError(source + ": not valid JSON (" +
+                              (overflow == std::string::npos ? what : what.substr(overflow)) + ")");
+        }
+        std::string token = at.token;
+        if (token.size() > 60) {
+            token = token.substr(0, 57) + "...";
+        }
+        throw PresetError(source + ": '" + at.key + "': expected a finite number, got " + token +
+                          " (out of range; line " + std::to_string(at.line) + ", column " +
+                          std::to_string(at.column) + ")");
     }
 }
 
