@@ -115,6 +115,22 @@ TEST_CASE("preset: Parameters{} is the shipped default preset, field by field") 
     CHECK(anthesis::io::default_preset_text() == anthesis::io::read_file(path));
 }
 
+TEST_CASE("preset: the collision settings compare every field, the GA's group and target too") {
+    // CollisionParams::operator== is defaulted: a field nobody listed cannot be missed (the
+    // hand-written one skipped ga.group and ga.target).
+    const anthesis::CollisionParams a;
+    anthesis::CollisionParams b = a;
+    CHECK(a == b);
+    b.ga.group = 2;
+    CHECK_FALSE(a == b);
+    b = a;
+    b.ga.target = 0.0;
+    CHECK_FALSE(a == b);
+    b = a;
+    b.keep_genome = !a.keep_genome;
+    CHECK_FALSE(a == b);
+}
+
 TEST_CASE("preset: sections and fields left out keep their defaults") {
     const json defaults = anthesis::io::parameters_to_json(anthesis::Parameters{});
     using Strings = std::vector<std::string>;
