@@ -37,7 +37,14 @@ void step(benchmark::State& state, bool implicit) {
 }
 
 void kinematic_frame(benchmark::State& state) {
+    // The wide ovate petal of the figure presets, with the automatic bud (not the default
+    // preset's slender nested one): the flower these numbers were first taken on.
     anthesis::Parameters params;
+    params.petal.control_points = anthesis::petal_shape(anthesis::PetalShape::Ovate);
+    params.petal.nesting = 0.0;
+    params.petal.growth[anthesis::PetalChannel::Width] = {1.0, 1.45, 1.1};
+    params.petal.growth[anthesis::PetalChannel::Curvature] = {1.0, 0.45, 1.0};
+    params.petal.growth[anthesis::PetalChannel::Opening] = {-12.0, 70.0, 1.1};
     params.petal.count = static_cast<int>(state.range(0));
     const anthesis::FlowerGrowth growth(params);
     const double t = 101 * params.animation.interval;  // mid-opening
