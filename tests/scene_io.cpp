@@ -334,6 +334,13 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
          "scene.json: 'flowers[1].scale': expected a number in (0, 100], got 0"},
         {"scale 101", [](json& d) { d["flowers"][1]["scale"] = 101; },
          "scene.json: 'flowers[1].scale': expected a number in (0, 100], got 101"},
+        {"yaw past the range", [](json& d) { d["flowers"][1]["yaw"] = 2e6; },
+         "scene.json: 'flowers[1].yaw': expected a number in [-1e+06, 1e+06], got 2000000.0"},
+        {"ground far below", [](json& d) { d["ground"]["height"] = -2e5; },
+         "scene.json: 'ground.height': expected a number in [-100000, 100000], got -200000.0"},
+        {"obstacle far away", [](json& d) { d["obstacles"][0]["centre"][1] = 1e6; },
+         "scene.json: 'obstacles[0].centre[1]': expected a number in [-100000, 100000], got "
+         "1000000.0"},
         {"negative delay", [](json& d) { d["flowers"][1]["delay"] = -1; },
          "scene.json: 'flowers[1].delay': expected a number in [0, 1e+06], got -1"},
         {"negative seed", [](json& d) { d["flowers"][0]["seed"] = -3; },
@@ -404,6 +411,33 @@ TEST_CASE("scene_io: every error names the file, the key and what was expected")
     anthesis::io::write_file_atomically((dir / "cut.json").string(), "{\"version\": 1, \"flo");
     CHECK_THROWS_WITH(anthesis::io::load_scene((dir / "cut.json").string()),
                       Catch::Contains("cut.json: not valid JSON"));
+}
+
+TEST_CASE("scene_io: a number too large for a double names its key and line") {
+    // In the scene's own keys, in an inline preset (its path within the scene), and in a
+    // preset file the scene refers to (that file's own key and line).
+    CHECK_THROWS_WITH(anthesis::io::parse_scene("{\"version\": 1,\n  \"ground\": {\"enabled\": "
+                                                "true, \"height\": -1e999},\n  \"flowers\": [{}]}",
+                                                "scene.json", ""),
+                      "scene.json: 'ground.height': expected a finite number, got -1e999 (out of "
+                      "range; line 2, column 41)");
+    CHECK_THROWS_WITH(
+        anthesis::io::parse_scene(
+            "{\"version\": 1, \"flowers\": [{}, {\"preset\": {\"version\": 1,\n"
+            "  \"animation\": {\"interval\": 1e999}}}]}",
+            "scene.json", ""),
+        "scene.json: 'flowers[1].preset.animation.interval': expected a finite number, got "
+        "1e999 (out of range; line 2, column 29)");
+    const fs::path preset = scratch("big-preset.json");
+    anthesis::io::write_file_atomically(preset.string(),
+                                        "{\"version\": 1,\n\"petals\": {\"nesting\": 1e999}}\n");
+    CHECK_THROWS_WITH(
+        anthesis::io::parse_scene(
+            "{\"version\": 1, \"flowers\": [{\"preset\": \"big-preset.json\"}]}", "scene.json",
+            scratch_dir().string()),
+        "scene.json: 'flowers[0].preset': " + preset.string() +
+            ": 'petals.nesting': expected a finite number, got 1e999 (out of range; line 2, "
+            "column 23)");
 }
 
 TEST_CASE("scene_io: the state file has every flower, its placement and the contacts") {

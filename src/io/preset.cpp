@@ -32,11 +32,22 @@ json parse_json(const std::string& text, const std::string& source) {
         throw PresetError(source + ": not valid JSON (" +
                           (colon == std::string::npos ? what : what.substr(colon)) + ")");
     } catch (const json::out_of_range& e) {
-        // A number too large for a double (1e400): "... number overflow parsing '1e400'".
-        const std::string what = e.what();
-        const auto at = what.find("number overflow");
-        throw PresetError(source + ": not valid JSON (" +
-                          (at == std::string::npos ? what : what.substr(at)) + ")");
+        // A number too large for a double (1e400): nlohmann says only "number overflow
+        // parsing '1e400'"; the key and the line are found by reading the text again.
+        const TextPlace at = place_of_failure(text);
+        if (at.token.empty()) {
+            const std::string what = e.what();
+            const auto overflow = what.find("number overflow");
+            throw PresetError(source + ": not valid JSON (" +
+                              (overflow == std::string::npos ? what : what.substr(overflow)) + ")");
+        }
+        std::string token = at.token;
+        if (token.size() > 60) {
+            token = token.substr(0, 57) + "...";
+        }
+        throw PresetError(source + ": '" + at.key + "': expected a finite number, got " + token +
+                          " (out of range; line " + std::to_string(at.line) + ", column " +
+                          std::to_string(at.column) + ")");
     }
 }
 
@@ -46,20 +57,6 @@ void apply_override(json& doc, const std::string& assignment, const std::string&
 
 namespace {
 
-// Reads a number within one of the ranges of parameter_ranges.hpp.
-double read_range(const json& v, const std::string& key, const std::string& source,
-                  const ranges::Range& r) {
-    return read_in(v, key, source, r.lo, r.hi, r.open_low);
-}
-int read_range(const json& v, const std::string& key, const std::string& source,
-               const ranges::IntRange& r) {
-    return read_int(v, key, source, r.lo, r.hi);
-}
-void read_range_field(Fields& f, const std::string& key, const std::string& source,
-                      const ranges::Range& r, double& out) {
-    read_number_field(f, key, source, r.lo, r.hi, out, r.open_low);
-}
-
 void read_channel(Fields& parent, const std::string& name, const std::string& source,
                   const ranges::ChannelRange& limits, ChannelParams& out) {
     const json* v = parent.optional(name);
@@ -67,9 +64,9 @@ void read_channel(Fields& parent, const std::string& name, const std::string& so
         return;
     }
     Fields f(*v, parent.key(name), source);
-    out.initial = read_range(f.require("initial"), f.key("initial"), source, limits.initial());
-    out.final_value = read_range(f.require("final"), f.key("final"), source, limits.final_value());
-    out.rate = read_range(f.require("rate"), f.key("rate"), source, ranges::kChannelRate);
+    read_range_field(f, "initial", source, limits.initial(), out.initial);
+    read_range_field(f, "final", source, limits.final_value(), out.final_value);
+    read_range_field(f, "rate", source, ranges::kChannelRate, out.rate);
     f.finish();
 }
 
@@ -320,9 +317,8 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         anim.finish();
     }
 
-    {
-        const json& petals_json = top.require("petals");
-        Fields petals(petals_json, "petals", source);
+    if (const json* petals_json = top.optional("petals")) {
+        Fields petals(*petals_json, "petals", source);
         if (const json* v = petals.optional("count")) {
             params.petal.count = read_range(*v, petals.key("count"), source, ranges::kPetals);
         }
@@ -338,8 +334,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
                 fail(source, petals.key("shape"), "one of " + names, *v);
             }
             params.petal.shape = *shape_from_name(v->get<std::string>());
+            // A named shape brings its own points (unless the preset gives them).
+            params.petal.control_points = petal_shape(params.petal.shape);
         }
-        params.petal.control_points = petal_shape(params.petal.shape);
         if (const json* cps = petals.optional("control_points")) {
             const std::string key = petals.key("control_points");
             if (!cps->is_array() || cps->size() != 16) {
