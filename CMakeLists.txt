@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ANTHESIS_WERROR "Treat warnings as errors" ON)
 option(ANTHESIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANTHESIS_TSAN "Build with ThreadSanitizer (make test-tsan: the app core's tests)" OFF)
 option(ANTHESIS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; make fuzz)" OFF)
 option(ANTHESIS_UNITY_BUILD "Unity builds of the tests, anthesis_io and the benchmarks (faster from clean)" ON)
 option(ANTHESIS_BUILD_APP "Build the app, the headless renderer, tests and benchmarks"
@@ -74,7 +75,15 @@ if(ANTHESIS_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
     # GCC 12's flow analysis under the sanitizers reports false "maybe uninitialized"
     # warnings inside libstdc++ (<regex>, std::function); the release build keeps them.
-    target_compile_options(anthesis_warnings INTERFACE -Wno-maybe-uninitialized)
+    target_compile_options(anthesis_warnings INTERFACE -Wno-maybe-uninitialized
+                           -Wno-null-dereference)
+endif()
+if(ANTHESIS_TSAN)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
+    add_link_options(-fsanitize=thread)
+    # GCC 12 under ThreadSanitizer reports a false "potential null pointer dereference"
+    # inside nlohmann::json's diff(); the release build keeps the warning.
+    target_compile_options(anthesis_warnings INTERFACE -Wno-null-dereference)
 endif()
 # make fuzz (build-fuzz): everything built for libFuzzer's coverage and under ASan+UBSan.
 set(ANTHESIS_FUZZERS OFF)
@@ -140,11 +149,21 @@ if(ANTHESIS_SANITIZE)
     target_compile_options(anthesis_imgui_backends PRIVATE -fno-sanitize=bounds)
 endif()
 
-add_executable(anthesis src/app/main.cpp src/app/panel/panel.cpp src/app/panel/widgets.cpp
-               src/app/panel/physics.cpp src/app/panel/timeline.cpp src/app/panel/collision.cpp
-               src/app/panel/scene.cpp src/app/panel/dialogs.cpp)
-target_link_libraries(anthesis PRIVATE anthesis_render anthesis_io anthesis_imgui_backends
-                      OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB anthesis_warnings)
+# The app's core without a window: the simulation worker, the document and its undo
+# history, crash recovery. The app links it, and so do the tests (under ThreadSanitizer
+# too: ANTHESIS_TSAN).
+add_library(anthesis_app_core STATIC src/app/sim_worker.cpp src/app/editor.cpp
+            src/app/recovery.cpp)
+target_include_directories(anthesis_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(anthesis_app_core PUBLIC anthesis_io Threads::Threads PRIVATE anthesis_warnings)
+
+add_executable(anthesis src/app/main.cpp src/app/input.cpp src/app/view_interaction.cpp
+               src/app/jobs.cpp src/app/headless.cpp src/app/panel/panel.cpp
+               src/app/panel/widgets.cpp src/app/panel/physics.cpp src/app/panel/timeline.cpp
+               src/app/panel/collision.cpp src/app/panel/scene.cpp src/app/panel/dialogs.cpp)
+target_link_libraries(anthesis PRIVATE anthesis_app_core anthesis_render anthesis_io
+                      anthesis_imgui_backends OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB
+                      anthesis_warnings)
 
 # ---- tests -------------------------------------------------------------------------------
 include(CTest)
@@ -197,6 +216,17 @@ target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
                       OpenSubdiv::osdCPU anthesis_warnings)
+# The app's core without a window (tests/app_core.cpp): its own runner, so the
+# ThreadSanitizer build (ANTHESIS_TSAN, make test-tsan) compiles it alone.
+add_executable(anthesis-app-tests tests/main.cpp tests/app_core.cpp)
+target_include_directories(anthesis-app-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(anthesis-app-tests PRIVATE
+                           ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
+target_link_libraries(anthesis-app-tests PRIVATE anthesis_app_core Catch2::Catch2
+                      anthesis_warnings)
+catch_discover_tests(anthesis-app-tests TEST_SPEC "[app-core]" TEST_PREFIX "app-core: "
+                     PROPERTIES LABELS "quick;app-core")
+
 # Where each case runs (docs/RELIABILITY.md, "Where each case runs"). Catch tags become CTest
 # labels, one a group (Catch.cmake flattens PROPERTIES, so a list would not survive):
 # [slow] cases (seconds to minutes in Release) get the label `slow` and a high COST, so

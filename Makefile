@@ -1,10 +1,11 @@
 # Anthesis: the whole set-up is `make run` and `make test` on a fresh Debian 12 machine.
 BUILD ?= build
 ASAN_BUILD ?= build-asan
+TSAN_BUILD ?= build-tsan
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test test-quick test-release test-asan bench fuzz format clean
+.PHONY: all deps configure build run test test-quick test-release test-asan test-tsan bench fuzz format clean
 
 all: build
 
@@ -23,10 +24,13 @@ build: configure
 run: deps build
 	$(BUILD)/anthesis
 
-# The whole suite, then again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# The whole suite, then again under AddressSanitizer + UndefinedBehaviorSanitizer, then the
+# app core's threads (the simulation worker, the editor, crash recovery) under
+# ThreadSanitizer.
 test: deps
 	$(MAKE) test-release
 	$(MAKE) test-asan
+	$(MAKE) test-tsan
 
 test-release: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -47,6 +51,15 @@ test-asan: $(ASAN_BUILD)/CMakeCache.txt
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS)
+
+$(TSAN_BUILD)/CMakeCache.txt:
+	cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANTHESIS_TSAN=ON $(CMAKE_FLAGS)
+
+# Only the app core's tests: the rest of the suite runs on one thread.
+test-tsan: $(TSAN_BUILD)/CMakeCache.txt
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target anthesis-app-tests
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -L app-core
 
 bench: deps build
 	$(BUILD)/anthesis-bench $(BENCH_ARGS)

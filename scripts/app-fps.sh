@@ -40,7 +40,7 @@ trap 'rm -rf "$tmp"' EXIT
 status=0
 for mode in $modes; do
     # A fresh config: the panel in its default place and size, open.
-    XDG_CONFIG_HOME="$tmp/config-$mode" xvfb-run -a -s "-screen 0 1280x800x24" \
+    XDG_CONFIG_HOME="$tmp/config-$mode" XDG_STATE_HOME="$tmp/state-$mode" xvfb-run -a -s "-screen 0 1280x800x24" \
         "$app" --benchmark-frames "$frames" --benchmark-mode "$mode" "$@" \
         >"$tmp/out" 2>"$tmp/err"
     rc=$?

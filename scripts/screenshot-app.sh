@@ -84,7 +84,7 @@ click() {
 # Starts the app with the arguments given, waits for its window and the flower.
 start() {
     rm -rf "$tmp/config"
-    XDG_CONFIG_HOME="$tmp/config" "$app" "$@" >"$tmp/app.log" 2>&1 &
+    XDG_CONFIG_HOME="$tmp/config" XDG_STATE_HOME="$tmp/state" "$app" "$@" >"$tmp/app.log" 2>&1 &
     pid=$!
     wait_window
     away

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The frame-time breakdown (issue 8): scripts/app-fps.sh runs the real app under Xvfb with
-# --benchmark-frames for a few frames, playing, paused and stepping, on the default flower
-# and stepping through a small scene; every stage (simulate, GA, tessellate, upload, draw, swap, other,
-# frame) is printed with a finite, non-negative mean and worst, and the frame rate is
-# above zero. No time is asserted: only that the read-out is there and makes sense.
+# The frame-time breakdown: scripts/app-fps.sh runs the real app under Xvfb with
+# --benchmark-frames for a few frames, playing, paused, stepping and changing a slider, on
+# the default flower, and stepping through a small scene; every stage (simulate and GA on
+# the worker thread; tessellate, upload, draw, swap, other, frame in the window's) is
+# printed with a finite, non-negative mean and worst, the frame time's p50 and p99, and
+# the frame rate is above zero. No time is asserted: only that the read-out is there and
+# makes sense.
 # Skipped (77) without xvfb-run.
 set -u
 bin=$1
@@ -36,24 +38,26 @@ check() {
     done
     grep -E "^frame +" "$out" | awk '{ exit !($2 > 0) }' ||
         fail "$mode ($what): a frame took no time"
+    grep -qE "^frame p50 [0-9]+\.[0-9]+ ms, p99 [0-9]+\.[0-9]+ ms$" "$out" ||
+        fail "$mode ($what): no frame time percentiles"
     fps=$(awk '/^fps / { print $2 }' "$out")
     [[ "$fps" =~ ^[0-9]+\.[0-9]+$ ]] && awk -v f="$fps" 'BEGIN { exit !(f > 0) }' ||
         fail "$mode ($what): fps '$fps' not a number above 0"
 }
 
-for mode in play paused step; do
+for mode in play paused step slider; do
     "$root/scripts/app-fps.sh" -b "$bin" -n 20 -m "$mode" >"$tmp/$mode.txt" 2>"$tmp/$mode.err" ||
         fail "$mode: app-fps.sh failed: $(cat "$tmp/$mode.err")"
     cat "$tmp/$mode.txt"
-    check "$tmp/$mode.txt" "$mode" "one flower"
+    check "$tmp/$mode.txt" "$mode" "1 flower"
 done
-# A scene: two flowers with collision detection and avoidance, computed as they play (the
-# default flower's frames are all computed before its first frame, to frame the camera).
+# A scene: two flowers with collision detection and avoidance, computed by the worker while
+# the window steps through the frames it has.
 cat >"$tmp/two.json" <<'JSON'
 {
   "version": 1,
   "description": "app_fps: two default flowers close together, colliding",
-  "animation": { "frames": 60, "interval": 0.05 },
+  "animation": { "frames": 240, "interval": 0.05 },
   "collision": { "enabled": true },
   "flowers": [
     { "preset": "default", "position": [-1.0, 0, 0] },
@@ -64,9 +68,9 @@ JSON
 "$root/scripts/app-fps.sh" -b "$bin" -n 20 -m step --scene "$tmp/two.json" >"$tmp/scene.txt" \
     2>"$tmp/scene.err" || fail "scene: app-fps.sh failed: $(cat "$tmp/scene.err")"
 cat "$tmp/scene.txt"
-check "$tmp/scene.txt" step scene
+check "$tmp/scene.txt" step "2 flowers"
 awk '/^simulate / { exit !($2 > 0) }' "$tmp/scene.txt" ||
-    fail "scene: frames computed live, yet no simulate time"
+    fail "scene: the worker computed frames meanwhile, yet no simulate time"
 
 echo "app_fps: $fails failed"
 test $fails -eq 0

@@ -10,7 +10,7 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
-    '$bin/anthesis' --frame last --set render.control_points=true >'$tmp/app.log' 2>&1 &
+    XDG_STATE_HOME='$tmp/state' '$bin/anthesis' --frame last --set render.control_points=true >'$tmp/app.log' 2>&1 &
     pid=\$!
     for i in \$(seq 1 40); do
         sleep 0.25

@@ -142,7 +142,7 @@ if command -v xvfb-run >/dev/null; then
     config="$tmp/config"
     mkdir -p "$config"
     app() { # extra env...: the app for 30 frames under Xvfb, its stderr in out
-        out=$(env XDG_CONFIG_HOME="$config" "$@" xvfb-run -a -s "-screen 0 640x480x24" \
+        out=$(env XDG_CONFIG_HOME="$config" XDG_STATE_HOME="$config/state" "$@" xvfb-run -a -s "-screen 0 640x480x24" \
             "$bin/anthesis" --benchmark-frames 30 2>&1 >/dev/null | grep -v '^xvfb-run')
     }
     app

@@ -125,6 +125,7 @@ class GrowthFunction {
         double dz0 = 0.0;
         double dz_max = 0.0;
         double rate = 0.0;
+        double target = 0.0;  // the final value it was asked to grow to
     };
 
     GrowthFunction() : GrowthFunction(0.0, 0.0, 0.0) {}
@@ -139,7 +140,7 @@ class GrowthFunction {
         if (rate < 0.0) {
             throw std::invalid_argument("growth function: the rate must not be negative");
         }
-        segments_.push_back(cycle(start, initial, final_value - initial, rate));
+        segments_.push_back(cycle(start, initial, final_value - initial, rate, final_value));
     }
 
     // A new growth cycle from time t: this cycle's minimum is the value the last one reached,
@@ -149,7 +150,8 @@ class GrowthFunction {
         detail::require_finite(increment, "cycle increment");
         detail::require_finite(rate, "cycle rate");
         truncate(t);
-        segments_.push_back(cycle(t, at(t).value, increment, rate));
+        const double z = at(t).value;
+        segments_.push_back(cycle(t, z, increment, rate, z + increment));
     }
 
     // Changes the final value and the rate from time t on; the value goes on from where it
@@ -165,13 +167,16 @@ class GrowthFunction {
         }
         truncate(t);
         const Segment& current = segment_at(t);
+        if (t >= current.t0 && current.target == final_value && current.rate == rate) {
+            return;  // already so (an edit undone at the frame it was made): the same curve
+        }
         const double z = at(t).value;
         const double dz = z - current.z_min;
         const double dz_max = final_value - current.z_min;
         if (t >= current.t0 && dz != 0.0 && dz_max != 0.0 && (dz > 0.0) == (dz_max > 0.0)) {
-            segments_.push_back({t, current.z_min, dz, dz_max, rate});
+            segments_.push_back({t, current.z_min, dz, dz_max, rate, final_value});
         } else {
-            segments_.push_back(cycle(t, z, final_value - z, rate));
+            segments_.push_back(cycle(t, z, final_value - z, rate, final_value));
         }
     }
 
@@ -215,9 +220,9 @@ class GrowthFunction {
     // A cycle that starts at value z at time t and adds exactly `increment`. The logistic
     // cannot start at Δz = 0, so the cycle's minimum sits ε·D below z, with D chosen so that
     // z_min + D = z + increment: the value is continuous and the increment exact.
-    static Segment cycle(double t, double z, double increment, double rate) {
+    static Segment cycle(double t, double z, double increment, double rate, double target) {
         const double d = increment / (1.0 - kSeedFraction);
-        return {t, z - kSeedFraction * d, kSeedFraction * d, d, rate};
+        return {t, z - kSeedFraction * d, kSeedFraction * d, d, rate, target};
     }
 
     const Segment& segment_at(double t) const {

@@ -1,10 +1,18 @@
 // Everything the app's window shows and edits, as one struct the panel functions take.
+//
+// The document (a preset is the scene of its one flower) lives in the Editor with its undo
+// history; its simulation runs on the Editor's worker thread. The window keeps a working
+// copy the panel edits in place (`doc`, and `params`, the selected flower's parameters),
+// hands each edit to the Editor with commit(), and draws the newest frame the worker has
+// published at or before the frame the timeline shows.
 #pragma once
 
 #include "anthesis/anthesis.hpp"
 #include "app/drag.hpp"
+#include "app/editor.hpp"
 #include "app/frame_stats.hpp"
 #include "app/povray_render.hpp"
+#include "app/recovery.hpp"
 #include "app/settings.hpp"
 #include "io/gif_writer.hpp"
 #include "render/camera.hpp"
@@ -13,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,7 +31,7 @@
 namespace anthesis::app {
 
 // A long piece of work done a frame at a time, so the window stays live: it shows its
-// progress and can be cancelled.
+// progress and can be cancelled. Each frame waits until the worker has computed it.
 struct Job {
     enum class Kind { GenerateFrames, Gif, PngSequence };
     Kind kind = Kind::GenerateFrames;
@@ -45,56 +54,68 @@ struct MoveDrag {
     int index = 0;                // which
     float plane_z = 0.0f;         // the horizontal plane the cursor's ray meets
     glm::vec2 grab_offset{0.0f};  // from that point to the item's x, y
+    bool moved = false;           // it has moved: later moves merge into the same undo step
 };
 
-// Scene mode (--scene, or "Make a scene of this flower"): several flowers and obstacles
-// simulated together by SceneSimulation. The per-flower sections of the panel edit the
-// selected flower.
-struct SceneMode {
-    SceneParams params;
-    std::unique_ptr<SceneSimulation> sim;
-    std::string path;            // the scene file; empty: not saved yet
-    int selected = -1;           // the flower the per-flower sections edit; −1: none
+// Something the user asked for that would lose unsaved edits (quit, open another file):
+// held until they say to save, discard or cancel.
+struct PendingDiscard {
+    std::string what;               // "quit", "open my.json"
+    std::function<void()> proceed;  // what to do once the edits are saved or discarded
+};
+
+struct AppState {
+    Editor editor;
+    Document doc;         // the working copy the panel edits; commit() hands it on
+    Parameters params;    // the selected flower's, with the scene's timeline: what the
+                          // per-flower sections edit
+    Parameters defaults;  // what "Reset" puts back: the selected flower as it was loaded
+    render::RenderOptions options;
+    render::Camera camera;
+
+    // The scene's items as the panel selects them.
+    int selected = 0;            // the flower the per-flower sections edit; −1: none
     int obstacle = -1;           // the obstacle selected in the panel; −1: none
     bool move_obstacle = false;  // what a Shift + left drag moves when not over another item
     std::optional<MoveDrag> move;
     GardenParams garden;
-    // The frame shown, all flowers in scene coordinates (merged), kept until the frame
-    // or the scene changes.
-    Flower shown;
-    int shown_frame = -1;
-    std::uint64_t shown_revision = 0;
-    Flower job_flower;  // a frame merged for an export
-};
-
-struct AppState {
-    Parameters params;    // what the panel edits live; the simulation follows it
-    Parameters defaults;  // the preset the app started from, for "Reset"
-    std::unique_ptr<Simulation> sim;
-    render::RenderOptions options;
-    render::Camera camera;
 
     // The timeline.
-    int frame = 0;
+    int frame = 0;  // the frame asked for; the one drawn is the newest computed at or before
     bool playing = false;
     bool loop = true;
     double play_clock = 0.0;  // wall seconds since the last frame advance
+
+    // What the worker has, read once per app frame.
+    WorkerStatus status;
+    FrameSnapshot snapshot;  // the frame drawn
+    Flower shown_flower;     // snapshot's flowers in scene coordinates, as one
+    const SceneFrame* shown_of = nullptr;
 
     bool geometry_dirty = true;           // re-tessellate and upload before the next draw
     bool frame_requested = false;         // F: fit the current frame
     bool camera_reset_requested = false;  // a new flower: frame its whole animation
     float panel_width = 0.0f;             // pixels the panel covers at the window's left
     int curve_channel = 0;                // which petal channel the growth curves show
+    bool edit_open = false;  // a widget is still being dragged or typed in: its edits merge
 
-    // Files: the preset being edited (empty: the built-in default), recent ones, the path
-    // typed in the open/save dialogs, and the last message (an error is shown in red).
-    std::string preset_path;
+    // Files: recent ones, the path typed in the open/save dialogs, the last message (an
+    // error is shown in red).
     RecentFiles recent{config_dir() / "recent.txt"};
     std::string path_input;
     std::string message;
     bool message_is_error = false;
     bool open_dialog = false, save_dialog = false;  // requested this frame
     bool save_requested = false, screenshot_requested = false;
+    bool undo_requested = false, redo_requested = false;
+    std::optional<PendingDiscard> discard;  // asks "save your edits?" while set
+    bool quit = false;                      // the edits are saved or discarded: close
+
+    // Crash recovery: the unsaved document written in the background; and one found at
+    // start from a run that did not end cleanly, offered until restored or dropped.
+    std::unique_ptr<RecoveryWriter> recovery;
+    std::uint64_t recovery_version = 0;
+    std::optional<Recovered> recovered;
 
     // Exports.
     std::string gif_path = "anthesis.gif";
@@ -115,8 +136,9 @@ struct AppState {
         message_is_error = error;
     }
 
-    // Dragging a control point: the one held, the one under the cursor (petal × 16 + point,
-    // or −1), and how many more app frames a paused flower settles after the release.
+    // Dragging a control point of the selected flower: the one held, the one under the
+    // cursor (petal × kPatchPoints + point, or −1), and how many more app frames a paused
+    // flower settles after the release.
     std::optional<Drag> drag;
     int hover_point = -1;
     int settle_frames = 0;
@@ -126,14 +148,12 @@ struct AppState {
     std::array<double, render::kForceKinds> force_max{};
     std::array<double, render::kForceKinds> force_cm_per_dyn{};
 
-    // Collision avoidance (THESIS.md ch. 7): the petal whose GA run the panel plots (−1:
-    // the first that ran), and the exact checker's intersecting petal pairs for one frame,
-    // kept until the frame or the frames change (revision counts every change).
+    // Collision avoidance: the petal whose GA run the panel plots (−1: the first that ran),
+    // and the exact checker's intersecting petal pairs for one frame, kept until the frame
+    // drawn changes.
     int ga_petal = -1;
     bool show_colliding = true;  // colliding control points drawn red (with detection on)
-    std::uint64_t revision = 0;
-    int exact_frame = -1;
-    std::uint64_t exact_revision = 0;
+    const SceneFrame* exact_of = nullptr;
     std::vector<std::pair<int, int>> exact_pairs;
     double exact_ms = 0.0;
 
@@ -143,213 +163,199 @@ struct AppState {
     // worst as the panel shows them.
     RecentStages stages;
     StageTotals stage_means;
-    // Frames from cost_from on were computed during this app frame: their Flower::cost is
-    // this app frame's simulate and GA time. Whatever drops frames lowers it.
-    int cost_from = 0;
-    double relax_ms = 0.0;  // a dragged or released point settling this app frame
     std::size_t vertex_count = 0;
     std::size_t triangle_count = 0;
-
-    // Scene mode; null: one flower (the single-flower app, as it always was).
-    std::unique_ptr<SceneMode> scene;
+    int cost_from = 0;            // frames from here on were computed since the last take_cost()
     bool obstacles_dirty = true;  // upload the scene's obstacles and ground before drawing
     bool open_scene_dialog = false, save_scene_dialog = false, add_flower_dialog = false;
 
-    explicit AppState(const Parameters& p)
-        : params(p), defaults(p), sim(std::make_unique<Simulation>(p)) {}
-
-    // ---- what the timeline and the view read, in either mode ----------------------------
-    int frame_count() const { return scene ? scene->sim->frame_count() : sim->frame_count(); }
-    double time_of(int k) const { return scene ? scene->sim->time_of(k) : sim->time_of(k); }
-    int computed_frames() const {
-        return scene ? scene->sim->computed_frames() : sim->computed_frames();
+    explicit AppState(Document d) : editor(d), doc(std::move(d)) {
+        select_flower(doc.scene.flowers.empty() ? -1 : 0);
+        status = editor.worker().status();
     }
-    const std::string& sim_error() const { return scene ? scene->sim->error() : sim->error(); }
 
-    // Frame k as drawn: the flower, or every flower of the scene in scene coordinates.
-    const Flower& shown_at(int k) {
-        if (!scene) {
-            return sim->frame(k);
+    // ---- what the document is -----------------------------------------------------------
+    bool is_scene() const { return doc.kind == Document::Kind::Scene; }
+    const SceneParams& scene() const { return editor.document().scene; }
+    // The title's name for the document: its file, or what it is.
+    std::string document_name() const {
+        const Document& d = editor.document();
+        if (!d.path.empty()) {
+            return d.path;
         }
-        scene->job_flower = merged(scene->params, scene->sim->frame(k));
-        return scene->job_flower;
+        return d.kind == Document::Kind::Scene ? "unsaved scene" : "default preset";
     }
+
+    // ---- what the timeline and the view read --------------------------------------------
+    int frame_count() const { return scene().frames; }
+    double time_of(int k) const { return k * scene().interval; }
+    int computed_frames() const { return status.computed; }
+    const std::string& sim_error() const { return status.error; }
+    // The frame drawn: the newest computed at or before the one asked for.
+    int shown_index() const { return snapshot.index(); }
+    bool shown_is_asked() const { return snapshot && snapshot.index() == frame; }
+
+    // Reads the worker's state and the frame to draw; called once at the start of each app
+    // frame (and after edits that must show at once). Marks the geometry dirty when the
+    // frame drawn changed.
+    void refresh() {
+        SimWorker& worker = editor.worker();
+        worker.show(frame);
+        status = worker.status();
+        FrameSnapshot next = worker.frame(frame);
+        if (next.frame != snapshot.frame) {
+            snapshot = std::move(next);
+            geometry_dirty = true;
+        } else {
+            snapshot.setting = next.setting;
+        }
+    }
+
+    // Frame drawn as one flower in scene coordinates (an empty flower before the bud).
     const Flower& shown() {
-        if (!scene) {
-            return sim->frame(frame);
-        }
-        if (scene->shown_frame != frame || scene->shown_revision != revision) {
-            scene->shown = merged(scene->params, scene->sim->frame(frame));
-            scene->shown_frame = frame;
-            scene->shown_revision = revision;
-        }
-        return scene->shown;
-    }
-    // The flower the per-flower sections show and edit, in its own frame: the one flower,
-    // or the selected flower of the scene (an empty flower when there is none).
-    const Flower& edited() {
         static const Flower none;
-        if (!scene) {
-            return sim->frame(frame);
+        if (!snapshot) {
+            return none;
         }
-        const SceneFrame& f = scene->sim->frame(frame);
-        const auto i = static_cast<std::size_t>(scene->selected);
-        return scene->selected >= 0 && i < f.flowers.size() ? f.flowers[i] : none;
+        if (shown_of != snapshot.frame.get()) {
+            shown_flower = merged(snapshot.setting->scene, *snapshot.frame);
+            shown_of = snapshot.frame.get();
+        }
+        return shown_flower;
     }
+    // The flower the per-flower sections show and edit, in its own frame (an empty flower
+    // when none is selected or nothing is computed yet).
+    const Flower& edited() const {
+        static const Flower none;
+        const auto i = static_cast<std::size_t>(selected);
+        return snapshot && selected >= 0 && i < snapshot.frame->flowers.size()
+                   ? snapshot.frame->flowers[i]
+                   : none;
+    }
+    // The selected flower's growth functions as the worker runs them.
     const FlowerGrowth& edited_growth() const {
-        return scene && scene->selected >= 0
-                   ? scene->sim->growth(static_cast<std::size_t>(scene->selected))
-                   : sim->growth();
+        static const FlowerGrowth fallback{Parameters{}};
+        const std::shared_ptr<const RunSetting> s = editor.worker().setting();
+        latest_setting = s;
+        const auto i = static_cast<std::size_t>(std::max(selected, 0));
+        return s && i < s->growth.size() ? s->growth[i] : fallback;
     }
+    mutable std::shared_ptr<const RunSetting> latest_setting;  // keeps edited_growth() alive
+
     // Whether collision detection runs for what is shown (the scene's switch or a flower's).
     bool detecting() const {
-        if (!scene) {
-            return params.collision.enabled;
-        }
-        bool any = scene->params.collision;
-        for (const SceneFlower& f : scene->params.flowers) {
+        bool any = scene().collision;
+        for (const SceneFlower& f : scene().flowers) {
             any = any || f.params.collision.enabled;
         }
         return any;
     }
-    render::Camera default_camera() {
-        return scene ? render::default_camera(scene->params) : render::default_camera(*sim);
-    }
+    render::Camera default_camera() const { return render::default_camera(scene()); }
 
-    // ---- the cost of simulating, for the frame-time read-out ----------------------------
-    // Frames were dropped (an edit, a new flower or scene): those computed again from now
-    // on are this app frame's.
-    void frames_dropped() { cost_from = std::min(cost_from, computed_frames()); }
-    // The simulate and GA ms of the frames computed since the last call (in a scene, summed
-    // over its flowers), and any settling under a drag; frames played back cost nothing.
-    void take_cost(double& simulate_ms, double& avoid_ms) {
-        simulate_ms = relax_ms;
-        avoid_ms = 0.0;
-        relax_ms = 0.0;
-        const int n = computed_frames();
-        for (int k = std::max(cost_from, 0); k < n; ++k) {
-            if (scene) {
-                for (const Flower& f : scene->sim->frame(k).flowers) {
-                    simulate_ms += f.cost.simulate_ms;
-                    avoid_ms += f.cost.avoid_ms;
-                }
-            } else {
-                const Flower& f = sim->frame(k);
-                simulate_ms += f.cost.simulate_ms;
-                avoid_ms += f.cost.avoid_ms;
+    // ---- edits ----------------------------------------------------------------------------
+    // Hands the working copy to the editor (and so to the worker), effective from the
+    // current frame: a step of the undo history. The per-flower edits (`params`) go into
+    // the selected flower first.
+    void commit() {
+        doc.scene.frames = params.animation.frames;
+        doc.scene.interval = params.animation.interval;
+        doc.scene.history = params.animation.history;
+        const auto i = static_cast<std::size_t>(selected);
+        if (selected >= 0 && i < doc.scene.flowers.size()) {
+            SceneFlower& f = doc.scene.flowers[i];
+            f.params = params;
+            // A one-flower preset keeps its timeline in the flower too (it is saved so).
+            if (doc.kind == Document::Kind::Preset) {
+                f.params.animation = params.animation;
             }
         }
-        cost_from = n;
+        commit_scene();
     }
-
-    // ---- scenes ------------------------------------------------------------------------
-    // Enters scene mode with a scene (from a file, or made here), at frame 0 of its own.
-    void enter_scene(SceneParams p, const std::string& path) {
-        drag.reset();
-        settle_frames = 0;
-        auto next = std::make_unique<SceneMode>();
-        next->params = std::move(p);
-        next->sim = std::make_unique<SceneSimulation>(next->params);
-        next->path = path;
-        if (scene) {
-            next->garden = scene->garden;
+    // The same for edits of the scene itself (placements, obstacles, flowers, switches).
+    void commit_scene(bool merge = false) {
+        if (selected >= static_cast<int>(doc.scene.flowers.size())) {
+            select_flower(static_cast<int>(doc.scene.flowers.size()) - 1);
         }
-        scene = std::move(next);
-        select_flower(scene->params.flowers.empty() ? -1 : 0);
-        frame = std::clamp(frame, 0, frame_count() - 1);
-        playing = false;
-        ++revision;
-        geometry_dirty = true;
-        obstacles_dirty = true;
-        camera_reset_requested = true;
-        frames_dropped();
-    }
-    // The scene made of the one flower as it is now: where it stands, its timeline.
-    SceneParams scene_of_flower() const {
-        SceneParams s;
-        s.frames = params.animation.frames;
-        s.interval = params.animation.interval;
-        s.history = params.animation.history;
-        SceneFlower f;
-        f.params = params;
-        f.preset = preset_path.empty() ? "default" : preset_path;
-        s.flowers.push_back(f);
-        return s;
-    }
-    // The per-flower sections now edit flower i of the scene (−1: none).
-    void select_flower(int i) {
-        scene->selected = i;
-        if (i < 0 || static_cast<std::size_t>(i) >= scene->params.flowers.size()) {
-            scene->selected = -1;
-            params.animation.frames = scene->params.frames;
-            params.animation.interval = scene->params.interval;
-            params.animation.history = scene->params.history;
-            return;
+        if (obstacle >= static_cast<int>(doc.scene.obstacles.size())) {
+            obstacle = static_cast<int>(doc.scene.obstacles.size()) - 1;
         }
-        // What the view shows (net, points, tessellation) stays as it is across flowers.
-        const RenderParams view = params.render;
-        params = scene->params.flowers[static_cast<std::size_t>(i)].params;
-        params.render = view;
-        params.animation.frames = scene->params.frames;
-        params.animation.interval = scene->params.interval;
-        params.animation.history = scene->params.history;
-        defaults = params;
-        scene->move_obstacle = false;
-    }
-    // Hands an edited scene (placements, obstacles, flowers, switches) to the simulation,
-    // effective from the current frame.
-    void commit_scene() {
-        if (scene->selected >= static_cast<int>(scene->params.flowers.size())) {
-            select_flower(static_cast<int>(scene->params.flowers.size()) - 1);
-        }
-        if (scene->obstacle >= static_cast<int>(scene->params.obstacles.size())) {
-            scene->obstacle = static_cast<int>(scene->params.obstacles.size()) - 1;
-        }
-        scene->sim->update(scene->params, frame);
-        frames_dropped();
-        frame = std::clamp(frame, 0, frame_count() - 1);
-        ++revision;
-        geometry_dirty = true;
-        obstacles_dirty = true;
-    }
-
-    // Replaces everything with a loaded preset (leaving scene mode).
-    void load(const Parameters& p, const std::string& path) {
-        drag.reset();
-        settle_frames = 0;
-        if (scene) {
-            scene.reset();
+        if (editor.commit(doc, frame, merge || edit_open)) {
             obstacles_dirty = true;
         }
-        params = p;
-        defaults = p;
-        sim = std::make_unique<Simulation>(p);
+        edit_open = true;  // until no widget is active (main loop)
+        after_change();
+    }
+    // A new document: the preset or scene opened, from its start.
+    // `saved`: it is as its file has it (else, restored edits: unsaved).
+    void load(Document next, const std::string& label, bool saved = true) {
+        drag.reset();
+        settle_frames = 0;
+        editor.load(std::move(next), label, saved);
+        reload();
         frame = 0;
         playing = false;
-        preset_path = path;
-        ++revision;
-        geometry_dirty = true;
         camera_reset_requested = true;
-        frames_dropped();
     }
-
-    // Hands the edited parameters to the simulation, effective from the current frame.
-    void commit() {
-        if (scene) {  // the edits are the selected flower's, the timeline the scene's
-            scene->params.frames = params.animation.frames;
-            scene->params.interval = params.animation.interval;
-            scene->params.history = params.animation.history;
-            if (scene->selected >= 0) {
-                scene->params.flowers[static_cast<std::size_t>(scene->selected)].params = params;
-            }
-            commit_scene();
+    // The working copy follows the editor's document (after a load, undo or redo).
+    void reload() {
+        doc = editor.document();
+        const int keep = selected;
+        select_flower(std::clamp(keep, doc.scene.flowers.empty() ? -1 : 0,
+                                 static_cast<int>(doc.scene.flowers.size()) - 1));
+        if (obstacle >= static_cast<int>(doc.scene.obstacles.size())) {
+            obstacle = static_cast<int>(doc.scene.obstacles.size()) - 1;
+        }
+        obstacles_dirty = true;
+        after_change();
+    }
+    void undo() {
+        if (drag) {
             return;
         }
-        sim->update(params, frame);
-        frames_dropped();
-        frame = std::clamp(frame, 0, sim->frame_count() - 1);
-        ++revision;
-        geometry_dirty = true;
+        const int k = editor.undo();
+        if (k >= 0) {
+            reload();
+            say("Undid; Redo (Ctrl+Shift+Z) puts it back");
+        }
+    }
+    void redo() {
+        if (drag) {
+            return;
+        }
+        if (editor.redo() >= 0) {
+            reload();
+            say("Redid");
+        }
+    }
+    // Makes the one flower a scene of one (Scene > Make a scene of this flower): the same
+    // simulation, saved from now on as a scene.
+    void make_scene() {
+        Document next = doc;
+        next.kind = Document::Kind::Scene;
+        next.path.clear();
+        load(std::move(next), "make a scene of the flower");
+    }
+
+    // The per-flower sections now edit flower i of the scene (−1: none).
+    void select_flower(int i) {
+        selected = i;
+        const RenderParams view = params.render;
+        if (i < 0 || static_cast<std::size_t>(i) >= doc.scene.flowers.size()) {
+            selected = -1;
+        } else {
+            params = doc.scene.flowers[static_cast<std::size_t>(i)].params;
+            defaults = params;
+            move_obstacle = false;
+        }
+        // What the view shows (net, points, tessellation) stays as it is across flowers.
+        params.render = view;
+        params.animation.frames = doc.scene.frames;
+        params.animation.interval = doc.scene.interval;
+        params.animation.history = doc.scene.history;
+        if (i >= 0 && static_cast<std::size_t>(i) < doc.scene.flowers.size()) {
+            defaults.render = view;
+            defaults.animation = params.animation;
+        }
     }
 
     void set_frame(int k) {
@@ -360,17 +366,22 @@ struct AppState {
         }
     }
 
-    // Advances the animation by wall time: one frame per animation interval.
+    // Advances the animation by wall time: one frame per animation interval, never past the
+    // frames computed (play waits there for the worker).
     void advance(double wall_seconds) {
         if (!playing) {
             play_clock = 0.0;
             return;
         }
         play_clock += wall_seconds;
-        const double interval = params.animation.interval;
+        const double interval = scene().interval;
         while (play_clock >= interval) {
             play_clock -= interval;
             if (frame + 1 < frame_count()) {
+                if (!editor.worker().ready(frame + 1)) {
+                    play_clock = 0.0;  // at the frontier: wait for it
+                    break;
+                }
                 set_frame(frame + 1);
             } else if (loop) {
                 set_frame(0);
@@ -380,6 +391,31 @@ struct AppState {
                 break;
             }
         }
+    }
+
+    // The worker's simulate and GA ms of the frames it computed since the last call (in a
+    // scene, summed over its flowers): work done beside the window's frame, not in it.
+    void take_cost(double& simulate_ms, double& avoid_ms) {
+        simulate_ms = avoid_ms = 0.0;
+        cost_from = std::min(cost_from, status.computed);
+        for (int k = cost_from; k < status.computed; ++k) {
+            const FrameSnapshot s = editor.worker().frame(k);
+            if (s.index() != k) {
+                continue;
+            }
+            for (const Flower& f : s.frame->flowers) {
+                simulate_ms += f.cost.simulate_ms;
+                avoid_ms += f.cost.avoid_ms;
+            }
+        }
+        cost_from = status.computed;
+    }
+
+  private:
+    void after_change() {
+        frame = std::clamp(frame, 0, std::max(0, frame_count() - 1));
+        geometry_dirty = true;
+        refresh();
     }
 };
 

@@ -75,7 +75,7 @@ topmost_marker() {
     cx=$((460 + x_mean))
     cy=$((10 + top + 3))
 }
-# Ctrl+Q, then the app's exit status in $app_rc (its output in $tmp/app.log). Under
+# Ctrl+Q (and "Don't save" when the app asks about unsaved edits), then the app's exit status in $app_rc (its output in $tmp/app.log). Under
 # LeakSanitizer, Mesa's GLX driver (loaded with dlopen and gone by the time the leak
 # report is written, so only "<unknown module>" is left of it) is reported at exit. That is
 # not ours: it is accepted (status 0) when every leaked frame is in an unknown module and
@@ -85,6 +85,8 @@ quit_app() {
     for i in $(seq 1 40); do
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.25
+        # Unsaved edits (a K, a slider): the app asks first; D is "Don't save".
+        [ "$i" = 8 ] && press d
     done
     if kill -0 "$pid" 2>/dev/null; then
         fail "the app did not quit on Ctrl+Q"
@@ -112,7 +114,7 @@ run_in_xvfb() {
         fi
     done
     outer=$(mktemp -d)
-    XDG_CONFIG_HOME="$outer/config" xvfb-run -a -s "-screen 0 1280x800x24" \
+    XDG_CONFIG_HOME="$outer/config" XDG_STATE_HOME="$outer/state" xvfb-run -a -s "-screen 0 1280x800x24" \
         "$script" "$bin" --inside "$outer"
     status=$?
     if [ $status -ne 0 ] && [ -f "$outer/app.log" ]; then

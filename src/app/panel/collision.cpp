@@ -19,20 +19,20 @@ namespace {
 // The exact checker's intersecting petal pairs for the frame shown, computed once per frame
 // (and again after an edit); kept while a point is dragged, to keep the drag smooth.
 void update_exact_pairs(AppState& state, const Flower& flower) {
-    if (state.exact_frame == state.frame && state.exact_revision == state.revision) {
+    const SceneFrame* drawn = state.snapshot.frame.get();
+    if (state.exact_of == drawn) {
         return;
     }
-    if (state.drag && state.exact_frame >= 0) {
+    if (state.drag && state.exact_of != nullptr) {
         return;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    // At 32 steps per side: the surfaces sampled as the hierarchy samples them (depth 3,
-    // 4-step leaves), the resolution at which "no collision" is claimed.
-    state.exact_pairs = exact_collisions(flower, 32);
+    // At kExactCheckSteps a side: the surfaces sampled as the hierarchy samples them, the
+    // resolution at which "no collision" is claimed.
+    state.exact_pairs = exact_collisions(flower);
     state.exact_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    state.exact_frame = state.frame;
-    state.exact_revision = state.revision;
+    state.exact_of = drawn;
 }
 
 // "0-1, 2-4, ..." for a list of petal pairs, at most `limit` of them.
@@ -190,9 +190,9 @@ void collision_section(AppState& state) {
     GaParams& ga = col.ga;
     bool changed = false;
     // In a scene, the scene's switch turns detection on for every flower.
-    const bool scene_detects = state.scene && state.scene->params.collision;
-    changed |= ImGui::Checkbox(state.scene ? "Collision detection for this flower##ga"
-                                           : "Enable collision detection (K)##ga",
+    const bool scene_detects = state.is_scene() && state.doc.scene.collision;
+    changed |= ImGui::Checkbox(state.is_scene() ? "Collision detection for this flower##ga"
+                                                : "Enable collision detection (K)##ga",
                                &col.enabled);
     tooltip(
         "Each frame, petals in priority order try to grow; where one would meet a petal "
@@ -212,10 +212,11 @@ void collision_section(AppState& state) {
     const ImVec4 bad(1.0f, 0.4f, 0.35f, 1.0f), good(0.6f, 0.9f, 0.6f, 1.0f);
     ImGui::TextColored(state.exact_pairs.empty() ? good : bad,
                        "Intersecting petal pairs (exact): %zu", state.exact_pairs.size());
-    tooltip(
-        "The ground truth for the frame shown: every pair of petals whose surfaces (24 "
-        "forward-differencing steps a side) intersect, by an exact triangle test. Computed "
-        "once per frame shown.");
+    tooltip(("The ground truth for the frame shown: every pair of petals whose surfaces (" +
+             std::to_string(kExactCheckSteps) +
+             " forward-differencing steps a side) intersect, by an exact triangle test. Computed "
+             "once per frame shown.")
+                .c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("(%.1f ms)", state.exact_ms);
     if (!state.exact_pairs.empty()) {

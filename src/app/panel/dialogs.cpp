@@ -8,7 +8,9 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 namespace anthesis::app {
 
@@ -48,6 +50,106 @@ void path_dialog(AppState& state, const char* title, const char* prompt, const c
     }
     ImGui::EndPopup();
 }
+// Whether the key of letter c (either case) was typed this frame.
+bool typed(char c) {
+    const ImVector<ImWchar>& queue = ImGui::GetIO().InputQueueCharacters;
+    for (const ImWchar w : queue) {
+        if (w == static_cast<ImWchar>(c) || w == static_cast<ImWchar>(c - 'a' + 'A')) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// "Save your edits?" before something that would lose them (quit, open another file):
+// Save (then go on, if the save worked), Don't save, or Cancel (Escape).
+void unsaved_dialog(AppState& state) {
+    constexpr const char* kTitle = "Unsaved edits";
+    if (state.discard && !ImGui::IsPopupOpen(kTitle)) {
+        ImGui::OpenPopup(kTitle);
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    if (!state.discard) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return;
+    }
+    ImGui::Text("%s has edits that are not saved.", state.document_name().c_str());
+    ImGui::Text("Save them before you %s?", state.discard->what.c_str());
+    const bool named = !state.doc.path.empty();
+    if (ImGui::Button(named ? "Save (Enter)" : "Save as... (Enter)") ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+        if (named) {
+            save_document(state);
+            if (!state.editor.dirty()) {
+                const auto proceed = std::move(state.discard->proceed);
+                state.discard.reset();
+                proceed();
+            }
+        } else {
+            state.discard.reset();  // the save dialog asks for a name; the user goes on after
+            save_document(state);
+        }
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Don't save (D)") || typed('d')) {
+        const auto proceed = std::move(state.discard->proceed);
+        state.discard.reset();
+        if (state.recovery) {
+            state.recovery->discard();
+        }
+        proceed();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        state.discard.reset();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+// At start, unsaved edits a run that did not end cleanly left: Restore, or Discard them.
+void recovery_dialog(AppState& state) {
+    constexpr const char* kTitle = "Restore unsaved edits?";
+    if (state.recovered && !ImGui::IsPopupOpen(kTitle)) {
+        ImGui::OpenPopup(kTitle);
+    }
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    if (!state.recovered) {
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return;
+    }
+    const Document& d = state.recovered->doc;
+    ImGui::Text("Anthesis did not close cleanly last time.");
+    ImGui::Text("Unsaved edits of %s were kept:",
+                d.path.empty() ? "an unnamed document" : d.path.c_str());
+    ImGui::TextDisabled("%s", state.recovered->file.c_str());
+    if (ImGui::Button("Restore") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+        restore_recovered(state);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) {
+        std::error_code ec;
+        std::filesystem::remove(state.recovered->file, ec);
+        state.recovered.reset();
+        state.say("The unsaved edits of the last run were discarded");
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
 }  // namespace
 
 // Queues a long export or generation over the whole animation.
@@ -64,23 +166,23 @@ void start_job(AppState& state, Job::Kind kind, const std::string& path) {
 void draw_dialogs(AppState& state) {
     if (state.open_dialog) {
         ImGui::OpenPopup("Open preset");
-        state.path_input = state.preset_path;
+        state.path_input = state.doc.path;
         state.open_dialog = false;
     }
     if (state.save_dialog) {
         ImGui::OpenPopup("Save preset as");
-        state.path_input = state.preset_path.empty() ? "my-flower.json" : state.preset_path;
+        state.path_input = state.doc.path.empty() ? "my-flower.json" : state.doc.path;
         state.save_dialog = false;
     }
     if (state.open_scene_dialog) {
         ImGui::OpenPopup("Open scene");
-        state.path_input = state.scene ? state.scene->path : "";
+        state.path_input = state.is_scene() ? state.doc.path : "";
         state.open_scene_dialog = false;
     }
     if (state.save_scene_dialog) {
         ImGui::OpenPopup("Save scene as");
         state.path_input =
-            state.scene && !state.scene->path.empty() ? state.scene->path : "my-scene.json";
+            state.is_scene() && !state.doc.path.empty() ? state.doc.path : "my-scene.json";
         state.save_scene_dialog = false;
     }
     if (state.add_flower_dialog) {
@@ -89,14 +191,22 @@ void draw_dialogs(AppState& state) {
         state.add_flower_dialog = false;
     }
     const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
-    path_dialog(state, "Open preset", "Preset file (JSON):", "Open", true, open_preset);
+    // Opening another file asks first when there are unsaved edits.
+    path_dialog(state, "Open preset", "Preset file (JSON):", "Open", true,
+                [](AppState& s, const std::string& path) {
+                    unless_unsaved(s, "open " + path, [&s, path] { open_preset(s, path); });
+                });
     path_dialog(state, "Save preset as", "Save every parameter to (JSON):", "Save", false,
                 save_preset_to);
     path_dialog(state, "Open scene", "Scene file (JSON):", "Open", false,
-                [](AppState& s, const std::string& path) { open_scene(s, path); });
+                [](AppState& s, const std::string& path) {
+                    unless_unsaved(s, "open scene " + path, [&s, path] { open_scene(s, path); });
+                });
+    unsaved_dialog(state);
+    recovery_dialog(state);
     path_dialog(state, "Save scene as",
-                state.scene ? "Save the scene, every flower whole, to (JSON):"
-                            : "Save this flower as a one-flower scene to (JSON):",
+                state.is_scene() ? "Save the scene, every flower whole, to (JSON):"
+                                 : "Save this flower as a one-flower scene to (JSON):",
                 "Save", false, save_scene_to);
     path_dialog(state, "Add flower from preset", "Preset file (JSON; empty: the default):", "Add",
                 true, add_flower_from);

@@ -185,7 +185,7 @@ void per_flower_sections(AppState& state) {
 
     {
         const char* header =
-            state.params.collision.enabled || (state.scene && state.scene->params.collision)
+            state.params.collision.enabled || (state.is_scene() && state.doc.scene.collision)
                 ? "Collision avoidance (GA): on###Collision"
                 : "Collision avoidance (GA): off###Collision";
         if (ImGui::CollapsingHeader(header)) {
@@ -199,56 +199,105 @@ void per_flower_sections(AppState& state) {
 }
 }  // namespace
 
+// The Edit menu: Undo and Redo naming what they do, and the steps before them.
+void edit_menu(AppState& state) {
+    if (!ImGui::BeginMenuBar()) {
+        return;
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        const std::vector<std::string> undo = state.editor.undo_labels();
+        const std::vector<std::string> redo = state.editor.redo_labels();
+        const std::string undo_item = undo.empty() ? "Undo" : "Undo " + undo.front();
+        const std::string redo_item = redo.empty() ? "Redo" : "Redo " + redo.front();
+        if (ImGui::MenuItem(undo_item.c_str(), "Ctrl+Z", false, !undo.empty() && !state.drag)) {
+            state.undo();
+        }
+        if (ImGui::MenuItem(redo_item.c_str(), "Ctrl+Shift+Z", false,
+                            !redo.empty() && !state.drag)) {
+            state.redo();
+        }
+        if (ImGui::BeginMenu("History", undo.size() + redo.size() > 0)) {
+            // Newest at the top; a click undoes (or redoes) up to that step.
+            for (std::size_t k = redo.size(); k-- > 0;) {
+                ImGui::PushID(static_cast<int>(1000000 + k));
+                if (ImGui::MenuItem(redo[k].c_str(), nullptr, false)) {
+                    for (std::size_t n = 0; n <= k; ++n) {
+                        state.redo();
+                    }
+                }
+                ImGui::PopID();
+            }
+            for (std::size_t k = 0; k < undo.size(); ++k) {
+                ImGui::PushID(static_cast<int>(k));
+                if (ImGui::MenuItem(undo[k].c_str(), nullptr, k == 0)) {
+                    for (std::size_t n = 0; n < k; ++n) {
+                        state.undo();
+                    }
+                }
+                ImGui::PopID();
+            }
+            ImGui::EndMenu();
+        }
+        ImGui::EndMenu();
+    }
+    if (state.editor.dirty()) {
+        ImGui::TextDisabled("(unsaved)");
+    }
+    ImGui::EndMenuBar();
+}
+
 void draw_panel(AppState& state) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(430, ImGui::GetIO().DisplaySize.y - 20.0f),
                              ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Anthesis")) {  // collapsed: nothing to draw, nothing covered
+    if (!ImGui::Begin("Anthesis", nullptr, ImGuiWindowFlags_MenuBar)) {  // collapsed
         state.panel_width = 0.0f;
         ImGui::End();
         return;
     }
+    edit_menu(state);
 
     frame_time_readout(state);
     ImGui::Text("Tessellation %.3f ms, %zu vertices, %zu triangles", state.tessellate_ms,
                 state.vertex_count, state.triangle_count);
     tooltip("CPU time of the last forward-differencing pass over the petal.");
-    if (state.scene) {
+    if (state.is_scene()) {
         scene_cost(state);
     }
     ImGui::Separator();
 
     if (ImGui::CollapsingHeader("File", ImGuiTreeNodeFlags_DefaultOpen)) {
-        if (state.scene) {
+        if (state.is_scene()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::Text("Scene: %s, %s, %s",
-                        state.scene->path.empty() ? "not saved" : state.scene->path.c_str(),
-                        counted(state.scene->params.flowers.size(), "flower").c_str(),
-                        counted(state.scene->params.obstacles.size(), "obstacle").c_str());
+                        state.doc.path.empty() ? "not saved" : state.doc.path.c_str(),
+                        counted(state.doc.scene.flowers.size(), "flower").c_str(),
+                        counted(state.doc.scene.obstacles.size(), "obstacle").c_str());
             ImGui::PopTextWrapPos();
         } else {
             ImGui::Text("Preset: %s",
-                        state.preset_path.empty() ? "built-in default" : state.preset_path.c_str());
+                        state.doc.path.empty() ? "built-in default" : state.doc.path.c_str());
         }
         if (ImGui::Button("Open... (Ctrl+O)")) {
             state.open_dialog = true;
         }
-        tooltip(state.scene
+        tooltip(state.is_scene()
                     ? "Load a preset (JSON): the scene is left for that one flower"
                     : "Load a preset (JSON); you can also drop a preset file on the window");
         ImGui::SameLine();
-        if (ImGui::Button(state.scene ? "Save scene (Ctrl+S)" : "Save (Ctrl+S)")) {
+        if (ImGui::Button(state.is_scene() ? "Save scene (Ctrl+S)" : "Save (Ctrl+S)")) {
             state.save_requested = true;
         }
-        tooltip(state.scene ? "Save the scene to its file (asks for a name the first time)"
-                            : "Save every parameter to the current preset file (asks for a name "
-                              "the first time)");
+        tooltip(state.is_scene()
+                    ? "Save the scene to its file (asks for a name the first time)"
+                    : "Save every parameter to the current preset file (asks for a name "
+                      "the first time)");
         ImGui::SameLine();
-        if (ImGui::Button(state.scene ? "Save flower as..." : "Save as...")) {
+        if (ImGui::Button(state.is_scene() ? "Save flower as..." : "Save as...")) {
             state.save_dialog = true;
         }
-        tooltip(state.scene ? "Save the selected flower's parameters as a preset"
-                            : "Save every parameter to a new preset file");
+        tooltip(state.is_scene() ? "Save the selected flower's parameters as a preset"
+                                 : "Save every parameter to a new preset file");
         if (ImGui::Button("Open scene...")) {
             state.open_scene_dialog = true;
         }
@@ -257,8 +306,8 @@ void draw_panel(AppState& state) {
         if (ImGui::Button("Save scene as...")) {
             state.save_scene_dialog = true;
         }
-        tooltip(state.scene ? "Save the scene, every flower written whole, to a new file"
-                            : "Save this flower as a one-flower scene file");
+        tooltip(state.is_scene() ? "Save the scene, every flower written whole, to a new file"
+                                 : "Save this flower as a one-flower scene file");
         if (!state.message.empty()) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(state.message_is_error ? ImVec4(1.0f, 0.4f, 0.35f, 1.0f)
@@ -315,8 +364,8 @@ void draw_panel(AppState& state) {
         if (busy) {
             ImGui::EndDisabled();
         }
-        if (state.scene) {
-            if (ImGui::Checkbox("Enable collision detection", &state.scene->params.collision)) {
+        if (state.is_scene()) {
+            if (ImGui::Checkbox("Enable collision detection", &state.doc.scene.collision)) {
                 state.commit_scene();
             }
         } else if (ImGui::Checkbox("Enable collision detection", &state.params.collision.enabled)) {
@@ -338,29 +387,29 @@ void draw_panel(AppState& state) {
 
     {
         char header[96];
-        if (state.scene) {
+        if (state.is_scene()) {
             std::snprintf(header, sizeof header, "Scene: %s, %s###Scene",
-                          counted(state.scene->params.flowers.size(), "flower").c_str(),
-                          counted(state.scene->params.obstacles.size(), "obstacle").c_str());
+                          counted(state.doc.scene.flowers.size(), "flower").c_str(),
+                          counted(state.doc.scene.obstacles.size(), "obstacle").c_str());
         } else {
             std::snprintf(header, sizeof header, "Scene: one flower###Scene");
         }
-        if (ImGui::CollapsingHeader(header, state.scene ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        if (ImGui::CollapsingHeader(header,
+                                    state.is_scene() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
             scene_section(state);
         }
     }
-    if (state.scene) {  // the sections below edit one flower: the selected one
+    if (state.is_scene()) {  // the sections below edit one flower: the selected one
         ImGui::Spacing();
-        if (state.scene->selected < 0) {
+        if (state.selected < 0) {
             ImGui::TextDisabled("No flower selected: add one in the Scene section");
         } else {
             ImGui::TextColored(
                 ImVec4(0.95f, 0.8f, 0.45f, 1.0f), "Editing flower %s",
-                flower_label(state.scene->params, static_cast<std::size_t>(state.scene->selected))
-                    .c_str());
+                flower_label(state.doc.scene, static_cast<std::size_t>(state.selected)).c_str());
         }
     }
-    const bool flower_sections = !state.scene || state.scene->selected >= 0;
+    const bool flower_sections = !state.is_scene() || state.selected >= 0;
     if (flower_sections) {
         per_flower_sections(state);
     }

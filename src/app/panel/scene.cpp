@@ -32,7 +32,7 @@ std::string flower_label(const SceneParams& scene, std::size_t i) {
 // How the last frame computed divided its cost across the flowers
 // (SceneSimulation::flower_seconds): the total and the slowest few.
 void scene_cost(AppState& state) {
-    const std::vector<double>& seconds = state.scene->sim->flower_seconds();
+    const std::vector<double>& seconds = state.status.flower_seconds;
     double total = 0.0;
     std::vector<std::size_t> order;
     for (std::size_t i = 0; i < seconds.size(); ++i) {
@@ -73,14 +73,14 @@ void scene_cost(AppState& state) {
 // obstacles, the ground, the scene's switches and the garden generator. Every change
 // re-simulates from the frame shown (SceneSimulation::update).
 void scene_section(AppState& state) {
-    if (!state.scene) {
+    if (!state.is_scene()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(
             "One flower. Make a scene of it to add flowers (a garden), obstacles and the "
             "ground, or open a scene file.");
         ImGui::PopTextWrapPos();
         if (ImGui::Button("Make a scene of this flower")) {
-            state.enter_scene(state.scene_of_flower(), "");
+            state.make_scene();
             state.say("Scene mode: one flower; add flowers, obstacles and the ground below");
         }
         tooltip("The flower as it is becomes flower #0 of a scene, at the origin");
@@ -90,17 +90,16 @@ void scene_section(AppState& state) {
         }
         return;
     }
-    SceneMode& sc = *state.scene;
-    SceneParams& scene = sc.params;
+    SceneParams& scene = state.doc.scene;
     bool changed = false;
     if (ImGui::Button("Back to one flower")) {
         const Parameters p = state.params;
         const int frame = state.frame;
-        if (sc.selected >= 0) {
-            state.load(p, "");
+        if (state.selected >= 0) {
+            state.load(preset_document(p, ""), "back to one flower");
             state.say("One flower again: the scene's selected flower");
         } else {
-            state.load(io::load_preset(""), "");
+            state.load(preset_document(io::load_preset(""), ""), "back to one flower");
             state.say("One flower again: the default");
         }
         state.set_frame(frame);
@@ -113,9 +112,10 @@ void scene_section(AppState& state) {
     if (ImGui::BeginListBox("##flowers",
                             ImVec2(-1.0f, rows * ImGui::GetTextLineHeightWithSpacing() + 6.0f))) {
         for (std::size_t i = 0; i < scene.flowers.size(); ++i) {
-            const bool selected = static_cast<int>(i) == sc.selected;
+            const bool selected = static_cast<int>(i) == state.selected;
             ImGui::PushID(static_cast<int>(i));
-            if (ImGui::Selectable(flower_label(scene, i).c_str(), selected && !sc.move_obstacle)) {
+            if (ImGui::Selectable(flower_label(scene, i).c_str(),
+                                  selected && !state.move_obstacle)) {
                 state.select_flower(static_cast<int>(i));
             }
             ImGui::PopID();
@@ -135,14 +135,14 @@ void scene_section(AppState& state) {
     }
     tooltip("A flower of a preset file, 7 cm right of the rightmost");
     ImGui::SameLine();
-    const bool has_flower = sc.selected >= 0;
+    const bool has_flower = state.selected >= 0;
     // A scene keeps at least one flower (as its file must).
     const bool can_remove = has_flower && scene.flowers.size() > 1;
     if (!can_remove) {
         ImGui::BeginDisabled();
     }
     if (ImGui::Button("Remove##flower")) {
-        const int i = sc.selected;
+        const int i = state.selected;
         scene.flowers.erase(scene.flowers.begin() + i);
         state.commit_scene();
         state.select_flower(std::min(i, static_cast<int>(scene.flowers.size()) - 1));
@@ -154,8 +154,8 @@ void scene_section(AppState& state) {
     if (!can_remove) {
         ImGui::EndDisabled();
     }
-    if (sc.selected >= 0) {
-        SceneFlower& f = scene.flowers[static_cast<std::size_t>(sc.selected)];
+    if (state.selected >= 0) {
+        SceneFlower& f = scene.flowers[static_cast<std::size_t>(state.selected)];
         ImGui::PushID("placement");
         changed |= drag_vec3("Position (cm)", f.placement.offset, 0.05f, 1000.0,
                              "Where the flower's base stands, x, y, z in cm (z up). Shift + "
@@ -187,10 +187,10 @@ void scene_section(AppState& state) {
                               ob.shape == ObstacleShape::Sphere ? "sphere" : "box", ob.centre.x(),
                               ob.centre.y(), ob.centre.z());
                 ImGui::PushID(static_cast<int>(o));
-                if (ImGui::Selectable(label,
-                                      static_cast<int>(o) == sc.obstacle && sc.move_obstacle)) {
-                    sc.obstacle = static_cast<int>(o);
-                    sc.move_obstacle = true;
+                if (ImGui::Selectable(
+                        label, static_cast<int>(o) == state.obstacle && state.move_obstacle)) {
+                    state.obstacle = static_cast<int>(o);
+                    state.move_obstacle = true;
                 }
                 ImGui::PopID();
             }
@@ -204,14 +204,15 @@ void scene_section(AppState& state) {
         ob.radius = 1.5;
         ob.half = Vec3(1.5, 1.5, 1.5);
         // Beside the selected flower (or the origin), resting on the ground.
-        Vec3 at = has_flower ? scene.flowers[static_cast<std::size_t>(sc.selected)].placement.offset
-                             : Vec3::Zero();
+        Vec3 at = has_flower
+                      ? scene.flowers[static_cast<std::size_t>(state.selected)].placement.offset
+                      : Vec3::Zero();
         at += Vec3(3.5, -3.5, 0.0);
         at.z() = (scene.ground.enabled ? scene.ground.height : at.z()) + 1.5;
         ob.centre = at;
         scene.obstacles.push_back(ob);
-        sc.obstacle = static_cast<int>(scene.obstacles.size()) - 1;
-        sc.move_obstacle = true;
+        state.obstacle = static_cast<int>(scene.obstacles.size()) - 1;
+        state.move_obstacle = true;
         changed = true;
     };
     if (ImGui::Button("Add sphere")) {
@@ -226,21 +227,21 @@ void scene_section(AppState& state) {
     }
     tooltip("A 3 cm cube beside the selected flower; turn it with Yaw");
     const bool has_obstacle =
-        sc.obstacle >= 0 && sc.obstacle < static_cast<int>(scene.obstacles.size());
+        state.obstacle >= 0 && state.obstacle < static_cast<int>(scene.obstacles.size());
     ImGui::SameLine();
     if (!has_obstacle) {
         ImGui::BeginDisabled();
     }
     if (ImGui::Button("Remove##obstacle")) {
-        scene.obstacles.erase(scene.obstacles.begin() + sc.obstacle);
-        sc.obstacle = std::min(sc.obstacle, static_cast<int>(scene.obstacles.size()) - 1);
+        scene.obstacles.erase(scene.obstacles.begin() + state.obstacle);
+        state.obstacle = std::min(state.obstacle, static_cast<int>(scene.obstacles.size()) - 1);
         changed = true;
     }
     tooltip("Take the selected obstacle out of the scene");
     if (!has_obstacle) {
         ImGui::EndDisabled();
-    } else if (sc.obstacle < static_cast<int>(scene.obstacles.size())) {
-        Obstacle& ob = scene.obstacles[static_cast<std::size_t>(sc.obstacle)];
+    } else if (state.obstacle < static_cast<int>(scene.obstacles.size())) {
+        Obstacle& ob = scene.obstacles[static_cast<std::size_t>(state.obstacle)];
         ImGui::PushID("obstacle");
         changed |= drag_vec3("Centre (cm)", ob.centre, 0.05f, 1000.0,
                              "The obstacle's centre, x, y, z in cm. Shift + left drag in the "
@@ -283,14 +284,13 @@ void scene_section(AppState& state) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     if (ImGui::SliderInt("Threads", &threads, 0, std::max(cores, 1), threads == 0 ? "all" : "%d")) {
         scene.threads = std::clamp(threads, 0, 256);
-        sc.sim->update(scene, state.frame);  // the result does not depend on it
-        state.frames_dropped();
+        changed = true;  // the frames stay: the result does not depend on it
     }
     tooltip(
         "Worker threads for flowers that cannot meet (0: every core); the result is the "
         "same for any number");
-    if (state.detecting()) {
-        const SceneFrame& shown = sc.sim->frame(state.frame);
+    if (state.detecting() && state.snapshot) {
+        const SceneFrame& shown = *state.snapshot.frame;
         int flowers = 0, obstacles = 0, ground = 0;
         for (const SceneContact& c : shown.contacts) {
             (c.other_flower >= 0 ? flowers : c.other >= 0 ? obstacles : ground) += 1;
@@ -306,7 +306,7 @@ void scene_section(AppState& state) {
     }
 
     subheading("Garden");
-    GardenParams& g = sc.garden;
+    GardenParams& g = state.garden;
     int layout = static_cast<int>(g.layout);
     const char* layouts[3] = {"grid", "random", "phyllotaxis"};
     ImGui::SetNextItemWidth(130.0f);
@@ -354,7 +354,7 @@ void scene_section(AppState& state) {
     if (ImGui::Button("Generate")) {
         SceneFlower base;
         if (has_flower) {
-            base = scene.flowers[static_cast<std::size_t>(sc.selected)];
+            base = scene.flowers[static_cast<std::size_t>(state.selected)];
         } else {
             base.params = io::load_preset("");
         }

@@ -48,9 +48,29 @@ void timeline(AppState& state) {
     if (ImGui::SliderInt("##frame", &frame, 0, last, "frame %d")) {
         state.set_frame(frame);
     }
-    tooltip("Scrub through the animation; computed frames are kept, so going back is free");
-    ImGui::Text("t = %.2f s of %.2f s, %d of %d frames computed", state.time_of(state.frame),
-                state.time_of(last), state.computed_frames(), state.frame_count());
+    tooltip(
+        "Scrub through the animation. Frames are computed in the background, from the bud on; "
+        "a frame not computed yet shows the newest one before it until it is there");
+    // Which frames are computed: the bar under the slider fills as the worker goes on.
+    const int computed = std::min(state.computed_frames(), state.frame_count());
+    const float done = static_cast<float>(computed) / static_cast<float>(std::max(1, last + 1));
+    char progress[96];
+    if (!state.shown_is_asked() && state.sim_error().empty()) {
+        std::snprintf(progress, sizeof progress, "computing %d / %d (showing frame %d)",
+                      std::max(0, computed), state.frame + 1, state.shown_index());
+        ImGui::ProgressBar(static_cast<float>(computed) /
+                               static_cast<float>(std::max(1, state.frame + 1)),
+                           ImVec2(-1.0f, 0.0f), progress);
+    } else {
+        std::snprintf(progress, sizeof progress, "%d of %d frames computed%s", computed,
+                      state.frame_count(), state.status.busy() && computed <= last ? "..." : "");
+        ImGui::ProgressBar(done, ImVec2(-1.0f, 0.0f), progress);
+    }
+    tooltip(
+        "The frames the simulation has computed (on its own thread: the window never waits "
+        "for it). Play stops at the last one computed and goes on when the next is there.");
+    ImGui::Text("t = %.2f s of %.2f s", state.time_of(state.shown_index()),
+                state.time_of(last));
     if (!state.sim_error().empty()) {
         simulation_error(state);
     }
