@@ -309,4 +309,8 @@ set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # `make test-quick`.
 set_tests_properties(cli failures fuzz_regress format headers determinism
                      PROPERTIES LABELS "quick;script")
-set_tests_properties(app_smoke app_drag app_ga app_scene app_fps PROPERTIES LABELS "app")
+add_test(NAME app_recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_recovery.sh
+         ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(app_recovery PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)
+set_tests_properties(app_smoke app_drag app_ga app_scene app_fps app_recovery PROPERTIES
+                     LABELS "app")

@@ -170,6 +170,9 @@ struct AppState {
     bool open_scene_dialog = false, save_scene_dialog = false, add_flower_dialog = false;
 
     explicit AppState(Document d) : editor(d), doc(std::move(d)) {
+        if (!doc.scene.flowers.empty()) {  // the view's settings start as the flower's
+            params.render = doc.scene.flowers.front().params.render;
+        }
         select_flower(doc.scene.flowers.empty() ? -1 : 0);
         status = editor.worker().status();
     }
