@@ -225,7 +225,7 @@ target_compile_definitions(anthesis-app-tests PRIVATE
 target_link_libraries(anthesis-app-tests PRIVATE anthesis_app_core Catch2::Catch2
                       anthesis_warnings)
 catch_discover_tests(anthesis-app-tests TEST_SPEC "[app-core]" TEST_PREFIX "app-core: "
-                     PROPERTIES LABELS "quick;app-core")
+                     PROPERTIES LABELS quick)
 
 # Where each case runs (docs/RELIABILITY.md, "Where each case runs"). Catch tags become CTest
 # labels, one a group (Catch.cmake flattens PROPERTIES, so a list would not survive):

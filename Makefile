@@ -59,7 +59,7 @@ $(TSAN_BUILD)/CMakeCache.txt:
 test-tsan: $(TSAN_BUILD)/CMakeCache.txt
 	cmake --build $(TSAN_BUILD) -j $(JOBS) --target anthesis-app-tests
 	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
-	ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -L app-core
+	ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -R '^app-core:' --no-tests=error
 
 bench: deps build
 	$(BUILD)/anthesis-bench $(BENCH_ARGS)

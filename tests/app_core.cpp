@@ -77,7 +77,7 @@ struct TempDir {
 
 }  // namespace
 
-TEST_CASE("worker: a preset's frames are the simulation's, bit for bit", "[app-core]") {
+TEST_CASE("worker: a preset's frames are the simulation's and bit for bit", "[app-core]") {
     const Parameters p = short_default();
     SimWorker worker(app::preset_document(p, "").scene);
     worker.show(p.animation.frames - 1);
@@ -121,7 +121,7 @@ TEST_CASE("worker: a burst of edits gives the state of the same edits made direc
           state_hash(unedited.frame(p.animation.frames - 1)));
 }
 
-TEST_CASE("worker: a push, relax and a bounded history as the simulation gives them",
+TEST_CASE("worker: a push and relax and a bounded history as the simulation gives them",
           "[app-core]") {
     Parameters p = short_default(30);
     p.animation.history = 6;
@@ -157,7 +157,7 @@ TEST_CASE("worker: a push, relax and a bounded history as the simulation gives t
     CHECK(scene_hash(worker, 4) == state_hash(direct.frame(4)));
 }
 
-TEST_CASE("worker: reads never wait, and a new edit stops the work in flight", "[app-core]") {
+TEST_CASE("worker: reads never wait and a new edit stops the work in flight", "[app-core]") {
     // daisy-13 with detection: tens of ms a frame, so the worker is busy for a while.
     Parameters p = testing::preset("daisy-13", {"collision.enabled=true"});
     p.animation.frames = 120;
@@ -188,7 +188,8 @@ TEST_CASE("worker: reads never wait, and a new edit stops the work in flight", "
     CHECK(bud.setting->runs.front().petal.count == 8);
 }
 
-TEST_CASE("editor: undo steps named by their change, merged drags, undo and redo", "[app-core]") {
+TEST_CASE("editor: undo steps named by their change and merged drags and undo and redo",
+          "[app-core]") {
     const Parameters p = short_default(20);
     Editor editor(app::preset_document(p, "flower.json"));
     SimWorker& w = editor.worker();
@@ -272,7 +273,7 @@ TEST_CASE("editor: a control point drag is one step that restores the very state
     CHECK(flower_hash(w, 8) == dragged);
 }
 
-TEST_CASE("editor: a load is a step; describe_change names scene edits", "[app-core]") {
+TEST_CASE("editor: a load is a step and describe_change names scene edits", "[app-core]") {
     Editor editor(app::preset_document(short_default(10), "a.json"));
     Document scene;
     scene.kind = Document::Kind::Scene;
@@ -293,7 +294,7 @@ TEST_CASE("editor: a load is a step; describe_change names scene edits", "[app-c
     CHECK(editor.worker().frame(9).frame->flowers.size() == 1);
 }
 
-TEST_CASE("recovery: written in the background, read back, removed, found after a crash",
+TEST_CASE("recovery: written in the background and read back and removed and found after a crash",
           "[app-core]") {
     TempDir dir;
     Document doc = app::preset_document(short_default(10), "edited.json");

@@ -58,9 +58,9 @@ void timeline(AppState& state) {
     if (!state.shown_is_asked() && state.sim_error().empty()) {
         std::snprintf(progress, sizeof progress, "computing %d / %d (showing frame %d)",
                       std::max(0, computed), state.frame + 1, state.shown_index());
-        ImGui::ProgressBar(static_cast<float>(computed) /
-                               static_cast<float>(std::max(1, state.frame + 1)),
-                           ImVec2(-1.0f, 0.0f), progress);
+        ImGui::ProgressBar(
+            static_cast<float>(computed) / static_cast<float>(std::max(1, state.frame + 1)),
+            ImVec2(-1.0f, 0.0f), progress);
     } else {
         std::snprintf(progress, sizeof progress, "%d of %d frames computed%s", computed,
                       state.frame_count(), state.status.busy() && computed <= last ? "..." : "");
@@ -69,8 +69,7 @@ void timeline(AppState& state) {
     tooltip(
         "The frames the simulation has computed (on its own thread: the window never waits "
         "for it). Play stops at the last one computed and goes on when the next is there.");
-    ImGui::Text("t = %.2f s of %.2f s", state.time_of(state.shown_index()),
-                state.time_of(last));
+    ImGui::Text("t = %.2f s of %.2f s", state.time_of(state.shown_index()), state.time_of(last));
     if (!state.sim_error().empty()) {
         simulation_error(state);
     }
