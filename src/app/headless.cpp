@@ -57,7 +57,7 @@ void Benchmark::start(AppState& state) {
         return;
     }
     state.playing = mode_ == "play";
-    if (mode_ == "slider") {
+    if (mode_ == "slider" || mode_ == "orbit") {
         state.set_frame(state.frame_count() / 2);
     }
     wall_start_ = now_ms();
@@ -69,9 +69,9 @@ void Benchmark::before_frame(AppState& state, int& orbit_frames) {
     }
     if (mode_ == "step") {
         state.set_frame(state.frame + 1 < state.frame_count() ? state.frame + 1 : 0);
-    } else if (mode_ == "slider") {
+    } else if (mode_ == "slider" || mode_ == "orbit") {
         orbit_frames = 1;  // the camera turns every frame, as under a dragging hand
-        if (frame_ % kSliderEvery == 0 && state.selected >= 0) {
+        if (mode_ == "slider" && frame_ % kSliderEvery == 0 && state.selected >= 0) {
             // The opening's final value, up and down a degree: a growth slider dragged.
             ChannelParams& open = state.params.petal.growth.channels[3];
             open.final_value += (frame_ / kSliderEvery) % 2 == 0 ? 1.0 : -1.0;

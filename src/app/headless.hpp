@@ -21,7 +21,8 @@ inline constexpr int kBenchmarkWarmup = 10;
 // The benchmark (scripts/app-fps.sh): `frames` app frames measured after the warm-up, in
 // one of the modes: play (the animation at its pace), paused, step (a new animation frame
 // every app frame), slider (paused mid-animation, the camera orbiting, a growth slider
-// changed every kSliderEvery app frames: the worker re-simulates while the window draws).
+// changed every kSliderEvery app frames: the worker re-simulates while the window draws),
+// orbit (the same without the slider: its baseline, the worker idle once it is done).
 class Benchmark {
   public:
     static constexpr int kSliderEvery = 5;

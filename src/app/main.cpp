@@ -160,8 +160,9 @@ int main(int argc, char** argv) {
     std::string benchmark_mode = "play";
     cli.add_option("--benchmark-mode", benchmark_mode,
                    "play (the animation at its pace), paused, step (a new frame every frame) "
-                   "or slider (a growth slider changed every few frames)")
-        ->check(CLI::IsMember({"play", "paused", "step", "slider"}))
+                   "slider (a growth slider changed every few frames, the camera orbiting) or "
+                   "orbit (the camera orbiting alone)")
+        ->check(CLI::IsMember({"play", "paused", "step", "slider", "orbit"}))
         ->group("");
     // Hidden: the determinism check (tests/determinism.sh). Computes the flower or scene the
     // app set up, as the window would show it, up to FRAME (a number or 'last'), prints its

@@ -1,5 +1,9 @@
 #include "app/sim_worker.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <utility>
 
@@ -7,7 +11,7 @@ namespace anthesis::app {
 
 SimWorker::SimWorker(SceneParams scene)
     : sim_(std::make_unique<SceneSimulation>(std::move(scene))) {
-    setting_ = make_setting();
+    setting_ = std::move(setting);
     status_.frame_count = sim_->frame_count();
     thread_ = std::thread([this] { run(); });
 }
@@ -177,12 +181,12 @@ int SimWorker::next_frame() const {
     return after == published_.begin() ? 0 : std::prev(after)->first + 1;
 }
 
-void SimWorker::republish(int first_changed) {
+void SimWorker::republish(int first_changed, std::shared_ptr<const RunSetting> setting) {
     published_.erase(published_.lower_bound(first_changed), published_.end());
     for (auto it = published_.begin(); it != published_.end();) {
         it = sim_->is_kept(it->first) ? std::next(it) : published_.erase(it);
     }
-    setting_ = make_setting();
+    setting_ = std::move(setting);
     status_.frame_count = sim_->frame_count();
     status_.computed = sim_->computed_frames();
     status_.kept = sim_->kept_frames();
@@ -193,6 +197,10 @@ void SimWorker::republish(int first_changed) {
 }
 
 void SimWorker::run() {
+    // Below the window's threads (and the GL driver's, which llvmpipe runs on every core):
+    // where they compete for a core, the window's frame comes first and the simulation
+    // takes what is left. The scene's own threads, started from here, inherit it.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), kNice);
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait(lock, [&] { return stop_ || !commands_.empty() || next_frame() >= 0; });
@@ -219,8 +227,9 @@ void SimWorker::run() {
             if (relaxed && sim_->is_kept(*relaxed)) {
                 again = std::make_shared<const SceneFrame>(sim_->frame(*relaxed));
             }
+            std::shared_ptr<const RunSetting> setting = make_setting();
             lock.lock();
-            republish(first);
+            republish(first, std::move(setting));
             if (again) {
                 const int k = again->frame;
                 published_[k] = Published{std::move(again), setting_};

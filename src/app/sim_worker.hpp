@@ -104,6 +104,9 @@ class SimWorker {
     // Blocks until every command given so far is applied and no frame is being computed.
     void wait_idle() const;
 
+    // The worker thread's nice value: the lowest priority there is.
+    static constexpr int kNice = 19;
+
   private:
     struct Reset {
         SceneParams scene;
@@ -134,9 +137,9 @@ class SimWorker {
     // Applies one command to sim_ (the worker thread alone touches sim_); returns the first
     // frame it changed (frame_count() when none).
     int apply(Command& c);
-    // Publishes the setting and drops the published frames the commands changed or the
-    // simulation no longer keeps (mutex_ held).
-    void republish(int first_changed);
+    // Publishes the setting (made beforehand, outside the lock) and drops the published
+    // frames the commands changed or the simulation no longer keeps (mutex_ held).
+    void republish(int first_changed, std::shared_ptr<const RunSetting> setting);
     // The next frame to compute, or −1 (mutex_ held).
     int next_frame() const;
     std::shared_ptr<const RunSetting> make_setting() const;
