@@ -1,4 +1,4 @@
-// collision/...: the cost of collision detection and avoidance (issue "Collision").
+// collision/...: the cost of collision detection and avoidance (MODEL.md §11–§12).
 // - collision/hull: one convex-hull test (GJK on 16 + 16 control points), against
 //   collision/exact/24: the exact checker on the same petal pair (two 24-step tessellations,
 //   their box trees and the triangle tests), and collision/hierarchy: hull tests,

@@ -1,6 +1,6 @@
 // frame/petals:<n>/ga:<0|1>: what one frame of the default flower with n petals costs on
-// average over its whole life (issue 8): the physics of every petal, collision avoidance
-// with the GA (ga:1; ga:0 has collision off) and the tessellation of every petal at the
+// average over its whole life (targets: MODEL.md §15): the physics of every petal, collision
+// avoidance with the GA (ga:1; ga:0 has collision off) and the tessellation of every petal at the
 // preset's render.tessellation, as the app computes and draws a frame.
 //
 // The flower's 240 frames are computed once per parameter set (not timed; kept in a

@@ -1,5 +1,5 @@
 // garden/flowers:<n>/threads:<t>: a garden of n default flowers, the whole 240-frame
-// life-cycle of its SceneSimulation on t worker threads (issue 8). The garden is the bed
+// life-cycle of its SceneSimulation on t worker threads (MODEL.md §15). The garden is the bed
 // scene's (assets/scenes/bed-3x3.json) with more flowers: garden() on a grid, 10 cm apart,
 // each turned at random, collision detection and avoidance (the GA) on for all; but no
 // ground, so that what is measured is flowers beside flowers (the default flower's petals

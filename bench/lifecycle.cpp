@@ -1,6 +1,6 @@
 // lifecycle/default: the default preset's whole animation with collision avoidance on
 // (the GA): a fresh Simulation, all 240 frames computed and each tessellated at the
-// preset's render.tessellation, as the app plays it from the start (issue 8). CPU time of
+// preset's render.tessellation, as the app plays it from the start (MODEL.md §15). CPU time of
 // the benchmark's thread (the work is single-threaded). Counters: seconds per life-cycle,
 // fps (frames per CPU second), peak_heap_MB (the most the heap held during the run above
 // what it held before; bench/memory.cpp counts it) and process_max_rss_MB (the process's

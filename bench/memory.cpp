@@ -1,4 +1,4 @@
-// memory/...: what the frame history holds (issue 8, "Memory"), counted by replacing the
+// memory/...: what the frame history holds (MODEL.md §14.1; targets: §15), counted by replacing the
 // global operator new and delete of the bench binary: atomic counters of the bytes held
 // now, the most held, and every byte ever allocated (malloc_usable_size of each block, so
 // a delete subtracts exactly what its new added). Every benchmark of this binary runs with

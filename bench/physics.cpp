@@ -1,4 +1,4 @@
-// The cost of the mass-spring model (issues "Physics" and 8).
+// The cost of the mass-spring model (MODEL.md §7–§8; the step/petal target: §15).
 // - step/petal: one implicit (Baraff-Witkin) step of one petal's net (12 free masses, 58
 //   springs), against physics/step/symplectic, one explicit step, the baseline.
 // - kinematic/frame/<petals>: one frame of the closed-form kinematic model (what the

@@ -3,7 +3,8 @@
 # 1280x800 window under a fresh Xvfb (software OpenGL where there is no GPU), with the
 # panel open (a fresh panel layout), through its hidden --benchmark-frames option, once
 # playing the animation and once paused, and prints each stage's mean and worst ms and
-# the frames per second (issue 8; the numbers in docs come from here).
+# the frames per second (target: MODEL.md §15; the numbers in docs/BENCHMARKS.md, "The app",
+# come from here).
 #
 #   scripts/app-fps.sh [-b BUILD_DIR] [-n FRAMES] [-m "play paused step"] [APP OPTIONS...]
 #

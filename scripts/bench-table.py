@@ -2,7 +2,7 @@
 """Turns `anthesis-bench --benchmark_format=json` output into the Markdown tables of
 docs/BENCHMARKS.md: per benchmark its median time (the median aggregate when the run had
 repetitions, else the median of its runs), its counters, the ratio against its baseline,
-all from the same run, and at the end every target of issue 8 with whether it is met.
+all from the same run, and at the end every target (docs/MODEL.md §15) with whether it is met.
 
 Times are CPU time of the benchmark's thread, except for benchmarks registered with
 UseRealTime (their names end in /real_time: the gardens, which run on several threads),
@@ -99,7 +99,7 @@ def life_ms(r, n, ga):
     return r.c(f"frame/petals:{n}/ga:{ga}", "life_mean_ms")
 
 
-# ---- the targets of issue 8: (what, value(results), "<=" or ">=", bound, unit) ---------------
+# ---- the targets (MODEL.md §15): (what, value(results), "<=" or ">=", bound, unit) ---------
 def tess(r, m):
     return r.c(f"tessellate/{m}/64", "time_per_vertex")
 
@@ -138,7 +138,7 @@ def main():
         print(f"Run {ctx['date']}, {ctx['num_cpus']} CPUs at {ctx.get('mhz_per_cpu')} MHz, "
               f"load average {', '.join(f'{x:.1f}' for x in ctx.get('load_avg', []))}.\n")
 
-    # Tessellation (issue "Foundation"): time per vertex against forward differencing.
+    # Tessellation (MODEL.md §2.6): time per vertex against forward differencing.
     rows = []
     for steps in (16, 64, 256):
         base = r.c(f"tessellate/forward_difference/{steps}", "time_per_vertex")

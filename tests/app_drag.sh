@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Dragging a control point in the real app under Xvfb (THESIS.md ch. 6, the user's
-# intervention): the app starts paused at frame 120 with the control points shown; the
+# Dragging a control point in the real app under Xvfb (the user's intervention,
+# MODEL.md §10): the app starts paused at frame 120 with the control points shown; the
 # topmost marker (a petal tip: never pinned) is dragged 80 px to the right. While it is held
 # the region round it differs from before the drag and the held point (drawn red) is away
 # from where it was; after the release the paused flower springs back; the app keeps

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Collision detection in the real app under Xvfb (THESIS.md ch. 7, app. A "Enable collision
-# detection"): fig. 7.5's preset at frame 120 with the control points shown, the penalty
-# response (cheaper than the GA, so a sanitizer build gets there in time) and a 3 mm
+# Collision detection in the real app under Xvfb (MODEL.md §11–§12; the thesis interface's
+# "Enable collision detection"): fig. 7.5's preset at frame 120 with the control points shown,
+# the penalty response (cheaper than the GA, so a sanitizer build gets there in time) and a 3 mm
 # clearance (so points are flagged even where the petals keep apart), draws the colliding
 # points' markers red; K turns detection off, re-simulating from that frame, and the red
 # goes; K again brings it back. The app keeps running and quits cleanly on Ctrl+Q. If the

@@ -168,8 +168,8 @@ TEST_CASE("phyllotaxis: Fibonacci petal counts get the thesis's divergence") {
         int petals, numerator, denominator, degrees, minutes;
         double minute_tolerance;  // in minutes of arc
     };
-    // THESIS.md ch. 3's table. Its 21-petal entry, 137°6', is not 8/21 of a turn to the
-    // minute: 360°·8/21 = 137.142857° = 137°8.57'. The thesis evidently rounded to 137.1°
+    // The thesis's ch. 3 table (MODEL.md §3.4). Its 21-petal entry, 137°6', is not 8/21 of a turn
+    // to the minute: 360°·8/21 = 137.142857° = 137°8.57'. The thesis evidently rounded to 137.1°
     // and wrote the tenth of a degree as 6'; that entry is checked to 3' instead of 1'.
     const Row rows[] = {
         {2, 1, 2, 180, 0, 1.0},     {3, 1, 3, 120, 0, 1.0},    {5, 2, 5, 144, 0, 1.0},

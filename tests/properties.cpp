@@ -1,4 +1,4 @@
-// Property test (the reliability issue): random parameter sets drawn across the range of
+// Property test (docs/RELIABILITY.md): random parameter sets drawn across the range of
 // every parameter (include/anthesis/parameter_ranges.hpp, the table the preset validator
 // and the panel's sliders use), each run through a short life-cycle (the animation cut to a
 // few frames), checked after every frame:

@@ -1,4 +1,4 @@
-// A bicubic Bezier patch: the thesis's whole petal (THESIS.md ch. 4).
+// A bicubic Bezier patch: the thesis's whole petal (MODEL.md §2.1).
 //
 // Control point P[i][j]: row i = 0 at the petal's base to 3 at its tip (parameter s),
 // column j = 0..3 across the width (parameter t). The surface is
@@ -29,7 +29,7 @@ inline std::array<Vec3, kPatchPoints> zero_points() {
     return z;
 }
 
-// The Bezier basis matrix of THESIS.md ch. 4, acting on [P0 P1 P2 P3]ᵀ.
+// The Bezier basis matrix B (MODEL.md §2.1), acting on [P0 P1 P2 P3]ᵀ.
 inline const Eigen::Matrix4d& bezier_basis() {
     static const Eigen::Matrix4d b = (Eigen::Matrix4d() << -1, 3, -3, 1,  //
                                       3, -6, 3, 0,                        //

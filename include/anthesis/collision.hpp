@@ -1,4 +1,4 @@
-// Petal collisions (THESIS.md §4.5.4, §6.6, DESIGN.md "Collision"), one header each:
+// Petal collisions (MODEL.md §11), one header each:
 //   hull_query.hpp           convex hulls of point sets: GJK overlap, MPR depth (libccd)
 //   triangle_predicates.hpp  triangle–triangle intersection
 //   triangle_mesh.hpp        a patch as forward-differenced triangles

@@ -1,5 +1,5 @@
-// Collision avoidance in the growing flower (THESIS.md ch. 7, DESIGN.md "The GA controls
-// growth itself"). Each frame the petals are decided one at a time in phyllotactic
+// Collision avoidance in the growing flower (MODEL.md §12: the GA controls
+// growth itself). Each frame the petals are decided one at a time in phyllotactic
 // priority order, against the petals already decided (and those still to come, where they
 // are): a petal first tries to grow everywhere; if the hierarchy (hull_hierarchy.hpp)
 // finds it meeting another petal, a genetic algorithm chooses its genome — 4 bits per

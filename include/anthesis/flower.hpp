@@ -34,7 +34,7 @@ struct PetalState {
     bool detached = false;
     bool time_held = false;
 
-    // Collision avoidance (THESIS.md ch. 7): per point and channel (length, width,
+    // Collision avoidance (MODEL.md §12.2–12.3): per point and channel (length, width,
     // curvature, opening), how long its growth has been held, s (its clock runs that much
     // behind the flower's): empty while no point has ever been held, else 16 entries (see
     // lag_of()); the genome chosen for the last frame (4 bits per point, 1 = grows; empty:

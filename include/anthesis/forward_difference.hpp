@@ -1,4 +1,4 @@
-// Tessellation of Bezier patches into the renderer's float vertices (THESIS.md app. A.2):
+// Tessellation of Bezier patches into the renderer's float vertices (MODEL.md §2.6):
 // the forward-differencing walk of surface_walk.hpp, in the VBO layout.
 //
 // The float VBO path (tessellate) runs the same walk on several rows at once, one row per

@@ -68,7 +68,7 @@ inline std::vector<SceneFlower> garden(const GardenParams& g, const SceneFlower&
             }
         }
     } else {
-        // Vogel's spiral (THESIS.md ch. 3) with the flowers as its florets: r = c·√k,
+        // Vogel's spiral (MODEL.md §3.1, §13.4) with the flowers as its florets: r = c·√k,
         // θ = k·137.5°; on a dome, the centre stands higher.
         const double rim = g.spacing * std::sqrt(std::max(1, g.count));
         for (int k = 0; k < g.count; ++k) {

@@ -1,4 +1,4 @@
-// A generic genetic algorithm over bit strings (THESIS.md ch. 7, app. A.3): a random
+// A generic genetic algorithm over bit strings (MODEL.md §12.5; the thesis's app. A.3): a random
 // initial population, a fitness to minimise, tournament or roulette selection,
 // single-point crossover, bit-flip mutation and the thesis's "opposite direction"
 // perturbation (a whole group of bits — one control point's growth directions — turned

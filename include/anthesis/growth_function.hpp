@@ -1,5 +1,6 @@
-// Growth functions (THESIS.md ch. 5), each with its value, rate and change rate (the second
-// derivative, which becomes the growth force) in closed form.
+// Growth functions (MODEL.md §4; the equation numbers below are the thesis's), each with its
+// value, rate and change rate (the second derivative, which becomes the growth force) in
+// closed form.
 //
 // - LogisticGrowth: Verhulst's dz/dt = l·z·(1 − z/z_max) (eq. 5.6).
 // - CubicGrowth: Prusinkiewicz et al. 1993, x(t) = −2Δx/T³·t³ + 3Δx/T²·t² + x_min on [0, T]

@@ -1,5 +1,5 @@
-// Time integration of a PetalNet (THESIS.md ch. 6, eqs. 6.5–6.7): the linearised backward
-// Euler of Baraff & Witkin 1998,
+// Time integration of a PetalNet (MODEL.md §8; the thesis's eqs. 6.5–6.7): the linearised
+// backward Euler of Baraff & Witkin 1998,
 //     (M − h·∂f/∂v − h²·∂f/∂x)·Δv = h·(f + h·∂f/∂x·v),   v += Δv,   x += h·v,
 // one dense system over the free (unpinned) masses, solved with Eigen's LDLT; symplectic
 // explicit Euler for comparison; and Provot's (1995) limit on the deformation rate: no

@@ -1,4 +1,4 @@
-// Kinematic growth (THESIS.md ch. 4.5, the thesis's early model): the growth functions move
+// Kinematic growth (the thesis's early model, MODEL.md §5): the growth functions move
 // the control points directly, with no physics. Every petal has five channels — length,
 // width, curvature, opening, mass — and the centre three — spacing D, cone height h, seed
 // radius.
@@ -183,7 +183,7 @@ inline PetalBase petal_base_at(const Parameters& params, const FlowerGrowth& gro
 // the opening angle — positive tips it outwards, away from the axis; negative leans it in
 // over the centre.
 // Per control point, its own channel values: in the collision-avoiding model each point
-// grows on its own clock (DESIGN.md "Per-point growth state").
+// grows on its own clock (MODEL.md §5.5).
 using PointValues = std::array<ShapeValues, kPatchPoints>;
 
 // What placing a petal's points needs of the parameters, worked out once: the growth
@@ -385,7 +385,7 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
 // buds differently).
 inline constexpr int kNestSteps = 24;
 
-// Nests the bud in priority order (THESIS.md ch. 7: the bud must start free of
+// Nests the bud in priority order (MODEL.md §6.1–6.2: the bud must start free of
 // intersections): each petal is scaled about the receptacle's centre, at least
 // `petals.nesting` smaller than the one before it and further, in steps of that size, until
 // it meets none of the earlier petals (the exact checker at kNestSteps). Scales stop at 0.2;

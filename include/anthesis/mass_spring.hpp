@@ -1,4 +1,4 @@
-// The petal as a mass-spring net (THESIS.md ch. 6): its 16 control points are masses joined
+// The petal as a mass-spring net (MODEL.md §7): its 16 control points are masses joined
 // by structural, shear and flexion springs of non-zero rest length. Forces: springs (Hooke,
 // with damping along the spring), gravity, viscous damping and external forces on chosen
 // points; the base row is pinned to the receptacle. Each spring force comes with its
@@ -54,7 +54,8 @@ struct PetalNet {
     static constexpr int index(int i, int j) { return i * 4 + j; }
 
     // A net over a patch's control points: rest lengths from those points, the base row
-    // pinned, `petal_mass` shared evenly (THESIS.md ch. 6).
+    // pinned, `petal_mass` shared evenly, as in the thesis (the simulation's petals weight the
+    // inner points instead: point_masses(), MODEL.md §7.1).
     static PetalNet from_patch(const BezierPatch& patch, double petal_mass,
                                const NetParams& params) {
         std::array<double, kPoints> mass{};

@@ -1,8 +1,8 @@
-// Obstacles in a scene (THESIS.md ch. 1, 7: the GA avoids collisions "among the flower
-// organs and the environments"): spheres, boxes turned about the vertical, and the ground
-// plane. A petal meets an obstacle where its surface enters the solid. The same hierarchy
-// as petal–petal (hull_hierarchy.hpp): a box test, the convex hull of the (sub-)patch's control
-// points against the solid with libccd's GJK, de Casteljau subdivision, and at the leaves
+// Obstacles in a scene (MODEL.md §11.6; the thesis, ch. 1 and 7: the GA avoids collisions
+// "among the flower organs and the environments"): spheres, boxes turned about the vertical,
+// and the ground plane. A petal meets an obstacle where its surface enters the solid. The same
+// hierarchy as petal–petal (hull_hierarchy.hpp): a box test, the convex hull of the (sub-)patch's
+// control points against the solid with libccd's GJK, de Casteljau subdivision, and at the leaves
 // forward-differenced triangles, each tested against the solid with GJK (exact for a
 // triangle against a sphere or box, up to GJK's tolerance). The ground is a half-space:
 // a hull or triangle meets it when one of its points lies at or below it.

@@ -17,7 +17,7 @@
 
 namespace anthesis {
 
-// One growth channel: the thesis's "initial", "final" and "constant" (THESIS.md app. A).
+// One growth channel: the thesis interface's "initial", "final" and "constant" (MODEL.md §4.5).
 struct ChannelParams {
     double initial = 1.0;
     double final_value = 1.0;
@@ -73,8 +73,9 @@ struct PetalParams {
     PetalGrowthParams growth;
 };
 
-// The flower centre (THESIS.md ch. 3): seeds by θ = k·137.5°, r = D·√k, rising to a cone
-// of height h·k at the centre; D, h and the seed radius grow on their own channels.
+// The flower centre (MODEL.md §3.2–3.3): seeds by θ = k·137.5°, r = D·√k, rising to a cone
+// of height h·N at the centre (seed k at h·(N + 1 − k)); D, h and the seed radius grow on
+// their own channels.
 enum class CentreChannel { Spacing, ConeHeight, SeedRadius };
 inline constexpr std::array<std::string_view, 3> kCentreChannelNames{"spacing", "cone_height",
                                                                      "seed_radius"};
@@ -109,9 +110,9 @@ struct RenderParams {
     bool control_points = false;  // the thesis's "show control points": markers
 };
 
-// The physics model (THESIS.md ch. 6, DESIGN.md "The model"): the petal's control points
-// as masses on springs, driven by growth forces and gravity, integrated with implicit
-// Euler. Units: g, cm, s (forces in dyn = g·cm/s²).
+// The physics model (MODEL.md §7–§8): the petal's control points as masses on springs,
+// driven by growth forces and gravity, integrated with implicit Euler. Units: g, cm, s
+// (forces in dyn = g·cm/s²).
 enum class Integrator { Implicit, Symplectic };
 inline constexpr std::array<std::pair<Integrator, std::string_view>, 2> kIntegratorNames{{
     {Integrator::Implicit, "implicit"},
@@ -157,7 +158,7 @@ struct FallParams {
 };
 
 struct PhysicsParams {
-    bool enabled = true;  // false: the kinematic model of ch. 4.5
+    bool enabled = true;  // false: the kinematic model (MODEL.md §5.4)
     Integrator integrator = Integrator::Implicit;
     int substeps = 4;  // integration steps per frame; time step = interval / substeps
     SpringTypeParams structural{true, 4000.0, 20.0};
@@ -178,8 +179,8 @@ struct PhysicsParams {
     bool operator==(const PhysicsParams&) const = default;
 };
 
-// Collision detection and avoidance (THESIS.md §6.6, ch. 7): each frame, petals in priority
-// order try to grow; where a petal would meet one already decided, a genetic algorithm
+// Collision detection and avoidance (MODEL.md §11–§12): each frame, petals in priority
+// order try to grow; where a petal would meet another (MODEL.md §12.1), a genetic algorithm
 // chooses which growth components (4 bits per control point) it may use, minimising
 // F = k1·S1 + k2·S2 + k3·S3; or, for comparison, penalty springs push offending points
 // apart.

@@ -15,10 +15,10 @@
 
 namespace anthesis {
 
-// A frame keeps no masses or forces (issue 8: they were most of its memory); these work out,
-// from what advance_petal left in a petal's state (the time of its last step, whether time
-// was held, its lags, its genome, whether it fell), what its last step applied. They use
-// the parameters and growth functions as they are now: for a frame kept from before a
+// A frame keeps no masses or forces (they were most of its memory: MODEL.md §14.1); these
+// work out, from what advance_petal left in a petal's state (the time of its last step,
+// whether time was held, its lags, its genome, whether it fell), what its last step applied.
+// They use the parameters and growth functions as they are now: for a frame kept from before a
 // change of the physics parameters (Simulation::update keeps the frames before the change),
 // the forces are those the new parameters give. Frame 0 of the physics model, which no step
 // made, has the masses at t = 0 and no growth force, as before.

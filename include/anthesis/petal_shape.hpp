@@ -1,6 +1,6 @@
-// Bud petal shapes (THESIS.md ch. 4, figs. 4.2–4.10), in the petal's local frame: x across
-// the width, y the depth (towards the flower axis: the cupped side), z along the length,
-// base at the origin; centimetres.
+// Bud petal shapes (MODEL.md §2.2; the thesis's figs. 4.2–4.10), in the petal's local frame:
+// x across the width, y the depth (towards the flower axis: the cupped side), z along the
+// length, base at the origin; centimetres.
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
@@ -123,7 +123,7 @@ inline BezierPatch petal_shape(PetalShape shape) {
     }
 }
 
-// How much of the tip's growth each control point takes (THESIS.md ch. 4: the tip row 1,
+// How much of the tip's growth each control point takes (MODEL.md §2.3: the tip row 1,
 // then 2/3, 1/3, and the base row 0, which stays on the receptacle). In the diamond
 // arrangement the base is the corner P00 and the tip the corner P33, so the weight is the
 // index distance from P00: (i + j)/6.

@@ -1,5 +1,5 @@
 // Spiral phyllotaxis: where the seeds of the flower head and the bases of the petals sit
-// (THESIS.md ch. 3, DESIGN.md "Phyllotaxis").
+// (MODEL.md §3).
 //
 // Organ k (k = 1, 2, …) sits at the angle θ_k = k·α about the flower's axis +z, α being the
 // divergence angle (the golden angle unless told otherwise); the models differ in how the
@@ -57,7 +57,7 @@ inline double wrap_deg(double deg) {
     return w >= 360.0 ? 0.0 : w;  // −tiny + 360 may round up to 360
 }
 
-// The spirals of THESIS.md ch. 3. All turn by θ_k = k·divergence about +z; they differ in
+// The thesis's spirals (MODEL.md §3.1). All turn by θ_k = k·divergence about +z; they differ in
 // r_k and z_k (see SpiralParams for the constants).
 enum class SpiralModel {
     Vogel,        // r = D·√k, z = 0 (the planar sunflower head)
@@ -240,9 +240,10 @@ struct PetalBase {
 // petal sits where seed N + 1 would (θ = (N+1)·α, r = D·√(N+1), z = h·(N+1)); petal p is
 // turned on by p·petal_divergence_deg(petal_count), pulled in to r·(1 − inset·p/n) and
 // lifted to z + lift·p (cm), so later petals lie slightly inside and above earlier ones
-// and their overlaps agree with the priority order (DESIGN.md). Since p < n, inset < 1
-// keeps every radius above zero. Throws std::invalid_argument for petal_count < 1,
-// seed_count < 0, inset outside [0, 1) or a negative lift.
+// and their overlaps agree with the priority order (MODEL.md §3.5; the simulation itself
+// passes inset 0, §3.4). Since p < n, inset < 1 keeps every radius above zero. Throws
+// std::invalid_argument for petal_count < 1, seed_count < 0, inset outside [0, 1) or a
+// negative lift.
 inline void check_petal_bases(int petal_count, int seed_count, double inset, double lift) {
     detail::require_count(petal_count, "petal count");
     if (seed_count < 0) {

@@ -1,7 +1,7 @@
 // A garden simulated: several flowers (scene_types.hpp) growing among obstacles and over
-// the ground, none passing through another (THESIS.md ch. 1: "neighbouring flowers must
-// not intersect"; ch. 7: the GA avoids collisions "among the flower organs and the
-// environments").
+// the ground, none passing through another (MODEL.md §13; the thesis, ch. 1: "neighbouring
+// flowers must not intersect"; ch. 7: the GA avoids collisions "among the flower organs and
+// the environments").
 //
 // Each flower grows in its own frame (its preset's coordinates) and stands in the scene
 // by its Placement, with a delay. Each frame, the flowers are decided in a fixed order:

@@ -1,7 +1,7 @@
 // The animation: frame count and interval (the thesis's "Animation frames"), and the state
 // of every frame computed so far, so the timeline scrubs both ways without recomputing.
 // Changing a growth rate or final value at frame k re-computes from frame k, with each
-// changed growth function continuing from where it was (THESIS.md ch. 5). With physics on
+// changed growth function continuing from where it was (MODEL.md §4.4, §14.2). With physics on
 // (the default), each frame is integrated from the one before it; a change to the physics
 // parameters at frame k also re-computes from frame k.
 //
@@ -143,7 +143,7 @@ class Simulation {
     // Why frames stopped being computed; empty while all is well.
     const std::string& error() const { return history_.error(); }
 
-    // The user's push on one control point (THESIS.md ch. 6, human intervention): frames
+    // The user's push on one control point (human intervention, MODEL.md §10): frames
     // computed from now on feel it, until it is cleared.
     void set_push(const std::optional<Push>& push) { history_.set_push(push); }
     const std::optional<Push>& push() const { return history_.push(); }

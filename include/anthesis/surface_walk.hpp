@@ -1,5 +1,5 @@
-// Tessellation of Bezier curves and patches by forward differencing (THESIS.md app. A.2):
-// the walk, in double, and the float vertices it gives without SIMD.
+// Tessellation of Bezier curves and patches by forward differencing (MODEL.md §2.6; the
+// thesis's app. A.2): the walk, in double, and the float vertices it gives without SIMD.
 //
 // A cubic f(u) = a0·u³ + a1·u² + a2·u + a3 sampled at step δ needs three additions per
 // sample: f += Δf; Δf += Δ²f; Δ²f += Δ³f. For a patch each row's cubic in t comes from

@@ -1,4 +1,4 @@
-// Dragging a control point with the mouse (THESIS.md ch. 6, the user's intervention):
+// Dragging a control point with the mouse (the user's intervention, MODEL.md §10):
 // picking the marker under the cursor, and where the cursor's ray meets the plane through
 // the grabbed point facing the camera. Window pixels, y down, as GLFW reports the cursor.
 #pragma once

@@ -1,7 +1,7 @@
-// Where the app's frame time goes, stage by stage (issue 8): simulate, collision avoidance
-// (the GA), tessellate, upload, draw, swap, and the rest. The panel shows each as an
-// average over the last frames with the worst of them; --benchmark-frames prints the same
-// over a whole run.
+// Where the app's frame time goes, stage by stage (the 30 fps target: MODEL.md §15):
+// simulate, collision avoidance (the GA), tessellate, upload, draw, swap, and the rest. The
+// panel shows each as an average over the last frames with the worst of them;
+// --benchmark-frames prints the same over a whole run.
 #pragma once
 
 #include <algorithm>

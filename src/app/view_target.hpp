@@ -3,8 +3,8 @@
 // made llvmpipe (the software OpenGL) pay for four samples a pixel in the panel and at
 // every swap. The resolved picture is kept and only copied while nothing it shows changes
 // (a paused flower, a frame played twice): rendering the flower's some 50 000 triangles
-// multisampled is the dearest part of a frame in llvmpipe (issue 8). The picture is the
-// same as when the window itself was multisampled.
+// multisampled is the dearest part of a frame in llvmpipe (the app's 30 fps target,
+// MODEL.md §15). The picture is the same as when the window itself was multisampled.
 #pragma once
 
 #include "render/gl.hpp"

@@ -34,10 +34,10 @@ std::string obj_text(const Flower& flower, const FlowerMesh& mesh, bool seeds = 
                      const std::vector<std::string>& petal_names = {},
                      const std::vector<Obstacle>& obstacles = {});
 
-// DESIGN.md's state file of one frame, as JSON and as the text written. A physics frame's
-// masses and forces are not kept in it: `forces` gives them, one per petal (what
-// flower_forces() works out); or the flower's parameters and growth functions, and the
-// user's push it was computed with, do.
+// The --state file of one frame (MODEL.md §14.5), as JSON and as the text written. A
+// physics frame's masses and forces are not kept in it: `forces` gives them, one per petal
+// (what flower_forces() works out); or the flower's parameters and growth functions, and
+// the user's push it was computed with, do.
 nlohmann::json state_json(const Flower& flower, const std::vector<PetalForces>& forces);
 nlohmann::json state_json(const Flower& flower, const Parameters& params,
                           const FlowerGrowth& growth, const Push* push = nullptr);

@@ -1,4 +1,4 @@
-// Presets: JSON files holding every parameter (DESIGN.md "Preset and state files").
+// Presets: JSON files holding every parameter (MODEL.md §14.5; the keys: README.md, "Presets").
 //
 // Any section or key left out keeps its default (Parameters{}, the default preset's values);
 // only "version" is required (and control_points with shape "user"). Loading is strict: a

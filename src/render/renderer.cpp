@@ -556,7 +556,8 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         set_vec3(seed_program_, "u_seed_colour", options.seed_colour);
         glBindVertexArray(seed_vao_);
         // The spheres are closed: their far sides never show, and not rasterising them
-        // spares a software rasteriser (llvmpipe) much of the frame (issue 8).
+        // spares a software rasteriser (llvmpipe) much of the frame (the app's 30 fps
+        // target: MODEL.md §15).
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
         glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr,

@@ -22,8 +22,8 @@ struct RenderError : std::runtime_error {
 };
 
 // The forces "Show forces" draws as arrows at the masses, in this order: the growth forces
-// u·a_grow of the length, width, curvature and opening channels (THESIS.md fig. 6.3),
-// gravity m·g, and the user's pull on a dragged point.
+// u·a_grow of the length, width, curvature and opening channels (MODEL.md §7.5; the thesis's
+// fig. 6.3), gravity m·g, and the user's pull on a dragged point.
 enum class ForceKind { Length, Width, Curvature, Opening, Gravity, Pull };
 inline constexpr std::size_t kForceKinds = 6;
 inline constexpr std::array<const char*, kForceKinds> kForceKindNames{
@@ -69,7 +69,7 @@ struct RenderOptions {
     // the one being dragged): petal × 16 + i × 4 + j, or −1 for none. Needs control_points.
     int highlight_point = -1;
     glm::vec3 highlight_colour{1.0f, 1.0f, 1.0f};
-    // Collision detection (THESIS.md ch. 7): the regions of the surface round the points
+    // Collision detection (MODEL.md §11.3): the regions of the surface round the points
     // whose regions collide (PetalState::colliding) drawn in this colour, and with
     // control_points their markers over the others.
     bool collisions = true;

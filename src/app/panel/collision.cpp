@@ -183,8 +183,8 @@ void genome_grid(const PetalState& petal) {
 }
 }  // namespace
 
-// Collision detection and avoidance (THESIS.md ch. 7, app. A "Enable collision
-// detection"): the switches, the GA's parameters, and what it did in the frame shown.
+// Collision detection and avoidance (MODEL.md §11–§12; the thesis interface's "Enable
+// collision detection"): the switches, the GA's parameters, and what it did in the frame shown.
 void collision_section(AppState& state) {
     CollisionParams& col = state.params.collision;
     GaParams& ga = col.ga;

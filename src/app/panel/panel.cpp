@@ -55,7 +55,7 @@ constexpr ChannelRow kCentreRows[3] = {
     {"seed radius", "cm", "Radius of each seed sphere", ranges::kCentreChannels[2]},
 };
 
-// Where the window's frame time goes (issue 8): the frame rate, then each stage as the mean
+// Where the window's frame time goes (MODEL.md §15): the frame rate, then each stage as the mean
 // over the last app frames with the worst of them (frame_stats.hpp).
 void frame_time_readout(const AppState& state) {
     const StageTotals& t = state.stage_means;

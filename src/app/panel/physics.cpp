@@ -10,8 +10,8 @@
 
 namespace anthesis::app {
 
-// The physics model (THESIS.md ch. 6): every edit re-simulates from the current frame, as
-// the growth rates do.
+// The physics model (MODEL.md §7–§8): every edit re-simulates from the current frame
+// (§14.2), as the growth rates do.
 void physics_section(AppState& state) {
     PhysicsParams& ph = state.params.physics;
     bool changed = false;
