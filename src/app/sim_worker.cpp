@@ -11,7 +11,7 @@ namespace anthesis::app {
 
 SimWorker::SimWorker(SceneParams scene)
     : sim_(std::make_unique<SceneSimulation>(std::move(scene))) {
-    setting_ = std::move(setting);
+    setting_ = make_setting();
     status_.frame_count = sim_->frame_count();
     thread_ = std::thread([this] { run(); });
 }
@@ -227,9 +227,9 @@ void SimWorker::run() {
             if (relaxed && sim_->is_kept(*relaxed)) {
                 again = std::make_shared<const SceneFrame>(sim_->frame(*relaxed));
             }
-            std::shared_ptr<const RunSetting> setting = make_setting();
+            std::shared_ptr<const RunSetting> made = make_setting();
             lock.lock();
-            republish(first, std::move(setting));
+            republish(first, std::move(made));
             if (again) {
                 const int k = again->frame;
                 published_[k] = Published{std::move(again), setting_};
