@@ -46,7 +46,7 @@ $(ASAN_BUILD)/CMakeCache.txt:
 
 test-asan: $(ASAN_BUILD)/CMakeCache.txt
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target anthesis-tests anthesis-render anthesis \
-		anthesis-fuzz-regress
+		anthesis-fuzz-regress anthesis-app-tests
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
