@@ -283,14 +283,17 @@ foreach(target fuzz_preset fuzz_scene fuzz_set)
 endforeach()
 add_test(NAME fuzz_regress COMMAND anthesis-fuzz-regress ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz)
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
-# Every library header compiles on its own, with the compiler and Eigen of this build.
-get_target_property(ANTHESIS_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-list(GET ANTHESIS_EIGEN_DIRS 0 ANTHESIS_EIGEN_DIR)
-add_test(NAME headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/headers.sh ${CMAKE_CXX_COMPILER}
-         ${ANTHESIS_EIGEN_DIR})
-# A minute or more of compiling (each header parses Eigen again): started first, beside the
-# unit cases, as the [slow] ones are.
-set_tests_properties(headers PROPERTIES COST 1000)
+# Every library header compiles on its own, with the compiler and Eigen of this build (in
+# the Release build only: what a header includes is the same under the sanitizers).
+if(NOT ANTHESIS_SANITIZE)
+    get_target_property(ANTHESIS_EIGEN_DIRS Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+    list(GET ANTHESIS_EIGEN_DIRS 0 ANTHESIS_EIGEN_DIR)
+    add_test(NAME headers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/headers.sh
+             ${CMAKE_CXX_COMPILER} ${ANTHESIS_EIGEN_DIR})
+    # A minute or more of compiling (each header parses Eigen again): started first, beside
+    # the unit cases, as the [slow] ones are.
+    set_tests_properties(headers PROPERTIES COST 1000)
+endif()
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME app_drag COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_drag.sh ${CMAKE_CURRENT_BINARY_DIR})
