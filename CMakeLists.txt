@@ -292,7 +292,7 @@ if(NOT ANTHESIS_SANITIZE)
              ${CMAKE_CXX_COMPILER} ${ANTHESIS_EIGEN_DIR})
     # A minute or more of compiling (each header parses Eigen again): started first, beside
     # the unit cases, as the [slow] ones are.
-    set_tests_properties(headers PROPERTIES COST 1000)
+    set_tests_properties(headers PROPERTIES COST 1000 LABELS "quick;script")
 endif()
 add_test(NAME app_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_smoke.sh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_smoke PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
@@ -310,7 +310,7 @@ set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # Labels (see catch_discover_tests above): the command-line scripts and the file checks are
 # quick; the app's tests drive a window under Xvfb one at a time, and are left out of
 # `make test-quick`.
-set_tests_properties(cli failures fuzz_regress format headers determinism
+set_tests_properties(cli failures fuzz_regress format determinism
                      PROPERTIES LABELS "quick;script")
 add_test(NAME app_recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_recovery.sh
          ${CMAKE_CURRENT_BINARY_DIR})
