@@ -112,7 +112,7 @@ inline constexpr Range kStallTolerance{0.0, 1e9};  // fitness units
 
 // ---- scenes -----------------------------------------------------------------------------
 // What a scene file may hold (src/io/scene.cpp refuses a value outside it), and the spans of
-// the panel's scene section (src/app/panel.cpp), named ...Slider (sliders and drags alike):
+// the panel's scene section (src/app/panel/scene.cpp), named ...Slider (sliders and drags alike):
 // each inside the file's range, narrower so that a slider stays usable. A value read from a
 // file may lie beyond its slider (a phyllotaxis garden turns its flowers 137.5° apart, far
 // past one turn); the panel clamps it only when that slider is moved.

@@ -157,12 +157,13 @@ void scene_section(AppState& state) {
     if (state.selected >= 0) {
         SceneFlower& f = scene.flowers[static_cast<std::size_t>(state.selected)];
         ImGui::PushID("placement");
-        changed |= drag_vec3("Position (cm)", f.placement.offset, 0.05f, 1000.0,
-                             "Where the flower's base stands, x, y, z in cm (z up). Shift + "
-                             "left drag in the view moves it on the ground.");
-        changed |= slider("Yaw (deg)", f.placement.yaw_deg, -180.0, 180.0, "%.1f", false,
+        changed |=
+            drag_vec3("Position (cm)", f.placement.offset, 0.05f, ranges::kSceneCoordinateSlider.hi,
+                      "Where the flower's base stands, x, y, z in cm (z up). Shift + "
+                      "left drag in the view moves it on the ground.");
+        changed |= slider("Yaw (deg)", f.placement.yaw_deg, ranges::kYawSlider, "%.1f", false,
                           "The flower turned about the vertical, degrees");
-        changed |= slider("Scale", f.placement.scale, 0.1, 10.0, "%.2f", true,
+        changed |= slider("Scale", f.placement.scale, ranges::kFlowerScaleSlider, "%.2f", true,
                           "The flower's size: a uniform scale of its preset's centimetres");
         const double duration = scene.interval * std::max(0, scene.frames - 1);
         if (slider("Delay (s)", f.delay, 0.0, std::max(duration, scene.interval), "%.2f", false,
@@ -243,20 +244,20 @@ void scene_section(AppState& state) {
     } else if (state.obstacle < static_cast<int>(scene.obstacles.size())) {
         Obstacle& ob = scene.obstacles[static_cast<std::size_t>(state.obstacle)];
         ImGui::PushID("obstacle");
-        changed |= drag_vec3("Centre (cm)", ob.centre, 0.05f, 1000.0,
+        changed |= drag_vec3("Centre (cm)", ob.centre, 0.05f, ranges::kSceneCoordinateSlider.hi,
                              "The obstacle's centre, x, y, z in cm. Shift + left drag in the "
                              "view moves it on the ground.");
         if (ob.shape == ObstacleShape::Sphere) {
-            changed |= slider("Radius (cm)", ob.radius, 0.05, 100.0, "%.2f", true,
+            changed |= slider("Radius (cm)", ob.radius, ranges::kSphereRadiusSlider, "%.2f", true,
                               "The sphere's radius in cm");
         } else {
             Vec3 size = 2.0 * ob.half;
-            if (drag_vec3("Size (cm)", size, 0.05f, 200.0,
+            if (drag_vec3("Size (cm)", size, 0.05f, ranges::kBoxSizeSlider.hi,
                           "The box's width, depth and height in cm, along its own axes")) {
                 ob.half = (0.5 * size).cwiseMax(Vec3::Constant(0.025));
                 changed = true;
             }
-            changed |= slider("Yaw (deg)##box", ob.yaw_deg, -180.0, 180.0, "%.1f", false,
+            changed |= slider("Yaw (deg)##box", ob.yaw_deg, ranges::kYawSlider, "%.1f", false,
                               "The box turned about the vertical, degrees");
         }
         ImGui::PopID();
@@ -270,8 +271,8 @@ void scene_section(AppState& state) {
     if (scene.ground.enabled) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(140.0f);
-        changed |= drag("Height (cm)##ground", scene.ground.height, -1000.0, 1000.0, 0.02f, "%.2f",
-                        "The ground's height, z in cm");
+        changed |= drag("Height (cm)##ground", scene.ground.height, ranges::kGroundHeightSlider,
+                        0.02f, "%.2f", "The ground's height, z in cm");
     }
     changed |= ImGui::Checkbox("Collision detection (K)##scene", &scene.collision);
     tooltip(
@@ -317,14 +318,15 @@ void scene_section(AppState& state) {
         "spacing; phyllotaxis: Vogel's spiral with the flowers as florets");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(110.0f);
-    ImGui::SliderInt("Count", &g.count, 1, 100);
-    g.count = std::clamp(g.count, 1, 100);
+    ImGui::SliderInt("Count", &g.count, ranges::kGardenCountSlider.lo,
+                     ranges::kGardenCountSlider.hi);
+    g.count = std::clamp(g.count, ranges::kGardenCountSlider.lo, ranges::kGardenCountSlider.hi);
     ImGui::SetNextItemWidth(130.0f);
-    drag("Spacing (cm)", g.spacing, 0.5, 200.0, 0.05f, "%.1f",
+    drag("Spacing (cm)", g.spacing, ranges::kGardenSpacingSlider, 0.05f, "%.1f",
          "Between neighbours (grid, phyllotaxis), or the least distance (random), cm");
     if (g.layout == GardenLayout::Random) {
         double area[2] = {g.width, g.depth};
-        const double lo = 1.0, hi = 1000.0;
+        const double lo = ranges::kGardenAreaSlider.lo, hi = ranges::kGardenAreaSlider.hi;
         if (ImGui::DragScalarN("Area (cm)", ImGuiDataType_Double, area, 2, 0.2f, &lo, &hi, "%.0f",
                                ImGuiSliderFlags_AlwaysClamp)) {
             g.width = std::clamp(area[0], lo, hi);
@@ -333,19 +335,21 @@ void scene_section(AppState& state) {
         tooltip("Random layout: width and depth of the area the flowers are thrown into, cm");
     }
     double scales[2] = {g.scale_min, g.scale_max};
-    const double s_lo = 0.1, s_hi = 10.0;
+    const double s_lo = ranges::kFlowerScaleSlider.lo, s_hi = ranges::kFlowerScaleSlider.hi;
     if (ImGui::DragScalarN("Scale range", ImGuiDataType_Double, scales, 2, 0.01f, &s_lo, &s_hi,
                            "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
         g.scale_min = std::clamp(std::min(scales[0], scales[1]), s_lo, s_hi);
         g.scale_max = std::clamp(std::max(scales[0], scales[1]), s_lo, s_hi);
     }
     tooltip("Each flower's scale, drawn uniformly between these two");
-    drag("Delay up to (s)", g.delay_max, 0.0, 3600.0, 0.01f, "%.2f",
+    drag("Delay up to (s)", g.delay_max, ranges::kGardenDelaySlider, 0.01f, "%.2f",
          "Each flower starts growing after a delay drawn from 0 to this");
-    int seed = static_cast<int>(std::min<std::uint64_t>(g.seed, 1000000));
+    int seed = static_cast<int>(
+        std::min<std::uint64_t>(g.seed, static_cast<std::uint64_t>(ranges::kGardenSeedSlider.hi)));
     ImGui::SetNextItemWidth(110.0f);
     if (ImGui::InputInt("Seed", &seed)) {
-        g.seed = static_cast<std::uint64_t>(std::clamp(seed, 0, 1000000));
+        g.seed = static_cast<std::uint64_t>(
+            std::clamp(seed, ranges::kGardenSeedSlider.lo, ranges::kGardenSeedSlider.hi));
     }
     tooltip("The random seed of the layout, turns, scales and delays");
     ImGui::SameLine();
