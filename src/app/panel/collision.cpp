@@ -185,6 +185,19 @@ void genome_grid(const PetalState& petal) {
 
 // Collision detection and avoidance (MODEL.md §11–§12; the thesis interface's "Enable
 // collision detection"): the switches, the GA's parameters, and what it did in the frame shown.
+namespace {
+
+// The shipped defaults the tooltips name (Parameters{} is the default preset).
+const CollisionParams kDefaults{};
+
+std::string shown_default(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+}
+
+}  // namespace
+
 void collision_section(AppState& state) {
     CollisionParams& col = state.params.collision;
     GaParams& ga = col.ga;
@@ -274,10 +287,14 @@ void collision_section(AppState& state) {
         }
     };
     int_slider("Population", ga.population, ranges::kPopulation, true,
-               "Genomes in the population, 2 to 4096. The GA runs per petal per frame, so "
-               "it is kept small (default 16).");
+               ("Genomes in the population, 2 to 4096. The GA runs per petal per frame, so "
+                "it is kept small (default " +
+                shown_default(kDefaults.ga.population) + ").")
+                   .c_str());
     int_slider("Generations", ga.generations, ranges::kGenerations, true,
-               "At most this many generations per run, 1 to 100000 (default 12)");
+               ("At most this many generations per run, 1 to 100000 (default " +
+                shown_default(kDefaults.ga.generations) + ")")
+                   .c_str());
     changed |= slider("Crossover", ga.crossover, ranges::kProbability, "%.3f", false,
                       "Probability that a pair of parents is crossed (single-point crossover: "
                       "the children swap tails after a random cut)");
@@ -308,22 +325,30 @@ void collision_section(AppState& state) {
                "Stop after this many generations without a better best (0: never; run all "
                "the generations)");
     changed |= slider("Stall tolerance", ga.tolerance, ranges::kStallTolerance, "%.3g", true,
-                      "A best better by no more than this (in F) counts as no better for the "
-                      "stall rule (default 0.1; 0: any gain resets it)");
+                      ("A best better by no more than this (in F) counts as no better for the "
+                       "stall rule (default " +
+                       shown_default(kDefaults.ga.tolerance) + "; 0: any gain resets it)")
+                          .c_str());
     ImGui::PopItemWidth();
 
     subheading("Fitness F = k1*S1 + k2*S2 + k3*S3 (minimised)");
     ImGui::PushItemWidth(200.0f);
     changed |= slider("k1 (collisions)", col.k1, ranges::kFitnessWeight, "%.4g", true,
-                      "Weight of S1, the number of colliding control points: large, so "
-                      "collisions are avoided at all costs (default 100)");
+                      ("Weight of S1, the number of colliding control points: large, so "
+                       "collisions are avoided at all costs (default " +
+                       shown_default(kDefaults.k1) + ")")
+                          .c_str());
     changed |= slider("k2 (velocity match)", col.k2, ranges::kFitnessWeight, "%.4g", true,
-                      "Weight of S2 = sum |D_i - D_j|, per cm: each point moves as far as the "
-                      "matching point of the adjacent petal (velocity matching, default 1)");
+                      ("Weight of S2 = sum |D_i - D_j|, per cm: each point moves as far as the "
+                       "matching point of the adjacent petal (velocity matching, default " +
+                       shown_default(kDefaults.k2) + ")")
+                          .c_str());
     changed |= slider("k3 (centring)", col.k3, ranges::kFitnessWeight, "%.4g", true,
-                      "Weight of S3 = sum |V_i . V_c|, per cm: points move perpendicular to "
-                      "the horizontal line through the flower centre, so bases stay close and "
-                      "tops open along it (flower centring, very small, default 0.01)");
+                      ("Weight of S3 = sum |V_i . V_c|, per cm: points move perpendicular to "
+                       "the horizontal line through the flower centre, so bases stay close and "
+                       "tops open along it (flower centring, very small, default " +
+                       shown_default(kDefaults.k3) + ")")
+                          .c_str());
     changed |= slider("Catch-up", col.catch_up, ranges::kCatchUp, "%.2f", false,
                       "Growth the GA held back is made up: a held point's clock runs this much "
                       "faster than the flower's while it is free, until it has caught up (1 = "
