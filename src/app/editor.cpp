@@ -226,28 +226,26 @@ void Editor::apply(const Document& doc, StepKind kind, int frame, std::uint64_t 
 }
 
 int Editor::undo() {
-    if (drag_open_ || undo_.empty()) {
-        return -1;
-    }
-    Step s = std::move(undo_.back());
-    undo_.pop_back();
-    apply(s.before, s.kind, s.frame, s.before_checkpoint);
-    version_ = s.before_version;
-    const int frame = s.kind == StepKind::Load ? 0 : s.frame;
-    redo_.push_back(std::move(s));
-    return frame;
+    return travel(undo_, redo_, false);
 }
 
 int Editor::redo() {
-    if (drag_open_ || redo_.empty()) {
+    return travel(redo_, undo_, true);
+}
+
+// Takes the newest step off `from`, puts the document (and the simulation) as it was
+// before it (`forward`: after it), and keeps the step on `to`.
+int Editor::travel(std::vector<Step>& from, std::vector<Step>& to, bool forward) {
+    if (drag_open_ || from.empty()) {
         return -1;
     }
-    Step s = std::move(redo_.back());
-    redo_.pop_back();
-    apply(s.after, s.kind, s.frame, s.after_checkpoint);
-    version_ = s.after_version;
+    Step s = std::move(from.back());
+    from.pop_back();
+    apply(forward ? s.after : s.before, s.kind, s.frame,
+          forward ? s.after_checkpoint : s.before_checkpoint);
+    version_ = forward ? s.after_version : s.before_version;
     const int frame = s.kind == StepKind::Load ? 0 : s.frame;
-    undo_.push_back(std::move(s));
+    to.push_back(std::move(s));
     return frame;
 }
 

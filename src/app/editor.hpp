@@ -91,6 +91,7 @@ class Editor {
     void push(Step s);
     void forget(const Step& s);
     void apply(const Document& doc, StepKind kind, int frame, std::uint64_t checkpoint);
+    int travel(std::vector<Step>& from, std::vector<Step>& to, bool forward);
 
     Document doc_;
     SimWorker worker_;

@@ -139,13 +139,7 @@ void genome_grid(const PetalState& petal) {
     ImGui::TableHeadersRow();
     const char* channels[4] = {"length", "width", "curvature", "opening"};
     for (int i = 3; i >= 0; --i) {  // tip at the top, as the petal stands
-        ImGui::TableNextRow();
-        ImGui::TableSetColumnIndex(0);
-        if (i == 0 || i == 3) {
-            ImGui::TextUnformatted(i == 0 ? "base" : "tip");
-        } else {
-            ImGui::Text("i=%d", i);
-        }
+        patch_row(i);
         for (int j = 0; j < 4; ++j) {
             const std::size_t k = static_cast<std::size_t>(i * 4 + j);
             ImGui::TableSetColumnIndex(j + 1);

@@ -26,6 +26,8 @@ struct ChannelRow {
 bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channels, int n);
 // Why the simulation stopped, in red.
 void simulation_error(const AppState& state);
+// Starts row i (0: base … 3: tip) of a 4×4 control-point table, labelled in column 0.
+void patch_row(int i);
 // A small heading inside a section.
 void subheading(const char* text);
 // A double slider (logarithmic for quantities spanning decades), clamped to its range.

@@ -38,13 +38,7 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
         }
         ImGui::TableHeadersRow();
         for (int i = 3; i >= 0; --i) {  // tip at the top, as the petal stands
-            ImGui::TableNextRow();
-            ImGui::TableSetColumnIndex(0);
-            if (i == 0 || i == 3) {
-                ImGui::TextUnformatted(i == 0 ? "base" : "tip");
-            } else {
-                ImGui::Text("i=%d", i);
-            }
+            patch_row(i);
             for (int j = 0; j < 4; ++j) {
                 ImGui::TableSetColumnIndex(j + 1);
                 ImGui::PushID(i * 4 + j);
@@ -132,6 +126,17 @@ void simulation_error(const AppState& state) {
                        "the last good one",
                        state.sim_error().c_str());
     ImGui::PopTextWrapPos();
+}
+
+// Starts row i of a 4×4 control-point table: its label in the first column.
+void patch_row(int i) {
+    ImGui::TableNextRow();
+    ImGui::TableSetColumnIndex(0);
+    if (i == 0 || i == 3) {
+        ImGui::TextUnformatted(i == 0 ? "base" : "tip");
+    } else {
+        ImGui::Text("i=%d", i);
+    }
 }
 
 // A small heading inside a section.
