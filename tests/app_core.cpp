@@ -22,6 +22,7 @@
 #include "app/editor.hpp"
 #include "app/recovery.hpp"
 #include "app/sim_worker.hpp"
+#include "app/view_quality.hpp"
 #include "io/atomic_file.hpp"
 #include "support/presets.hpp"
 
@@ -342,4 +343,105 @@ TEST_CASE("recovery: written in the background and read back and removed and fou
     problems.clear();
     CHECK(app::find_recovery(dir.path, problems));
     CHECK(problems.find("recovery-999999999.json") != std::string::npos);
+}
+
+TEST_CASE("view quality: a view within the budget is always drawn in full", "[app-core]") {
+    anthesis::app::ViewQuality q;  // budget 22 ms
+    for (int k = 0; k < 100; ++k) {
+        const auto plan = q.plan(true, true, 0.01 * k);
+        REQUIRE(plan.render);
+        REQUIRE(plan.level == 0);
+        q.rendered(plan.level, 15.0);
+    }
+    CHECK(q.moving_level() == 0);
+    CHECK_FALSE(q.plan(false, false, 10.0).render);  // still, and already in full
+}
+
+TEST_CASE("view quality: a costly view is lowered while it changes and drawn in full when still",
+          "[app-core]") {
+    anthesis::app::ViewQuality q;
+    const double budget = q.settings().budget_ms;
+    // Each level a little over half the one before it, the full picture 5x the first
+    // lowered one (llvmpipe's multisampling): it settles at the first level in budget.
+    const double cost[] = {100.0, 40.0, 24.0, 12.0};
+    double t = 0.0;
+    int level = -1;
+    for (int k = 0; k < 200; ++k, t += 0.02) {
+        const auto plan = q.plan(true, true, t);
+        REQUIRE(plan.render);
+        level = plan.level;
+        q.rendered(level, cost[level]);
+    }
+    CHECK(level == 3);
+    CHECK(cost[level] <= budget);
+    CHECK(q.renders(0) == 1);  // measured once, never again while it moves
+    CHECK(q.renders(1) == 1);
+    CHECK(q.renders(2) == 1);
+    CHECK(q.shown_level() == 3);
+
+    // Let go, then still: nothing until settle_s has passed since the last change, then the
+    // full picture once.
+    CHECK_FALSE(q.plan(false, false, t + 0.1).render);
+    const auto settle = q.plan(false, false, t + q.settings().settle_s + 0.01);
+    CHECK(settle.render);
+    CHECK(settle.level == 0);
+    q.rendered(0, cost[0]);
+    CHECK_FALSE(q.plan(false, false, t + 5.0).render);
+    CHECK(q.moving_level() == 3);  // the full picture still over the budget
+
+    // Held (a button or a slider): a lowered picture is not replaced until let go.
+    const auto moved = q.plan(true, true, 10.0);
+    REQUIRE(moved.level == 3);
+    q.rendered(3, cost[3]);
+    CHECK_FALSE(q.plan(false, true, 11.0).render);
+    CHECK_FALSE(q.plan(false, false, 11.0 + 0.5 * q.settings().settle_s).render);
+    CHECK(q.plan(false, false, 11.0 + 1.01 * q.settings().settle_s).render);
+}
+
+TEST_CASE("view quality: a view that gets cheaper is drawn finer again", "[app-core]") {
+    anthesis::app::ViewQuality q;
+    double t = 0.0;
+    auto frame = [&](double ms_at_level_2) {
+        const auto plan = q.plan(true, false, t += 0.02);
+        // Each level's cost at this zoom: the full picture 4x the first lowered one.
+        const double ms[] = {4.0 * 1.78 * ms_at_level_2, 1.78 * ms_at_level_2, ms_at_level_2,
+                             0.44 * ms_at_level_2};
+        q.rendered(plan.level, ms[plan.level]);
+        return plan.level;
+    };
+    int level = 0;
+    for (int k = 0; k < 50; ++k) {
+        level = frame(20.0);  // 36 ms at level 1, 20 ms at level 2: level 2
+    }
+    CHECK(level == 2);
+    for (int k = 0; k < 100; ++k) {
+        level = frame(5.0);  // zoomed out: level 1 costs 9 ms, the full picture 36
+    }
+    CHECK(level == 1);
+    // Level 0 (36 ms) is never tried at these costs once its ratio is known.
+    CHECK(q.renders(0) == 1);
+
+    // The full picture within the budget when still: moving views are drawn in full.
+    const auto settle = q.plan(false, false, t + 1.0);
+    REQUIRE(settle.level == 0);
+    q.rendered(0, 15.0);
+    CHECK(q.moving_level() == 0);
+}
+
+TEST_CASE("view quality: off draws the full picture always", "[app-core]") {
+    anthesis::app::ViewQuality q;
+    q.rendered(q.plan(true, false, 0.0).level, 100.0);
+    REQUIRE(q.moving_level() == 1);
+    q.rendered(q.plan(true, false, 0.02).level, 40.0);
+    REQUIRE(q.shown_level() > 0);
+    q.set_adaptive(false);
+    const auto now = q.plan(false, true, 0.03);  // even held: the lowered picture goes at once
+    CHECK(now.render);
+    CHECK(now.level == 0);
+    q.rendered(0, 100.0);
+    for (int k = 0; k < 10; ++k) {
+        const auto plan = q.plan(true, true, 0.04 + 0.02 * k);
+        CHECK(plan.level == 0);
+        q.rendered(plan.level, 100.0);
+    }
 }

@@ -4,7 +4,8 @@
 # the default flower, and stepping through a small scene; every stage (simulate and GA on
 # the worker thread; tessellate, upload, draw, swap, other, frame in the window's) is
 # printed with a finite, non-negative mean and worst, the frame time's p50 and p99, and
-# the frame rate is above zero. No time is asserted: only that the read-out is there and
+# the frame rate is above zero; the view is rendered once while paused and every frame
+# while it changes, at one of its quality levels. No time is asserted: only that the read-out is there and
 # makes sense.
 # Skipped (77) without xvfb-run.
 set -u
@@ -40,6 +41,19 @@ check() {
         fail "$mode ($what): a frame took no time"
     grep -qE "^frame p50 [0-9]+\.[0-9]+ ms, p99 [0-9]+\.[0-9]+ ms$" "$out" ||
         fail "$mode ($what): no frame time percentiles"
+    # How the view was rendered: a count at each of the four levels (view_quality.hpp).
+    line=$(grep -E "^view renders:" "$out")
+    echo "$line" | grep -qE "^view renders: [0-9]+ at 4x 100%.*, [0-9]+ at 1x 100%.*, [0-9]+ at 1x 75%.*, [0-9]+ at 1x 50%" ||
+        fail "$mode ($what): no view renders line: '$line'"
+    renders=$(echo "$line" | grep -oE "[0-9]+ at" | awk '{ n += $1 } END { print n + 0 }')
+    case $mode in
+    paused) # nothing changes: rendered once (and once more at most), then copied
+        [ "$renders" -ge 1 ] && [ "$renders" -le 2 ] ||
+            fail "paused: the still view rendered $renders times in 30 frames, not once" ;;
+    step | slider) # a new picture every frame (a new frame, or the camera turning)
+        [ "$renders" -ge 20 ] ||
+            fail "$mode ($what): the view rendered $renders times, fewer than the 20 frames" ;;
+    esac
     fps=$(awk '/^fps / { print $2 }' "$out")
     [[ "$fps" =~ ^[0-9]+\.[0-9]+$ ]] && awk -v f="$fps" 'BEGIN { exit !(f > 0) }' ||
         fail "$mode ($what): fps '$fps' not a number above 0"

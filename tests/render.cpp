@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <limits>
 
 namespace {
 
@@ -374,4 +375,46 @@ TEST_CASE("render: a box obstacle turns by its yaw; the ground is a grey square 
     INFO("ground grey px: " << off << " off, " << on << " on");
     CHECK(off == 0);
     CHECK(on > 0.3 * 240 * 180);
+}
+
+TEST_CASE("render: a seed is drawn at the coarsest sphere whose outline is within the error") {
+    using anthesis::render::kSeedDetails;
+    using anthesis::render::seed_detail_for;
+    using anthesis::render::sphere_outline_error;
+    const int coarsest = static_cast<int>(kSeedDetails.size()) - 1;
+    int last = coarsest;
+    for (float r = 0.25f; r < 64.0f; r *= 1.1f) {
+        const int level = seed_detail_for(r);
+        INFO("radius " << r << " px: level " << level);
+        CHECK(level <= last);  // larger seeds never coarser
+        last = level;
+        if (level > 0) {
+            CHECK(r * sphere_outline_error(kSeedDetails[static_cast<std::size_t>(level)]) <=
+                  anthesis::render::kSeedOutlineError);
+        }
+        if (level < coarsest) {  // the next coarser one would show
+            CHECK(r * sphere_outline_error(kSeedDetails[static_cast<std::size_t>(level + 1)]) >
+                  anthesis::render::kSeedOutlineError);
+        }
+    }
+    CHECK(seed_detail_for(0.5f) == coarsest);
+    CHECK(seed_detail_for(std::numeric_limits<float>::infinity()) == 0);  // the eye among seeds
+
+    // The open flower: zoomed in on its head, its seeds finer than from four times as far,
+    // where they are still drawn.
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    anthesis::render::OffscreenContext context;
+    const anthesis::Flower& open = sim.frame(239);
+    context.renderer().set_flower(open, anthesis::tessellate(open, 16));
+    camera.distance *= 0.25f;
+    const auto near_image = context.render(camera, {}, 640, 480);
+    const int near_level = context.renderer().seed_detail();
+    camera.distance *= 4.0f;
+    const auto far_image = context.render(camera, {}, 640, 480);
+    const int far_level = context.renderer().seed_detail();
+    INFO("near level " << near_level << ", far level " << far_level);
+    CHECK(far_level > near_level);
+    CHECK(seed_pixels(far_image) > 0);
+    CHECK(seed_pixels(far_image) < seed_pixels(near_image));
 }

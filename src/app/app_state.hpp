@@ -153,6 +153,10 @@ struct AppState {
     // drawn changes.
     int ga_petal = -1;
     bool show_colliding = true;  // colliding control points drawn red (with detection on)
+    // The view lowered while it changes, when the full picture costs more than the window can
+    // spare (view_quality.hpp); false: always the full picture. The level shown now.
+    bool fast_view = true;
+    int view_level = 0;
     const SceneFrame* exact_of = nullptr;
     std::vector<std::pair<int, int>> exact_pairs;
     double exact_ms = 0.0;

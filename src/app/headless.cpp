@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace anthesis::app {
@@ -80,7 +81,8 @@ void Benchmark::before_frame(AppState& state, int& orbit_frames) {
     }
 }
 
-bool Benchmark::after_frame(const AppState& state, const StageTimes& times, int width, int height) {
+bool Benchmark::after_frame(const AppState& state, const StageTimes& times, int width, int height,
+                            const ViewQuality& quality) {
     if (!on()) {
         return false;
     }
@@ -103,6 +105,17 @@ bool Benchmark::after_frame(const AppState& state, const StageTimes& times, int 
     std::printf("frame p50 %.3f ms, p99 %.3f ms\n", percentile(frame_ms_, 50.0),
                 percentile(frame_ms_, 99.0));
     std::printf("fps %.1f\n", totals_.fps());
+    // How the view was rendered over the whole run (view_quality.hpp), finest first.
+    std::printf("view renders:");
+    for (int level = 0; level < ViewQuality::kLevels; ++level) {
+        const ViewLevel& how = kViewLevels[static_cast<std::size_t>(level)];
+        std::printf("%s %ld at %dx %d%%", level > 0 ? "," : "", quality.renders(level), how.samples,
+                    static_cast<int>(std::lround(100.0 * how.scale)));
+        if (quality.mean_ms(level) >= 0.0) {
+            std::printf(" (%.1f ms)", quality.mean_ms(level));
+        }
+    }
+    std::printf("\n");
     std::printf("at frame %d of %d, %d computed, %.1f s in all\n", state.frame, state.frame_count(),
                 state.computed_frames(), (now_ms() - wall_start_) / 1000.0);
     std::fflush(stdout);

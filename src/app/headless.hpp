@@ -5,6 +5,7 @@
 
 #include "app/app_state.hpp"
 #include "app/frame_stats.hpp"
+#include "app/view_quality.hpp"
 
 #include <string>
 #include <vector>
@@ -33,7 +34,8 @@ class Benchmark {
     // At the top of each app frame: what the mode does to the state.
     void before_frame(AppState& state, int& orbit_frames);
     // After it, with its times; returns true once the run is over (the report printed).
-    bool after_frame(const AppState& state, const StageTimes& times, int width, int height);
+    bool after_frame(const AppState& state, const StageTimes& times, int width, int height,
+                     const ViewQuality& quality);
 
   private:
     int frames_ = 0;

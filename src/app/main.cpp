@@ -467,7 +467,14 @@ int main(int argc, char** argv) {
         // Draw: the GL calls of the view and the panel until glFinish returns, as llvmpipe
         // (and any driver) does the work only when the commands are flushed.
         const auto draw_start = Clock::now();
-        view_target.draw(renderer, state.camera, fb_width, fb_height, state.options, view_changed);
+        view_target.set_adaptive(state.fast_view);
+        if (state.screenshot_requested) {
+            view_target.request_full();  // what the view looks like when still
+        }
+        const bool held = pointer.left || pointer.right || ImGui::IsAnyItemActive();
+        view_target.draw(renderer, state.camera, fb_width, fb_height, state.options, view_changed,
+                         held);
+        state.view_level = view_target.quality().shown_level();
         if (state.screenshot_requested) {  // the view as it is, without the panel
             state.screenshot_requested = false;
             char name[96];
@@ -501,7 +508,7 @@ int main(int argc, char** argv) {
         at(times, Stage::Other) = std::max(0.0, at(times, Stage::Frame) - staged);
         state.stages.add(times);
         state.stage_means = state.stages.totals();
-        if (benchmark.after_frame(state, times, fb_width, fb_height)) {
+        if (benchmark.after_frame(state, times, fb_width, fb_height, view_target.quality())) {
             glfwSetWindowShouldClose(window, GLFW_TRUE);
         }
     }

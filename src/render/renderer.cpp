@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstring>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -128,10 +129,11 @@ void append_arrow(std::vector<float>& out, const Vec3& at, const Vec3& force) {
     }
 }
 
-// A unit UV sphere: positions (which are also the normals) and triangle indices.
+// A unit UV sphere appended: positions (which are also the normals) and triangle indices.
 void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
                  std::vector<std::uint32_t>& indices) {
     const float pi = 3.14159265358979f;
+    const auto first = static_cast<std::uint32_t>(vertices.size() / 3);
     for (int i = 0; i <= stacks; ++i) {
         const float phi = pi * static_cast<float>(i) / static_cast<float>(stacks);
         for (int j = 0; j <= slices; ++j) {
@@ -141,7 +143,7 @@ void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
             vertices.push_back(std::cos(phi));
         }
     }
-    anthesis::append_grid_indices(stacks, slices, 0, indices);
+    anthesis::append_grid_indices(stacks, slices, first, indices);
 }
 
 // One vertex in the petal shader's layout: position, normal, and (s, t), unused here.
@@ -256,8 +258,11 @@ void Renderer::init() {
     seed_program_ = link(anthesis_shader_seed_vert, anthesis_shader_seed_frag, "seed");
     std::vector<float> sphere;
     std::vector<std::uint32_t> sphere_indices;
-    unit_sphere(14, 9, sphere, sphere_indices);
-    sphere_index_count_ = static_cast<int>(sphere_indices.size());
+    for (std::size_t level = 0; level < kSeedDetails.size(); ++level) {
+        const int first = static_cast<int>(sphere_indices.size());
+        unit_sphere(kSeedDetails[level].slices, kSeedDetails[level].stacks, sphere, sphere_indices);
+        sphere_ranges_[level] = {first, static_cast<int>(sphere_indices.size()) - first};
+    }
     glGenVertexArrays(1, &seed_vao_);
     glGenBuffers(1, &sphere_vbo_);
     glGenBuffers(1, &sphere_ebo_);
@@ -495,18 +500,35 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(arrows.size() * sizeof(float)),
                  arrows.data(), GL_DYNAMIC_DRAW);
 
-    std::vector<float> seeds;
-    seeds.reserve(flower.seeds.size() * 4);
+    seeds_.clear();
+    seeds_.reserve(flower.seeds.size());
     for (const Seed& seed : flower.seeds) {
-        append_point(seeds, seed.position);
-        seeds.push_back(static_cast<float>(seed.radius));
+        seeds_.emplace_back(static_cast<float>(seed.position.x()),
+                            static_cast<float>(seed.position.y()),
+                            static_cast<float>(seed.position.z()), static_cast<float>(seed.radius));
     }
     glBindVertexArray(seed_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, seed_instances_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(seeds.size() * sizeof(float)),
-                 seeds.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(seeds_.size() * sizeof(glm::vec4)),
+                 seeds_.data(), GL_DYNAMIC_DRAW);
     seed_count_ = static_cast<int>(flower.seeds.size());
     glBindVertexArray(0);
+}
+
+float sphere_outline_error(const SphereDetail& detail) {
+    const float pi = 3.14159265358979f;
+    return std::max(1.0f - std::cos(pi / static_cast<float>(detail.slices)),
+                    1.0f - std::cos(0.5f * pi / static_cast<float>(detail.stacks)));
+}
+
+int seed_detail_for(float radius_px) {
+    int level = 0;  // the finest, also for a seed at or behind the eye (infinite)
+    for (std::size_t k = 1; k < kSeedDetails.size(); ++k) {
+        if (radius_px * sphere_outline_error(kSeedDetails[k]) <= kSeedOutlineError) {
+            level = static_cast<int>(k);
+        }
+    }
+    return level;
 }
 
 double Renderer::largest_force(ForceKind kind) const {
@@ -560,7 +582,21 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         // target: MODEL.md §15).
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
-        glDrawElementsInstanced(GL_TRIANGLES, sphere_index_count_, GL_UNSIGNED_INT, nullptr,
+        // The level of detail of the seed that looks largest (the nearest of the largest).
+        const glm::mat4 to_view = camera.view();
+        const float pixels_per_unit_depth =
+            0.5f * static_cast<float>(height) / std::tan(0.5f * glm::radians(camera.fov_deg));
+        float largest_px = 0.0f;
+        for (const glm::vec4& seed : seeds_) {
+            const float depth = -(to_view * glm::vec4(glm::vec3(seed), 1.0f)).z;
+            largest_px = depth > seed.w ? std::max(largest_px, seed.w / depth)
+                                        : std::numeric_limits<float>::infinity();
+        }
+        seed_detail_ = seed_detail_for(largest_px * pixels_per_unit_depth);
+        const auto [first, count] = sphere_ranges_[static_cast<std::size_t>(seed_detail_)];
+        glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
+                                                              sizeof(std::uint32_t)),
                                 seed_count_);
         glDisable(GL_CULL_FACE);
     }

@@ -95,6 +95,22 @@ struct Lights {
 };
 Lights lights_for(const Camera& camera);
 
+// The seed spheres' levels of detail, finest first: slices round the axis and stacks from
+// pole to pole. A seed is drawn at the coarsest level whose outline strays at most
+// kSeedOutlineError pixels from the true sphere's, so a seed head seen from afar (a bed of
+// flowers) costs a tenth of its triangles and looks the same.
+struct SphereDetail {
+    int slices;
+    int stacks;
+};
+inline constexpr std::array<SphereDetail, 3> kSeedDetails{{{14, 9}, {9, 6}, {6, 4}}};
+inline constexpr float kSeedOutlineError = 0.35f;  // pixels
+// How far a level's outline strays from a sphere of radius 1: the sagitta of the widest
+// step round the axis or along a meridian.
+float sphere_outline_error(const SphereDetail& detail);
+// The level (an index into kSeedDetails) for a seed `radius_px` pixels across the picture.
+int seed_detail_for(float radius_px);
+
 class Renderer {
   public:
     Renderer() = default;
@@ -131,6 +147,8 @@ class Renderer {
     double arrow_cm_per_dyn(ForceKind kind, const RenderOptions& options) const;
     // How many control points of the flower last uploaded collide.
     int colliding_points() const { return colliding_count_; }
+    // The seeds' level of detail in the last picture drawn (kSeedDetails).
+    int seed_detail() const { return seed_detail_; }
 
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
@@ -148,8 +166,11 @@ class Renderer {
     unsigned drag_vao_ = 0, drag_vbo_ = 0;
     unsigned seed_program_ = 0;
     unsigned seed_vao_ = 0, sphere_vbo_ = 0, sphere_ebo_ = 0, seed_instances_ = 0;
-    int sphere_index_count_ = 0;
+    // Each level of detail's first index and index count in sphere_ebo_.
+    std::array<std::pair<int, int>, kSeedDetails.size()> sphere_ranges_{};
+    std::vector<glm::vec4> seeds_;  // centre, radius: what the level of detail is chosen by
     int seed_count_ = 0;
+    int seed_detail_ = 0;  // the level last drawn
     int index_count_ = 0;
     int net_vertex_count_ = 0;
     int point_count_ = 0;

@@ -4,6 +4,7 @@
 
 #include "app/actions.hpp"
 #include "app/panel.hpp"
+#include "app/view_quality.hpp"
 #include "io/frame_pattern.hpp"
 
 #include <imgui.h>
@@ -434,6 +435,18 @@ void draw_panel(AppState& state) {
             tooltip(
                 "Draw the markers of control points whose regions collide (collision "
                 "detection, key K) red");
+        }
+        ImGui::Checkbox("Fast view while moving", &state.fast_view);
+        tooltip(
+            "While the view changes from frame to frame (turning the camera, playing, a "
+            "slider held) and the full picture would slow the window down, draw it without "
+            "antialiasing, and smaller if need be; the full picture follows as soon as the "
+            "view is still. Off: always the full picture.");
+        if (state.fast_view && state.view_level > 0) {
+            ImGui::SameLine();
+            const ViewLevel& how = kViewLevels[static_cast<std::size_t>(state.view_level)];
+            ImGui::TextDisabled("(now %d%%, no antialiasing)",
+                                static_cast<int>(std::lround(100.0f * how.scale)));
         }
         if (ImGui::Checkbox("Show forces (G)", &state.options.forces)) {
             state.geometry_dirty = true;
