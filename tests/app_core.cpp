@@ -445,3 +445,13 @@ TEST_CASE("view quality: off draws the full picture always", "[app-core]") {
         q.rendered(plan.level, 100.0);
     }
 }
+
+TEST_CASE("view quality: a smaller picture tessellates its petals as much coarser", "[app-core]") {
+    using anthesis::app::kViewLevels;
+    CHECK(kViewLevels[0].petal_steps(32) == 32);
+    CHECK(kViewLevels[1].petal_steps(32) == 32);  // single-sampled, full size
+    CHECK(kViewLevels[2].petal_steps(32) == 24);
+    CHECK(kViewLevels[3].petal_steps(32) == 16);
+    CHECK(kViewLevels[3].petal_steps(6) == 4);  // never under 4
+    CHECK(kViewLevels[3].petal_steps(3) == 3);  // nor over the full picture's
+}

@@ -418,3 +418,27 @@ TEST_CASE("render: a seed is drawn at the coarsest sphere whose outline is withi
     CHECK(seed_pixels(far_image) > 0);
     CHECK(seed_pixels(far_image) < seed_pixels(near_image));
 }
+
+TEST_CASE("render: a lowered surface draws the coarser mesh until the next flower") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    anthesis::render::OffscreenContext context;
+    const anthesis::Flower& open = sim.frame(239);
+    const auto full_mesh = anthesis::tessellate(open, 32);
+    context.renderer().set_flower(open, full_mesh);
+    anthesis::render::RenderOptions options;
+    const auto full = context.render(camera, options, 320, 240);
+    options.lowered_surface = true;
+    // Asked for with none given: the full mesh.
+    CHECK(context.render(camera, options, 320, 240).rgba == full.rgba);
+    context.renderer().set_lowered_surface(anthesis::tessellate(open, 4));
+    const auto coarse = context.render(camera, options, 320, 240);
+    CHECK(coarse.rgba != full.rgba);
+    // The same petals: their outlines within a few pixels.
+    const int full_width = silhouette_width(full), coarse_width = silhouette_width(coarse);
+    INFO("full " << full_width << " px wide, coarse " << coarse_width);
+    CHECK(std::abs(full_width - coarse_width) <= 4);
+    // A new flower lets the coarser mesh go.
+    context.renderer().set_flower(open, full_mesh);
+    CHECK(context.render(camera, options, 320, 240).rgba == full.rgba);
+}

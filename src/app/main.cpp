@@ -292,6 +292,7 @@ int main(int argc, char** argv) {
     anthesis::render::Renderer renderer;
     anthesis::render::ImageTarget target;
     anthesis::app::ViewTarget view_target;
+    int lowered_steps = 0;  // the coarser petals uploaded for a lowered view (0: none)
     try {
         renderer.init();
     } catch (const anthesis::render::RenderError& e) {
@@ -412,6 +413,18 @@ int main(int argc, char** argv) {
             at(times, Stage::Upload) += ms_since(t1);
             state.geometry_dirty = false;
             view_changed = true;
+            lowered_steps = 0;  // set_flower let the coarser petals go
+        }
+        // The petals of a lowered view, with as many fewer steps as its picture is smaller.
+        if (const int full = state.params.render.tessellation,
+            steps = anthesis::app::kViewLevels[static_cast<std::size_t>(
+                                                   view_target.quality().moving_level())]
+                        .petal_steps(full);
+            steps != full && steps != lowered_steps) {
+            const auto t0 = Clock::now();
+            renderer.set_lowered_surface(anthesis::tessellate(state.shown(), steps));
+            lowered_steps = steps;
+            at(times, Stage::Tessellate) += ms_since(t0);
         }
         for (std::size_t k = 0; k < anthesis::render::kForceKinds; ++k) {
             const auto kind = static_cast<anthesis::render::ForceKind>(k);

@@ -7,7 +7,8 @@
 // the full one (4× multisampled, full size). While the view changes from one frame to the
 // next (the camera turned, a new frame published, a slider dragged), and only when the
 // full picture costs more than the budget, it is drawn single-sampled, and smaller still
-// (scaled up when copied) if that too is over the budget. Once the view has been still
+// (scaled up when copied, the petals tessellated as much coarser) if that too is over the
+// budget. Once the view has been still
 // for a moment and nothing is held, the full picture is drawn once and then kept.
 //
 // ViewQuality knows no OpenGL: the view (ViewTarget) asks plan() what to draw, draws it,
@@ -26,6 +27,15 @@ namespace anthesis::app {
 struct ViewLevel {
     int samples;
     float scale;
+    // The petals' steps a side at this level, for a view tessellated at `steps`: as many
+    // fewer as the picture is smaller, so a step covers as many of its pixels (and at
+    // least 4).
+    int petal_steps(int steps) const {
+        return scale >= 1.0f
+                   ? steps
+                   : std::min(steps, std::max(4, static_cast<int>(std::lround(
+                                                     scale * static_cast<float>(steps)))));
+    }
 };
 
 // Finest first: level 0 is the full picture.

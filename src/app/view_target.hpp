@@ -115,6 +115,7 @@ class ViewTarget {
         const int h = std::max(1, static_cast<int>(std::lround(how.scale * height)));
         render::RenderOptions smaller = options;  // markers keep their size on screen
         smaller.point_size = std::max(1.0f, options.point_size * how.scale);
+        smaller.lowered_surface = how.scale < 1.0f;  // ViewLevel::petal_steps (the app's)
         glBindFramebuffer(GL_FRAMEBUFFER, fast_fbo_);
         renderer.draw(camera, w, h, smaller);
         blit(fast_fbo_, w, h, width, height, w == width ? GL_NEAREST : GL_LINEAR);

@@ -12,6 +12,7 @@
 #include <iterator>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 extern "C" const char anthesis_shader_petal_vert[];
@@ -146,6 +147,20 @@ void unit_sphere(int slices, int stacks, std::vector<float>& vertices,
     anthesis::append_grid_indices(stacks, slices, first, indices);
 }
 
+// A tessellated surface into a vertex array of the petal layout (its element buffer bound
+// to it); the index count.
+int upload_mesh(GLuint vao, GLuint vbo, const FlowerMesh& mesh) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                 mesh.vertices.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_DYNAMIC_DRAW);
+    glBindVertexArray(0);
+    return static_cast<int>(mesh.indices.size());
+}
+
 // One vertex in the petal shader's layout: position, normal, and (s, t), unused here.
 void append_vertex(std::vector<float>& out, const Vec3& p, const Vec3& n) {
     append_point(out, p);
@@ -217,13 +232,16 @@ void Renderer::init() {
     petal_program_ = link(anthesis_shader_petal_vert, anthesis_shader_petal_frag, "petal");
     overlay_program_ = link(anthesis_shader_overlay_vert, anthesis_shader_overlay_frag, "overlay");
 
-    glGenVertexArrays(1, &mesh_vao_);
-    glGenBuffers(1, &mesh_vbo_);
-    glGenBuffers(1, &mesh_ebo_);
-    glBindVertexArray(mesh_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh_ebo_);
-    petal_vertex_layout();
+    for (auto [vao, vbo, ebo] : {std::tuple{&mesh_vao_, &mesh_vbo_, &mesh_ebo_},
+                                 std::tuple{&lowered_vao_, &lowered_vbo_, &lowered_ebo_}}) {
+        glGenVertexArrays(1, vao);
+        glGenBuffers(1, vbo);
+        glGenBuffers(1, ebo);
+        glBindVertexArray(*vao);
+        glBindBuffer(GL_ARRAY_BUFFER, *vbo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, *ebo);
+        petal_vertex_layout();
+    }
 
     for (auto [vao, vbo] :
          {std::pair{&net_vao_, &net_vbo_}, std::pair{&points_vao_, &points_vbo_},
@@ -315,12 +333,13 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
-    const GLuint arrays[] = {mesh_vao_, net_vao_,       points_vao_, seed_vao_,     force_vao_,
-                             drag_vao_, colliding_vao_, area_vao_,   obstacle_vao_, ground_vao_};
-    const GLuint buffers[] = {mesh_vbo_,     mesh_ebo_,      net_vbo_,        points_vbo_,
-                              sphere_vbo_,   sphere_ebo_,    seed_instances_, force_vbo_,
-                              drag_vbo_,     colliding_vbo_, area_vbo_,       obstacle_vbo_,
-                              obstacle_ebo_, ground_vbo_};
+    const GLuint arrays[] = {mesh_vao_,     net_vao_,    points_vao_,    seed_vao_,
+                             force_vao_,    drag_vao_,   colliding_vao_, area_vao_,
+                             obstacle_vao_, ground_vao_, lowered_vao_};
+    const GLuint buffers[] = {mesh_vbo_,       mesh_ebo_,     lowered_vbo_,  lowered_ebo_,
+                              net_vbo_,        points_vbo_,   sphere_vbo_,   sphere_ebo_,
+                              seed_instances_, force_vbo_,    drag_vbo_,     colliding_vbo_,
+                              area_vbo_,       obstacle_vbo_, obstacle_ebo_, ground_vbo_};
     glDeleteVertexArrays(static_cast<GLsizei>(std::size(arrays)), arrays);
     glDeleteBuffers(static_cast<GLsizei>(std::size(buffers)), buffers);
     petal_program_ = overlay_program_ = 0;
@@ -354,6 +373,10 @@ void Renderer::set_ground(const Ground& ground) {
     ground_extent_ = bounds();
 }
 
+void Renderer::set_lowered_surface(const FlowerMesh& mesh) {
+    lowered_index_count_ = upload_mesh(lowered_vao_, lowered_vbo_, mesh);
+}
+
 Box3 Renderer::bounds() const {
     return joined(flower_box_, obstacle_box_);
 }
@@ -362,14 +385,8 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
                           const std::vector<PetalForces>& forces) {
     flower_box_ = flower.bounds();
     ground_extent_ = joined(ground_extent_, flower_box_);
-    glBindVertexArray(mesh_vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, mesh_vbo_);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
-                 mesh.vertices.data(), GL_DYNAMIC_DRAW);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_DYNAMIC_DRAW);
-    index_count_ = static_cast<int>(mesh.indices.size());
+    index_count_ = upload_mesh(mesh_vao_, mesh_vbo_, mesh);
+    lowered_index_count_ = 0;  // of the flower before
 
     std::vector<float> net, points, colliding;
     for (const PetalState& petal : flower.petals) {
@@ -605,8 +622,10 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         use_lit(petal_program_);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
-        glBindVertexArray(mesh_vao_);
-        glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+        const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
+        glBindVertexArray(lowered ? lowered_vao_ : mesh_vao_);
+        glDrawElements(GL_TRIANGLES, lowered ? lowered_index_count_ : index_count_, GL_UNSIGNED_INT,
+                       nullptr);
     }
 
     if (options.surface && (obstacle_index_count_ > 0 || ground_.enabled)) {

@@ -74,6 +74,9 @@ struct RenderOptions {
     // control_points their markers over the others.
     bool collisions = true;
     glm::vec3 collision_colour{1.0f, 0.12f, 0.10f};
+    // The petals from the coarser mesh given to set_lowered_surface (where one was given
+    // for the flower uploaded): the app's lowered view while it changes.
+    bool lowered_surface = false;
     // While a point is dragged: a line from the highlighted point to where it is pulled.
     bool show_drag_target = false;
     glm::vec3 drag_target{0.0f, 0.0f, 0.0f};  // world coordinates, cm
@@ -130,6 +133,10 @@ class Renderer {
     void set_flower(const Flower& flower, const FlowerMesh& mesh,
                     const std::vector<PetalForces>& forces = {});
 
+    // A coarser tessellation of the flower last given to set_flower, drawn instead of its
+    // mesh where RenderOptions::lowered_surface asks (until the next set_flower).
+    void set_lowered_surface(const FlowerMesh& mesh);
+
     // A scene's obstacles, drawn as shaded grey solids: spheres, and boxes turned about +z
     // by their yaw. They stay until replaced (an empty list removes them).
     void set_obstacles(const std::vector<Obstacle>& obstacles);
@@ -157,6 +164,8 @@ class Renderer {
     unsigned petal_program_ = 0;
     unsigned overlay_program_ = 0;
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;
+    unsigned lowered_vao_ = 0, lowered_vbo_ = 0, lowered_ebo_ = 0;
+    int lowered_index_count_ = 0;
     unsigned net_vao_ = 0, net_vbo_ = 0;
     unsigned points_vao_ = 0, points_vbo_ = 0;
     unsigned colliding_vao_ = 0, colliding_vbo_ = 0;  // the colliding points' positions
