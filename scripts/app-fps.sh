@@ -11,6 +11,7 @@
 #   scripts/app-fps.sh                                   the default flower (build/)
 #   scripts/app-fps.sh -b build-app -n 600
 #   scripts/app-fps.sh -m play --scene assets/scenes/bed-3x3.json
+#   scripts/app-fps.sh -m slider --full-view      the view never lowered (the baseline)
 #
 # Modes: play (the animation at its own pace, 20 frames a second by default), paused (the
 # first frame, nothing changing), step (a new animation frame every app frame: the worst

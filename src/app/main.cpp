@@ -164,6 +164,11 @@ int main(int argc, char** argv) {
                    "orbit (the camera orbiting alone)")
         ->check(CLI::IsMember({"play", "paused", "step", "slider", "orbit"}))
         ->group("");
+    bool full_view = false;
+    cli.add_flag("--full-view", full_view,
+                 "the view always drawn in full (Fast view while moving off): the benchmark's "
+                 "baseline")
+        ->group("");
     // Hidden: the determinism check (tests/determinism.sh). Computes the flower or scene the
     // app set up, as the window would show it, up to FRAME (a number or 'last'), prints its
     // state hash as anthesis-render --hash does and exits, without opening a window.
@@ -233,6 +238,7 @@ int main(int argc, char** argv) {
         state.set_frame(frame);
     }
     state.options = anthesis::render::options_from(state.params.render);
+    state.fast_view = !full_view;
     if (!print_hash_frame.empty()) {
         if (!scene_path.empty() && !state.is_scene()) {
             return 2;  // the scene was refused (said above): no hash of the fallback flower
