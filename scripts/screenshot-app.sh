@@ -159,7 +159,7 @@ save() {  # the last shot $1 as $2, resized to $3 (WxH) where given; no date chu
 # ---- app.png: the default at frame 170 with the growth curves ------------------------------
 start --frame 170
 sections "Animation frames" "Petal growth rates" "Growth curves"
-sleep 1
+wait_still 60  # the frames up to 170 computed, the view drawn in full
 shot app
 save app app.png 960x600
 stop
@@ -169,7 +169,7 @@ start --frame 120 --set render.control_points=true
 closer
 sections "File" "Display"
 press g
-sleep 2
+wait_still 60
 shot forces
 arrows=$(count forces "$view" '(g > 0.6 && r < 0.5 && b < 0.5) ? 1 : 0')  # the green ones
 [ "$arrows" -gt 100 ] || die "no force arrows drawn after G ($arrows green px)"
@@ -180,6 +180,7 @@ stop
 start --frame 120 --set render.control_points=true
 closer
 sections "File" "Physics"
+wait_still 60
 shot before
 topmost_marker before || die "no control-point marker found"
 echo "screenshot-app: dragging the marker at ($cx, $cy)"

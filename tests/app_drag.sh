@@ -18,7 +18,7 @@ pid=$!
 wait_window
 away
 wait_flower 60
-sleep 2
+wait_still 60  # the frames up to 120 computed, the view drawn in full
 # The topmost control-point marker right of the panel.
 cx=""
 for i in $(seq 1 40); do
@@ -28,11 +28,11 @@ for i in $(seq 1 40); do
     cx=""
 done
 [ -n "$cx" ] || fail "no control-point marker found in the window"
-sleep 1
-shot before  # settled, the cursor away
+region="120x120+$((cx - 60))+$((cy - 60))"
+wait_still 60 "$region"
+cp "$tmp/still.png" "$tmp/before.png"  # settled, the cursor away
 echo "app_drag: dragging the marker at ($cx, $cy) 80 px to the right"
 
-region="120x120+$((cx - 60))+$((cy - 60))"
 # Generous pauses: a sanitizer build draws a few frames a second, and the app must see
 # the hover, the press and each move in frames of their own.
 xdotool mousemove "$cx" "$cy"
@@ -50,8 +50,9 @@ held_diff=$(differ before held "$region")
 # the petals pink, so red beyond 20 px right of where the point was means it moved there.
 red=$(count held "90x50+$((cx + 20))+$((cy - 25))" '(r > 0.85 && g < 0.4 && b < 0.4) ? 1 : 0')
 xdotool mouseup 1
-sleep 8  # released: the paused flower springs back
-shot after
+sleep 2  # released: the paused flower springs back
+wait_still 60 "$region"
+cp "$tmp/still.png" "$tmp/after.png"
 after_diff=$(differ before after "$region")
 kill -0 "$pid" 2>/dev/null || fail "the app is not running after the drag"
 echo "app_drag: region changed by $held_diff px while held, $after_diff px after the release;" \

@@ -57,6 +57,22 @@ wait_flower() {
     done
     fail "no flower drawn ($petal petal px)"
 }
+# Waits (up to $1 s, default 30) until the view stops changing: two shots a second apart
+# the same in region $2 (default the view). The worker may still be computing the frames
+# up to the one shown, and a changing view is drawn lowered (view_quality.hpp) until it
+# has been still a moment. Leaves the last shot as "still".
+wait_still() {
+    local region=${2:-$view}
+    shot still
+    for i in $(seq 1 "${1:-30}"); do
+        sleep 1
+        cp "$tmp/still.png" "$tmp/still-before.png"
+        shot still
+        [ "$(differ still-before still "$region")" = 0 ] && return 0
+        kill -0 "$pid" 2>/dev/null || fail "the app exited while its view was changing"
+    done
+    fail "the view was still changing after ${1:-30} s"
+}
 # The topmost control-point marker in the view of shot $1: the first row of its yellow
 # fill (the marker colour, #FFCC26), the fill's centre about 3 px below that. Sets cx and
 # cy; fails (returns 1) when there is none above y = 610.

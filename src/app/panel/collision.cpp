@@ -126,17 +126,9 @@ void fitness_plot(const PetalState& petal) {
 // width, curvature, opening, 1 = grows this frame, 0 = held. Cells with a held channel are
 // shaded amber; colliding points are written in red.
 void genome_grid(const PetalState& petal) {
-    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame;
-    if (!ImGui::BeginTable("genome", 5, flags)) {
+    if (!begin_patch_table("genome")) {
         return;
     }
-    ImGui::TableSetupColumn("row", ImGuiTableColumnFlags_WidthFixed, 34.0f);
-    for (int j = 0; j < 4; ++j) {
-        char name[8];
-        std::snprintf(name, sizeof name, "j=%d", j);
-        ImGui::TableSetupColumn(name);
-    }
-    ImGui::TableHeadersRow();
     const char* channels[4] = {"length", "width", "curvature", "opening"};
     for (int i = 3; i >= 0; --i) {  // tip at the top, as the petal stands
         patch_row(i);
@@ -377,11 +369,11 @@ void collision_section(AppState& state) {
         ImGui::EndDisabled();
     }
     ImGui::PopItemWidth();
-    if (ImGui::Button("Reset collision settings to preset")) {
+    if (reset_button("Reset collision settings to preset",
+                     "Put back the collision settings of the preset the app started with.")) {
         col = state.defaults.collision;
         changed = true;
     }
-    tooltip("Put back the collision settings of the preset the app started with.");
     if (changed) {
         state.commit();
     }

@@ -61,21 +61,30 @@ bool typed(char c) {
     return false;
 }
 
-// "Save your edits?" before something that would lose them (quit, open another file):
-// Save (then go on, if the save worked), Don't save, or Cancel (Escape).
-void unsaved_dialog(AppState& state) {
-    constexpr const char* kTitle = "Unsaved edits";
-    if (state.discard && !ImGui::IsPopupOpen(kTitle)) {
-        ImGui::OpenPopup(kTitle);
+// A modal in the middle of the window, open while `wanted`: opened when it is first
+// wanted, closed once it no longer is. True while its body is to be drawn (then the caller
+// ends it with ImGui::EndPopup).
+bool centred_modal(const char* title, bool wanted) {
+    if (wanted && !ImGui::IsPopupOpen(title)) {
+        ImGui::OpenPopup(title);
     }
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
                             ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        return;
+    if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return false;
     }
-    if (!state.discard) {
+    if (!wanted) {
         ImGui::CloseCurrentPopup();
         ImGui::EndPopup();
+        return false;
+    }
+    return true;
+}
+
+// "Save your edits?" before something that would lose them (quit, open another file):
+// Save (then go on, if the save worked), Don't save, or Cancel (Escape).
+void unsaved_dialog(AppState& state) {
+    if (!centred_modal("Unsaved edits", state.discard.has_value())) {
         return;
     }
     ImGui::Text("%s has edits that are not saved.", state.document_name().c_str());
@@ -116,18 +125,7 @@ void unsaved_dialog(AppState& state) {
 
 // At start, unsaved edits a run that did not end cleanly left: Restore, or Discard them.
 void recovery_dialog(AppState& state) {
-    constexpr const char* kTitle = "Restore unsaved edits?";
-    if (state.recovered && !ImGui::IsPopupOpen(kTitle)) {
-        ImGui::OpenPopup(kTitle);
-    }
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
-                            ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(kTitle, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        return;
-    }
-    if (!state.recovered) {
-        ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
+    if (!centred_modal("Restore unsaved edits?", state.recovered.has_value())) {
         return;
     }
     const Document& d = state.recovered->doc;

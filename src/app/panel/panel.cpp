@@ -489,12 +489,12 @@ void draw_panel(AppState& state) {
             state.params.petal.shape = PetalShape::User;  // edited by hand now
             state.commit();
         }
-        if (ImGui::Button("Reset to preset")) {
+        if (reset_button("Reset to preset",
+                         "Put back the control points of the preset the app started with.")) {
             state.params.petal.control_points = state.defaults.petal.control_points;
             state.params.petal.shape = state.defaults.petal.shape;
             state.commit();
         }
-        tooltip("Put back the control points of the preset the app started with.");
     }
 
     if (ImGui::CollapsingHeader("Controls")) {

@@ -192,11 +192,11 @@ void physics_section(AppState& state) {
     if (disabled) {
         ImGui::EndDisabled();
     }
-    if (ImGui::Button("Reset physics to preset")) {
+    if (reset_button("Reset physics to preset",
+                     "Put back the physics settings of the preset the app started with.")) {
         ph = state.defaults.physics;
         changed = true;
     }
-    tooltip("Put back the physics settings of the preset the app started with.");
     if (changed) {
         state.commit();
     }

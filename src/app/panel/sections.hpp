@@ -26,6 +26,11 @@ struct ChannelRow {
 bool channel_table(const char* id, const ChannelRow* rows, ChannelParams* channels, int n);
 // Why the simulation stopped, in red.
 void simulation_error(const AppState& state);
+// Begins a 4×4 control-point table (ImGui::EndTable after, when true): a column of row
+// labels and one per column j = 0..3, with their headers.
+bool begin_patch_table(const char* id);
+// A button that puts settings back, with its tooltip; true when pressed.
+bool reset_button(const char* label, const char* help);
 // Starts row i (0: base … 3: tip) of a 4×4 control-point table, labelled in column 0.
 void patch_row(int i);
 // A small heading inside a section.

@@ -28,15 +28,7 @@ bool control_point_table(const char* title, int axis, BezierPatch& patch) {
     bool changed = false;
     ImGui::PushID(axis);
     ImGui::TextUnformatted(title);
-    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame;
-    if (ImGui::BeginTable("matrix", 5, flags)) {
-        ImGui::TableSetupColumn("row", ImGuiTableColumnFlags_WidthFixed, 34.0f);
-        for (int j = 0; j < 4; ++j) {
-            char name[8];
-            std::snprintf(name, sizeof name, "j=%d", j);
-            ImGui::TableSetupColumn(name);
-        }
-        ImGui::TableHeadersRow();
+    if (begin_patch_table("matrix")) {
         for (int i = 3; i >= 0; --i) {  // tip at the top, as the petal stands
             patch_row(i);
             for (int j = 0; j < 4; ++j) {
@@ -129,6 +121,27 @@ void simulation_error(const AppState& state) {
 }
 
 // Starts row i of a 4×4 control-point table: its label in the first column.
+bool begin_patch_table(const char* id) {
+    const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame;
+    if (!ImGui::BeginTable(id, 5, flags)) {
+        return false;
+    }
+    ImGui::TableSetupColumn("row", ImGuiTableColumnFlags_WidthFixed, 34.0f);
+    for (int j = 0; j < 4; ++j) {
+        char name[8];
+        std::snprintf(name, sizeof name, "j=%d", j);
+        ImGui::TableSetupColumn(name);
+    }
+    ImGui::TableHeadersRow();
+    return true;
+}
+
+bool reset_button(const char* label, const char* help) {
+    const bool pressed = ImGui::Button(label);
+    tooltip(help);
+    return pressed;
+}
+
 void patch_row(int i) {
     ImGui::TableNextRow();
     ImGui::TableSetColumnIndex(0);
