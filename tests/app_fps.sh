@@ -23,11 +23,12 @@ fail() {
     fails=$((fails + 1))
 }
 
-# Checks one report ($1: its file, $2: the mode, $3: what was measured).
+# Checks one report ($1: its file, $2: the mode, $3: what was measured, $4: how many
+# frames, default 20).
 check() {
-    local out=$1 mode=$2 what=$3 stage line fps
-    grep -q "^anthesis benchmark: 20 frames .*, $mode, 1280x800, $what" "$out" ||
-        fail "$mode ($what): no benchmark header for 20 frames at 1280x800"
+    local out=$1 mode=$2 what=$3 n=${4:-20} stage line fps
+    grep -q "^anthesis benchmark: $n frames .*, $mode, 1280x800, $what" "$out" ||
+        fail "$mode ($what): no benchmark header for $n frames at 1280x800"
     for stage in simulate GA tessellate upload draw swap other frame; do
         line=$(grep -E "^$stage +" "$out")
         [ -n "$line" ] || { fail "$mode ($what): stage $stage missing"; continue; }
@@ -51,8 +52,8 @@ check() {
         [ "$renders" -ge 1 ] && [ "$renders" -le 2 ] ||
             fail "paused: the still view rendered $renders times in 30 frames, not once" ;;
     step | slider) # a new picture every frame (a new frame, or the camera turning)
-        [ "$renders" -ge 20 ] ||
-            fail "$mode ($what): the view rendered $renders times, fewer than the 20 frames" ;;
+        [ "$renders" -ge "$n" ] ||
+            fail "$mode ($what): the view rendered $renders times, fewer than the $n frames" ;;
     esac
     fps=$(awk '/^fps / { print $2 }' "$out")
     [[ "$fps" =~ ^[0-9]+\.[0-9]+$ ]] && awk -v f="$fps" 'BEGIN { exit !(f > 0) }' ||
@@ -66,7 +67,9 @@ for mode in play paused step slider; do
     check "$tmp/$mode.txt" "$mode" "1 flower"
 done
 # A scene: two flowers with collision detection and avoidance, computed by the worker while
-# the window steps through the frames it has.
+# the window steps through the frames it has. 100 frames: the bud's first frames take the
+# worker up to half a second each, and a lowered view draws a frame in some 17 ms, so 20
+# frames could pass before the worker publishes one.
 cat >"$tmp/two.json" <<'JSON'
 {
   "version": 1,
@@ -79,10 +82,10 @@ cat >"$tmp/two.json" <<'JSON'
   ]
 }
 JSON
-"$root/scripts/app-fps.sh" -b "$bin" -n 20 -m step --scene "$tmp/two.json" >"$tmp/scene.txt" \
+"$root/scripts/app-fps.sh" -b "$bin" -n 100 -m step --scene "$tmp/two.json" >"$tmp/scene.txt" \
     2>"$tmp/scene.err" || fail "scene: app-fps.sh failed: $(cat "$tmp/scene.err")"
 cat "$tmp/scene.txt"
-check "$tmp/scene.txt" step "2 flowers"
+check "$tmp/scene.txt" step "2 flowers" 100
 awk '/^simulate / { exit !($2 > 0) }' "$tmp/scene.txt" ||
     fail "scene: the worker computed frames meanwhile, yet no simulate time"
 

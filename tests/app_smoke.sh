@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The real app in a real window under Xvfb: it starts, draws the petal right of the panel,
-# and draws the panel. Looks at a screenshot of the root window.
+# and draws the panel. Looks at a screenshot of the root window once the open flower shows
+# (8,600 petal pixels: 5 % of the half-size region checked below).
 set -u
 bin=$1
 if ! command -v xvfb-run >/dev/null || ! command -v xwd >/dev/null || ! command -v convert >/dev/null; then
@@ -9,15 +10,19 @@ if ! command -v xvfb-run >/dev/null || ! command -v xwd >/dev/null || ! command 
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+pixels=$(cd "$(dirname "$0")" && pwd)/support/pixels.py
+# The worker computes the frames up to the last while the window shows the newest one it
+# has: wait (up to a minute, for the sanitizer builds) until the open flower is drawn, and
+# the view still long enough to be drawn in full (view_quality.hpp), then take the shot.
 xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
     XDG_STATE_HOME='$tmp/state' '$bin/anthesis' --frame last --set render.control_points=true >'$tmp/app.log' 2>&1 &
     pid=\$!
-    for i in \$(seq 1 40); do
-        sleep 0.25
+    for i in \$(seq 1 120); do
+        sleep 0.5
         xwd -root -silent >'$tmp/shot.xwd'
-        # wait until something other than the clear colour is drawn
-        if [ \"\$(convert '$tmp/shot.xwd' -crop 1x1+900+400 -format '%[fx:int(255*r)]' info:)\" -gt 60 ]; then
-            sleep 0.5
+        convert '$tmp/shot.xwd' -sample 50% '$tmp/wait.png'
+        if [ \"\$('$pixels' count '$tmp/wait.png' 430x400+210+0 'r > g && r >= b && r > 0.3')\" -gt 8600 ]; then
+            sleep 1
             xwd -root -silent >'$tmp/shot.xwd'
             break
         fi

@@ -30,7 +30,8 @@ def main():
     # One binary PPM of the crop (clipped to the image): "P6 W H 255" and the RGB bytes.
     ppm = subprocess.run(["convert", path, "-crop", region, "+repage", "-depth", "8", "ppm:-"],
                          check=True, capture_output=True).stdout
-    header = re.match(rb"P6\s+(\d+)\s+(\d+)\s+255\s", ppm)
+    # (A comment line may follow the magic number: "#xwdump" from an xwd screenshot.)
+    header = re.match(rb"P6\s+(?:#[^\n]*\n\s*)*(\d+)\s+(\d+)\s+255\s", ppm)
     width = int(header.group(1))
     raw = ppm[header.end():]
     test = condition(cond)
