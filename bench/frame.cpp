@@ -15,7 +15,7 @@
 // - sampled: the frames the timed iterations computed (≥ 239: every frame at least once).
 //
 // preset/<name>/ga:<0|1>: the same for a shipped preset (daisy-13, head-21, sunflower), with
-// its own bud (kinematic_growth.hpp imbricate_bud), and the profile of its reference life:
+// its own bud (bud_nesting.hpp imbricate_bud), and the profile of its reference life:
 // physics_ms and avoid_ms, a frame's mean growth-and-physics and collision avoidance
 // (Flower::cost, wall-clock, on top of one another), and the share of frames where a
 // petal of the exact checker's pairs (32 steps) intersects, intersecting_frames; and
@@ -24,6 +24,7 @@
 // the counts: pair_tests (petal pairs past the box test), hull_tests, triangle_tests and
 // trials (trial states stepped), kept (petals that kept last frame's clear genome, no
 // search). The rest of avoid_ms is the GA's own bookkeeping.
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/flower_mesh.hpp"
@@ -46,7 +47,7 @@ using anthesis::bench::thread_cpu_seconds;
 
 struct Reference {
     anthesis::Parameters params;
-    anthesis::FlowerGrowth growth{anthesis::Parameters{}};
+    anthesis::FlowerGrowth growth = anthesis::make_growth(anthesis::Parameters{});
     std::vector<anthesis::Flower> frames;
     double mean_ms = 0.0, worst_ms = 0.0, ga_runs = 0.0;
     double physics_ms = 0.0, avoid_ms = 0.0, intersecting = 0.0;
@@ -72,7 +73,7 @@ int ga_runs(const anthesis::Flower& f) {
 // Computes the reference life of `r.params` (set by the caller).
 void compute_reference(Reference& r, const char* name) {
     const double start = thread_cpu_seconds();
-    r.growth = anthesis::FlowerGrowth(r.params);
+    r.growth = anthesis::make_growth(r.params);
     r.frames.push_back(anthesis::physics_start(r.params, r.growth));
     if (r.params.collision.enabled) {
         anthesis::detect_collisions(r.params.collision, r.frames.back());

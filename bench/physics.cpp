@@ -4,6 +4,7 @@
 // - kinematic/frame/<petals>: one frame of the closed-form kinematic model (what the
 //   thesis's first model costs), the baseline of frame/petals:<n>/ga:0 (bench/frame.cpp).
 // The counter per_petal_step is what docs/BENCHMARKS.md reports. CPU time.
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/petal_physics.hpp"
 #include "support/patches.hpp"
 
@@ -46,7 +47,7 @@ void kinematic_frame(benchmark::State& state) {
     params.petal.growth[anthesis::PetalChannel::Curvature] = {1.0, 0.45, 1.0};
     params.petal.growth[anthesis::PetalChannel::Opening] = {-12.0, 70.0, 1.1};
     params.petal.count = static_cast<int>(state.range(0));
-    const anthesis::FlowerGrowth growth(params);
+    const anthesis::FlowerGrowth growth = anthesis::make_growth(params);
     const double t = 101 * params.animation.interval;  // mid-opening
     for (auto _ : state) {
         const anthesis::Flower next = anthesis::grow_kinematic(params, growth, t, 101);

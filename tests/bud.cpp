@@ -1,6 +1,7 @@
-// The bud (kinematic_growth.hpp imbricate_bud, README "The bud"): clear of intersections
+// The bud (bud_nesting.hpp imbricate_bud, README "The bud"): clear of intersections
 // for any petal count, shape and opening, without petals.nesting; closed and compact; and
 // the open flower the same with or without the bud's pose.
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "support/head.hpp"
 #include "support/presets.hpp"
@@ -15,6 +16,7 @@
 using anthesis::BudPose;
 using anthesis::Flower;
 using anthesis::FlowerGrowth;
+using anthesis::make_growth;
 using anthesis::Parameters;
 using anthesis::PetalChannel;
 using anthesis::Vec3;
@@ -24,7 +26,7 @@ namespace {
 
 // The bud as the preset's shape alone gives it: no pose.
 Flower unposed_bud(const Parameters& p) {
-    FlowerGrowth g(p);
+    FlowerGrowth g = make_growth(p);
     g.clear_pose();
     return anthesis::grow_kinematic(p, g, 0.0);
 }
@@ -112,7 +114,7 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
                                        "petals.growth.opening.initial=" + std::to_string(opening),
                                        "petals.nesting=0"});
                 INFO(n << " " << shape << " petals opening at " << opening << " deg");
-                const FlowerGrowth g(p);
+                const FlowerGrowth g = make_growth(p);
                 const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
                 // The exact checker at the hierarchy's resolution finds no pair.
                 CHECK(anthesis::exact_collisions(bud).empty());
@@ -158,7 +160,7 @@ TEST_CASE("bud: every shipped preset's bud is clear and closed", "[bud]") {
                              "fig-4-11", "fig-6-4", "sunflower"}) {
         INFO(name);
         const Parameters p = preset(name);
-        const Flower bud = anthesis::grow_kinematic(p, FlowerGrowth(p), 0.0);
+        const Flower bud = anthesis::grow_kinematic(p, make_growth(p), 0.0);
         CHECK(anthesis::exact_collisions(bud).empty());
         // Closed: the petals' tips stand no further from the axis than their bases and
         // the length of a petal leaning out at 40 degrees.
@@ -176,7 +178,7 @@ TEST_CASE(
     "[bud]") {
     const Parameters p = preset("daisy-13");
     REQUIRE(p.petal.nesting == 0.0);
-    const FlowerGrowth g(p);
+    const FlowerGrowth g = make_growth(p);
     const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
     REQUIRE_FALSE(anthesis::exact_collisions(unposed_bud(p)).empty());  // as given: crossed
     CHECK(anthesis::exact_collisions(bud).empty());
@@ -202,7 +204,7 @@ TEST_CASE("bud: the pose fades as the petal opens, and the open flower is as wit
     CHECK(bud_opening(0.0, -12.0, 82.0, 10.0) == 10.0);
     // A petal drawn at its final opening with the fullest pose is the unposed petal.
     const Parameters p = preset("daisy-13");
-    const FlowerGrowth g(p);
+    const FlowerGrowth g = make_growth(p);
     const auto base = anthesis::petal_base_at(p, g, 3, 0.0);
     anthesis::ShapeValues open = anthesis::shape_values(g, 0.0);
     open[static_cast<std::size_t>(PetalChannel::Opening)] =

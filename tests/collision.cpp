@@ -1,4 +1,5 @@
 #include "anthesis/collision.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/kinematic_growth.hpp"
 #include "support/fcl_mesh.hpp"
 #include "support/patches.hpp"
@@ -255,14 +256,14 @@ TEST_CASE("collision: nesting the bud in priority order leaves it free of inters
     for (int petals : {5, 8, 13}) {
         p.petal.count = petals;
         p.petal.nesting = 0.0;
-        anthesis::FlowerGrowth loose(p);
+        anthesis::FlowerGrowth loose = anthesis::make_growth(p);
         loose.clear_pose();  // the bud as the preset gives it, no pose (imbricate_bud's own)
         INFO(petals << " petals");
         CHECK_FALSE(anthesis::exact_collisions(anthesis::grow_kinematic(p, loose, 0.0),
                                                anthesis::kNestSteps)
                         .empty());
         p.petal.nesting = 0.02;
-        const anthesis::FlowerGrowth nested(p);
+        const anthesis::FlowerGrowth nested = anthesis::make_growth(p);
         REQUIRE(nested.nest.size() == static_cast<std::size_t>(petals));
         CHECK(nested.nest[0] == 1.0);
         for (std::size_t k = 1; k < nested.nest.size(); ++k) {
@@ -319,7 +320,7 @@ TEST_CASE("collision: nest_bud's pre-tests and coarse scan nest as trying every 
         for (double step : {0.05, 0.02, 0.004, 0.001}) {
             p.petal.count = petals;
             p.petal.nesting = step;
-            const anthesis::FlowerGrowth nested(p);
+            const anthesis::FlowerGrowth nested = anthesis::make_growth(p);
             const std::vector<double> plain = nest_every_step(p, nested);
             INFO(petals << " petals, step " << step);
             REQUIRE(nested.nest.size() == plain.size());

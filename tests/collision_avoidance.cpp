@@ -1,4 +1,5 @@
 #include "anthesis/collision_avoidance.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
@@ -285,7 +286,7 @@ void check_flower_with_k(const Parameters& flower, bool whole) {
     with_k.collision.enabled = true;
     without_k.collision.enabled = false;
     const Run with = run(with_k), without = run(without_k, false);
-    const double least = least_progress(anthesis::FlowerGrowth(with_k), with.frames.back());
+    const double least = least_progress(anthesis::make_growth(with_k), with.frames.back());
     INFO("intersecting in " << with.colliding_frames << " frames with K; opening " << with.opening
                             << " deg with, " << without.opening << " without; least progress "
                             << least << "; " << with.into_head << " cm into the head");

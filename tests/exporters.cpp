@@ -1,4 +1,5 @@
 #include "io/exporters.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gif_writer.hpp"

@@ -1,3 +1,4 @@
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/preset.hpp"
 
@@ -33,7 +34,7 @@ double max_radius(const Flower& f) {
 TEST_CASE("kinematic_growth: the tip row follows the length channel") {
     Parameters p = default_params();
     p.petal.growth[PetalChannel::Opening] = {0.0, 0.0, 0.0};  // stay upright
-    const anthesis::FlowerGrowth growth(p);
+    const anthesis::FlowerGrowth growth = anthesis::make_growth(p);
     const anthesis::GrowthFunction length(1.0, 1.6, 1.2);
     double tip = 0;
     for (const Vec3& q : p.petal.control_points.p) {

@@ -1,4 +1,5 @@
 #include "anthesis/petal_physics.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
@@ -142,7 +143,7 @@ TEST_CASE("petal_physics: the same preset gives bit-identical states on two runs
 TEST_CASE("petal_physics: the kinematic model stays selectable and matches ch. 4.5 exactly") {
     const Parameters p = preset("default", {"physics.enabled=false"});
     Simulation sim(p);
-    const anthesis::FlowerGrowth growth(p);
+    const anthesis::FlowerGrowth growth = anthesis::make_growth(p);
     for (int f : {0, 50, 239}) {
         const Flower& got = sim.frame(f);
         const Flower want = anthesis::grow_kinematic(p, growth, sim.time_of(f), f);

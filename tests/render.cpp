@@ -1,4 +1,5 @@
 // Render tests through OSMesa: the same Renderer the app uses, drawn offscreen.
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/simulation.hpp"
 #include "cli/offscreen.hpp"
 #include "io/preset.hpp"

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/flower_mesh.hpp"
 #include "anthesis/forward_difference.hpp"

@@ -92,7 +92,7 @@ inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double fric
     }
 }
 
-// How firmly an imbricate bud (kinematic_growth.hpp imbricate_bud) holds a petal's points
+// How firmly an imbricate bud (bud_nesting.hpp imbricate_bud) holds a petal's points
 // to its shape: (1 − opening progress)², by the petal's slowest opening clock, 0 for a bud
 // that is not imbricate. The nested petals lie a few hundredths of a centimetre apart, and
 // a wrapped petal left to the net alone sags several tenths under its weight in the first

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/collision.hpp"
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
@@ -212,7 +213,7 @@ class SceneSimulation {
         Setting s{std::move(scene), {}, {}};
         for (const SceneFlower& f : s.scene.flowers) {
             s.runs.push_back(run_params(s.scene, f));
-            s.growth.emplace_back(s.runs.back());
+            s.growth.push_back(make_growth(s.runs.back()));
         }
         return s;
     }

@@ -12,6 +12,7 @@
 // identity placement with no delay (scene_simulation.hpp) gives the same states.
 #pragma once
 
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/frame_history.hpp"
 #include "anthesis/petal_physics.hpp"
@@ -92,7 +93,7 @@ inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth,
 class Simulation {
   public:
     explicit Simulation(const Parameters& params)
-        : history_(Setting{params, FlowerGrowth(params)}) {}
+        : history_(Setting{params, make_growth(params)}) {}
 
     const Parameters& parameters() const { return history_.now().params; }
     int frame_count() const { return parameters().animation.frames; }
@@ -178,7 +179,7 @@ class Simulation {
         int first_changed = frame_count();
         const Setting& was = history_.now();
         if (structure_differs(was.params, next)) {
-            history_.restart(Setting{next, FlowerGrowth(next)});
+            history_.restart(Setting{next, make_growth(next)});
             first_changed = 0;
         } else {
             Setting after{next, was.growth};

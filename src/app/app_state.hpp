@@ -241,7 +241,7 @@ struct AppState {
     }
     // The selected flower's growth functions as the worker runs them.
     const FlowerGrowth& edited_growth() const {
-        static const FlowerGrowth fallback{Parameters{}};
+        static const FlowerGrowth fallback = make_growth(Parameters{});
         const std::shared_ptr<const RunSetting> s = editor.worker().setting();
         latest_setting = s;
         const auto i = static_cast<std::size_t>(std::max(selected, 0));

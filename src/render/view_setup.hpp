@@ -2,6 +2,7 @@
 // image of the same preset match.
 #pragma once
 
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/scene.hpp"
@@ -47,7 +48,7 @@ inline Box3 scene_bounds(const SceneParams& scene) {
     for (const SceneFlower& f : scene.flowers) {
         Parameters p = f.params;
         p.physics.enabled = false;
-        const FlowerGrowth growth(p);
+        const FlowerGrowth growth = make_growth(p);
         const double delay = std::lround(f.delay / scene.interval) * scene.interval;
         for (double t : {0.0, std::max(0.0, last - delay)}) {
             const Box3 b = to_world(grow_kinematic(p, growth, t), f.placement).bounds();
