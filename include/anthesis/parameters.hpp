@@ -10,6 +10,7 @@
 #include "anthesis/petal_shape.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -224,5 +225,32 @@ struct Parameters {
     PhysicsParams physics;
     CollisionParams collision;
 };
+
+// Whether going from parameters a to b changes the flower from its start (the bud,
+// the counts, initial values, the interval, the seed), not only from a later frame.
+inline bool structure_differs(const Parameters& a, const Parameters& b) {
+    if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
+        a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
+        a.petal.nesting != b.petal.nesting || a.centre.seeds != b.centre.seeds ||
+        a.physics.enabled != b.physics.enabled) {
+        return true;
+    }
+    for (std::size_t k = 0; k < 16; ++k) {
+        if (a.petal.control_points.p[k] != b.petal.control_points.p[k]) {
+            return true;
+        }
+    }
+    for (std::size_t c = 0; c < a.petal.growth.channels.size(); ++c) {
+        if (a.petal.growth.channels[c].initial != b.petal.growth.channels[c].initial) {
+            return true;
+        }
+    }
+    for (std::size_t c = 0; c < a.centre.channels.size(); ++c) {
+        if (a.centre.channels[c].initial != b.centre.channels[c].initial) {
+            return true;
+        }
+    }
+    return false;
+}
 
 }  // namespace anthesis

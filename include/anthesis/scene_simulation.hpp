@@ -143,9 +143,8 @@ class SceneSimulation {
         const SceneParams& was = now.scene;
         bool restart = next.flowers.size() != was.flowers.size() || next.interval != was.interval;
         for (std::size_t i = 0; !restart && i < next.flowers.size(); ++i) {
-            restart =
-                Simulation::structure_differs(was.flowers[i].params, next.flowers[i].params) ||
-                next.flowers[i].delay != was.flowers[i].delay;
+            restart = structure_differs(was.flowers[i].params, next.flowers[i].params) ||
+                      next.flowers[i].delay != was.flowers[i].delay;
         }
         if (restart) {
             history_.restart(prepared(std::move(next)));

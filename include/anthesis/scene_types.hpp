@@ -9,7 +9,6 @@
 #include "anthesis/obstacle.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/petal_physics.hpp"
-#include "anthesis/simulation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +36,7 @@ struct SceneFlower {
 
     bool operator==(const SceneFlower& o) const {
         return params.seed == o.params.seed && preset == o.preset && placement == o.placement &&
-               delay == o.delay && !Simulation::structure_differs(params, o.params) &&
+               delay == o.delay && !structure_differs(params, o.params) &&
                channels_equal(params, o.params) && params.physics == o.params.physics &&
                params.collision == o.params.collision;
     }

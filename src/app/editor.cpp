@@ -3,7 +3,7 @@
 #include "io/preset.hpp"
 #include "io/scene.hpp"
 
-#include "anthesis/simulation.hpp"
+#include "anthesis/parameters.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -80,7 +80,7 @@ bool restarts(const SceneParams& a, const SceneParams& b) {
         return true;
     }
     for (std::size_t i = 0; i < a.flowers.size(); ++i) {
-        if (Simulation::structure_differs(a.flowers[i].params, b.flowers[i].params) ||
+        if (structure_differs(a.flowers[i].params, b.flowers[i].params) ||
             a.flowers[i].delay != b.flowers[i].delay) {
             return true;
         }
