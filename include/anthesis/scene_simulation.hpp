@@ -20,6 +20,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/bud_nesting.hpp"
 #include "anthesis/collision.hpp"
 #include "anthesis/collision_avoidance.hpp"
 #include "anthesis/flower.hpp"
@@ -142,9 +143,8 @@ class SceneSimulation {
         const SceneParams& was = now.scene;
         bool restart = next.flowers.size() != was.flowers.size() || next.interval != was.interval;
         for (std::size_t i = 0; !restart && i < next.flowers.size(); ++i) {
-            restart =
-                Simulation::structure_differs(was.flowers[i].params, next.flowers[i].params) ||
-                next.flowers[i].delay != was.flowers[i].delay;
+            restart = structure_differs(was.flowers[i].params, next.flowers[i].params) ||
+                      next.flowers[i].delay != was.flowers[i].delay;
         }
         if (restart) {
             history_.restart(prepared(std::move(next)));
@@ -212,7 +212,7 @@ class SceneSimulation {
         Setting s{std::move(scene), {}, {}};
         for (const SceneFlower& f : s.scene.flowers) {
             s.runs.push_back(run_params(s.scene, f));
-            s.growth.emplace_back(s.runs.back());
+            s.growth.push_back(make_growth(s.runs.back()));
         }
         return s;
     }
