@@ -321,11 +321,21 @@ int main(int argc, char** argv) {
     anthesis::app::Benchmark benchmark(benchmark_frames, benchmark_mode);
     benchmark.start(state);
 
+    constexpr double kBusyWait = 1.0 / 30.0, kIdleWait = 0.25;  // s
+    bool idle = false;  // the last frame drew nothing new and nothing is moving
     while (glfwWindowShouldClose(window) == GLFW_FALSE) {
         int orbit_frames = 0;
         benchmark.before_frame(state, orbit_frames);
         state.refresh();  // the worker's newest frames
-        glfwPollEvents();
+        // Nothing moved in the last frame: sleep until an event, instead of spinning a core
+        // the worker could use; at the latest after a 30th of a second while the worker
+        // computes (its progress), else a quarter (a tooltip's delay, a still view's full
+        // picture). The benchmark measures every frame it can draw.
+        if (idle && !benchmark.on()) {
+            glfwWaitEventsTimeout(state.status.busy() ? kBusyWait : kIdleWait);
+        } else {
+            glfwPollEvents();
+        }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -494,6 +504,8 @@ int main(int argc, char** argv) {
         view_target.draw(renderer, state.camera, fb_width, fb_height, state.options, view_changed,
                          held);
         state.view_level = view_target.quality().shown_level();
+        idle = !view_target.rendered_last() && !state.playing && !state.job && !held &&
+               !state.povray.running();
         if (state.screenshot_requested) {  // the view as it is, without the panel
             state.screenshot_requested = false;
             char name[96];

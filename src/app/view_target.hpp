@@ -51,6 +51,7 @@ class ViewTarget {
             plan = {true, 0};
         }
         full_requested_ = false;
+        rendered_last_ = plan.render;
         if (plan.render) {
             const auto start = std::chrono::steady_clock::now();
             render(renderer, camera, width, height, options, plan.level);
@@ -69,6 +70,8 @@ class ViewTarget {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
     }
 
+    // Whether the last draw rendered the picture (false: it copied the one it had).
+    bool rendered_last() const { return rendered_last_; }
     // The next draw shows the full picture, rendered now if the one shown is lowered (a
     // screenshot of the view).
     void request_full() { full_requested_ = true; }
@@ -180,6 +183,7 @@ class ViewTarget {
     // What the picture in resolve_fbo_ shows.
     bool drawn_ = false;
     bool full_requested_ = false;
+    bool rendered_last_ = false;
     render::Camera camera_;
     render::RenderOptions options_;
     ViewQuality quality_;
