@@ -36,7 +36,17 @@ echo "app_drag: dragging the marker at ($cx, $cy) 80 px to the right"
 # Generous pauses: a sanitizer build draws a few frames a second, and the app must see
 # the hover, the press and each move in frames of their own.
 xdotool mousemove "$cx" "$cy"
-sleep 1.5
+# Under the cursor the marker is drawn larger and white once a press would grab it (the
+# frame asked for is the one shown): on a loaded machine that can take a while, and a
+# press before it turns the camera instead.
+white=0
+for i in $(seq 1 60); do
+    sleep 0.5
+    shot hover
+    white=$(count hover "24x24+$((cx - 12))+$((cy - 12))" '(r > 0.95 && g > 0.95 && b > 0.95) ? 1 : 0')
+    [ "$white" -gt 20 ] && break
+done
+[ "$white" -gt 20 ] || fail "the marker under the cursor was never drawn as grabbable ($white white px)"
 xdotool mousedown 1
 sleep 1
 for i in $(seq 1 10); do
