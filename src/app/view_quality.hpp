@@ -45,7 +45,7 @@ inline constexpr std::array<ViewLevel, 4> kViewLevels{
 class ViewQuality {
   public:
     // What a render at the next finer level is expected to cost against one at a level,
-    // until the two are measured: multisampling four samples against one (llvmpipe: about 2×),
+    // until the two are measured: multisampling four samples against one (llvmpipe: 2 to 5×),
     // then the pixel counts.
     static constexpr std::array<double, kViewLevels.size()> kNominalRatio{1.0, 2.0, 1.0 / 0.5625,
                                                                           0.5625 / 0.25};
