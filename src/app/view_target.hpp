@@ -11,6 +11,7 @@
 
 #include "app/view_quality.hpp"
 #include "render/gl.hpp"
+#include "render/image_target.hpp"
 #include "render/renderer.hpp"
 
 #include <algorithm>
@@ -78,15 +79,6 @@ class ViewTarget {
     // Adaptive (the default) or always the full picture.
     void set_adaptive(bool on) { quality_.set_adaptive(on); }
     const ViewQuality& quality() const { return quality_; }
-    // How many times the picture was rendered (not copied) so far, at every level.
-    long renders() const {
-        long n = 0;
-        for (int level = 0; level < ViewQuality::kLevels; ++level) {
-            n += quality_.renders(level);
-        }
-        return n;
-    }
-
     // Frees the buffers; the context must be current (the destructor does it too).
     void release() {
         if (msaa_fbo_ != 0) {
@@ -130,23 +122,6 @@ class ViewTarget {
         glBlitFramebuffer(0, 0, w, h, 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
     }
 
-    // A framebuffer of a colour and (where depth is asked for) a depth renderbuffer.
-    static bool attach(GLuint fbo, GLuint colour, GLuint depth, GLsizei samples, int width,
-                       int height) {
-        glBindRenderbuffer(GL_RENDERBUFFER, colour);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
-        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-        if (depth != 0) {
-            glBindRenderbuffer(GL_RENDERBUFFER, depth);
-            glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width,
-                                             height);
-            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-        }
-        glBindRenderbuffer(GL_RENDERBUFFER, 0);
-        return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    }
-
     // The buffers at width × height; false where they cannot be made.
     bool ensure(int width, int height) {
         if (width == width_ && height == height_) {
@@ -166,9 +141,11 @@ class ViewTarget {
         GLint max_samples = 1;
         glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
         const GLsizei samples = std::clamp(max_samples, 1, kViewLevels[0].samples);
-        usable_ = attach(msaa_fbo_, msaa_colour_, msaa_depth_, samples, width, height) &&
-                  attach(resolve_fbo_, resolve_colour_, 0, 0, width, height) &&
-                  attach(fast_fbo_, fast_colour_, fast_depth_, 0, width, height);
+        usable_ =
+            render::attach_renderbuffers(msaa_fbo_, msaa_colour_, msaa_depth_, samples, width,
+                                         height) &&
+            render::attach_renderbuffers(resolve_fbo_, resolve_colour_, 0, 0, width, height) &&
+            render::attach_renderbuffers(fast_fbo_, fast_colour_, fast_depth_, 0, width, height);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         width_ = width;
         height_ = height;

@@ -10,6 +10,12 @@ namespace anthesis::render {
 
 inline constexpr int kMaxImageSide = 8192;
 
+// Gives framebuffer `fbo` the colour renderbuffer `colour` and, where `depth` is not 0, the
+// depth renderbuffer `depth`, of `samples` samples (0: single-sampled) at width × height,
+// and leaves it bound; whether it is complete. (ImageTarget's buffers, and the app's view.)
+bool attach_renderbuffers(unsigned fbo, unsigned colour, unsigned depth, int samples, int width,
+                          int height);
+
 // Throws RenderError unless both sides are in 1..kMaxImageSide.
 void check_image_size(int width, int height);
 
