@@ -108,7 +108,15 @@ anthesis_embed(${ANTHESIS_EMBEDDED}
     anthesis_shader_overlay_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.vert
     anthesis_shader_overlay_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/overlay.frag
     anthesis_shader_seed_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/seed.vert
-    anthesis_shader_seed_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/seed.frag)
+    anthesis_shader_seed_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/seed.frag
+    anthesis_shader_common_glsl ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
+    anthesis_shader_natural_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural.vert
+    anthesis_shader_natural_seed_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural_seed.vert
+    anthesis_shader_natural_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural.frag
+    anthesis_shader_sky_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.vert
+    anthesis_shader_sky_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.frag
+    anthesis_shader_shadow_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.vert
+    anthesis_shader_shadow_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.frag)
 add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------
@@ -122,7 +130,8 @@ target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_j
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
 
 # ---- the renderer: GL calls, but linked to no GL library ----------------------------------
-add_library(anthesis_render STATIC src/render/renderer.cpp src/render/camera.cpp
+add_library(anthesis_render STATIC src/render/renderer.cpp src/render/natural_look.cpp
+            src/render/camera.cpp
             src/render/image_target.cpp)
 target_include_directories(anthesis_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(anthesis_render SYSTEM PUBLIC ${OPENGL_INCLUDE_DIR})

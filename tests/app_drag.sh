@@ -13,7 +13,7 @@ bin=$1
 # ---- inside Xvfb ---------------------------------------------------------------------------
 tmp=$3
 
-"$bin/anthesis" --frame 120 --set render.control_points=true >"$tmp/app.log" 2>&1 &
+"$bin/anthesis" --look plain --frame 120 --set render.control_points=true >"$tmp/app.log" 2>&1 &
 pid=$!
 wait_window
 away

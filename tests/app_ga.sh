@@ -28,7 +28,7 @@ wait_red() {
     echo "$n"
 }
 
-"$bin/anthesis" --preset "$src/assets/presets/fig-7-5.json" --frame 120 \
+"$bin/anthesis" --look plain --preset "$src/assets/presets/fig-7-5.json" --frame 120 \
     --set render.control_points=true --set collision.enabled=true \
     --set collision.response=penalty --set collision.clearance=0.3 >"$tmp/app.log" 2>&1 &
 pid=$!

@@ -38,7 +38,7 @@ cat >"$tmp/garden.json" <<'EOF'
 }
 EOF
 
-"$bin/anthesis" --scene "$tmp/garden.json" --frame 160 >"$tmp/app.log" 2>&1 &
+"$bin/anthesis" --look plain --scene "$tmp/garden.json" --frame 160 >"$tmp/app.log" 2>&1 &
 pid=$!
 wait_window
 away

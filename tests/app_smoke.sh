@@ -15,7 +15,7 @@ pixels=$(cd "$(dirname "$0")" && pwd)/support/pixels.py
 # has: wait (up to a minute, for the sanitizer builds) until the open flower is drawn, and
 # the view still long enough to be drawn in full (view_quality.hpp), then take the shot.
 xvfb-run -a -s "-screen 0 1280x800x24" bash -c "
-    XDG_STATE_HOME='$tmp/state' '$bin/anthesis' --frame last --set render.control_points=true >'$tmp/app.log' 2>&1 &
+    XDG_STATE_HOME='$tmp/state' '$bin/anthesis' --look plain --frame last --set render.control_points=true >'$tmp/app.log' 2>&1 &
     pid=\$!
     for i in \$(seq 1 120); do
         sleep 0.5

@@ -59,7 +59,8 @@ TEST_CASE("pov: POV-Ray renders the scene and its silhouette matches the OSMesa 
     std::filesystem::create_directories(dir);
     anthesis::Simulation sim(anthesis::io::load_preset(""));
     const auto camera = anthesis::render::default_camera(sim);
-    const anthesis::render::RenderOptions options;
+    anthesis::render::RenderOptions options;
+    options.look = anthesis::render::Look::Plain;  // POV-Ray's scene has the flat background
     const int w = 160, h = 120;
     for (int frame : {60, 200}) {
         const anthesis::Flower& f = sim.frame(frame);

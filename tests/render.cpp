@@ -23,6 +23,13 @@ bool near(const std::uint8_t* px, int r, int g, int b, int tol) {
     return std::abs(px[0] - r) <= tol && std::abs(px[1] - g) <= tol && std::abs(px[2] - b) <= tol;
 }
 
+// The plain look, whose flat background and two-colour petals these cases count pixels by.
+anthesis::render::RenderOptions plain() {
+    anthesis::render::RenderOptions o;
+    o.look = anthesis::render::Look::Plain;
+    return o;
+}
+
 Counts classify(const anthesis::io::Image& image, const anthesis::render::RenderOptions& o) {
     const int br = static_cast<int>(o.background.r * 255 + 0.5f),
               bg = static_cast<int>(o.background.g * 255 + 0.5f),
@@ -64,7 +71,7 @@ struct Scene {
 
 TEST_CASE("render: the default petal fills a plausible share of the frame") {
     Scene scene;
-    const anthesis::render::RenderOptions options;
+    const anthesis::render::RenderOptions options = plain();
     const auto image = scene.render(options, 320, 240);
     REQUIRE(image.width == 320);
     REQUIRE(image.rgba.size() == 320u * 240u * 4u);
@@ -101,7 +108,7 @@ TEST_CASE("render: the default petal fills a plausible share of the frame") {
 
 TEST_CASE("render: turning on the control net adds line pixels, markers add points") {
     Scene scene;
-    anthesis::render::RenderOptions options;
+    anthesis::render::RenderOptions options = plain();
     const Counts plain = classify(scene.render(options, 320, 240), options);
     options.control_net = true;
     const Counts with_net = classify(scene.render(options, 320, 240), options);
@@ -116,7 +123,7 @@ TEST_CASE("render: turning on the control net adds line pixels, markers add poin
 
 TEST_CASE("render: the same context renders several sizes and refuses bad ones") {
     Scene scene;
-    const anthesis::render::RenderOptions options;
+    const anthesis::render::RenderOptions options = plain();
     const auto small = scene.render(options, 64, 48);
     const auto large = scene.render(options, 200, 150);
     CHECK(small.width == 64);
@@ -159,7 +166,7 @@ TEST_CASE("render: the bud is narrower than the open flower, whose seeds show") 
     anthesis::Simulation sim(anthesis::io::load_preset(""));
     const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
     anthesis::render::OffscreenContext context;
-    const anthesis::render::RenderOptions options;
+    const anthesis::render::RenderOptions options = plain();
     auto draw = [&](int frame) {
         const anthesis::Flower& f = sim.frame(frame);
         context.renderer().set_flower(f, anthesis::tessellate(f, 16));
@@ -183,7 +190,7 @@ TEST_CASE("render: Show forces draws an arrow colour per force kind, only when a
     context.renderer().set_flower(flower, anthesis::tessellate(flower, 16),
                                   anthesis::flower_forces(params, sim.growth(), flower));
     const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
-    anthesis::render::RenderOptions options;
+    anthesis::render::RenderOptions options = plain();
     options.surface = false;
     auto count = [&](const anthesis::io::Image& image, const glm::vec3& colour) {
         int n = 0;
@@ -220,7 +227,7 @@ TEST_CASE("render: colliding regions are drawn red, only with collisions on") {
     anthesis::render::OffscreenContext context;
     context.renderer().set_flower(flower, anthesis::tessellate(flower, 16));
     const anthesis::render::Camera camera = anthesis::render::default_camera(flower);
-    anthesis::render::RenderOptions options;
+    anthesis::render::RenderOptions options = plain();
     auto red = [&](const anthesis::io::Image& image) {
         int n = 0;
         for (int y = 0; y < image.height; ++y) {
@@ -275,7 +282,7 @@ TEST_CASE("render: a sphere obstacle is a grey disc where it stands, and is fram
     CHECK(renderer.bounds().contains(flower.bounds()));
     anthesis::render::Camera camera;
     camera.frame(renderer.bounds());
-    const anthesis::render::RenderOptions options;
+    const anthesis::render::RenderOptions options = plain();
     const int w = 320, h = 240;
     const anthesis::io::Image image = context.render(camera, options, w, h);
 
@@ -334,7 +341,7 @@ TEST_CASE("render: a box obstacle turns by its yaw; the ground is a grey square 
     camera.pitch_deg = 89.0f;
     camera.yaw_deg = 0.0f;
     camera.distance = 20.0f;
-    const anthesis::render::RenderOptions options;
+    const anthesis::render::RenderOptions options = plain();
     auto grey_width = [&](double yaw) {  // the widest row of grey, in pixels
         box.yaw_deg = yaw;
         renderer.set_obstacles({box});
@@ -427,7 +434,7 @@ TEST_CASE("render: a lowered surface draws the coarser mesh until the next flowe
     const anthesis::Flower& open = sim.frame(239);
     const auto full_mesh = anthesis::tessellate(open, 32);
     context.renderer().set_flower(open, full_mesh);
-    anthesis::render::RenderOptions options;
+    anthesis::render::RenderOptions options = plain();
     const auto full = context.render(camera, options, 320, 240);
     options.lowered_surface = true;
     // Asked for with none given: the full mesh.

@@ -105,7 +105,16 @@ struct AnimationParams {
     int history = 0;
 };
 
+// How the renderer lights and colours the flower: natural (sky, sun and shadow, the
+// petals' colour map and veins) or plain (the thesis's figures: a gradient on slate).
+enum class RenderLook { Natural, Plain };
+inline constexpr std::array<std::pair<RenderLook, std::string_view>, 2> kRenderLookNames{{
+    {RenderLook::Natural, "natural"},
+    {RenderLook::Plain, "plain"},
+}};
+
 struct RenderParams {
+    RenderLook look = RenderLook::Natural;
     int tessellation = 32;        // forward-differencing steps per side, 1..512
     bool control_net = false;     // the thesis's "Bicubic patch": the control net as lines
     bool control_points = false;  // the thesis's "show control points": markers

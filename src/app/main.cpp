@@ -238,6 +238,7 @@ int main(int argc, char** argv) {
         state.set_frame(frame);
     }
     state.options = anthesis::render::options_from(state.params.render);
+    anthesis::render::apply_look_option(state.options, model.look);
     state.fast_view = !full_view;
     if (!print_hash_frame.empty()) {
         if (!scene_path.empty() && !state.is_scene()) {

@@ -246,6 +246,7 @@ int main(int argc, char** argv) {
         camera.pitch_deg = pitch;
     }
     anthesis::render::RenderOptions options = anthesis::render::options_from(render_params);
+    anthesis::render::apply_look_option(options, model.look);
     options.collisions = collisions;  // colliding control points in red
     anthesis::io::PovColours colours = anthesis::render::pov_colours(options);
     colours.obstacle = anthesis::Vec3(options.obstacle_colour.r, options.obstacle_colour.g,

@@ -18,6 +18,7 @@ struct ModelOptions {
     std::string preset_path;             // empty: the built-in default
     std::vector<std::string> overrides;  // "key.path=value"
     std::optional<std::uint64_t> seed;   // --seed: overrides the preset's seed
+    std::string look;                    // --look: "natural" or "plain", else the preset's
 
     void add_to(CLI::App& app) {
         app.add_option("--preset", preset_path, "preset JSON file (default: the built-in default)");
@@ -25,6 +26,10 @@ struct ModelOptions {
             ->take_all();
         app.add_option("--seed", seed,
                        "random seed, a non-negative integer (overrides the preset's)");
+        app.add_option("--look", look,
+                       "natural (sky, sun and shadow, veined petals) or plain (the thesis's "
+                       "figures on slate); default: the preset's render.look")
+            ->check(CLI::IsMember({"natural", "plain"}));
     }
 
     // The parameters, or nullopt after printing one line naming what is wrong.

@@ -89,21 +89,40 @@ void read_spring_type(Fields& parent, const std::string& name, const std::string
     f.finish();
 }
 
+// An optional field naming one of `names` (a table of {value, name}); anything else fails
+// naming the choices, e.g. '"implicit" or "symplectic"'.
+template <typename Enum, std::size_t N>
+void read_choice(Fields& f, const std::string& name, const std::string& source,
+                 const std::array<std::pair<Enum, std::string_view>, N>& names, Enum& out) {
+    const json* v = f.optional(name);
+    if (v == nullptr) {
+        return;
+    }
+    std::string expected;
+    for (const auto& [value, text] : names) {
+        if (v->is_string() && v->get<std::string>() == text) {
+            out = value;
+            return;
+        }
+        expected += (expected.empty() ? "\"" : " or \"") + std::string(text) + "\"";
+    }
+    fail(source, f.key(name), expected, *v);
+}
+
+template <typename Enum, std::size_t N>
+std::string choice_name(const std::array<std::pair<Enum, std::string_view>, N>& names, Enum value) {
+    for (const auto& [v, text] : names) {
+        if (v == value) {
+            return std::string(text);
+        }
+    }
+    return {};
+}
+
 void read_physics(const json& physics_json, const std::string& source, PhysicsParams& out) {
     Fields f(physics_json, "physics", source);
     read_bool_field(f, "enabled", source, out.enabled);
-    if (const json* v = f.optional("integrator")) {
-        bool found = false;
-        for (const auto& [integrator, name] : kIntegratorNames) {
-            if (v->is_string() && v->get<std::string>() == name) {
-                out.integrator = integrator;
-                found = true;
-            }
-        }
-        if (!found) {
-            fail(source, f.key("integrator"), "\"implicit\" or \"symplectic\"", *v);
-        }
-    }
+    read_choice(f, "integrator", source, kIntegratorNames, out.integrator);
     if (const json* v = f.optional("substeps")) {
         out.substeps = read_range(*v, f.key("substeps"), source, ranges::kSubsteps);
     }
@@ -239,14 +258,8 @@ json physics_json(const PhysicsParams& p) {
     for (std::size_t c = 0; c < kGrowthForceNames.size(); ++c) {
         forces[std::string(kGrowthForceNames[c])] = p.growth_forces[c];
     }
-    std::string integrator;
-    for (const auto& [i, name] : kIntegratorNames) {
-        if (i == p.integrator) {
-            integrator = name;
-        }
-    }
     return {{"enabled", p.enabled},
-            {"integrator", integrator},
+            {"integrator", choice_name(kIntegratorNames, p.integrator)},
             {"substeps", p.substeps},
             {"gravity", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
             {"damping", p.damping},
@@ -380,6 +393,7 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
 
     if (const json* render_json = top.optional("render")) {
         Fields render(*render_json, "render", source);
+        read_choice(render, "look", source, kRenderLookNames, params.render.look);
         if (const json* v = render.optional("tessellation")) {
             params.render.tessellation =
                 read_int(*v, render.key("tessellation"), source, kMinSteps, kMaxSteps);
@@ -432,7 +446,8 @@ json parameters_to_json(const Parameters& params) {
                   {"growth", petal_growth}}},
                 {"centre", {{"seeds", params.centre.seeds}, {"growth", centre_growth}}},
                 {"render",
-                 {{"tessellation", params.render.tessellation},
+                 {{"look", choice_name(kRenderLookNames, params.render.look)},
+                  {"tessellation", params.render.tessellation},
                   {"control_net", params.render.control_net},
                   {"control_points", params.render.control_points}}},
                 {"physics", physics_json(params.physics)},

@@ -322,6 +322,7 @@ void Renderer::init() {
     GLfloat range[2] = {1.0f, 1.0f};
     glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
     line_width_ = std::clamp(1.5f, range[0], range[1]);
+    init_natural();
     while (glGetError() != GL_NO_ERROR) {
     }
 }
@@ -333,6 +334,7 @@ void Renderer::shutdown() {
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
     glDeleteProgram(seed_program_);
+    shutdown_natural();
     const GLuint arrays[] = {mesh_vao_,     net_vao_,    points_vao_,    seed_vao_,
                              force_vao_,    drag_vao_,   colliding_vao_, area_vao_,
                              obstacle_vao_, ground_vao_, lowered_vao_};
@@ -366,15 +368,18 @@ void Renderer::set_obstacles(const std::vector<Obstacle>& obstacles) {
     glBindVertexArray(0);
     obstacle_index_count_ = static_cast<int>(indices.size());
     ground_extent_ = bounds();
+    shadow_dirty_ = true;
 }
 
 void Renderer::set_ground(const Ground& ground) {
     ground_ = ground;
     ground_extent_ = bounds();
+    shadow_dirty_ = true;
 }
 
 void Renderer::set_lowered_surface(const FlowerMesh& mesh) {
     lowered_index_count_ = upload_mesh(lowered_vao_, lowered_vbo_, mesh);
+    lowered_vertices_per_petal_ = (mesh.steps + 1) * (mesh.steps + 1);
 }
 
 Box3 Renderer::bounds() const {
@@ -386,7 +391,9 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
     flower_box_ = flower.bounds();
     ground_extent_ = joined(ground_extent_, flower_box_);
     index_count_ = upload_mesh(mesh_vao_, mesh_vbo_, mesh);
+    vertices_per_petal_ = (mesh.steps + 1) * (mesh.steps + 1);
     lowered_index_count_ = 0;  // of the flower before
+    shadow_dirty_ = true;
 
     std::vector<float> net, points, colliding;
     for (const PetalState& petal : flower.petals) {
@@ -563,7 +570,71 @@ double Renderer::arrow_cm_per_dyn(ForceKind kind, const RenderOptions& options) 
     return options.force_scale * arrow_reference_ / fitted;
 }
 
+int Renderer::choose_seed_detail(const Camera& camera, int height) {
+    // The level of detail of the seed that looks largest (the nearest of the largest).
+    const glm::mat4 to_view = camera.view();
+    const float pixels_per_unit_depth =
+        0.5f * static_cast<float>(height) / std::tan(0.5f * glm::radians(camera.fov_deg));
+    float largest_px = 0.0f;
+    for (const glm::vec4& seed : seeds_) {
+        const float depth = -(to_view * glm::vec4(glm::vec3(seed), 1.0f)).z;
+        largest_px = depth > seed.w ? std::max(largest_px, seed.w / depth)
+                                    : std::numeric_limits<float>::infinity();
+    }
+    seed_detail_ = seed_detail_for(largest_px * pixels_per_unit_depth);
+    return seed_detail_;
+}
+
+void Renderer::draw_seeds(int level) {
+    glBindVertexArray(seed_vao_);
+    const auto [first, count] = sphere_ranges_[static_cast<std::size_t>(level)];
+    glDrawElementsInstanced(
+        GL_TRIANGLES, count, GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)),
+        seed_count_);
+}
+
+void Renderer::draw_surface(bool lowered) {
+    lowered = lowered && lowered_index_count_ > 0;
+    glBindVertexArray(lowered ? lowered_vao_ : mesh_vao_);
+    glDrawElements(GL_TRIANGLES, lowered ? lowered_index_count_ : index_count_, GL_UNSIGNED_INT,
+                   nullptr);
+}
+
+void Renderer::draw_ground_square(double height, double scale) {
+    Box3 box = ground_extent_;
+    if (box.isEmpty()) {
+        box = Box3(Vec3::Zero(), Vec3::Zero());
+    }
+    const Vec3 c = box.center();
+    const double half =
+        scale * std::max(10.0, 0.75 * std::max(box.sizes().x(), box.sizes().y()) + 5.0);
+    std::vector<float> quad;
+    for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        append_vertex(quad, Vec3(c.x() + a * half, c.y() + b * half, height), Vec3::UnitZ());
+    }
+    glBindVertexArray(ground_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(quad.size() * sizeof(float)),
+                    quad.data());
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 4.0f);
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
 void Renderer::draw(const Camera& camera, int width, int height, const RenderOptions& options) {
+    if (options.look == Look::Plain) {
+        draw_plain(camera, width, height, options);
+    } else {
+        draw_natural(camera, width, height, options);
+    }
+    const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+    draw_overlays(camera.projection(aspect) * camera.view(), options);
+}
+
+void Renderer::draw_plain(const Camera& camera, int width, int height,
+                          const RenderOptions& options) {
     glViewport(0, 0, width, height);
     glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
     glClearDepth(1.0);
@@ -599,22 +670,7 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         // target: MODEL.md §15).
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
-        // The level of detail of the seed that looks largest (the nearest of the largest).
-        const glm::mat4 to_view = camera.view();
-        const float pixels_per_unit_depth =
-            0.5f * static_cast<float>(height) / std::tan(0.5f * glm::radians(camera.fov_deg));
-        float largest_px = 0.0f;
-        for (const glm::vec4& seed : seeds_) {
-            const float depth = -(to_view * glm::vec4(glm::vec3(seed), 1.0f)).z;
-            largest_px = depth > seed.w ? std::max(largest_px, seed.w / depth)
-                                        : std::numeric_limits<float>::infinity();
-        }
-        seed_detail_ = seed_detail_for(largest_px * pixels_per_unit_depth);
-        const auto [first, count] = sphere_ranges_[static_cast<std::size_t>(seed_detail_)];
-        glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                                reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
-                                                              sizeof(std::uint32_t)),
-                                seed_count_);
+        draw_seeds(choose_seed_detail(camera, height));
         glDisable(GL_CULL_FACE);
     }
 
@@ -622,10 +678,7 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
         use_lit(petal_program_);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
-        const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
-        glBindVertexArray(lowered ? lowered_vao_ : mesh_vao_);
-        glDrawElements(GL_TRIANGLES, lowered ? lowered_index_count_ : index_count_, GL_UNSIGNED_INT,
-                       nullptr);
+        draw_surface(options.lowered_surface);
     }
 
     if (options.surface && (obstacle_index_count_ > 0 || ground_.enabled)) {
@@ -650,31 +703,14 @@ void Renderer::draw(const Camera& camera, int width, int height, const RenderOpt
             // A square under everything uploaded so far, half as wide again on each side
             // and at least 20 cm across, pushed back in depth so fallen petals lying on it
             // win.
-            Box3 box = ground_extent_;
-            if (box.isEmpty()) {
-                box = Box3(Vec3::Zero(), Vec3::Zero());
-            }
-            const Vec3 c = box.center();
-            const double half =
-                std::max(10.0, 0.75 * std::max(box.sizes().x(), box.sizes().y()) + 5.0);
-            std::vector<float> quad;
-            for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-                append_vertex(quad, Vec3(c.x() + a * half, c.y() + b * half, ground_.height),
-                              Vec3::UnitZ());
-            }
             set_vec3(petal_program_, "u_base_colour", options.ground_colour);
             set_vec3(petal_program_, "u_tip_colour", options.ground_colour);
-            glBindVertexArray(ground_vao_);
-            glBindBuffer(GL_ARRAY_BUFFER, ground_vbo_);
-            glBufferSubData(GL_ARRAY_BUFFER, 0,
-                            static_cast<GLsizeiptr>(quad.size() * sizeof(float)), quad.data());
-            glEnable(GL_POLYGON_OFFSET_FILL);
-            glPolygonOffset(1.0f, 4.0f);
-            glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
-            glDisable(GL_POLYGON_OFFSET_FILL);
+            draw_ground_square(ground_.height, 1.0);
         }
     }
+}
 
+void Renderer::draw_overlays(const glm::mat4& view_projection, const RenderOptions& options) {
     if (options.surface && options.collisions && area_vertex_count_ > 0) {
         // The colliding areas, flat red over the lit surface (pulled towards the eye so
         // they win the depth test where they lie on it).

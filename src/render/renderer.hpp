@@ -30,7 +30,53 @@ inline constexpr std::array<const char*, kForceKinds> kForceKindNames{
     "length growth",  "width growth", "curvature growth",
     "opening growth", "gravity m*g",  "your pull"};
 
+// How the flower is lit and coloured. Natural (the default): a colour map with veins over
+// each petal, light through the petals, the sun's soft shadow, a sky and a ground, linear
+// light with a filmic tone curve (MODEL.md §18). Plain: the thesis's own figures, a
+// two-colour gradient on a flat slate background, no shadow (and what the diagnostic
+// tests count pixels of).
+enum class Look { Natural, Plain };
+
+// The natural look's colours (sRGB, 0..1) and light. The petal's colour map runs along s
+// from base through middle to tip, turns to the margin colour at the edges and has a basal
+// eye (MODEL.md §18.2).
+struct NaturalLook {
+    glm::vec3 petal_base{0.95f, 0.80f, 0.25f};
+    glm::vec3 petal_middle{0.98f, 0.90f, 0.45f};
+    glm::vec3 petal_tip{0.99f, 0.95f, 0.70f};
+    glm::vec3 petal_margin{0.99f, 0.96f, 0.80f};
+    glm::vec3 petal_eye{0.45f, 0.20f, 0.05f};
+    float eye_size = 0.0f;        // of the length, from the base
+    float margin_width = 0.06f;   // of the half-width
+    float veins = 0.35f;          // vein contrast, 0..1
+    float translucency = 0.5f;    // 0..1
+    float back = 0.15f;           // how much paler the outer side is, 0..1
+    float hue_variation = 0.02f;  // seeded per-petal turn of hue, of the full circle
+    unsigned variation_seed = 1;
+    glm::vec3 seed{0.40f, 0.26f, 0.08f};
+    glm::vec3 stem{0.33f, 0.50f, 0.20f};
+    glm::vec3 receptacle{0.38f, 0.50f, 0.18f};
+    glm::vec3 ground{0.24f, 0.29f, 0.15f};  // leaves and soil, seen out of focus
+    glm::vec3 sky_zenith{0.38f, 0.58f, 0.86f};
+    glm::vec3 sky_horizon{0.82f, 0.87f, 0.92f};
+    // The sun, fixed in the world: its direction's azimuth about +z from +x and its
+    // elevation, degrees; its strength (linear, before the tone curve).
+    float sun_azimuth_deg = 115.0f;
+    float sun_elevation_deg = 48.0f;
+    float sun_intensity = 2.6f;
+    float exposure = 1.0f;
+    // The sun's shadow map: its size in texels a side, 0 for no shadows.
+    int shadow_size = 1024;
+    // Where a single flower's ground lies (a scene's ground, where it has one, wins), cm.
+    float ground_height = -14.0f;
+};
+
+// The direction towards the natural look's sun.
+glm::vec3 sun_direction(const NaturalLook& look);
+
 struct RenderOptions {
+    Look look = Look::Natural;
+    NaturalLook natural;
     bool surface = true;          // the petals themselves
     bool control_net = false;     // the thesis's "Bicubic patch": the control net as lines
     bool control_points = false;  // the thesis's "show control points": markers
@@ -157,10 +203,47 @@ class Renderer {
     // The seeds' level of detail in the last picture drawn (kSeedDetails).
     int seed_detail() const { return seed_detail_; }
 
+    // A vein map over the petals' (s, t), `width` × `height` values in 0..1 row by row
+    // (s down the rows, t along them), which the natural look darkens the petals along;
+    // until one is given, no veins. Throws RenderError on a size that does not match.
+    void set_veins(int width, int height, const std::vector<float>& values);
+
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
 
+    // How many times the sun's shadow map was drawn (it is drawn again only when the
+    // geometry or the sun changes).
+    int shadow_renders() const { return shadow_renders_; }
+
   private:
+    void init_natural();
+    void shutdown_natural();
+    void draw_natural(const Camera& camera, int width, int height, const RenderOptions& options);
+    void draw_plain(const Camera& camera, int width, int height, const RenderOptions& options);
+    void draw_overlays(const glm::mat4& view_projection, const RenderOptions& options);
+    void render_shadow_map(const NaturalLook& look, float ground_height);
+    // The seeds' level of detail for this camera (kSeedDetails), also kept in seed_detail_.
+    int choose_seed_detail(const Camera& camera, int height);
+    void draw_seeds(int level);
+    void draw_surface(bool lowered);
+    // The ground square at `height` under everything uploaded so far, `scale` times the
+    // plain look's size (in the bound program's vertex layout).
+    void draw_ground_square(double height, double scale);
+    float ground_height(const RenderOptions& options) const;
+
+    unsigned natural_program_ = 0, natural_seed_program_ = 0, sky_program_ = 0;
+    unsigned shadow_program_ = 0;
+    unsigned empty_vao_ = 0;
+    unsigned shadow_fbo_ = 0, shadow_texture_ = 0, veins_texture_ = 0;
+    int shadow_texture_size_ = 0;
+    bool shadow_dirty_ = true;
+    glm::vec3 shadow_sun_{0.0f};
+    float shadow_ground_ = 0.0f;
+    glm::mat4 shadow_matrix_{1.0f};  // world to the map's [0, 1]³
+    float shadow_texel_ = 0.0f;
+    int shadow_renders_ = 0;
+    int vertices_per_petal_ = 0, lowered_vertices_per_petal_ = 0;
+
     unsigned petal_program_ = 0;
     unsigned overlay_program_ = 0;
     unsigned mesh_vao_ = 0, mesh_vbo_ = 0, mesh_ebo_ = 0;

@@ -90,9 +90,19 @@ inline io::PovColours pov_colours(const RenderOptions& o) {
 
 inline RenderOptions options_from(const RenderParams& params) {
     RenderOptions options;
+    options.look = params.look == RenderLook::Plain ? Look::Plain : Look::Natural;
     options.control_net = params.control_net;
     options.control_points = params.control_points;
     return options;
+}
+
+// The --look option ("natural" or "plain"; empty keeps what the preset asked for).
+inline void apply_look_option(RenderOptions& options, const std::string& look) {
+    if (look == "plain") {
+        options.look = Look::Plain;
+    } else if (look == "natural") {
+        options.look = Look::Natural;
+    }
 }
 
 }  // namespace anthesis::render

@@ -1,0 +1,344 @@
+// The natural look (MODEL.md §18): the sky, the ground, the sun's soft shadow and the
+// petals' colour map, veins and translucency, in linear light with a filmic tone curve.
+#include "render/gl.hpp"
+#include "render/renderer.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+extern "C" const char anthesis_shader_common_glsl[];
+extern "C" const char anthesis_shader_natural_vert[];
+extern "C" const char anthesis_shader_natural_seed_vert[];
+extern "C" const char anthesis_shader_natural_frag[];
+extern "C" const char anthesis_shader_sky_vert[];
+extern "C" const char anthesis_shader_sky_frag[];
+extern "C" const char anthesis_shader_shadow_vert[];
+extern "C" const char anthesis_shader_shadow_frag[];
+
+namespace anthesis::render {
+
+namespace {
+
+// The texture units the natural programs read: the shadow map and the vein map.
+constexpr int kShadowUnit = 1;
+constexpr int kVeinUnit = 2;
+
+// A fragment shader of the natural look: the version, common.glsl, then its own text.
+std::string natural_fragment(const char* body) {
+    return std::string("#version 330 core\n") + anthesis_shader_common_glsl + "\n" + body;
+}
+
+GLint at(GLuint program, const char* name) {
+    return glGetUniformLocation(program, name);
+}
+
+void set3(GLuint program, const char* name, const glm::vec3& v) {
+    glUniform3fv(at(program, name), 1, glm::value_ptr(v));
+}
+
+glm::vec3 srgb_to_linear(const glm::vec3& c) {
+    auto one = [](float x) {
+        return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+    };
+    return {one(c.r), one(c.g), one(c.b)};
+}
+
+}  // namespace
+
+glm::vec3 sun_direction(const NaturalLook& look) {
+    const float az = glm::radians(look.sun_azimuth_deg);
+    const float el = glm::radians(std::clamp(look.sun_elevation_deg, 1.0f, 90.0f));
+    return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
+void Renderer::init_natural() {
+    natural_program_ =
+        compile_program(anthesis_shader_natural_vert,
+                        natural_fragment(anthesis_shader_natural_frag).c_str(), "natural");
+    natural_seed_program_ =
+        compile_program(anthesis_shader_natural_seed_vert,
+                        natural_fragment(anthesis_shader_natural_frag).c_str(), "natural seed");
+    sky_program_ = compile_program(anthesis_shader_sky_vert,
+                                   natural_fragment(anthesis_shader_sky_frag).c_str(), "sky");
+    shadow_program_ =
+        compile_program(anthesis_shader_shadow_vert, anthesis_shader_shadow_frag, "shadow");
+    glGenVertexArrays(1, &empty_vao_);
+
+    // The shadow map: a depth texture compared in the shader (sampler2DShadow), whose
+    // linear filter blends the 2×2 comparisons; outside it, lit.
+    glGenTextures(1, &shadow_texture_);
+    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 1, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                 nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glGenFramebuffers(1, &shadow_fbo_);
+    shadow_texture_size_ = 0;
+
+    // No veins until a map is given: one texel of zero.
+    glGenTextures(1, &veins_texture_);
+    glBindTexture(GL_TEXTURE_2D, veins_texture_);
+    const float zero = 0.0f;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, GL_RED, GL_FLOAT, &zero);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    shadow_dirty_ = true;
+}
+
+void Renderer::shutdown_natural() {
+    for (GLuint program :
+         {natural_program_, natural_seed_program_, sky_program_, shadow_program_}) {
+        glDeleteProgram(program);
+    }
+    natural_program_ = natural_seed_program_ = sky_program_ = shadow_program_ = 0;
+    glDeleteVertexArrays(1, &empty_vao_);
+    glDeleteFramebuffers(1, &shadow_fbo_);
+    const GLuint textures[] = {shadow_texture_, veins_texture_};
+    glDeleteTextures(2, textures);
+    empty_vao_ = shadow_fbo_ = shadow_texture_ = veins_texture_ = 0;
+}
+
+void Renderer::set_veins(int width, int height, const std::vector<float>& values) {
+    if (width < 1 || height < 1 ||
+        values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+        throw RenderError("vein map: " + std::to_string(values.size()) + " values for " +
+                          std::to_string(width) + " x " + std::to_string(height));
+    }
+    glBindTexture(GL_TEXTURE_2D, veins_texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, values.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+float Renderer::ground_height(const RenderOptions& options) const {
+    return ground_.enabled ? static_cast<float>(ground_.height) : options.natural.ground_height;
+}
+
+void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
+    const glm::vec3 sun = sun_direction(look);
+    const int size = std::clamp(look.shadow_size, 64, 4096);
+    if (!shadow_dirty_ && sun == shadow_sun_ && ground == shadow_ground_ &&
+        size == shadow_texture_size_) {
+        return;
+    }
+    GLint previous_fbo = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_fbo);
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+
+    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+    if (size != shadow_texture_size_) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT,
+                     GL_FLOAT, nullptr);
+        shadow_texture_size_ = size;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_texture_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+
+    // An orthographic view along the sun that holds the flower and the obstacles, deep
+    // enough to reach the ground they shadow.
+    Box3 box = bounds();
+    if (box.isEmpty()) {
+        box = Box3(Vec3::Zero(), Vec3::Zero());
+    }
+    const Vec3 c = box.center();
+    const glm::vec3 centre(static_cast<float>(c.x()), static_cast<float>(c.y()),
+                           static_cast<float>(c.z()));
+    const float radius = std::max(0.5f * static_cast<float>(box.diagonal().norm()), 0.5f) * 1.05f;
+    const glm::vec3 up = std::abs(sun.z) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    const glm::mat4 view = glm::lookAt(centre + sun * (radius + 1.0f), centre, up);
+    const float below = std::max(0.0f, centre.z - ground) / std::max(sun.z, 0.05f);
+    const glm::mat4 projection =
+        glm::ortho(-radius, radius, -radius, radius, 0.0f, 2.0f * radius + 1.0f + below + 1.0f);
+    const glm::mat4 light = projection * view;
+    const glm::mat4 to_unit = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *
+                              glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+    shadow_matrix_ = to_unit * light;
+    shadow_texel_ = 1.0f / static_cast<float>(size);
+
+    glViewport(0, 0, size, size);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    // Slope-scaled bias against self-shadowing stripes on the lit side.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 8.0f);
+    glUseProgram(shadow_program_);
+    glUniformMatrix4fv(at(shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(light));
+    glUniform1i(at(shadow_program_, "u_instanced"), 0);
+    if (index_count_ > 0) {
+        draw_surface(false);
+    }
+    if (obstacle_index_count_ > 0) {
+        glBindVertexArray(obstacle_vao_);
+        glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+    if (seed_count_ > 0) {
+        glUniform1i(at(shadow_program_, "u_instanced"), 1);
+        draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);  // the coarsest: a shadow
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    shadow_dirty_ = false;
+    shadow_sun_ = sun;
+    shadow_ground_ = ground;
+    ++shadow_renders_;
+}
+
+void Renderer::draw_natural(const Camera& camera, int width, int height,
+                            const RenderOptions& options) {
+    const NaturalLook& look = options.natural;
+    const float ground = ground_height(options);
+    const bool shadows = look.shadow_size > 0;
+    if (shadows && options.surface) {
+        render_shadow_map(look, ground);
+    }
+
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_CULL_FACE);  // petals are two-sided
+    glDisable(GL_BLEND);
+
+    const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
+    const glm::mat4 view_projection = camera.projection(aspect) * camera.view();
+    const glm::vec3 eye = camera.eye();
+    const glm::vec3 sun = sun_direction(look);
+    const glm::vec3 sun_colour = look.sun_intensity * glm::vec3(1.0f, 0.95f, 0.86f);
+    const glm::vec3 zenith = srgb_to_linear(look.sky_zenith);
+    const glm::vec3 horizon = srgb_to_linear(look.sky_horizon);
+    const glm::vec3 bounce = 0.5f * srgb_to_linear(look.ground);
+
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
+    glActiveTexture(GL_TEXTURE0 + kVeinUnit);
+    glBindTexture(GL_TEXTURE_2D, veins_texture_);
+    glActiveTexture(GL_TEXTURE0);
+
+    auto use = [&](GLuint program) {
+        glUseProgram(program);
+        glUniformMatrix4fv(at(program, "u_view_projection"), 1, GL_FALSE,
+                           glm::value_ptr(view_projection));
+        set3(program, "u_eye", eye);
+        set3(program, "u_sun_dir", sun);
+        set3(program, "u_sun_colour", sun_colour);
+        set3(program, "u_sky_zenith", zenith);
+        set3(program, "u_sky_horizon", horizon);
+        set3(program, "u_ground_bounce", bounce);
+        glUniform1f(at(program, "u_exposure"), look.exposure);
+        glUniform1i(at(program, "u_shadow_map"), kShadowUnit);
+        glUniform1i(at(program, "u_veins"), kVeinUnit);
+        glUniform1i(at(program, "u_shadows"), shadows && shadow_texture_size_ > 0 ? 1 : 0);
+        glUniformMatrix4fv(at(program, "u_shadow_matrix"), 1, GL_FALSE,
+                           glm::value_ptr(shadow_matrix_));
+        glUniform1f(at(program, "u_shadow_texel"), shadow_texel_);
+    };
+
+    // The sky, behind everything.
+    glDisable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    use(sky_program_);
+    glUniformMatrix4fv(at(sky_program_, "u_inverse_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(glm::inverse(view_projection)));
+    glBindVertexArray(empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    if (!options.surface) {
+        glBindVertexArray(0);
+        return;
+    }
+
+    glVertexAttrib1f(3, 1.0f);  // no occlusion given: open to the sky
+    use(natural_program_);
+    glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+
+    // The ground, fading into the haze with distance from the flower.
+    Box3 box = bounds();
+    if (box.isEmpty()) {
+        box = Box3(Vec3::Zero(), Vec3::Zero());
+    }
+    const Vec3 c = box.center();
+    const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
+    glUniform1i(at(natural_program_, "u_material"), 2);
+    set3(natural_program_, "u_albedo", look.ground);
+    set3(natural_program_, "u_focus",
+         glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
+    glUniform1f(at(natural_program_, "u_haze_near"), 1.5f * size);
+    glUniform1f(at(natural_program_, "u_haze_far"), 14.0f * size);
+    draw_ground_square(ground, 8.0);
+
+    // Obstacles: grey solids.
+    glUniform1i(at(natural_program_, "u_material"), 1);
+    if (obstacle_index_count_ > 0) {
+        glBindVertexArray(obstacle_vao_);
+        for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
+            set3(natural_program_, "u_albedo",
+                 static_cast<int>(k) == options.highlight_obstacle
+                     ? options.highlight_obstacle_colour
+                     : options.obstacle_colour);
+            const auto [first, count] = obstacle_indices_[k];
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
+                                                         sizeof(std::uint32_t)));
+        }
+    }
+
+    // The petals.
+    if (index_count_ > 0) {
+        const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
+        glUniform1i(at(natural_program_, "u_material"), 0);
+        glUniform1i(at(natural_program_, "u_vertices_per_petal"),
+                    lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
+        set3(natural_program_, "u_petal_base", look.petal_base);
+        set3(natural_program_, "u_petal_middle", look.petal_middle);
+        set3(natural_program_, "u_petal_tip", look.petal_tip);
+        set3(natural_program_, "u_petal_margin", look.petal_margin);
+        set3(natural_program_, "u_petal_eye", look.petal_eye);
+        glUniform1f(at(natural_program_, "u_eye_size"), look.eye_size);
+        glUniform1f(at(natural_program_, "u_margin_width"), look.margin_width);
+        glUniform1f(at(natural_program_, "u_vein_contrast"), look.veins);
+        glUniform1f(at(natural_program_, "u_translucency"), look.translucency);
+        glUniform1f(at(natural_program_, "u_back_paler"), look.back);
+        glUniform1f(at(natural_program_, "u_hue_variation"), look.hue_variation);
+        glUniform1i(at(natural_program_, "u_variation_seed"),
+                    static_cast<GLint>(look.variation_seed % 65536u));
+        draw_surface(options.lowered_surface);
+        glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+    }
+
+    // The seeds: closed spheres, their far sides culled.
+    if (seed_count_ > 0) {
+        use(natural_seed_program_);
+        glUniform1i(at(natural_seed_program_, "u_material"), 1);
+        set3(natural_seed_program_, "u_albedo", look.seed);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        draw_seeds(choose_seed_detail(camera, height));
+        glDisable(GL_CULL_FACE);
+    }
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+}  // namespace anthesis::render
