@@ -116,7 +116,8 @@ anthesis_embed(${ANTHESIS_EMBEDDED}
     anthesis_shader_sky_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.vert
     anthesis_shader_sky_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.frag
     anthesis_shader_shadow_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.vert
-    anthesis_shader_shadow_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.frag)
+    anthesis_shader_shadow_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shadow.frag
+    anthesis_shader_ground_shadow_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ground_shadow.frag)
 add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------

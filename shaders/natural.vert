@@ -9,18 +9,38 @@ layout(location = 3) in float a_occlusion;
 
 uniform mat4 u_view_projection;
 uniform int u_vertices_per_petal;  // > 0 for the petals: which petal a vertex belongs to
+uniform float u_hue_variation;     // the largest turn of a petal's hue, of the full circle
+uniform int u_variation_seed;
 
 out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_param;
 out float v_occlusion;
-flat out int v_petal;
+flat out mat3 v_tint;
+
+float hash(int n) {
+    uint x = uint(n) * 747796405u + 2891336453u;
+    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+    x = (x >> 22u) ^ x;
+    return float(x & 0xffffu) / 65535.0;
+}
+
+// No two petals alike: a seeded turn of hue about the grey axis (Rodrigues' rotation) and
+// a little lighter or darker.
+mat3 petal_tint(int petal) {
+    float a = 6.2831853 * (hash(petal * 7919 + u_variation_seed) - 0.5) * 2.0 * u_hue_variation;
+    float gain = 1.0 + 2.4 * u_hue_variation * (hash(petal * 104729 + u_variation_seed + 1) - 0.5);
+    vec3 k = vec3(0.57735027);
+    mat3 cross_k = mat3(0.0, k.z, -k.y, -k.z, 0.0, k.x, k.y, -k.x, 0.0);
+    mat3 kk = outerProduct(k, k);
+    return gain * (cos(a) * mat3(1.0) + sin(a) * cross_k + (1.0 - cos(a)) * kk);
+}
 
 void main() {
     v_world = a_position;
     v_normal = a_normal;
     v_param = a_param;
     v_occlusion = a_occlusion;
-    v_petal = u_vertices_per_petal > 0 ? gl_VertexID / u_vertices_per_petal : 0;
+    v_tint = u_vertices_per_petal > 0 ? petal_tint(gl_VertexID / u_vertices_per_petal) : mat3(1.0);
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -450,3 +450,156 @@ TEST_CASE("render: a lowered surface draws the coarser mesh until the next flowe
     context.renderer().set_flower(open, full_mesh);
     CHECK(context.render(camera, options, 320, 240).rgba == full.rgba);
 }
+
+// ---- the natural look ----------------------------------------------------------------------
+
+namespace {
+
+double luminance(const std::uint8_t* px) {
+    return 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2];
+}
+
+// The mean luminance of the pixels within `radius` of a point.
+double mean_luminance(const anthesis::io::Image& image, glm::vec2 at, float radius) {
+    double sum = 0.0;
+    int n = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            if (glm::length(glm::vec2(x + 0.5f, y + 0.5f) - at) <= radius) {
+                sum += luminance(image.pixel(x, y));
+                ++n;
+            }
+        }
+    }
+    return n > 0 ? sum / n : -1.0;
+}
+
+}  // namespace
+
+TEST_CASE("render: natural look: the ground in the flower's shadow is darker than the lit ground") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::Flower& open = sim.frame(239);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    const anthesis::render::RenderOptions options;  // natural, with shadows
+    REQUIRE(options.look == anthesis::render::Look::Natural);
+    const float ground = options.natural.ground_height;
+    // Where the sun casts the flower's centre onto the ground: q = c − sun·(c.z − g)/sun.z.
+    const anthesis::Vec3 c = open.bounds().center();
+    const glm::vec3 sun = anthesis::render::sun_direction(options.natural);
+    const double drop = (c.z() - ground) / sun.z;
+    const anthesis::Vec3 shade(c.x() - sun.x * drop, c.y() - sun.y * drop, ground);
+    const anthesis::Vec3 lit(shade.x() + 0.6 * (shade.x() - c.x()),
+                             shade.y() + 0.6 * (shade.y() - c.y()), ground);  // farther out
+    anthesis::render::Camera camera;
+    camera.frame(anthesis::Box3(
+        anthesis::Vec3(std::min(c.x(), lit.x()) - 3, std::min(c.y(), lit.y()) - 3, ground),
+        anthesis::Vec3(std::max(c.x(), lit.x()) + 3, std::max(c.y(), lit.y()) + 3, c.z())));
+    camera.pitch_deg = 70.0f;
+    const int w = 320, h = 240;
+    const glm::vec2 at_shade = to_pixel(camera, shade, w, h), at_lit = to_pixel(camera, lit, w, h);
+    INFO("shadow at pixel " << at_shade.x << ", " << at_shade.y << "; lit ground at " << at_lit.x
+                            << ", " << at_lit.y);
+    REQUIRE(at_shade.x > 10);
+    REQUIRE(at_shade.x < w - 10);
+    REQUIRE(at_shade.y > 10);
+    REQUIRE(at_shade.y < h - 10);
+
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    const anthesis::io::Image with = context.render(camera, options, w, h);
+    // The same view with shadows off: the ground there is as lit as anywhere.
+    anthesis::render::RenderOptions no_shadows = options;
+    no_shadows.natural.shadow_size = 0;
+    const anthesis::io::Image without = context.render(camera, no_shadows, w, h);
+    const double shaded = mean_luminance(with, at_shade, 4.0);
+    const double unshaded = mean_luminance(without, at_shade, 4.0);
+    const double lit_ground = mean_luminance(with, at_lit, 4.0);
+    INFO("luminance in the shadow " << shaded << ", there with shadows off " << unshaded
+                                    << ", lit ground " << lit_ground);
+    CHECK(shaded < 0.8 * unshaded);
+    CHECK(shaded < 0.8 * lit_ground);
+    CHECK(mean_luminance(without, at_lit, 4.0) == Approx(lit_ground).margin(2.0));
+}
+
+TEST_CASE("render: natural look: a petal lit from behind is brighter with translucency") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::Flower& open = sim.frame(239);
+    anthesis::render::OffscreenContext context;
+    context.renderer().set_flower(open, anthesis::tessellate(open, 16));
+    anthesis::render::RenderOptions options;
+    options.natural.shadow_size = 0;  // the petals' own shadows aside
+    // The eye on the side away from the sun, below the petals' upper sides: what it sees of
+    // the petals is their outer side, lit through them.
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.yaw_deg = options.natural.sun_azimuth_deg + 180.0f;
+    camera.pitch_deg = -20.0f;
+    const int w = 240, h = 180;
+    auto petal_light = [&](float translucency) {
+        anthesis::render::RenderOptions o = options;
+        o.natural.translucency = translucency;
+        const anthesis::io::Image image = context.render(camera, o, w, h);
+        // What the petals add: the same view without them is the sky and ground alone.
+        double sum = 0.0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                sum += luminance(image.pixel(x, y));
+            }
+        }
+        return sum;
+    };
+    const double opaque = petal_light(0.0), translucent = petal_light(0.8);
+    context.renderer().set_flower(anthesis::Flower{}, anthesis::FlowerMesh{});
+    const double empty = petal_light(0.8);
+    INFO("light of the view: no flower " << empty << ", opaque petals " << opaque
+                                         << ", translucent " << translucent);
+    REQUIRE(std::abs(opaque - empty) > 0.01 * empty);  // the petals are in the view
+    CHECK(translucent > opaque + 0.25 * std::abs(opaque - empty));
+}
+
+TEST_CASE(
+    "render: natural look: the same seed gives the same picture, another seed varies the petals") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::Flower& open = sim.frame(239);
+    const anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    anthesis::render::RenderOptions options;
+    options.natural.hue_variation = 0.08f;
+    auto picture = [&](unsigned seed) {
+        anthesis::render::OffscreenContext context;  // a fresh context each time
+        context.renderer().set_flower(open, anthesis::tessellate(open, 16));
+        anthesis::render::RenderOptions o = options;
+        o.natural.variation_seed = seed;
+        return context.render(camera, o, 200, 150).rgba;
+    };
+    const auto a = picture(7), b = picture(7), other = picture(8);
+    CHECK(a == b);
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        differ += a[k] != other[k];
+    }
+    INFO(differ << " bytes differ between seeds 7 and 8");
+    CHECK(differ > 200);
+}
+
+TEST_CASE("render: natural look: the shadow map is drawn again only when the geometry changes") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    const anthesis::Flower& f = sim.frame(100);
+    renderer.set_flower(f, anthesis::tessellate(f, 8));
+    anthesis::render::Camera camera = anthesis::render::default_camera(f);
+    const anthesis::render::RenderOptions options;
+    context.render(camera, options, 64, 48);
+    const int first = renderer.shadow_renders();
+    CHECK(first >= 1);
+    camera.orbit(40.0f, 10.0f);  // a new view of the same flower
+    context.render(camera, options, 64, 48);
+    CHECK(renderer.shadow_renders() == first);
+    const anthesis::Flower& g = sim.frame(101);
+    renderer.set_flower(g, anthesis::tessellate(g, 8));
+    context.render(camera, options, 64, 48);
+    CHECK(renderer.shadow_renders() == first + 1);
+    anthesis::render::RenderOptions moved = options;  // the sun moves
+    moved.natural.sun_azimuth_deg += 30.0f;
+    context.render(camera, moved, 64, 48);
+    CHECK(renderer.shadow_renders() == first + 2);
+}

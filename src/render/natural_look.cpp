@@ -18,6 +18,7 @@ extern "C" const char anthesis_shader_sky_vert[];
 extern "C" const char anthesis_shader_sky_frag[];
 extern "C" const char anthesis_shader_shadow_vert[];
 extern "C" const char anthesis_shader_shadow_frag[];
+extern "C" const char anthesis_shader_ground_shadow_frag[];
 
 namespace anthesis::render {
 
@@ -26,6 +27,12 @@ namespace {
 // The texture units the natural programs read: the shadow map and the vein map.
 constexpr int kShadowUnit = 1;
 constexpr int kVeinUnit = 2;
+constexpr int kGroundPatternUnit = 3;
+constexpr int kGroundShadowUnit = 4;
+constexpr int kGroundShadowSize = 512;
+constexpr int kGroundPatternSize = 256;
+// How far the ground reaches before it is all haze, in flower sizes.
+constexpr float kHazeFar = 12.0f;
 
 // A fragment shader of the natural look: the version, common.glsl, then its own text.
 std::string natural_fragment(const char* body) {
@@ -47,6 +54,56 @@ glm::vec3 srgb_to_linear(const glm::vec3& c) {
     return {one(c.r), one(c.g), one(c.b)};
 }
 
+// Value noise on a lattice of `period` cells that wraps round the unit square, so the
+// pattern tiles; smooth (cubic) between the lattice's hashed values.
+float tiling_noise(float u, float v, int period, std::uint32_t salt) {
+    auto lattice = [&](int i, int j) {
+        std::uint32_t h = static_cast<std::uint32_t>((i % period + period) % period) * 73856093u ^
+                          static_cast<std::uint32_t>((j % period + period) % period) * 19349663u ^
+                          salt * 83492791u;
+        h ^= h >> 13;
+        h *= 0x5bd1e995u;
+        h ^= h >> 15;
+        return static_cast<float>(h & 0xffffu) / 65535.0f;
+    };
+    const float x = u * static_cast<float>(period), y = v * static_cast<float>(period);
+    const int i = static_cast<int>(std::floor(x)), j = static_cast<int>(std::floor(y));
+    const float fx = x - static_cast<float>(i), fy = y - static_cast<float>(j);
+    const float sx = fx * fx * (3.0f - 2.0f * fx), sy = fy * fy * (3.0f - 2.0f * fy);
+    const float a = lattice(i, j), b = lattice(i + 1, j), c = lattice(i, j + 1),
+                d = lattice(i + 1, j + 1);
+    return (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy;
+}
+
+// The ground's pattern: r lighter or darker foliage (three octaves), g where soil shows
+// through (broad patches).
+std::vector<std::uint8_t> ground_pattern() {
+    std::vector<std::uint8_t> texels(static_cast<std::size_t>(kGroundPatternSize) *
+                                     kGroundPatternSize * 2);
+    for (int y = 0; y < kGroundPatternSize; ++y) {
+        for (int x = 0; x < kGroundPatternSize; ++x) {
+            const float u = static_cast<float>(x) / kGroundPatternSize,
+                        v = static_cast<float>(y) / kGroundPatternSize;
+            const float shade = 0.55f * tiling_noise(u, v, 4, 1) + 0.3f * tiling_noise(u, v, 9, 2) +
+                                0.15f * tiling_noise(u, v, 21, 3);
+            const float patch = tiling_noise(u, v, 3, 4);
+            const float soil = std::clamp((patch - 0.55f) / 0.25f, 0.0f, 1.0f);
+            const std::size_t k = (static_cast<std::size_t>(y) * kGroundPatternSize + x) * 2;
+            texels[k] = static_cast<std::uint8_t>(std::lround(255.0f * shade));
+            texels[k + 1] =
+                static_cast<std::uint8_t>(std::lround(255.0f * soil * soil * (3 - 2 * soil)));
+        }
+    }
+    return texels;
+}
+
+void texture_filters(GLint min_filter, GLint wrap) {
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+}
+
 }  // namespace
 
 glm::vec3 sun_direction(const NaturalLook& look) {
@@ -66,7 +123,31 @@ void Renderer::init_natural() {
                                    natural_fragment(anthesis_shader_sky_frag).c_str(), "sky");
     shadow_program_ =
         compile_program(anthesis_shader_shadow_vert, anthesis_shader_shadow_frag, "shadow");
+    ground_shadow_program_ = compile_program(anthesis_shader_shadow_vert,
+                                             anthesis_shader_ground_shadow_frag, "ground shadow");
     glGenVertexArrays(1, &empty_vao_);
+
+    glGenTextures(1, &ground_pattern_texture_);
+    glBindTexture(GL_TEXTURE_2D, ground_pattern_texture_);
+    const std::vector<std::uint8_t> pattern = ground_pattern();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, kGroundPatternSize, kGroundPatternSize, 0, GL_RG,
+                 GL_UNSIGNED_BYTE, pattern.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    texture_filters(GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT);
+
+    glGenTextures(1, &ground_shadow_texture_);
+    glBindTexture(GL_TEXTURE_2D, ground_shadow_texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGroundShadowSize, kGroundShadowSize, 0, GL_RED,
+                 GL_UNSIGNED_BYTE, nullptr);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    texture_filters(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
+    glGenFramebuffers(1, &ground_shadow_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, ground_shadow_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                           ground_shadow_texture_, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
     // The shadow map: a depth texture compared in the shader (sampler2DShadow), whose
     // linear filter blends the 2×2 comparisons; outside it, lit.
@@ -195,6 +276,46 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
         draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);  // the coarsest: a shadow
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
+
+    // The ground's shadow: everything projected along the sun onto the ground plane z = g,
+    // q = p − sun·(p.z − g)/sun.z, in a square round where the flower's shadow falls.
+    const float sz = std::max(sun.z, 0.05f);
+    const glm::vec3 foot = centre - sun * ((centre.z - ground) / sz);
+    const float reach = 1.3f * radius / sz;
+    glm::mat4 oblique(0.0f);  // glm: [column][row]
+    oblique[0][0] = 1.0f / reach;
+    oblique[1][1] = 1.0f / reach;
+    oblique[2][0] = -sun.x / sz / reach;
+    oblique[2][1] = -sun.y / sz / reach;
+    oblique[3][0] = (sun.x * ground / sz - foot.x) / reach;
+    oblique[3][1] = (sun.y * ground / sz - foot.y) / reach;
+    oblique[3][3] = 1.0f;
+    ground_shadow_matrix_ = to_unit * oblique;
+    glBindFramebuffer(GL_FRAMEBUFFER, ground_shadow_fbo_);
+    glDrawBuffer(GL_COLOR_ATTACHMENT0);
+    glViewport(0, 0, kGroundShadowSize, kGroundShadowSize);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(ground_shadow_program_);
+    glUniformMatrix4fv(at(ground_shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(oblique));
+    glUniform1i(at(ground_shadow_program_, "u_instanced"), 0);
+    if (index_count_ > 0) {
+        draw_surface(false);
+    }
+    if (obstacle_index_count_ > 0) {
+        glBindVertexArray(obstacle_vao_);
+        glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
+    }
+    if (seed_count_ > 0) {
+        glUniform1i(at(ground_shadow_program_, "u_instanced"), 1);
+        draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glBindTexture(GL_TEXTURE_2D, ground_shadow_texture_);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     shadow_dirty_ = false;
@@ -218,6 +339,8 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glDisable(GL_CULL_FACE);  // petals are two-sided
     glDisable(GL_BLEND);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
 
     const float aspect = static_cast<float>(width) / static_cast<float>(std::max(height, 1));
     const glm::mat4 view_projection = camera.projection(aspect) * camera.view();
@@ -227,11 +350,16 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
     const glm::vec3 zenith = srgb_to_linear(look.sky_zenith);
     const glm::vec3 horizon = srgb_to_linear(look.sky_horizon);
     const glm::vec3 bounce = 0.5f * srgb_to_linear(look.ground);
+    const bool shadowed = shadows && options.surface && shadow_texture_size_ > 0;
 
-    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, shadow_texture_);
-    glActiveTexture(GL_TEXTURE0 + kVeinUnit);
-    glBindTexture(GL_TEXTURE_2D, veins_texture_);
+    const std::pair<int, GLuint> textures[] = {{kShadowUnit, shadow_texture_},
+                                               {kVeinUnit, veins_texture_},
+                                               {kGroundPatternUnit, ground_pattern_texture_},
+                                               {kGroundShadowUnit, ground_shadow_texture_}};
+    for (const auto& [unit, texture] : textures) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        glBindTexture(GL_TEXTURE_2D, texture);
+    }
     glActiveTexture(GL_TEXTURE0);
 
     auto use = [&](GLuint program) {
@@ -247,14 +375,91 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         glUniform1f(at(program, "u_exposure"), look.exposure);
         glUniform1i(at(program, "u_shadow_map"), kShadowUnit);
         glUniform1i(at(program, "u_veins"), kVeinUnit);
-        glUniform1i(at(program, "u_shadows"), shadows && shadow_texture_size_ > 0 ? 1 : 0);
+        glUniform1i(at(program, "u_ground_pattern"), kGroundPatternUnit);
+        glUniform1i(at(program, "u_ground_shadow"), kGroundShadowUnit);
+        glUniform1i(at(program, "u_shadows"), shadowed ? 1 : 0);
         glUniformMatrix4fv(at(program, "u_shadow_matrix"), 1, GL_FALSE,
                            glm::value_ptr(shadow_matrix_));
         glUniform1f(at(program, "u_shadow_texel"), shadow_texel_);
     };
 
-    // The sky, behind everything.
-    glDisable(GL_DEPTH_TEST);
+    if (options.surface) {
+        glVertexAttrib1f(3, 1.0f);  // no occlusion given: open to the sky
+        use(natural_program_);
+        glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+
+        // The petals first: nearest the eye, they hide most of what is drawn after.
+        if (index_count_ > 0) {
+            const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
+            glUniform1i(at(natural_program_, "u_material"), 0);
+            glUniform1i(at(natural_program_, "u_vertices_per_petal"),
+                        lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
+            set3(natural_program_, "u_petal_base", srgb_to_linear(look.petal_base));
+            set3(natural_program_, "u_petal_middle", srgb_to_linear(look.petal_middle));
+            set3(natural_program_, "u_petal_tip", srgb_to_linear(look.petal_tip));
+            set3(natural_program_, "u_petal_margin", srgb_to_linear(look.petal_margin));
+            set3(natural_program_, "u_petal_eye", srgb_to_linear(look.petal_eye));
+            glUniform1f(at(natural_program_, "u_eye_size"), look.eye_size);
+            glUniform1f(at(natural_program_, "u_margin_width"), look.margin_width);
+            glUniform1f(at(natural_program_, "u_vein_contrast"), look.veins);
+            glUniform1f(at(natural_program_, "u_translucency"), look.translucency);
+            glUniform1f(at(natural_program_, "u_back_paler"), look.back);
+            glUniform1f(at(natural_program_, "u_hue_variation"), look.hue_variation);
+            glUniform1i(at(natural_program_, "u_variation_seed"),
+                        static_cast<GLint>(look.variation_seed % 65536u));
+            draw_surface(options.lowered_surface);
+            glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+        }
+
+        // Obstacles: grey solids.
+        glUniform1i(at(natural_program_, "u_material"), 1);
+        if (obstacle_index_count_ > 0) {
+            glBindVertexArray(obstacle_vao_);
+            for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
+                set3(natural_program_, "u_albedo",
+                     srgb_to_linear(static_cast<int>(k) == options.highlight_obstacle
+                                        ? options.highlight_obstacle_colour
+                                        : options.obstacle_colour));
+                const auto [first, count] = obstacle_indices_[k];
+                glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
+                                                             sizeof(std::uint32_t)));
+            }
+        }
+
+        // The ground, fading into the haze with distance from the flower.
+        Box3 box = bounds();
+        if (box.isEmpty()) {
+            box = Box3(Vec3::Zero(), Vec3::Zero());
+        }
+        const Vec3 c = box.center();
+        const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
+        glUniform1i(at(natural_program_, "u_material"), 2);
+        set3(natural_program_, "u_albedo", srgb_to_linear(look.ground));
+        set3(natural_program_, "u_soil", srgb_to_linear(glm::vec3(0.30f, 0.24f, 0.16f)));
+        glUniformMatrix4fv(at(natural_program_, "u_ground_shadow_matrix"), 1, GL_FALSE,
+                           glm::value_ptr(shadowed ? ground_shadow_matrix_ : glm::mat4(0.0f)));
+        set3(natural_program_, "u_focus",
+             glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
+        glUniform1f(at(natural_program_, "u_haze_near"), 1.5f * size);
+        glUniform1f(at(natural_program_, "u_haze_far"), kHazeFar * size);
+        // Wide enough that its edge is lost in the haze.
+        draw_ground_square(ground, 1.3 * kHazeFar * size / 10.0);
+
+        // The seeds: closed spheres, their far sides culled.
+        if (seed_count_ > 0) {
+            use(natural_seed_program_);
+            glUniform1i(at(natural_seed_program_, "u_material"), 1);
+            set3(natural_seed_program_, "u_albedo", srgb_to_linear(look.seed));
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            draw_seeds(choose_seed_detail(camera, height));
+            glDisable(GL_CULL_FACE);
+        }
+    }
+
+    // The sky last, only where nothing else was drawn (its depth is the far plane's).
+    glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     use(sky_program_);
     glUniformMatrix4fv(at(sky_program_, "u_inverse_view_projection"), 1, GL_FALSE,
@@ -262,81 +467,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
-    if (!options.surface) {
-        glBindVertexArray(0);
-        return;
-    }
-
-    glVertexAttrib1f(3, 1.0f);  // no occlusion given: open to the sky
-    use(natural_program_);
-    glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
-
-    // The ground, fading into the haze with distance from the flower.
-    Box3 box = bounds();
-    if (box.isEmpty()) {
-        box = Box3(Vec3::Zero(), Vec3::Zero());
-    }
-    const Vec3 c = box.center();
-    const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
-    glUniform1i(at(natural_program_, "u_material"), 2);
-    set3(natural_program_, "u_albedo", look.ground);
-    set3(natural_program_, "u_focus",
-         glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
-    glUniform1f(at(natural_program_, "u_haze_near"), 1.5f * size);
-    glUniform1f(at(natural_program_, "u_haze_far"), 14.0f * size);
-    draw_ground_square(ground, 8.0);
-
-    // Obstacles: grey solids.
-    glUniform1i(at(natural_program_, "u_material"), 1);
-    if (obstacle_index_count_ > 0) {
-        glBindVertexArray(obstacle_vao_);
-        for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
-            set3(natural_program_, "u_albedo",
-                 static_cast<int>(k) == options.highlight_obstacle
-                     ? options.highlight_obstacle_colour
-                     : options.obstacle_colour);
-            const auto [first, count] = obstacle_indices_[k];
-            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                           reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
-                                                         sizeof(std::uint32_t)));
-        }
-    }
-
-    // The petals.
-    if (index_count_ > 0) {
-        const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
-        glUniform1i(at(natural_program_, "u_material"), 0);
-        glUniform1i(at(natural_program_, "u_vertices_per_petal"),
-                    lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
-        set3(natural_program_, "u_petal_base", look.petal_base);
-        set3(natural_program_, "u_petal_middle", look.petal_middle);
-        set3(natural_program_, "u_petal_tip", look.petal_tip);
-        set3(natural_program_, "u_petal_margin", look.petal_margin);
-        set3(natural_program_, "u_petal_eye", look.petal_eye);
-        glUniform1f(at(natural_program_, "u_eye_size"), look.eye_size);
-        glUniform1f(at(natural_program_, "u_margin_width"), look.margin_width);
-        glUniform1f(at(natural_program_, "u_vein_contrast"), look.veins);
-        glUniform1f(at(natural_program_, "u_translucency"), look.translucency);
-        glUniform1f(at(natural_program_, "u_back_paler"), look.back);
-        glUniform1f(at(natural_program_, "u_hue_variation"), look.hue_variation);
-        glUniform1i(at(natural_program_, "u_variation_seed"),
-                    static_cast<GLint>(look.variation_seed % 65536u));
-        draw_surface(options.lowered_surface);
-        glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
-    }
-
-    // The seeds: closed spheres, their far sides culled.
-    if (seed_count_ > 0) {
-        use(natural_seed_program_);
-        glUniform1i(at(natural_seed_program_, "u_material"), 1);
-        set3(natural_seed_program_, "u_albedo", look.seed);
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        draw_seeds(choose_seed_detail(camera, height));
-        glDisable(GL_CULL_FACE);
-    }
     glBindVertexArray(0);
     glUseProgram(0);
 }

@@ -232,8 +232,12 @@ class Renderer {
     float ground_height(const RenderOptions& options) const;
 
     unsigned natural_program_ = 0, natural_seed_program_ = 0, sky_program_ = 0;
-    unsigned shadow_program_ = 0;
+    unsigned shadow_program_ = 0, ground_shadow_program_ = 0;
     unsigned empty_vao_ = 0;
+    // The ground's own shadow: the flower projected along the sun onto the ground plane,
+    // blurred by its mipmaps; and the ground's pattern of leaves and soil.
+    unsigned ground_shadow_fbo_ = 0, ground_shadow_texture_ = 0, ground_pattern_texture_ = 0;
+    glm::mat4 ground_shadow_matrix_{1.0f};  // world to that map's (u, v)
     unsigned shadow_fbo_ = 0, shadow_texture_ = 0, veins_texture_ = 0;
     int shadow_texture_size_ = 0;
     bool shadow_dirty_ = true;
