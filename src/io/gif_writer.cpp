@@ -118,8 +118,14 @@ struct GifWriter::Impl {
 
     // giflib's output function: C code that cannot be unwound through, so a failed write
     // is kept and reported as a short write (giflib then fails with E_GIF_ERR_WRITE_FAILED).
+    // giflib does not check every write it makes (a code flushed mid-line), so it may write
+    // again after one failed: the first failure is the one reported, and nothing more is
+    // written.
     static int output(GifFileType* gif, const GifByteType* data, int size) {
         Impl& self = *static_cast<Impl*>(gif->UserData);
+        if (!self.write_error.empty()) {
+            return 0;
+        }
         try {
             self.file->write(std::string_view(reinterpret_cast<const char*>(data),
                                               static_cast<std::size_t>(size)));
