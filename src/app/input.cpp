@@ -16,7 +16,7 @@ std::string g_dropped;  // a file dropped on the window, opened on the next fram
 
 struct KeyEvents {
     bool frame = false, toggle_net = false, toggle_points = false, toggle_forces = false;
-    bool toggle_collision = false;
+    bool toggle_collision = false, toggle_look = false;
     bool quit = false;
     bool play = false, home = false, end = false;
     bool save = false, open = false, screenshot = false;
@@ -76,6 +76,9 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         case GLFW_KEY_K:
             g_keys.toggle_collision = true;
             break;
+        case GLFW_KEY_L:
+            g_keys.toggle_look = true;
+            break;
         case GLFW_KEY_P:
             g_keys.screenshot = true;
             break;
@@ -127,6 +130,13 @@ void apply_input(AppState& state, GLFWwindow* window) {
     }
     if (keys.toggle_forces) {
         state.options.forces = !state.options.forces;
+    }
+    if (keys.toggle_look) {  // L: natural and plain in turn
+        state.params.render.look = state.params.render.look == RenderLook::Natural
+                                       ? RenderLook::Plain
+                                       : RenderLook::Natural;
+        state.options.look = state.params.render.look == RenderLook::Plain ? render::Look::Plain
+                                                                           : render::Look::Natural;
     }
     if (keys.toggle_collision) {  // K: as the checkbox does, re-simulating from here
         if (state.is_scene()) {   // the scene's switch, for every flower

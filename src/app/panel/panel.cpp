@@ -416,6 +416,31 @@ void draw_panel(AppState& state) {
     }
 
     if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+        int look = state.params.render.look == RenderLook::Plain ? 1 : 0;
+        if (ImGui::Combo("Look (L)", &look, "Natural\0Plain (thesis figures)\0")) {
+            state.params.render.look = look == 1 ? RenderLook::Plain : RenderLook::Natural;
+            state.options.look = look == 1 ? render::Look::Plain : render::Look::Natural;
+        }
+        tooltip(
+            "Natural: a sky and a ground, the sun with its soft shadow, petals with their "
+            "colour map and veins that let light through. Plain: the thesis's figures, a "
+            "colour gradient on a slate background. Key: L");
+        if (state.options.look == render::Look::Natural) {
+            render::NaturalLook& n = state.options.natural;
+            bool shadows = n.shadow_size > 0;
+            if (ImGui::Checkbox("Shadows", &shadows)) {
+                n.shadow_size = shadows ? render::NaturalLook{}.shadow_size : 0;
+            }
+            tooltip(
+                "The sun's soft shadow: the petals on the disc and on each other, and "
+                "the flower's on the ground.");
+            ImGui::SliderFloat("Sun azimuth", &n.sun_azimuth_deg, 0.0f, 360.0f, "%.0f deg");
+            tooltip("Where the sun stands round the flower, from +x towards +y.");
+            ImGui::SliderFloat("Sun elevation", &n.sun_elevation_deg, 5.0f, 90.0f, "%.0f deg");
+            tooltip(
+                "How high the sun stands above the horizon: low light glows through "
+                "the petals seen against it.");
+        }
         if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
             state.options.control_net = state.params.render.control_net;
         }
