@@ -18,3 +18,4 @@
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
 #include "anthesis/state_hash.hpp"
+#include "anthesis/venation.hpp"
