@@ -258,14 +258,14 @@ catch_discover_tests(anthesis-tests TEST_SPEC "[slow]${ANTHESIS_SPEC_SUFFIX}"
 # ---- benchmarks --------------------------------------------------------------------------
 add_executable(anthesis-bench bench/main.cpp bench/common.cpp bench/tessellate.cpp
                bench/physics.cpp bench/collision.cpp bench/frame.cpp bench/lifecycle.cpp
-               bench/garden.cpp bench/memory.cpp)
+               bench/garden.cpp bench/memory.cpp bench/render.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-bench PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
 # Two unity files (each benchmark file instantiates the whole simulation).
 set_target_properties(anthesis-bench PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
                       UNITY_BUILD_BATCH_SIZE 5)
-target_link_libraries(anthesis-bench PRIVATE anthesis::sim anthesis_io benchmark::benchmark
+target_link_libraries(anthesis-bench PRIVATE anthesis::sim anthesis_io anthesis_offscreen benchmark::benchmark
                       OpenSubdiv::osdCPU anthesis_warnings)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli.sh ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/failures.sh

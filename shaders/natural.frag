@@ -41,7 +41,7 @@ vec3 petal_albedo(vec2 st, bool outer) {
     c = max(v_tint * c, vec3(0.0));
     // Veins: deeper, more saturated lines (the pigment is denser over them).
     float vein = texture(u_veins, vec2(st.y, st.x)).r * u_vein_contrast;
-    c = mix(c, c * c * 0.9, vein);
+    c = mix(c, c * c * 0.7, vein);
     if (outer) {
         c = mix(c, vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))) * 1.1 + 0.05, u_back_paler);
     }

@@ -300,6 +300,7 @@ int main(int argc, char** argv) {
     anthesis::render::ImageTarget target;
     anthesis::app::ViewTarget view_target;
     int lowered_steps = 0;  // the coarser petals uploaded for a lowered view (0: none)
+    anthesis::render::VeinUpload veins;  // the petals' vein map, grown again on a new shape
     try {
         renderer.init();
     } catch (const anthesis::render::RenderError& e) {
@@ -388,6 +389,7 @@ int main(int argc, char** argv) {
         keep_recovery(state);
         state.refresh();  // the edits of this frame, and what the worker published meanwhile
         bool view_changed = false;  // something new uploaded: the view is rendered again
+        veins.update(renderer, state.params);
         if (state.job) {
             view_changed = anthesis::app::step_job(state, renderer, target, state.default_camera());
         }

@@ -257,6 +257,8 @@ int main(int argc, char** argv) {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
             context = std::make_unique<anthesis::render::OffscreenContext>();
+            anthesis::render::VeinUpload().update(
+                context->renderer(), scene ? scene->flowers.front().params : *params);
             if (scene) {
                 context->renderer().set_obstacles(scene->obstacles);
                 context->renderer().set_ground(scene->ground);

@@ -63,8 +63,8 @@ struct NaturalLook {
     // elevation, degrees; its strength (linear, before the tone curve).
     float sun_azimuth_deg = 115.0f;
     float sun_elevation_deg = 48.0f;
-    float sun_intensity = 2.6f;
-    float exposure = 1.0f;
+    float sun_intensity = 2.0f;
+    float exposure = 0.85f;
     // The sun's shadow map: its size in texels a side, 0 for no shadows.
     int shadow_size = 1024;
     // Where a single flower's ground lies (a scene's ground, where it has one, wins), cm.

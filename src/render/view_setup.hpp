@@ -7,6 +7,7 @@
 #include "anthesis/parameters.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/venation.hpp"
 #include "io/pov_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
@@ -95,6 +96,44 @@ inline RenderOptions options_from(const RenderParams& params) {
     options.control_points = params.control_points;
     return options;
 }
+
+// The vein pattern of a flower's open petal (MODEL.md §17): grown in a blade of the open
+// petal's proportions — the bud petal's width over its length, each times its growth
+// factor's final value — from the preset's seed.
+inline VenationParams venation_for(const Parameters& params) {
+    double width = 0.0, length = 0.0;
+    for (const Vec3& q : params.petal.control_points.p) {
+        width = std::max(width, std::abs(q.x()));
+        length = std::max(length, std::abs(q.z()));
+    }
+    const PetalGrowthParams& g = params.petal.growth;
+    const double grown = (2.0 * width * g[PetalChannel::Width].final_value) /
+                         std::max(1e-9, length * g[PetalChannel::Length].final_value);
+    VenationParams v;
+    v.seed = params.seed;
+    v.aspect = std::clamp(std::isfinite(grown) ? grown : 0.35, 0.1, 1.2);
+    return v;
+}
+
+// Grows the vein map and gives it to the renderer when the petal's shape or the seed
+// changed since the last call (a pattern costs some 10 ms).
+class VeinUpload {
+  public:
+    void update(Renderer& renderer, const Parameters& params) {
+        const VenationParams v = venation_for(params);
+        if (uploaded_ && v.seed == last_.seed && v.aspect == last_.aspect) {
+            return;
+        }
+        const Venation veins = grow_venation(v);
+        renderer.set_veins(veins.map.width, veins.map.height, veins.map.value);
+        last_ = v;
+        uploaded_ = true;
+    }
+
+  private:
+    VenationParams last_;
+    bool uploaded_ = false;
+};
 
 // The --look option ("natural" or "plain"; empty keeps what the preset asked for).
 inline void apply_look_option(RenderOptions& options, const std::string& look) {
