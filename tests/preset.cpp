@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -573,4 +574,197 @@ TEST_CASE("preset: twenty ways of being wrong, each refused with its message") {
         CHECK_THAT(message, Catch::StartsWith("test.json: ") && Catch::Contains(c.message));
     }
     CHECK(cases.size() >= 20);
+}
+
+TEST_CASE("preset: the florets, the stem and the look default, round-trip and take --set",
+          "[preset]") {
+    using anthesis::Colour;
+    // Left out, they are the built-in defaults; the colours are the nearest k/255.
+    const anthesis::Parameters plain = from_text(R"({"version": 1})");
+    const anthesis::Parameters defaults;
+    CHECK(plain.centre.florets == defaults.centre.florets);
+    CHECK(plain.stem == defaults.stem);
+    CHECK(plain.look == defaults.look);
+    CHECK(defaults.centre.florets.enabled);
+    CHECK(defaults.centre.florets.start == 4.0);
+    CHECK(defaults.centre.florets.duration == 6.0);
+    CHECK(defaults.centre.florets.open_time == 3.0);
+    CHECK(defaults.stem.enabled);
+    CHECK(defaults.stem.length.initial == 2.0);
+    CHECK(defaults.stem.length.final_value == 8.0);
+    CHECK(defaults.stem.length.rate == 0.8);
+    CHECK(defaults.stem.radius == 0.15);
+    CHECK(defaults.stem.bend_deg == 12.0);
+    CHECK(defaults.look.petal.base == Colour{242 / 255.0, 204 / 255.0, 64 / 255.0});
+    CHECK(defaults.look.petal.eye_size == 0.0);
+    CHECK(defaults.look.petal.margin_width == 0.06);
+    CHECK(defaults.look.petal.veins == 0.35);
+    CHECK(defaults.look.petal.translucency == 0.5);
+    CHECK(defaults.look.petal.back == 0.15);
+    CHECK(defaults.look.petal.hue_variation == 0.02);
+    const json written = anthesis::io::parameters_to_json(defaults);
+    CHECK(written["look"]["petal"]["base"] == "#f2cc40");
+    CHECK(written["look"]["florets"]["pollen"] == "#fad133");
+    CHECK(written["look"]["stem"] == "#548033");
+    CHECK(written["stem"]["bend"] == 12.0);
+    CHECK(written["stem"]["length"]["final"] == 8.0);
+    CHECK(written["centre"]["florets"]["open_time"] == 3.0);
+    // Each colour a default is within half a step of the value asked for.
+    for (const double x : {defaults.look.petal.base[0], defaults.look.petal.eye[2],
+                           defaults.look.florets.spent[1], defaults.look.receptacle[0]}) {
+        CHECK(std::fabs(x * 255.0 - std::round(x * 255.0)) < 1e-9);
+    }
+    CHECK(std::fabs(defaults.look.petal.base[0] - 0.95) <= 0.5 / 255.0);
+
+    // Every field set, by --set (colours in either case), saved and loaded: the same.
+    const anthesis::Parameters p = anthesis::io::load_preset("", {"centre.florets.enabled=false",
+                                                                  "centre.florets.start=1.5",
+                                                                  "centre.florets.duration=0",
+                                                                  "centre.florets.open_time=0.25",
+                                                                  "stem.enabled=false",
+                                                                  "stem.length.initial=0",
+                                                                  "stem.length.final=30",
+                                                                  "stem.length.rate=2",
+                                                                  "stem.radius=0.4",
+                                                                  "stem.bend=90",
+                                                                  "look.petal.base=#ff0000",
+                                                                  "look.petal.middle=#ABCDEF",
+                                                                  "look.petal.tip=#000000",
+                                                                  "look.petal.margin=#FfFfFf",
+                                                                  "look.petal.eye=#123456",
+                                                                  "look.petal.eye_size=0.3",
+                                                                  "look.petal.margin_width=0.5",
+                                                                  "look.petal.veins=1",
+                                                                  "look.petal.translucency=0",
+                                                                  "look.petal.back=0.7",
+                                                                  "look.petal.hue_variation=0.5",
+                                                                  "look.florets.bud=#010203",
+                                                                  "look.florets.open=#a0b0c0",
+                                                                  "look.florets.pollen=#fefdfc",
+                                                                  "look.florets.spent=#0a0b0c",
+                                                                  "look.bract=#102030",
+                                                                  "look.stem=#405060",
+                                                                  "look.receptacle=#708090"});
+    CHECK_FALSE(p.centre.florets.enabled);
+    CHECK(p.centre.florets.start == 1.5);
+    CHECK(p.centre.florets.duration == 0.0);
+    CHECK(p.centre.florets.open_time == 0.25);
+    CHECK_FALSE(p.stem.enabled);
+    CHECK(p.stem.length.initial == 0.0);
+    CHECK(p.stem.length.final_value == 30.0);
+    CHECK(p.stem.length.rate == 2.0);
+    CHECK(p.stem.radius == 0.4);
+    CHECK(p.stem.bend_deg == 90.0);
+    CHECK(p.look.petal.base == Colour{1.0, 0.0, 0.0});
+    CHECK(p.look.petal.middle == Colour{0xab / 255.0, 0xcd / 255.0, 0xef / 255.0});
+    CHECK(p.look.petal.margin == Colour{1.0, 1.0, 1.0});
+    CHECK(p.look.petal.eye == Colour{0x12 / 255.0, 0x34 / 255.0, 0x56 / 255.0});
+    CHECK(p.look.petal.eye_size == 0.3);
+    CHECK(p.look.petal.hue_variation == 0.5);
+    CHECK(p.look.florets.bud == Colour{1 / 255.0, 2 / 255.0, 3 / 255.0});
+    CHECK(p.look.receptacle == Colour{0x70 / 255.0, 0x80 / 255.0, 0x90 / 255.0});
+    const json saved = anthesis::io::parameters_to_json(p);
+    CHECK(saved["look"]["petal"]["middle"] == "#abcdef");  // written in lower case
+    const std::string path = scratch_path("organs.json");
+    anthesis::io::save_preset(path, p);
+    const anthesis::Parameters q = anthesis::io::load_preset(path);
+    CHECK(q.centre.florets == p.centre.florets);
+    CHECK(q.stem == p.stem);
+    CHECK(q.look == p.look);
+    CHECK(anthesis::io::parameters_to_json(q) == saved);
+    // A colour that is not a k/255 is saved as the nearest, which then loads and saves as
+    // itself.
+    anthesis::Parameters odd;
+    odd.look.stem = {0.5, 0.1, 0.999};
+    const json once = anthesis::io::parameters_to_json(odd);
+    CHECK(once["look"]["stem"] == "#801aff");
+    const anthesis::Parameters back = anthesis::io::parameters_from_json(once, "odd");
+    CHECK(back.look.stem == Colour{128 / 255.0, 26 / 255.0, 1.0});
+    CHECK(anthesis::io::parameters_to_json(back) == once);
+
+    // None of them changes the flower from its start: the frames stay.
+    CHECK_FALSE(anthesis::structure_differs(defaults, p));
+}
+
+TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key", "[preset]") {
+    struct Case {
+        const char* what;
+        std::function<void(json&)> spoil;
+        const char* message;
+    };
+    const std::vector<Case> cases = {
+        {"short colour", [](json& d) { d["look"]["petal"]["base"] = "#12"; },
+         "test.json: 'look.petal.base': expected a colour '#rrggbb', got \"#12\""},
+        {"colour without #", [](json& d) { d["look"]["stem"] = "123456"; },
+         "test.json: 'look.stem': expected a colour '#rrggbb', got \"123456\""},
+        {"colour not hex", [](json& d) { d["look"]["florets"]["pollen"] = "#12345g"; },
+         "test.json: 'look.florets.pollen': expected a colour '#rrggbb', got \"#12345g\""},
+        {"colour too long", [](json& d) { d["look"]["bract"] = "#1234567"; },
+         "test.json: 'look.bract': expected a colour '#rrggbb', got \"#1234567\""},
+        {"colour a number", [](json& d) { d["look"]["receptacle"] = 5; },
+         "test.json: 'look.receptacle': expected a colour '#rrggbb', got 5"},
+        {"colour an array",
+         [](json& d) {
+             d["look"]["petal"]["eye"] = {1, 0, 0};
+         },
+         "test.json: 'look.petal.eye': expected a colour '#rrggbb', got [1,0,0]"},
+        {"eye too large", [](json& d) { d["look"]["petal"]["eye_size"] = 1.5; },
+         "test.json: 'look.petal.eye_size': expected a number in [0, 1], got 1.5"},
+        {"margin too wide", [](json& d) { d["look"]["petal"]["margin_width"] = 0.6; },
+         "test.json: 'look.petal.margin_width': expected a number in [0, 0.5], got 0.6"},
+        {"veins negative", [](json& d) { d["look"]["petal"]["veins"] = -0.1; },
+         "test.json: 'look.petal.veins': expected a number in [0, 1], got -0.1"},
+        {"translucency a string", [](json& d) { d["look"]["petal"]["translucency"] = "half"; },
+         "test.json: 'look.petal.translucency': expected a number, got \"half\""},
+        {"back above 1", [](json& d) { d["look"]["petal"]["back"] = 2; },
+         "test.json: 'look.petal.back': expected a number in [0, 1], got 2"},
+        {"hue spread too wide", [](json& d) { d["look"]["petal"]["hue_variation"] = 0.51; },
+         "test.json: 'look.petal.hue_variation': expected a number in [0, 0.5], got 0.51"},
+        {"unknown petal look", [](json& d) { d["look"]["petal"]["colour"] = "#000000"; },
+         "test.json: 'look.petal.colour': unknown key"},
+        {"unknown floret colour", [](json& d) { d["look"]["florets"]["ripe"] = "#000000"; },
+         "test.json: 'look.florets.ripe': unknown key"},
+        {"unknown look", [](json& d) { d["look"]["leaf"] = "#000000"; },
+         "test.json: 'look.leaf': unknown key"},
+        {"look not an object", [](json& d) { d["look"] = "yellow"; },
+         "test.json: 'look': expected an object, got \"yellow\""},
+        {"florets enabled a number", [](json& d) { d["centre"]["florets"]["enabled"] = 1; },
+         "test.json: 'centre.florets.enabled': expected true or false, got 1"},
+        {"florets start negative", [](json& d) { d["centre"]["florets"]["start"] = -1; },
+         "test.json: 'centre.florets.start': expected a number in [0, 1000], got -1"},
+        {"florets duration huge", [](json& d) { d["centre"]["florets"]["duration"] = 2000; },
+         "test.json: 'centre.florets.duration': expected a number in [0, 1000], got 2000"},
+        {"florets open no time", [](json& d) { d["centre"]["florets"]["open_time"] = 0; },
+         "test.json: 'centre.florets.open_time': expected a number in [0.01, 1000], got 0"},
+        {"unknown florets key", [](json& d) { d["centre"]["florets"]["speed"] = 1; },
+         "test.json: 'centre.florets.speed': unknown key"},
+        {"stem radius too thick", [](json& d) { d["stem"]["radius"] = 10; },
+         "test.json: 'stem.radius': expected a number in [0.01, 5], got 10"},
+        {"stem radius zero", [](json& d) { d["stem"]["radius"] = 0; },
+         "test.json: 'stem.radius': expected a number in [0.01, 5], got 0"},
+        {"stem bent over", [](json& d) { d["stem"]["bend"] = 100; },
+         "test.json: 'stem.bend': expected a number in [0, 90], got 100"},
+        {"stem length negative", [](json& d) { d["stem"]["length"]["initial"] = -1; },
+         "test.json: 'stem.length.initial': expected a number in [0, 100], got -1"},
+        {"stem length rate", [](json& d) { d["stem"]["length"]["rate"] = -1; },
+         "test.json: 'stem.length.rate': expected a number in [0, 100], got -1"},
+        {"stem length a number", [](json& d) { d["stem"]["length"] = 8; },
+         "test.json: 'stem.length': expected an object, got 8"},
+        {"unknown stem key", [](json& d) { d["stem"]["height"] = 3; },
+         "test.json: 'stem.height': unknown key"},
+    };
+    for (const Case& c : cases) {
+        json doc = anthesis::io::parameters_to_json(anthesis::Parameters{});
+        c.spoil(doc);
+        INFO(c.what);
+        CHECK_THAT(preset_error_of(doc), Catch::StartsWith(c.message));
+    }
+    // Through --set, the same words, naming the override's document.
+    CHECK_THROWS_WITH(anthesis::io::load_preset("", {"look.petal.base=#12"}),
+                      "built-in default preset with --set: 'look.petal.base': expected a colour "
+                      "'#rrggbb', got \"#12\"");
+    CHECK_THROWS_WITH(anthesis::io::load_preset("", {"look.petal.base=red"}),
+                      Catch::Contains("expected a colour '#rrggbb', got \"red\""));
+    CHECK_THROWS_WITH(anthesis::io::load_preset("", {"look.petal.shade=#ffffff"}),
+                      Catch::Contains("no such key"));
 }

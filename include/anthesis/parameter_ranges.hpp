@@ -60,6 +60,24 @@ inline constexpr std::array<ChannelRange, 3> kCentreChannels{{
     {0.0, 5.0, true},    // seed radius, cm
 }};
 inline constexpr Range kChannelRate{0.0, 100.0};  // the logistic rate l, per s
+// The florets' wave (FloretParams), s.
+inline constexpr Range kFloretStart{0.0, 1000.0};
+inline constexpr Range kFloretDuration{0.0, 1000.0};
+inline constexpr Range kFloretOpenTime{0.01, 1000.0};
+
+// ---- stem -------------------------------------------------------------------------------
+inline constexpr ChannelRange kStemLength{0.0, 100.0, false};  // cm, initial and final
+inline constexpr Range kStemRadius{0.01, 5.0};                 // cm
+inline constexpr Range kStemBend{0.0, 90.0};                   // degrees
+
+// ---- look -------------------------------------------------------------------------------
+inline constexpr Range kColourChannel{0.0, 1.0};  // each of a colour's r, g, b
+inline constexpr Range kEyeSize{0.0, 1.0};        // of the petal's length
+inline constexpr Range kMarginWidth{0.0, 0.5};    // of the half-width
+inline constexpr Range kVeins{0.0, 1.0};
+inline constexpr Range kTranslucency{0.0, 1.0};
+inline constexpr Range kBackPaler{0.0, 1.0};
+inline constexpr Range kHueVariation{0.0, 0.5};
 
 // ---- render -----------------------------------------------------------------------------
 inline constexpr IntRange kTessellation{kMinSteps, kMaxSteps};

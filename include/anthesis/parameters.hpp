@@ -23,6 +23,7 @@ struct ChannelParams {
     double initial = 1.0;
     double final_value = 1.0;
     double rate = 0.5;  // logistic rate l, per second
+    bool operator==(const ChannelParams&) const = default;
 };
 
 // The five petal channels. Length, width and curvature are factors of the bud petal's
@@ -81,6 +82,18 @@ enum class CentreChannel { Spacing, ConeHeight, SeedRadius };
 inline constexpr std::array<std::string_view, 3> kCentreChannelNames{"spacing", "cone_height",
                                                                      "seed_radius"};
 
+// The disc florets (MODEL.md §17.1) open in a wave from the rim inwards: the floret at
+// normalised radius ρ = r/r_rim (seed k of N: ρ = √(k/N)) opens at start + (1 − ρ)·duration
+// seconds of animation, sheds pollen for open_time, then is spent. Drawing only: the seeds
+// and the petals do not depend on it.
+struct FloretParams {
+    bool enabled = true;     // false: the head is drawn as seeds
+    double start = 4.0;      // s, when the outermost florets open, 0..1000
+    double duration = 6.0;   // s the wave takes from the rim to the centre, 0..1000
+    double open_time = 3.0;  // s a floret stays open (pollen) before it is spent, 0.01..1000
+    bool operator==(const FloretParams&) const = default;
+};
+
 struct CentreParams {
     int seeds = 150;  // 0..5000
     std::array<ChannelParams, 3> channels{{
@@ -92,6 +105,64 @@ struct CentreParams {
     const ChannelParams& operator[](CentreChannel c) const {
         return channels[static_cast<std::size_t>(c)];
     }
+    FloretParams florets;
+};
+
+// The stem (MODEL.md §17.3): a tube from its foot up to the underside of the head, which it
+// meets vertically. Its length grows on a channel of its own like the petals' (cm); its foot
+// leans bend_deg away from under the head, in a direction drawn from Parameters::seed.
+// Drawing only: the petals and seeds do not depend on it.
+struct StemParams {
+    bool enabled = true;
+    ChannelParams length{2.0, 8.0, 0.8};  // cm, initial and final 0..100
+    double radius = 0.15;                 // cm, the grown stem's, 0.01..5
+    double bend_deg = 12.0;               // degrees the foot leans from under the head, 0..90
+    bool operator==(const StemParams&) const = default;
+};
+
+// How the organs are coloured (MODEL.md §17.4): sRGB, each channel 0..1. Plain data for
+// the renderer and the exporters; nothing simulated depends on it.
+using Colour = std::array<double, 3>;
+
+// One channel to the nearest k/255 (0..255), and a colour of three: what a preset's
+// "#rrggbb" holds, so that a colour saved and loaded again is the same, the defaults too.
+inline constexpr int colour_byte(double x) {
+    return x <= 0.0 ? 0 : x >= 1.0 ? 255 : static_cast<int>(x * 255.0 + 0.5);
+}
+inline constexpr Colour srgb(double r, double g, double b) {
+    return {colour_byte(r) / 255.0, colour_byte(g) / 255.0, colour_byte(b) / 255.0};
+}
+
+struct PetalLook {
+    Colour base = srgb(0.95, 0.80, 0.25);    // at the petal's base
+    Colour middle = srgb(0.98, 0.90, 0.45);  // half way along
+    Colour tip = srgb(0.99, 0.95, 0.70);
+    Colour margin = srgb(0.99, 0.96, 0.80);  // the rim
+    Colour eye = srgb(0.45, 0.20, 0.05);     // the basal blotch
+    double eye_size = 0.0;                   // of the length the blotch covers, 0..1
+    double margin_width = 0.06;              // of the half-width the rim takes, 0..0.5
+    double veins = 0.35;                     // vein contrast, 0..1
+    double translucency = 0.5;               // light through the petal from behind, 0..1
+    double back = 0.15;                      // how much paler the outer side is, 0..1
+    double hue_variation = 0.02;             // seeded hue spread between petals, 0..0.5
+    bool operator==(const PetalLook&) const = default;
+};
+
+struct FloretLook {
+    Colour bud = srgb(0.36, 0.48, 0.16);
+    Colour open = srgb(0.80, 0.52, 0.08);
+    Colour pollen = srgb(0.98, 0.82, 0.20);
+    Colour spent = srgb(0.30, 0.17, 0.06);
+    bool operator==(const FloretLook&) const = default;
+};
+
+struct LookParams {
+    PetalLook petal;
+    FloretLook florets;
+    Colour bract = srgb(0.30, 0.45, 0.16);
+    Colour stem = srgb(0.33, 0.50, 0.20);
+    Colour receptacle = srgb(0.38, 0.50, 0.18);
+    bool operator==(const LookParams&) const = default;
 };
 
 // The thesis's "Animation frames": how many, and the time between them.
@@ -224,10 +295,13 @@ struct Parameters {
     RenderParams render;
     PhysicsParams physics;
     CollisionParams collision;
+    StemParams stem;
+    LookParams look;
 };
 
 // Whether going from parameters a to b changes the flower from its start (the bud,
-// the counts, initial values, the interval, the seed), not only from a later frame.
+// the counts, initial values, the interval, the seed), not only from a later frame. The
+// florets, the stem and the look are drawn from each frame as it is: none of them enters.
 inline bool structure_differs(const Parameters& a, const Parameters& b) {
     if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
         a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||

@@ -206,6 +206,96 @@ void read_collision(const json& collision_json, const std::string& source, Colli
     f.finish();
 }
 
+// A colour "#rrggbb" (either case), each channel k/255: what colour_hex() writes back.
+Colour read_colour(const json& v, const std::string& key, const std::string& source) {
+    auto digit = [](char c) {
+        return c >= '0' && c <= '9'   ? c - '0'
+               : c >= 'a' && c <= 'f' ? c - 'a' + 10
+               : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                      : -1;
+    };
+    const std::string text = v.is_string() ? v.get<std::string>() : std::string();
+    bool ok = text.size() == 7 && text[0] == '#';
+    for (std::size_t i = 1; ok && i < 7; ++i) {
+        ok = digit(text[i]) >= 0;
+    }
+    if (!ok) {
+        fail(source, key, "a colour '#rrggbb'", v);
+    }
+    Colour out{};
+    for (std::size_t c = 0; c < 3; ++c) {
+        out[c] = (16 * digit(text[1 + 2 * c]) + digit(text[2 + 2 * c])) / 255.0;
+    }
+    return out;
+}
+
+void read_colour_field(Fields& f, const std::string& key, const std::string& source, Colour& out) {
+    if (const json* v = f.optional(key)) {
+        out = read_colour(*v, f.key(key), source);
+    }
+}
+
+std::string colour_hex(const Colour& c) {
+    char text[16];
+    std::snprintf(text, sizeof text, "#%02x%02x%02x", colour_byte(c[0]), colour_byte(c[1]),
+                  colour_byte(c[2]));
+    return text;
+}
+
+void read_florets(Fields& centre, const std::string& source, FloretParams& out) {
+    const json* v = centre.optional("florets");
+    if (v == nullptr) {
+        return;
+    }
+    Fields f(*v, centre.key("florets"), source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    read_range_field(f, "start", source, ranges::kFloretStart, out.start);
+    read_range_field(f, "duration", source, ranges::kFloretDuration, out.duration);
+    read_range_field(f, "open_time", source, ranges::kFloretOpenTime, out.open_time);
+    f.finish();
+}
+
+void read_stem(const json& stem_json, const std::string& source, StemParams& out) {
+    Fields f(stem_json, "stem", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    read_channel(f, "length", source, ranges::kStemLength, out.length);
+    read_range_field(f, "radius", source, ranges::kStemRadius, out.radius);
+    read_range_field(f, "bend", source, ranges::kStemBend, out.bend_deg);
+    f.finish();
+}
+
+void read_look(const json& look_json, const std::string& source, LookParams& out) {
+    Fields f(look_json, "look", source);
+    if (const json* v = f.optional("petal")) {
+        Fields p(*v, f.key("petal"), source);
+        read_colour_field(p, "base", source, out.petal.base);
+        read_colour_field(p, "middle", source, out.petal.middle);
+        read_colour_field(p, "tip", source, out.petal.tip);
+        read_colour_field(p, "margin", source, out.petal.margin);
+        read_colour_field(p, "eye", source, out.petal.eye);
+        read_range_field(p, "eye_size", source, ranges::kEyeSize, out.petal.eye_size);
+        read_range_field(p, "margin_width", source, ranges::kMarginWidth, out.petal.margin_width);
+        read_range_field(p, "veins", source, ranges::kVeins, out.petal.veins);
+        read_range_field(p, "translucency", source, ranges::kTranslucency, out.petal.translucency);
+        read_range_field(p, "back", source, ranges::kBackPaler, out.petal.back);
+        read_range_field(p, "hue_variation", source, ranges::kHueVariation,
+                         out.petal.hue_variation);
+        p.finish();
+    }
+    if (const json* v = f.optional("florets")) {
+        Fields fl(*v, f.key("florets"), source);
+        read_colour_field(fl, "bud", source, out.florets.bud);
+        read_colour_field(fl, "open", source, out.florets.open);
+        read_colour_field(fl, "pollen", source, out.florets.pollen);
+        read_colour_field(fl, "spent", source, out.florets.spent);
+        fl.finish();
+    }
+    read_colour_field(f, "bract", source, out.bract);
+    read_colour_field(f, "stem", source, out.stem);
+    read_colour_field(f, "receptacle", source, out.receptacle);
+    f.finish();
+}
+
 json collision_json(const CollisionParams& c) {
     return {{"enabled", c.enabled},
             {"response", enum_name(c.response, kResponseNames)},
@@ -275,6 +365,45 @@ json physics_json(const PhysicsParams& p) {
 
 json channel_json(const ChannelParams& c) {
     return {{"initial", c.initial}, {"final", c.final_value}, {"rate", c.rate}};
+}
+
+json florets_json(const FloretParams& f) {
+    return {{"enabled", f.enabled},
+            {"start", f.start},
+            {"duration", f.duration},
+            {"open_time", f.open_time}};
+}
+
+json stem_json(const StemParams& s) {
+    return {{"enabled", s.enabled},
+            {"length", channel_json(s.length)},
+            {"radius", s.radius},
+            {"bend", s.bend_deg}};
+}
+
+json look_json(const LookParams& l) {
+    const PetalLook& p = l.petal;
+    const FloretLook& f = l.florets;
+    return {{"petal",
+             {{"base", colour_hex(p.base)},
+              {"middle", colour_hex(p.middle)},
+              {"tip", colour_hex(p.tip)},
+              {"margin", colour_hex(p.margin)},
+              {"eye", colour_hex(p.eye)},
+              {"eye_size", p.eye_size},
+              {"margin_width", p.margin_width},
+              {"veins", p.veins},
+              {"translucency", p.translucency},
+              {"back", p.back},
+              {"hue_variation", p.hue_variation}}},
+            {"florets",
+             {{"bud", colour_hex(f.bud)},
+              {"open", colour_hex(f.open)},
+              {"pollen", colour_hex(f.pollen)},
+              {"spent", colour_hex(f.spent)}}},
+            {"bract", colour_hex(l.bract)},
+            {"stem", colour_hex(l.stem)},
+            {"receptacle", colour_hex(l.receptacle)}};
 }
 
 }  // namespace
@@ -375,6 +504,7 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
             }
             growth.finish();
         }
+        read_florets(centre, source, params.centre.florets);
         centre.finish();
     }
 
@@ -397,6 +527,12 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     }
     if (const json* v = top.optional("collision")) {
         read_collision(*v, source, params.collision);
+    }
+    if (const json* v = top.optional("stem")) {
+        read_stem(*v, source, params.stem);
+    }
+    if (const json* v = top.optional("look")) {
+        read_look(*v, source, params.look);
     }
     top.finish();
     return params;
@@ -430,13 +566,18 @@ json parameters_to_json(const Parameters& params) {
                   {"nesting", params.petal.nesting},
                   {"control_points", cps},
                   {"growth", petal_growth}}},
-                {"centre", {{"seeds", params.centre.seeds}, {"growth", centre_growth}}},
+                {"centre",
+                 {{"seeds", params.centre.seeds},
+                  {"growth", centre_growth},
+                  {"florets", florets_json(params.centre.florets)}}},
                 {"render",
                  {{"tessellation", params.render.tessellation},
                   {"control_net", params.render.control_net},
                   {"control_points", params.render.control_points}}},
                 {"physics", physics_json(params.physics)},
-                {"collision", collision_json(params.collision)}};
+                {"collision", collision_json(params.collision)},
+                {"stem", stem_json(params.stem)},
+                {"look", look_json(params.look)}};
 }
 
 void save_preset(const std::string& path, const Parameters& params) {
