@@ -3,18 +3,11 @@
 #pragma once
 
 #include "anthesis/obstacle.hpp"
-
-#include <array>
-#include <cstdint>
-#include <vector>
+#include "anthesis/solid_mesh.hpp"
 
 namespace anthesis::io {
 
-struct SolidMesh {
-    std::vector<Vec3> vertices;
-    std::vector<Vec3> normals;                            // one per vertex, unit, outwards
-    std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
-};
+using anthesis::SolidMesh;  // the library's (solid_mesh.hpp), which the organs use too
 
 // A sphere as a UV sphere of `slices` × `stacks` quads; a box as six faces of two
 // triangles each (four vertices per face, so its edges stay sharp).
