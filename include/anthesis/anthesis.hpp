@@ -3,6 +3,7 @@
 
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/bud_nesting.hpp"
+#include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/flower_mesh.hpp"
 #include "anthesis/forward_difference.hpp"
@@ -17,4 +18,6 @@
 #include "anthesis/phyllotaxis.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/solid_mesh.hpp"
 #include "anthesis/state_hash.hpp"
+#include "anthesis/stem.hpp"
