@@ -112,6 +112,7 @@ anthesis_embed(${ANTHESIS_EMBEDDED}
     anthesis_shader_common_glsl ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
     anthesis_shader_natural_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural.vert
     anthesis_shader_natural_seed_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural_seed.vert
+    anthesis_shader_natural_floret_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural_floret.vert
     anthesis_shader_natural_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/natural.frag
     anthesis_shader_sky_vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.vert
     anthesis_shader_sky_frag ${CMAKE_CURRENT_SOURCE_DIR}/shaders/sky.frag

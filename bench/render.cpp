@@ -21,15 +21,17 @@ void picture(benchmark::State& state, const std::string& preset, anthesis::rende
     const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
     anthesis::render::OffscreenContext context;
     anthesis::render::VeinUpload().update(context.renderer(), params);
-    anthesis::render::RenderOptions options = anthesis::render::options_from(params.render);
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params);
     options.look = look;
     // Each picture as a new frame of an animation: the flower uploaded again (so the
     // natural look's shadow maps are drawn again too).
     const anthesis::FlowerMesh mesh = anthesis::tessellate(open, params.render.tessellation);
     context.renderer().set_flower(open, mesh);
+    context.renderer().set_organs(anthesis::render::organs_of(open, params));
     context.render(camera, options, 960, 720);  // the shaders compiled, outside the timing
     for (auto _ : state) {
         context.renderer().set_flower(open, mesh);
+        context.renderer().set_organs(anthesis::render::organs_of(open, params));
         benchmark::DoNotOptimize(context.render(camera, options, 960, 720).rgba.data());
     }
 }

@@ -7,10 +7,11 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_param;
 in float v_occlusion;
+in vec3 v_colour;  // a floret's colour (its stage and part)
 flat in mat3 v_tint;  // the petal's own turn of hue (identity elsewhere)
 
 uniform vec3 u_eye;
-uniform int u_material;  // 0 petal, 1 solid, 2 ground
+uniform int u_material;  // 0 petal, 1 solid, 2 ground, 3 floret
 
 // Petals.
 uniform vec3 u_petal_base, u_petal_middle, u_petal_tip, u_petal_margin, u_petal_eye;
@@ -73,6 +74,13 @@ void main() {
 
     float sun = sun_visibility(v_world, 1.5);
     float occlusion = v_occlusion;
+    if (u_material == 3) {  // a floret: matte, thin lobes let a little light through
+        float nl = dot(n, l);
+        vec3 lit = v_colour * (u_sun_colour * (max(nl, 0.0) + 0.3 * max(-nl, 0.0)) * sun +
+                               ambient(n) * occlusion);
+        frag_colour = output_colour(lit);
+        return;
+    }
     if (u_material == 1) {  // a solid: matte, a faint sheen
         float diffuse = max(dot(n, l), 0.0);
         vec3 h = normalize(l + v);

@@ -16,6 +16,7 @@ out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_param;
 out float v_occlusion;
+out vec3 v_colour;
 flat out mat3 v_tint;
 
 float hash(int n) {
@@ -42,5 +43,6 @@ void main() {
     v_param = a_param;
     v_occlusion = a_occlusion;
     v_tint = u_vertices_per_petal > 0 ? petal_tint(gl_VertexID / u_vertices_per_petal) : mat3(1.0);
+    v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

@@ -9,6 +9,7 @@ out vec3 v_world;
 out vec3 v_normal;
 out vec2 v_param;
 out float v_occlusion;
+out vec3 v_colour;
 flat out mat3 v_tint;
 
 void main() {
@@ -18,5 +19,6 @@ void main() {
     // The lower half sits among its neighbours and on the receptacle: darker.
     v_occlusion = 0.45 + 0.55 * smoothstep(-0.6, 0.7, a_position.z);
     v_tint = mat3(1.0);
+    v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

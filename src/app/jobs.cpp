@@ -41,6 +41,9 @@ bool step_job(AppState& state, render::Renderer& renderer, render::ImageTarget& 
             const Flower flower = merged(shot.setting->scene, *shot.frame);
             renderer.set_flower(flower, tessellate(flower, state.params.render.tessellation),
                                 snapshot_forces(shot));
+            if (!state.is_scene()) {
+                renderer.set_organs(render::organs_of(flower, state.params));
+            }
             const io::Image image =
                 target.render(renderer, camera, state.options, job.width, job.height);
             if (job.kind == Kind::Gif) {

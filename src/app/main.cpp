@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
         }
         state.set_frame(frame);
     }
-    state.options = anthesis::render::options_from(state.params.render);
+    state.options = anthesis::render::options_from(state.params);
     anthesis::render::apply_look_option(state.options, model.look);
     state.fast_view = !full_view;
     if (!print_hash_frame.empty()) {
@@ -299,7 +299,7 @@ int main(int argc, char** argv) {
     anthesis::render::Renderer renderer;
     anthesis::render::ImageTarget target;
     anthesis::app::ViewTarget view_target;
-    int lowered_steps = 0;  // the coarser petals uploaded for a lowered view (0: none)
+    int lowered_steps = 0;               // the coarser petals uploaded for a lowered view (0: none)
     anthesis::render::VeinUpload veins;  // the petals' vein map, grown again on a new shape
     try {
         renderer.init();
@@ -390,6 +390,7 @@ int main(int argc, char** argv) {
         state.refresh();  // the edits of this frame, and what the worker published meanwhile
         bool view_changed = false;  // something new uploaded: the view is rendered again
         veins.update(renderer, state.params);
+        anthesis::render::apply_preset_look(state.options.natural, state.params);
         if (state.job) {
             view_changed = anthesis::app::step_job(state, renderer, target, state.default_camera());
         }
@@ -429,6 +430,9 @@ int main(int argc, char** argv) {
             state.triangle_count = mesh.indices.size() / 3;
             const auto t1 = Clock::now();
             renderer.set_flower(flower, mesh, anthesis::app::snapshot_forces(state.snapshot));
+            if (!state.is_scene()) {
+                renderer.set_organs(anthesis::render::organs_of(flower, state.params));
+            }
             at(times, Stage::Upload) += ms_since(t1);
             state.geometry_dirty = false;
             view_changed = true;

@@ -245,7 +245,8 @@ int main(int argc, char** argv) {
         camera.yaw_deg = yaw;
         camera.pitch_deg = pitch;
     }
-    anthesis::render::RenderOptions options = anthesis::render::options_from(render_params);
+    anthesis::render::RenderOptions options =
+        anthesis::render::options_from(scene ? scene->flowers.front().params : *params);
     anthesis::render::apply_look_option(options, model.look);
     options.collisions = collisions;  // colliding control points in red
     anthesis::io::PovColours colours = anthesis::render::pov_colours(options);
@@ -257,8 +258,8 @@ int main(int argc, char** argv) {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
             context = std::make_unique<anthesis::render::OffscreenContext>();
-            anthesis::render::VeinUpload().update(
-                context->renderer(), scene ? scene->flowers.front().params : *params);
+            anthesis::render::VeinUpload().update(context->renderer(),
+                                                  scene ? scene->flowers.front().params : *params);
             if (scene) {
                 context->renderer().set_obstacles(scene->obstacles);
                 context->renderer().set_ground(scene->ground);
@@ -329,6 +330,9 @@ int main(int argc, char** argv) {
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
             if (context) {
                 context->renderer().set_flower(flower, mesh, forces_of(flower, scene_frame));
+                if (!scene) {  // (a scene's flowers stand each in its own place: petals only)
+                    context->renderer().set_organs(anthesis::render::organs_of(flower, *params));
+                }
                 const anthesis::io::Image image =
                     context->render(camera, options, size.width, size.height);
                 if (!png_path.empty()) {

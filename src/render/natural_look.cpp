@@ -8,11 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 extern "C" const char anthesis_shader_common_glsl[];
 extern "C" const char anthesis_shader_natural_vert[];
 extern "C" const char anthesis_shader_natural_seed_vert[];
+extern "C" const char anthesis_shader_natural_floret_vert[];
 extern "C" const char anthesis_shader_natural_frag[];
 extern "C" const char anthesis_shader_sky_vert[];
 extern "C" const char anthesis_shader_sky_frag[];
@@ -97,6 +100,31 @@ std::vector<std::uint8_t> ground_pattern() {
     return texels;
 }
 
+// A solid mesh appended in the petal shader's vertex layout (its parameters zero).
+void append_solid(const SolidMesh& mesh, std::vector<float>& vertices,
+                  std::vector<std::uint32_t>& indices) {
+    const auto first = static_cast<std::uint32_t>(vertices.size() / kFloatsPerVertex);
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+        for (const Vec3* v : {&mesh.vertices[k], &mesh.normals[k]}) {
+            vertices.push_back(static_cast<float>(v->x()));
+            vertices.push_back(static_cast<float>(v->y()));
+            vertices.push_back(static_cast<float>(v->z()));
+        }
+        vertices.push_back(0.0f);
+        vertices.push_back(0.0f);
+    }
+    for (const auto& t : mesh.triangles) {
+        for (std::uint32_t i : t) {
+            indices.push_back(first + i);
+        }
+    }
+}
+
+// A floret's stage index (openness 0, 0.25, …, 2).
+int floret_stage_index(double openness) {
+    return std::clamp(static_cast<int>(std::lround(openness * 4.0)), 0, kFloretStages - 1);
+}
+
 void texture_filters(GLint min_filter, GLint wrap) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -126,6 +154,81 @@ void Renderer::init_natural() {
     ground_shadow_program_ = compile_program(anthesis_shader_shadow_vert,
                                              anthesis_shader_ground_shadow_frag, "ground shadow");
     glGenVertexArrays(1, &empty_vao_);
+
+    // The stem and the receptacle: the petal layout, rewritten with each flower.
+    glGenVertexArrays(1, &organ_vao_);
+    glGenBuffers(1, &organ_vbo_);
+    glGenBuffers(1, &organ_ebo_);
+    glBindVertexArray(organ_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, organ_vbo_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, organ_ebo_);
+    {
+        const GLsizei stride = kFloatsPerVertex * sizeof(float);
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+        glEnableVertexAttribArray(1);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(3 * sizeof(float)));
+        glEnableVertexAttribArray(2);
+        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(6 * sizeof(float)));
+    }
+
+    // The florets: every stage at every level of detail in one buffer (position, normal,
+    // part), and the instances (foot and radius, axis and openness) beside it.
+    floret_program_ =
+        compile_program(anthesis_shader_natural_floret_vert,
+                        natural_fragment(anthesis_shader_natural_frag).c_str(), "natural floret");
+    std::vector<float> floret_vertices;
+    std::vector<std::uint32_t> floret_indices;
+    for (int detail = 0; detail < kFloretDetails; ++detail) {
+        for (int stage = 0; stage < kFloretStages; ++stage) {
+            const SolidMesh mesh = floret_mesh(0.25 * stage, detail);
+            const auto first_vertex = static_cast<std::uint32_t>(floret_vertices.size() / 7);
+            for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+                for (const Vec3* v : {&mesh.vertices[k], &mesh.normals[k]}) {
+                    floret_vertices.push_back(static_cast<float>(v->x()));
+                    floret_vertices.push_back(static_cast<float>(v->y()));
+                    floret_vertices.push_back(static_cast<float>(v->z()));
+                }
+                floret_vertices.push_back(k < mesh.part.size() ? mesh.part[k] : 0.0f);
+            }
+            const int first = static_cast<int>(floret_indices.size());
+            for (const auto& t : mesh.triangles) {
+                for (std::uint32_t i : t) {
+                    floret_indices.push_back(first_vertex + i);
+                }
+            }
+            floret_meshes_[static_cast<std::size_t>(detail)][static_cast<std::size_t>(stage)] = {
+                first, static_cast<int>(floret_indices.size()) - first};
+        }
+    }
+    glGenVertexArrays(1, &floret_vao_);
+    glGenBuffers(1, &floret_vbo_);
+    glGenBuffers(1, &floret_ebo_);
+    glGenBuffers(1, &floret_instances_);
+    glBindVertexArray(floret_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, floret_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(floret_vertices.size() * sizeof(float)),
+                 floret_vertices.data(), GL_STATIC_DRAW);
+    for (GLuint a : {0u, 1u}) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                              reinterpret_cast<const void*>(3 * a * sizeof(float)));
+    }
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, floret_ebo_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(floret_indices.size() * sizeof(std::uint32_t)),
+                 floret_indices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
+    for (GLuint a : {4u, 5u}) {
+        glEnableVertexAttribArray(a);
+        glVertexAttribDivisor(a, 1);
+    }
+    glBindVertexArray(0);
 
     glGenTextures(1, &ground_pattern_texture_);
     glBindTexture(GL_TEXTURE_2D, ground_pattern_texture_);
@@ -203,6 +306,95 @@ void Renderer::set_veins(int width, int height, const std::vector<float>& values
     glBindTexture(GL_TEXTURE_2D, 0);
 }
 
+void Renderer::set_organs(const Organs& organs) {
+    std::vector<float> vertices;
+    std::vector<std::uint32_t> indices;
+    append_solid(organs.stem, vertices, indices);
+    stem_indices_ = {0, static_cast<int>(indices.size())};
+    append_solid(organs.receptacle, vertices, indices);
+    receptacle_indices_ = {stem_indices_.second,
+                           static_cast<int>(indices.size()) - stem_indices_.second};
+    glBindVertexArray(organ_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, organ_vbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+                 vertices.data(), GL_DYNAMIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                 GL_DYNAMIC_DRAW);
+
+    // The florets sorted by stage, so each stage is one instanced draw.
+    std::array<std::vector<float>, kFloretStages> by_stage;
+    largest_floret_ = 0.0f;
+    floret_feet_.clear();
+    for (const Floret& f : organs.florets) {
+        std::vector<float>& out =
+            by_stage[static_cast<std::size_t>(floret_stage_index(f.openness))];
+        for (double v : {f.position.x(), f.position.y(), f.position.z(), f.radius, f.axis.x(),
+                         f.axis.y(), f.axis.z(), f.openness}) {
+            out.push_back(static_cast<float>(v));
+        }
+        largest_floret_ = std::max(largest_floret_, static_cast<float>(f.radius));
+        floret_feet_.emplace_back(static_cast<float>(f.position.x()),
+                                  static_cast<float>(f.position.y()),
+                                  static_cast<float>(f.position.z()));
+    }
+    std::vector<float> instances;
+    for (int k = 0; k < kFloretStages; ++k) {
+        const auto& stage = by_stage[static_cast<std::size_t>(k)];
+        floret_stage_instances_[static_cast<std::size_t>(k)] = {
+            static_cast<int>(instances.size() / 8), static_cast<int>(stage.size() / 8)};
+        instances.insert(instances.end(), stage.begin(), stage.end());
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(float)),
+                 instances.data(), GL_DYNAMIC_DRAW);
+    glBindVertexArray(0);
+    floret_count_ = static_cast<int>(organs.florets.size());
+    shadow_dirty_ = true;
+}
+
+void Renderer::draw_organs_depth() {
+    const int count = stem_indices_.second + receptacle_indices_.second;
+    if (count > 0) {
+        glBindVertexArray(organ_vao_);
+        glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+    }
+}
+
+void Renderer::draw_florets(const Camera& camera, int height) {
+    // The level of detail by the nearest floret's size on screen: under 4 pixels across
+    // the coarsest, under 10 the middle one.
+    const glm::mat4 to_view = camera.view();
+    float nearest = std::numeric_limits<float>::infinity();
+    for (const glm::vec3& foot : floret_feet_) {
+        nearest = std::min(nearest, -(to_view * glm::vec4(foot, 1.0f)).z);
+    }
+    const float pixels = nearest > 0.0f
+                             ? largest_floret_ * 0.5f * static_cast<float>(height) /
+                                   (std::tan(0.5f * glm::radians(camera.fov_deg)) * nearest)
+                             : std::numeric_limits<float>::infinity();
+    const int detail = pixels < 4.0f ? 2 : pixels < 10.0f ? 1 : 0;
+    glBindVertexArray(floret_vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
+    for (int k = 0; k < kFloretStages; ++k) {
+        const auto [first, count] = floret_stage_instances_[static_cast<std::size_t>(k)];
+        if (count == 0) {
+            continue;
+        }
+        const auto offset = static_cast<std::uintptr_t>(first) * 8 * sizeof(float);
+        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                              reinterpret_cast<const void*>(offset));
+        glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                              reinterpret_cast<const void*>(offset + 4 * sizeof(float)));
+        const auto [index, indices] =
+            floret_meshes_[static_cast<std::size_t>(detail)][static_cast<std::size_t>(k)];
+        glDrawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_INT,
+                                reinterpret_cast<const void*>(static_cast<std::uintptr_t>(index) *
+                                                              sizeof(std::uint32_t)),
+                                count);
+    }
+}
+
 float Renderer::ground_height(const RenderOptions& options) const {
     return ground_.enabled ? static_cast<float>(ground_.height) : options.natural.ground_height;
 }
@@ -267,11 +459,12 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
     if (index_count_ > 0) {
         draw_surface(false);
     }
+    draw_organs_depth();  // (the florets' shadow is the receptacle's top, just below them)
     if (obstacle_index_count_ > 0) {
         glBindVertexArray(obstacle_vao_);
         glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
     }
-    if (seed_count_ > 0) {
+    if (seed_count_ > 0 && floret_count_ == 0) {
         glUniform1i(at(shadow_program_, "u_instanced"), 1);
         draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);  // the coarsest: a shadow
     }
@@ -304,11 +497,12 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
     if (index_count_ > 0) {
         draw_surface(false);
     }
+    draw_organs_depth();
     if (obstacle_index_count_ > 0) {
         glBindVertexArray(obstacle_vao_);
         glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
     }
-    if (seed_count_ > 0) {
+    if (seed_count_ > 0 && floret_count_ == 0) {
         glUniform1i(at(ground_shadow_program_, "u_instanced"), 1);
         draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);
     }
@@ -427,6 +621,19 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             }
         }
 
+        // The stem and the receptacle.
+        glBindVertexArray(organ_vao_);
+        for (const auto& [range, colour] : {std::pair{stem_indices_, look.stem},
+                                            std::pair{receptacle_indices_, look.receptacle}}) {
+            if (range.second > 0) {
+                set3(natural_program_, "u_albedo", srgb_to_linear(colour));
+                glDrawElements(
+                    GL_TRIANGLES, range.second, GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(range.first) *
+                                                  sizeof(std::uint32_t)));
+            }
+        }
+
         // The ground, fading into the haze with distance from the flower.
         Box3 box = bounds();
         if (box.isEmpty()) {
@@ -446,8 +653,16 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         // Wide enough that its edge is lost in the haze.
         draw_ground_square(ground, 1.3 * kHazeFar * size / 10.0);
 
-        // The seeds: closed spheres, their far sides culled.
-        if (seed_count_ > 0) {
+        // The disc florets, or else the seeds as closed spheres, their far sides culled.
+        if (floret_count_ > 0) {
+            use(floret_program_);
+            glUniform1i(at(floret_program_, "u_material"), 3);
+            set3(floret_program_, "u_floret_bud", srgb_to_linear(look.floret_bud));
+            set3(floret_program_, "u_floret_open", srgb_to_linear(look.floret_open));
+            set3(floret_program_, "u_floret_spent", srgb_to_linear(look.floret_spent));
+            set3(floret_program_, "u_floret_pollen", srgb_to_linear(look.floret_pollen));
+            draw_florets(camera, height);
+        } else if (seed_count_ > 0) {
             use(natural_seed_program_);
             glUniform1i(at(natural_seed_program_, "u_material"), 1);
             set3(natural_seed_program_, "u_albedo", srgb_to_linear(look.seed));

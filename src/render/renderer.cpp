@@ -393,6 +393,7 @@ void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
     index_count_ = upload_mesh(mesh_vao_, mesh_vbo_, mesh);
     vertices_per_petal_ = (mesh.steps + 1) * (mesh.steps + 1);
     lowered_index_count_ = 0;  // of the flower before
+    set_organs(Organs{});      // likewise
     shadow_dirty_ = true;
 
     std::vector<float> net, points, colliding;

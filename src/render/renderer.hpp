@@ -3,9 +3,11 @@
 // front ends give the same picture of the same geometry.
 #pragma once
 
+#include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/flower_mesh.hpp"
 #include "anthesis/obstacle.hpp"
+#include "anthesis/solid_mesh.hpp"
 #include "render/camera.hpp"
 
 #include <glm/glm.hpp>
@@ -53,7 +55,11 @@ struct NaturalLook {
     float back = 0.15f;           // how much paler the outer side is, 0..1
     float hue_variation = 0.02f;  // seeded per-petal turn of hue, of the full circle
     unsigned variation_seed = 1;
-    glm::vec3 seed{0.40f, 0.26f, 0.08f};
+    glm::vec3 seed{0.40f, 0.26f, 0.08f};  // seeds drawn as spheres (no florets)
+    glm::vec3 floret_bud{0.36f, 0.48f, 0.16f};
+    glm::vec3 floret_open{0.80f, 0.52f, 0.08f};
+    glm::vec3 floret_pollen{0.98f, 0.82f, 0.20f};
+    glm::vec3 floret_spent{0.30f, 0.17f, 0.06f};
     glm::vec3 stem{0.33f, 0.50f, 0.20f};
     glm::vec3 receptacle{0.38f, 0.50f, 0.18f};
     glm::vec3 ground{0.24f, 0.29f, 0.15f};  // leaves and soil, seen out of focus
@@ -70,6 +76,18 @@ struct NaturalLook {
     // Where a single flower's ground lies (a scene's ground, where it has one, wins), cm.
     float ground_height = -14.0f;
 };
+
+// The flower's other organs as the natural look draws them (MODEL.md §19): the disc
+// florets, instanced over the seeds instead of spheres, the stem and the receptacle.
+struct Organs {
+    std::vector<Floret> florets;
+    SolidMesh stem, receptacle;
+};
+
+// The floret meshes the renderer keeps: openness 0, 0.25, …, 2 (each floret is drawn with
+// the nearest), at kFloretDetails levels of detail.
+inline constexpr int kFloretStages = 9;
+inline constexpr int kFloretDetails = 3;
 
 // The direction towards the natural look's sun.
 glm::vec3 sun_direction(const NaturalLook& look);
@@ -179,6 +197,10 @@ class Renderer {
     void set_flower(const Flower& flower, const FlowerMesh& mesh,
                     const std::vector<PetalForces>& forces = {});
 
+    // The other organs of the flower last given to set_flower (which drops those before),
+    // drawn in the natural look.
+    void set_organs(const Organs& organs);
+
     // A coarser tessellation of the flower last given to set_flower, drawn instead of its
     // mesh where RenderOptions::lowered_surface asks (until the next set_flower).
     void set_lowered_surface(const FlowerMesh& mesh);
@@ -217,6 +239,8 @@ class Renderer {
 
   private:
     void init_natural();
+    void draw_organs_depth();  // the stem and the receptacle into a bound shadow pass
+    void draw_florets(const Camera& camera, int height);
     void shutdown_natural();
     void draw_natural(const Camera& camera, int width, int height, const RenderOptions& options);
     void draw_plain(const Camera& camera, int width, int height, const RenderOptions& options);
@@ -247,6 +271,17 @@ class Renderer {
     float shadow_texel_ = 0.0f;
     int shadow_renders_ = 0;
     int vertices_per_petal_ = 0, lowered_vertices_per_petal_ = 0;
+    // Organs: the stem's and the receptacle's triangles (petal layout), and the florets:
+    // one mesh per stage and level of detail, and the instances sorted by stage.
+    unsigned organ_vao_ = 0, organ_vbo_ = 0, organ_ebo_ = 0;
+    std::pair<int, int> stem_indices_{0, 0}, receptacle_indices_{0, 0};  // first, count
+    unsigned floret_program_ = 0, floret_vao_ = 0, floret_vbo_ = 0, floret_ebo_ = 0;
+    unsigned floret_instances_ = 0;
+    std::array<std::array<std::pair<int, int>, kFloretStages>, kFloretDetails> floret_meshes_{};
+    std::array<std::pair<int, int>, kFloretStages> floret_stage_instances_{};  // first, count
+    int floret_count_ = 0;
+    float largest_floret_ = 0.0f;
+    std::vector<glm::vec3> floret_feet_;  // for the level of detail
 
     unsigned petal_program_ = 0;
     unsigned overlay_program_ = 0;

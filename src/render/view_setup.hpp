@@ -3,10 +3,12 @@
 #pragma once
 
 #include "anthesis/bud_nesting.hpp"
+#include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/stem.hpp"
 #include "anthesis/venation.hpp"
 #include "io/pov_writer.hpp"
 #include "render/camera.hpp"
@@ -89,6 +91,21 @@ inline io::PovColours pov_colours(const RenderOptions& o) {
             v(o.obstacle_colour)};
 }
 
+// A flower's other organs as the renderer draws them (MODEL.md §19): its florets, where
+// the preset has them and the head has seeds, the stem where it has one, and the
+// receptacle under the head.
+inline Organs organs_of(const Flower& flower, const Parameters& params) {
+    Organs organs;
+    if (params.centre.florets.enabled && !flower.seeds.empty()) {
+        organs.florets = florets_of(flower, params.centre.florets);
+    }
+    if (params.stem.enabled) {
+        organs.stem = stem_mesh(flower, params.stem, flower.time, params.seed, 24, 12);
+    }
+    organs.receptacle = receptacle_mesh(flower, params.stem, flower.time, 10, 32);
+    return organs;
+}
+
 inline RenderOptions options_from(const RenderParams& params) {
     RenderOptions options;
     options.look = params.look == RenderLook::Plain ? Look::Plain : Look::Natural;
@@ -134,6 +151,45 @@ class VeinUpload {
     VenationParams last_;
     bool uploaded_ = false;
 };
+
+// The options a preset asks for: its display settings and, for the natural look, its
+// colours (sRGB), its seed (the petals' variation) and the ground at the stem's foot.
+inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
+    auto c = [](const Colour& v) {
+        return glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]),
+                         static_cast<float>(v[2]));
+    };
+    const PetalLook& p = params.look.petal;
+    n.petal_base = c(p.base);
+    n.petal_middle = c(p.middle);
+    n.petal_tip = c(p.tip);
+    n.petal_margin = c(p.margin);
+    n.petal_eye = c(p.eye);
+    n.eye_size = static_cast<float>(p.eye_size);
+    n.margin_width = static_cast<float>(p.margin_width);
+    n.veins = static_cast<float>(p.veins);
+    n.translucency = static_cast<float>(p.translucency);
+    n.back = static_cast<float>(p.back);
+    n.hue_variation = static_cast<float>(p.hue_variation);
+    n.variation_seed = static_cast<unsigned>(params.seed);
+    n.floret_bud = c(params.look.florets.bud);
+    n.floret_open = c(params.look.florets.open);
+    n.floret_pollen = c(params.look.florets.pollen);
+    n.floret_spent = c(params.look.florets.spent);
+    n.stem = c(params.look.stem);
+    n.receptacle = c(params.look.receptacle);
+    if (params.stem.enabled) {  // the stem's foot stands on the ground
+        n.ground_height = -static_cast<float>(std::max(params.stem.length.final_value,
+                                                       params.stem.length.initial)) *
+                          0.95f;
+    }
+}
+
+inline RenderOptions options_from(const Parameters& params) {
+    RenderOptions options = options_from(params.render);
+    apply_preset_look(options.natural, params);
+    return options;
+}
 
 // The --look option ("natural" or "plain"; empty keeps what the preset asked for).
 inline void apply_look_option(RenderOptions& options, const std::string& look) {
