@@ -595,17 +595,17 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(defaults.stem.length.rate == 0.8);
     CHECK(defaults.stem.radius == 0.15);
     CHECK(defaults.stem.bend_deg == 12.0);
-    CHECK(defaults.look.petal.base == Colour{242 / 255.0, 204 / 255.0, 64 / 255.0});
+    CHECK(defaults.look.petal.base == Colour{0xf3 / 255.0, 0xe7 / 255.0, 0xa2 / 255.0});
     CHECK(defaults.look.petal.eye_size == 0.0);
     CHECK(defaults.look.petal.margin_width == 0.06);
-    CHECK(defaults.look.petal.veins == 0.35);
-    CHECK(defaults.look.petal.translucency == 0.5);
-    CHECK(defaults.look.petal.back == 0.15);
+    CHECK(defaults.look.petal.veins == 0.45);
+    CHECK(defaults.look.petal.translucency == 0.55);
+    CHECK(defaults.look.petal.back == 0.18);
     CHECK(defaults.look.petal.hue_variation == 0.02);
     const json written = anthesis::io::parameters_to_json(defaults);
-    CHECK(written["look"]["petal"]["base"] == "#f2cc40");
-    CHECK(written["look"]["florets"]["pollen"] == "#fad133");
-    CHECK(written["look"]["stem"] == "#548033");
+    CHECK(written["look"]["petal"]["base"] == "#f3e7a2");
+    CHECK(written["look"]["florets"]["pollen"] == "#f8dc50");
+    CHECK(written["look"]["stem"] == "#558a35");
     CHECK(written["stem"]["bend"] == 12.0);
     CHECK(written["stem"]["length"]["final"] == 8.0);
     CHECK(written["centre"]["florets"]["open_time"] == 3.0);
@@ -614,7 +614,7 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
                            defaults.look.florets.spent[1], defaults.look.receptacle[0]}) {
         CHECK(std::fabs(x * 255.0 - std::round(x * 255.0)) < 1e-9);
     }
-    CHECK(std::fabs(defaults.look.petal.base[0] - 0.95) <= 0.5 / 255.0);
+    CHECK(std::fabs(defaults.look.petal.base[0] - 0xf3 / 255.0) <= 0.5 / 255.0);
 
     // Every field set, by --set (colours in either case), saved and loaded: the same.
     const anthesis::Parameters p = anthesis::io::load_preset("", {"centre.florets.enabled=false",

@@ -603,3 +603,56 @@ TEST_CASE("render: natural look: the shadow map is drawn again only when the geo
     context.render(camera, moved, 64, 48);
     CHECK(renderer.shadow_renders() == first + 2);
 }
+
+// Not met yet (issue 20): the lanceolate rays' pointed bases leave wedges of ground between
+// them next to the disc; strap-shaped bases that overlap under the rim (a trimmed outline)
+// or the involucral bracts under them will close them. Hidden ([.]: the suite leaves it
+// out) until then; run it with "[ray-bases]".
+TEST_CASE(
+    "render: natural look: seen from above, no ground shows between the sunflower's ray bases",
+    "[.][ray-bases]") {
+    const anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/sunflower.json");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    const anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
+    REQUIRE(organs.florets.size() == open.seeds.size());
+    renderer.set_organs(organs);
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    options.natural.shadow_size = 0;
+    options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);  // a blue ground: nothing else is
+    options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.pitch_deg = 89.5f;
+    const int w = 480, h = 480;
+    const anthesis::io::Image image = context.render(camera, options, w, h);
+    // The disc's rim: the outermost floret's reach from the axis.
+    double rim = 0.0;
+    for (const anthesis::Floret& f : organs.florets) {
+        rim = std::max(rim, std::hypot(f.position.x(), f.position.y()) + f.radius);
+    }
+    const glm::vec2 centre = to_pixel(camera, anthesis::Vec3(0, 0, 0), w, h);
+    const float rim_px = glm::length(to_pixel(camera, anthesis::Vec3(rim, 0, 0), w, h) - centre);
+    REQUIRE(rim_px > 30.0f);
+    int ring = 0, ground = 0, ground_far = 0;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const float r = glm::length(glm::vec2(x + 0.5f, y + 0.5f) - centre) / rim_px;
+            const std::uint8_t* px = image.pixel(x, y);
+            const bool blue = px[2] > px[0] + 40 && px[2] > px[1] + 40;
+            if (r > 1.0f && r < 1.25f) {
+                ++ring;
+                ground += blue;
+            } else if (r > 2.5f) {
+                ground_far += blue;
+            }
+        }
+    }
+    INFO("rim " << rim_px << " px; " << ground << " ground pixels of " << ring << " round the rim; "
+                << ground_far << " far out");
+    CHECK(ground == 0);
+    CHECK(ground_far > 1000);  // the ground is there, and blue, where nothing covers it
+}

@@ -134,25 +134,25 @@ inline constexpr Colour srgb(double r, double g, double b) {
 }
 
 struct PetalLook {
-    Colour base = srgb(0.95, 0.80, 0.25);    // at the petal's base
-    Colour middle = srgb(0.98, 0.90, 0.45);  // half way along
-    Colour tip = srgb(0.99, 0.95, 0.70);
-    Colour margin = srgb(0.99, 0.96, 0.80);  // the rim
-    Colour eye = srgb(0.45, 0.20, 0.05);     // the basal blotch
-    double eye_size = 0.0;                   // of the length the blotch covers, 0..1
-    double margin_width = 0.06;              // of the half-width the rim takes, 0..0.5
-    double veins = 0.35;                     // vein contrast, 0..1
-    double translucency = 0.5;               // light through the petal from behind, 0..1
-    double back = 0.15;                      // how much paler the outer side is, 0..1
-    double hue_variation = 0.02;             // seeded hue spread between petals, 0..0.5
+    Colour base = srgb(0.9529, 0.9059, 0.6353);    // at the petal's base
+    Colour middle = srgb(0.9490, 0.6431, 0.7686);  // half way along
+    Colour tip = srgb(0.8863, 0.4039, 0.6039);
+    Colour margin = srgb(0.8980, 0.4353, 0.6353);  // the rim
+    Colour eye = srgb(0.45, 0.20, 0.05);           // the basal blotch
+    double eye_size = 0.0;                         // of the length the blotch covers, 0..1
+    double margin_width = 0.06;                    // of the half-width the rim takes, 0..0.5
+    double veins = 0.45;                           // vein contrast, 0..1
+    double translucency = 0.55;                    // light through the petal from behind, 0..1
+    double back = 0.18;                            // how much paler the outer side is, 0..1
+    double hue_variation = 0.02;                   // seeded hue spread between petals, 0..0.5
     bool operator==(const PetalLook&) const = default;
 };
 
 struct FloretLook {
-    Colour bud = srgb(0.36, 0.48, 0.16);
-    Colour open = srgb(0.80, 0.52, 0.08);
-    Colour pollen = srgb(0.98, 0.82, 0.20);
-    Colour spent = srgb(0.30, 0.17, 0.06);
+    Colour bud = srgb(0.4902, 0.6039, 0.1961);
+    Colour open = srgb(0.9412, 0.7529, 0.1647);
+    Colour pollen = srgb(0.9725, 0.8627, 0.3137);
+    Colour spent = srgb(0.5412, 0.4157, 0.1020);
     bool operator==(const FloretLook&) const = default;
 };
 
@@ -160,8 +160,8 @@ struct LookParams {
     PetalLook petal;
     FloretLook florets;
     Colour bract = srgb(0.30, 0.45, 0.16);
-    Colour stem = srgb(0.33, 0.50, 0.20);
-    Colour receptacle = srgb(0.38, 0.50, 0.18);
+    Colour stem = srgb(0.3333, 0.5412, 0.2078);
+    Colour receptacle = srgb(0.3725, 0.5412, 0.2000);
     bool operator==(const LookParams&) const = default;
 };
 
