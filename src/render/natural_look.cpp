@@ -34,8 +34,11 @@ constexpr int kGroundPatternUnit = 3;
 constexpr int kGroundShadowUnit = 4;
 constexpr int kGroundShadowSize = 512;
 constexpr int kGroundPatternSize = 256;
-// How far the ground reaches before it is all haze, in flower sizes.
-constexpr float kHazeFar = 12.0f;
+// Where the ground starts to fade into the haze and where it is all haze: so many flower
+// sizes away, and at least so many cm (so a bud, small, sees the same garden round it as
+// the open flower does).
+constexpr float kHazeNear = 1.5f, kHazeFar = 12.0f;
+constexpr float kHazeNearCm = 25.0f, kHazeFarCm = 140.0f;
 
 // A fragment shader of the natural look: the version, common.glsl, then its own text.
 std::string natural_fragment(const char* body) {
@@ -648,10 +651,11 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
                            glm::value_ptr(shadowed ? ground_shadow_matrix_ : glm::mat4(0.0f)));
         set3(natural_program_, "u_focus",
              glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
-        glUniform1f(at(natural_program_, "u_haze_near"), 1.5f * size);
-        glUniform1f(at(natural_program_, "u_haze_far"), kHazeFar * size);
+        const float haze_far = std::max(kHazeFar * size, kHazeFarCm);
+        glUniform1f(at(natural_program_, "u_haze_near"), std::max(kHazeNear * size, kHazeNearCm));
+        glUniform1f(at(natural_program_, "u_haze_far"), haze_far);
         // Wide enough that its edge is lost in the haze.
-        draw_ground_square(ground, 1.3 * kHazeFar * size / 10.0);
+        draw_ground_square(ground, 1.3 * haze_far / 10.0);
 
         // The disc florets, or else the seeds as closed spheres, their far sides culled.
         if (floret_count_ > 0) {
