@@ -41,8 +41,10 @@ vec3 petal_albedo(vec2 st, bool outer) {
     }
     c = max(v_tint * c, vec3(0.0));
     // Veins: deeper, more saturated lines (the pigment is denser over them).
-    float vein = texture(u_veins, vec2(st.y, st.x)).r * u_vein_contrast;
-    c = mix(c, c * c * 0.7, vein);
+    // (The square root widens each vein's falloff, so that a vein thinner than a pixel far
+    // off still reads as a line rather than vanishing into the mipmap's average.)
+    float vein = sqrt(texture(u_veins, vec2(st.y, st.x)).r) * u_vein_contrast;
+    c = mix(c, c * c * 0.55, vein);
     if (outer) {
         c = mix(c, vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))) * 1.1 + 0.05, u_back_paler);
     }

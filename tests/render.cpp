@@ -656,3 +656,46 @@ TEST_CASE(
     CHECK(ground == 0);
     CHECK(ground_far > 1000);  // the ground is there, and blue, where nothing covers it
 }
+
+TEST_CASE("render: natural look: the veins show as contrast across the petals") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(239);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 32));
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    options.natural.shadow_size = 0;
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.pitch_deg = 80.0f;
+    camera.distance *= 0.6f;  // close enough that the petals' veins are a few pixels apart
+    const int w = 400, h = 300;
+    // How much the luminance changes from pixel to pixel along rows, within the petals
+    // (pink: red well over green; the ground is green): across a petal, a vein is a dip.
+    auto roughness = [&]() {
+        const anthesis::io::Image image = context.render(camera, options, w, h);
+        auto petal = [&](int x, int y) {
+            const std::uint8_t* px = image.pixel(x, y);
+            return px[0] > px[1] + 30;
+        };
+        double sum = 0.0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 1; x < w; ++x) {
+                if (petal(x, y) && petal(x - 1, y)) {
+                    sum +=
+                        std::abs(luminance(image.pixel(x, y)) - luminance(image.pixel(x - 1, y)));
+                }
+            }
+        }
+        return sum;
+    };
+    const double plain = roughness();  // no vein map yet: no veins
+    anthesis::render::VeinUpload().update(renderer, params);
+    const double veined = roughness();
+    options.natural.veins = 0.0f;
+    const double off = roughness();
+    INFO("row-to-row luminance change: no map " << plain << ", veins " << veined << ", contrast 0 "
+                                                << off);
+    CHECK(off == Approx(plain).epsilon(1e-6));
+    CHECK(veined > 1.15 * plain);
+}
