@@ -97,3 +97,68 @@ TEST_CASE("pov: POV-Ray renders the scene and its silhouette matches the OSMesa 
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE(
+    "pov: the natural look: sky, ground, an area sun, veined translucent petals, florets, "
+    "stem; POV-Ray renders it") {
+    if (std::system("command -v povray > /dev/null 2>&1") != 0) {
+        FAIL("povray is not installed (scripts/install-deps.sh installs it)");
+    }
+    const anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/sunflower.json");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    const auto camera = anthesis::render::default_camera(sim);
+    const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    const anthesis::Venation veins =
+        anthesis::grow_venation(anthesis::render::venation_for(params));
+    const anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
+    const anthesis::io::PovNatural natural =
+        anthesis::render::pov_natural(options, organs, &veins.map, anthesis::Ground{});
+    REQUIRE(natural.enabled);
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("anthesis-pov-n-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string scene = (dir / "open.pov").string();
+    const int w = 160, h = 120;
+    anthesis::io::write_pov(scene, open, anthesis::render::pov_camera(camera, w, h),
+                            anthesis::render::pov_colours(options), {}, natural);
+    const std::string text = anthesis::io::read_file(scene);
+    CHECK(text.find("sky_sphere") != std::string::npos);
+    CHECK(text.find("background") == std::string::npos);
+    CHECK(text.find("plane { z, ") != std::string::npos);
+    CHECK(text.find("area_light") != std::string::npos);
+    CHECK(text.find("pigment { uv_mapping gradient y") != std::string::npos);
+    CHECK(text.find("png \"open.veins.png\"") != std::string::npos);
+    CHECK(std::filesystem::exists(dir / "open.veins.png"));
+    CHECK(text.find("diffuse 0.65, ") != std::string::npos);  // light through from behind
+    // One instance per floret, and the stem and receptacle as meshes.
+    std::size_t instances = 0;
+    for (std::size_t at = text.find("object { Floret"); at != std::string::npos;
+         at = text.find("object { Floret", at + 1)) {
+        ++instances;
+    }
+    CHECK(instances == organs.florets.size());
+    CHECK(text.find("mesh2") != std::string::npos);
+    const std::string image = (dir / "open.png").string();
+    const std::string command = "cd " + dir.string() + " && povray +W" + std::to_string(w) + " +H" +
+                                std::to_string(h) + " -D +Oopen.png open.pov > " + scene +
+                                ".log 2>&1";
+    INFO(command);
+    REQUIRE(std::system(command.c_str()) == 0);
+    int pw = 0, ph = 0, channels = 0;
+    std::uint8_t* pixels = stbi_load(image.c_str(), &pw, &ph, &channels, 3);
+    REQUIRE(pixels != nullptr);
+    // The petals golden (red and green well over blue) and the ground greener than blue.
+    int golden = 0, ground = 0;
+    for (int k = 0; k < pw * ph; ++k) {
+        const std::uint8_t* px = pixels + 3 * k;
+        golden += px[0] > px[2] + 60 && px[1] > px[2] + 30;
+        ground += px[1] > px[2] + 8 && px[1] >= px[0];
+    }
+    stbi_image_free(pixels);
+    INFO(golden << " golden and " << ground << " ground pixels of " << pw * ph);
+    CHECK(golden > 300);
+    CHECK(ground > pw * ph / 4);
+    std::filesystem::remove_all(dir);
+}

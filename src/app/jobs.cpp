@@ -100,9 +100,15 @@ void start_render(AppState& state) {
     render::Camera camera = state.camera;
     camera.lens_shift_x = 0.0f;
     try {
-        io::write_pov(base + ".pov", state.shown(),
-                      render::pov_camera(camera, state.export_width, state.export_height),
-                      render::pov_colours(state.options), state.scene().obstacles);
+        const Venation veins = grow_venation(render::venation_for(state.params));
+        io::write_pov(
+            base + ".pov", state.shown(),
+            render::pov_camera(camera, state.export_width, state.export_height),
+            render::pov_colours(state.options), state.scene().obstacles,
+            render::pov_natural(state.options,
+                                state.is_scene() ? render::Organs{}
+                                                 : render::organs_of(state.shown(), state.params),
+                                &veins.map, state.scene().ground));
     } catch (const io::IoError& e) {
         state.say(e.what(), true);
         return;

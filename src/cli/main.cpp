@@ -254,6 +254,12 @@ int main(int argc, char** argv) {
                                       options.obstacle_colour.b);
     const std::vector<anthesis::Obstacle> no_obstacles;
     const std::vector<anthesis::Obstacle>& obstacles = scene ? scene->obstacles : no_obstacles;
+    // The petals' vein map for POV-Ray's scenes (grown once; the OpenGL picture grows its
+    // own in the context).
+    const anthesis::Venation pov_veins =
+        pov_path.empty() ? anthesis::Venation{}
+                         : anthesis::grow_venation(anthesis::render::venation_for(
+                               scene ? scene->flowers.front().params : *params));
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
@@ -361,7 +367,12 @@ int main(int argc, char** argv) {
                 anthesis::io::write_pov(
                     anthesis::io::frame_path(pov_path, frame), flower,
                     anthesis::render::pov_camera(camera, size.width, size.height), colours,
-                    obstacles);
+                    obstacles,
+                    anthesis::render::pov_natural(
+                        options,
+                        scene ? anthesis::render::Organs{}
+                              : anthesis::render::organs_of(flower, *params),
+                        &pov_veins.map, scene ? scene->ground : anthesis::Ground{}));
             }
             if (progress) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,

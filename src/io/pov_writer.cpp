@@ -1,8 +1,14 @@
 #include "io/pov_writer.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/exporters.hpp"
 
+#include <algorithm>
+#include <filesystem>
+
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace anthesis::io {
@@ -15,10 +21,99 @@ std::string vec(const Vec3& v) {
     return text;
 }
 
+Vec3 mix(const Vec3& a, const Vec3& b, double t) {
+    return a + (b - a) * t;
+}
+
+// A solid mesh as POV-Ray's mesh2.
+std::string mesh2(const SolidMesh& mesh, const std::string& texture) {
+    std::string out = "mesh2 {\n  vertex_vectors { " + std::to_string(mesh.vertices.size());
+    for (const Vec3& v : mesh.vertices) {
+        out += ", " + vec(v);
+    }
+    out += " }\n  normal_vectors { " + std::to_string(mesh.normals.size());
+    for (const Vec3& n : mesh.normals) {
+        out += ", " + vec(n);
+    }
+    out += " }\n  face_indices { " + std::to_string(mesh.triangles.size());
+    for (const auto& t : mesh.triangles) {
+        out += ", <" + std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
+               std::to_string(t[2]) + ">";
+    }
+    out += " }\n  " + texture + "\n}\n";
+    return out;
+}
+
+// The natural look's sky, ground, sun and petal texture (MODEL.md §18).
+std::string natural_setting(const PovCamera& camera, const PovNatural& n,
+                            const std::string& veins_file) {
+    const double distance = (camera.target - camera.eye).norm();
+    std::string out;
+    out += "sky_sphere { pigment { gradient z color_map { [0 srgb " + vec(n.sky_horizon) +
+           "] [1 srgb " + vec(n.sky_zenith) + "] } } }\n";
+    out += "plane { z, " + std::to_string(n.ground_height) + " texture { pigment { srgb " +
+           vec(n.ground) + " } finish { ambient 0 diffuse 0.8 } } }\n";
+    // The haze over the ground far off: ground fog, thick only near the ground's height.
+    out += "fog { fog_type 2 distance " + std::to_string(n.haze_far) + " color srgb " +
+           vec(n.sky_horizon) + " fog_offset " + std::to_string(n.ground_height + 1.0) +
+           " fog_alt 0.5 up z }\n";
+    // The sun: an area light far off along its direction, for a soft shadow.
+    const Vec3 sun = n.sun_dir.normalized();
+    const double far = 40.0 * std::max(distance, 1.0);
+    const Vec3 across = sun.cross(Vec3::UnitZ()).norm() > 1e-6
+                            ? Vec3(sun.cross(Vec3::UnitZ()).normalized())
+                            : Vec3::UnitX();
+    const Vec3 up = across.cross(sun);
+    const double spread = 0.02 * far;
+    out += "light_source { " + vec(camera.target + sun * far) + " color rgb " +
+           std::to_string(n.sun_intensity * 0.85) + "\n  area_light " + vec(across * spread) +
+           ", " + vec(up * spread) + ", 5, 5 adaptive 1 jitter circular\n}\n";
+    // The sky's hemisphere, roughly: a soft fill from above.
+    out += "light_source { " + vec(camera.target + Vec3(0, 0, far)) + " color srgb " +
+           vec(0.35 * n.sky_zenith) + " shadowless parallel point_at " + vec(camera.target) +
+           " }\n";
+    if (n.radiosity) {
+        out +=
+            "global_settings { radiosity { pretrace_start 0.08 pretrace_end 0.02 count 80 "
+            "recursion_limit 1 brightness 1 } }\n";
+    }
+    // The petal: the colour map along s (v) with the basal eye, the margin across t (u)
+    // and near the tip, the veins from the map beside the scene; matte, light through.
+    out += "#declare PetalTexture = texture {\n  pigment { uv_mapping gradient y color_map {\n";
+    if (n.eye_size > 0.0) {
+        const double e = std::min(n.eye_size, 0.49);
+        out += "    [0 srgb " + vec(n.eye) + "] [" + std::to_string(0.6 * e) + " srgb " +
+               vec(n.eye) + "]\n    [" + std::to_string(e) + " srgb " +
+               vec(mix(n.base, n.middle, e / 0.5)) + "]\n";
+    } else {
+        out += "    [0 srgb " + vec(n.base) + "]\n";
+    }
+    out += "    [0.5 srgb " + vec(n.middle) + "] [1 srgb " + vec(n.tip) + "] } }\n";
+    out += "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
+           " specular 0 }\n}\n";
+    const double w = std::clamp(2.0 * n.margin_width, 0.001, 0.49);
+    out += "texture { pigment { uv_mapping gradient x color_map {\n    [0 srgbt <" +
+           vec(n.margin).substr(1, vec(n.margin).size() - 2) + ", 0>] [" + std::to_string(w) +
+           " rgbt 1]\n    [" + std::to_string(1.0 - w) + " rgbt 1] [1 srgbt <" +
+           vec(n.margin).substr(1, vec(n.margin).size() - 2) + ", 0>] } }\n" +
+           "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
+           " specular 0 } }\n";
+    if (!veins_file.empty() && n.veins > 0.0) {
+        out += "texture { pigment { uv_mapping pigment_pattern { image_map { png \"" + veins_file +
+               "\" interpolate 2 } }\n    color_map { [0 rgbt 1] [1 rgbt <" +
+               vec(0.45 * n.middle).substr(1, vec(0.45 * n.middle).size() - 2) + ", " +
+               std::to_string(1.0 - n.veins) + ">] } }\n" +
+               "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
+               " specular 0 } }\n";
+    }
+    return out;
+}
+
 }  // namespace
 
 std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
-                     const std::vector<Obstacle>& obstacles) {
+                     const std::vector<Obstacle>& obstacles, const PovNatural& natural,
+                     const std::string& veins_file) {
     const double aspect = static_cast<double>(camera.width) / camera.height;
     const double pi = 3.14159265358979323846;
     // POV-Ray's camera angle is horizontal; ours is vertical.
@@ -31,7 +126,9 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     out += "// Render: povray +W" + std::to_string(camera.width) + " +H" +
            std::to_string(camera.height) + " +A this.pov\n";
     out += "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n";
-    out += "background { srgb " + vec(colours.background) + " }\n";
+    if (!natural.enabled) {
+        out += "background { srgb " + vec(colours.background) + " }\n";
+    }
     // right -x·aspect: POV-Ray is left-handed, so the right vector is flipped to keep our
     // right-handed, z-up world the right way round.
     char cam[512];
@@ -40,18 +137,23 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
                   "  right <%.9g, 0, 0>\n  angle %.9g\n  look_at %s\n}\n",
                   vec(camera.eye).c_str(), -aspect, h_fov, vec(camera.target).c_str());
     out += cam;
-    // The renderer's key and fill lights, far away in their directions.
-    const Vec3 key = camera.key_dir.normalized();
-    const Vec3 fill = camera.fill_dir.normalized();
-    out += "light_source { " + vec(camera.target + key * distance * 10) +
-           " rgb 0.9 parallel point_at " + vec(camera.target) + " }\n";
-    out += "light_source { " + vec(camera.target + fill * distance * 10) +
-           " rgb 0.3 parallel point_at " + vec(camera.target) + " shadowless }\n";
-    out +=
-        "#declare PetalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
-        "    [0 srgb " +
-        vec(colours.base) + "]\n    [1 srgb " + vec(colours.tip) +
-        "] } }\n  finish { ambient 0.18 diffuse 0.7, 0.25 specular 0.12 roughness 0.02 }\n}\n";
+    if (natural.enabled) {
+        out += natural_setting(camera, natural, veins_file);
+    } else {
+        // The renderer's key and fill lights, far away in their directions.
+        const Vec3 key = camera.key_dir.normalized();
+        const Vec3 fill = camera.fill_dir.normalized();
+        out += "light_source { " + vec(camera.target + key * distance * 10) +
+               " rgb 0.9 parallel point_at " + vec(camera.target) + " }\n";
+        out += "light_source { " + vec(camera.target + fill * distance * 10) +
+               " rgb 0.3 parallel point_at " + vec(camera.target) + " shadowless }\n";
+        out +=
+            "#declare PetalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
+            "    [0 srgb " +
+            vec(colours.base) + "]\n    [1 srgb " + vec(colours.tip) +
+            "] } }\n  finish { ambient 0.18 diffuse 0.7, 0.25 specular 0.12 roughness 0.02 "
+            "}\n}\n";
+    }
     out += "#declare SeedTexture = texture { pigment { srgb " + vec(colours.seed) +
            " } finish { ambient 0.2 diffuse 0.8 specular 0.15 } }\n";
     for (const PetalState& petal : flower.petals) {
@@ -70,7 +172,39 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
         }
         out += "  texture { PetalTexture }\n}\n";  // default uv: u along a row, v across rows
     }
-    if (!flower.seeds.empty()) {
+    if (natural.enabled && !natural.florets.empty()) {
+        // The disc florets: one mesh per stage (openness 0, 0.25, …, 2), each floret an
+        // instance placed by its basis, radius and foot.
+        std::array<bool, 9> used{};
+        for (const Floret& f : natural.florets) {
+            used[static_cast<std::size_t>(
+                std::clamp(static_cast<int>(std::lround(f.openness * 4.0)), 0, 8))] = true;
+        }
+        for (int k = 0; k < 9; ++k) {
+            if (!used[static_cast<std::size_t>(k)]) {
+                continue;
+            }
+            const double o = 0.25 * k;
+            const Vec3 body = o < 1.0 ? mix(natural.floret_bud, natural.floret_open,
+                                            std::clamp((o - 0.3) / 0.6, 0.0, 1.0))
+                                      : mix(natural.floret_open, natural.floret_spent,
+                                            std::clamp((o - 1.1) / 0.7, 0.0, 1.0));
+            out += "#declare Floret" + std::to_string(k) + " = " +
+                   mesh2(floret_mesh(o, 1), "texture { pigment { srgb " + vec(body) +
+                                                " } finish { ambient 0.05 diffuse 0.75, 0.2 } }");
+        }
+        for (const Floret& f : natural.florets) {
+            const int k = std::clamp(static_cast<int>(std::lround(f.openness * 4.0)), 0, 8);
+            const Eigen::Matrix3d b = floret_basis(f.axis) * f.radius;
+            char line[400];
+            std::snprintf(line, sizeof line,
+                          "object { Floret%d matrix <%.6g, %.6g, %.6g, %.6g, %.6g, %.6g, %.6g, "
+                          "%.6g, %.6g, %.9g, %.9g, %.9g> }\n",
+                          k, b(0, 0), b(1, 0), b(2, 0), b(0, 1), b(1, 1), b(2, 1), b(0, 2), b(1, 2),
+                          b(2, 2), f.position.x(), f.position.y(), f.position.z());
+            out += line;
+        }
+    } else if (!flower.seeds.empty()) {
         out += "union {\n";
         for (const Seed& seed : flower.seeds) {
             char line[160];
@@ -79,6 +213,16 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
             out += line;
         }
         out += "  texture { SeedTexture }\n}\n";
+    }
+    if (natural.enabled) {
+        for (const auto& [mesh, colour] :
+             {std::pair{&natural.stem, natural.stem_colour},
+              std::pair{&natural.receptacle, natural.receptacle_colour}}) {
+            if (!mesh->triangles.empty()) {
+                out += mesh2(*mesh, "texture { pigment { srgb " + vec(colour) +
+                                        " } finish { ambient 0.05 diffuse 0.75 specular 0.05 } }");
+            }
+        }
     }
     if (!obstacles.empty()) {
         out += "#declare ObstacleTexture = texture { pigment { srgb " + vec(colours.obstacle) +
@@ -110,8 +254,35 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
 }
 
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
-               const PovColours& colours, const std::vector<Obstacle>& obstacles) {
-    write_file_atomically(path, pov_text(flower, camera, colours, obstacles));
+               const PovColours& colours, const std::vector<Obstacle>& obstacles,
+               const PovNatural& natural) {
+    std::string veins_file;
+    if (natural.enabled && natural.vein_width > 0 && natural.vein_height > 0 &&
+        natural.vein_values.size() ==
+            static_cast<std::size_t>(natural.vein_width) * natural.vein_height) {
+        // POV-Ray lays an image's top row at v = 1: the rows go in from the tip (s = 1).
+        Image veins;
+        veins.width = natural.vein_width;
+        veins.height = natural.vein_height;
+        veins.rgba.resize(static_cast<std::size_t>(veins.width) * veins.height * 4);
+        for (int i = 0; i < veins.height; ++i) {
+            for (int j = 0; j < veins.width; ++j) {
+                const float v = natural.vein_values[static_cast<std::size_t>(i) * veins.width + j];
+                const auto byte =
+                    static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
+                std::uint8_t* px =
+                    veins.rgba.data() +
+                    (static_cast<std::size_t>(veins.height - 1 - i) * veins.width + j) * 4;
+                px[0] = px[1] = px[2] = byte;
+                px[3] = 255;
+            }
+        }
+        std::filesystem::path png = path;
+        png.replace_extension(".veins.png");
+        write_png(png.string(), veins);
+        veins_file = png.filename().string();
+    }
+    write_file_atomically(path, pov_text(flower, camera, colours, obstacles, natural, veins_file));
 }
 
 }  // namespace anthesis::io

@@ -4,8 +4,10 @@
 // POV-Ray spheres and boxes.
 #pragma once
 
+#include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/obstacle.hpp"
+#include "anthesis/solid_mesh.hpp"
 
 #include <string>
 #include <vector>
@@ -30,9 +32,40 @@ struct PovColours {
     Vec3 obstacle{0.62, 0.64, 0.68};  // the renderer's obstacle grey
 };
 
+// The natural look in POV-Ray (MODEL.md §18): what the OpenGL renderer's natural look
+// draws, in POV-Ray's own terms. Colours sRGB.
+struct PovNatural {
+    bool enabled = false;
+    Vec3 sun_dir{0, 0, 1};  // towards the sun
+    double sun_intensity = 2.0;
+    Vec3 sky_zenith{0.38, 0.58, 0.86}, sky_horizon{0.82, 0.87, 0.92};
+    Vec3 ground{0.24, 0.29, 0.15};
+    double ground_height = -8.0;  // cm
+    double haze_far = 140.0;      // cm: the distance at which the ground is lost in the haze
+    // The petal's colour map over its (s, t) (uv_mapping on each bicubic_patch: u = t,
+    // v = s), its veins and its light through from behind (back-side diffuse).
+    Vec3 base, middle, tip, margin, eye;
+    double eye_size = 0.0, margin_width = 0.06, veins = 0.35, translucency = 0.5;
+    // The vein map, `vein_width` × `vein_height` values 0..1 with s down the rows: written
+    // beside the scene as <scene>.veins.png (none when empty).
+    int vein_width = 0, vein_height = 0;
+    std::vector<float> vein_values;
+    // The other organs: florets (each a floret_mesh of its stage), stem and receptacle.
+    std::vector<Floret> florets;
+    Vec3 floret_bud, floret_open, floret_pollen, floret_spent;
+    SolidMesh stem, receptacle;
+    Vec3 stem_colour, receptacle_colour;
+    bool radiosity = false;  // POV-Ray's global illumination: slower, softer
+};
+
+// `veins_file`: the name the scene reads the vein map from (beside it), when there is one.
 std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
-                     const std::vector<Obstacle>& obstacles = {});
+                     const std::vector<Obstacle>& obstacles = {}, const PovNatural& natural = {},
+                     const std::string& veins_file = "");
+// Writes the scene, and with the natural look's vein map the PNG beside it
+// (<path without .pov>.veins.png), each atomically.
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
-               const PovColours& colours, const std::vector<Obstacle>& obstacles = {});
+               const PovColours& colours, const std::vector<Obstacle>& obstacles = {},
+               const PovNatural& natural = {});
 
 }  // namespace anthesis::io

@@ -106,6 +106,50 @@ inline Organs organs_of(const Flower& flower, const Parameters& params) {
     return organs;
 }
 
+// The natural look for POV-Ray (io::PovNatural): the options' colours and sun, the
+// organs, the vein map (or none) and where the ground lies; disabled in the plain look.
+inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
+                                  const VeinMap* veins, const Ground& scene_ground) {
+    io::PovNatural n;
+    n.enabled = o.look == Look::Natural;
+    if (!n.enabled) {
+        return n;
+    }
+    auto v = [](const glm::vec3& c) { return Vec3(c.r, c.g, c.b); };
+    const NaturalLook& l = o.natural;
+    const glm::vec3 sun = sun_direction(l);
+    n.sun_dir = v(sun);
+    n.sun_intensity = l.sun_intensity;
+    n.sky_zenith = v(l.sky_zenith);
+    n.sky_horizon = v(l.sky_horizon);
+    n.ground = v(l.ground);
+    n.ground_height = scene_ground.enabled ? scene_ground.height : l.ground_height;
+    n.base = v(l.petal_base);
+    n.middle = v(l.petal_middle);
+    n.tip = v(l.petal_tip);
+    n.margin = v(l.petal_margin);
+    n.eye = v(l.petal_eye);
+    n.eye_size = l.eye_size;
+    n.margin_width = l.margin_width;
+    n.veins = l.veins;
+    n.translucency = l.translucency;
+    if (veins != nullptr) {
+        n.vein_width = veins->width;
+        n.vein_height = veins->height;
+        n.vein_values = veins->value;
+    }
+    n.florets = organs.florets;
+    n.floret_bud = v(l.floret_bud);
+    n.floret_open = v(l.floret_open);
+    n.floret_pollen = v(l.floret_pollen);
+    n.floret_spent = v(l.floret_spent);
+    n.stem = organs.stem;
+    n.receptacle = organs.receptacle;
+    n.stem_colour = v(l.stem);
+    n.receptacle_colour = v(l.receptacle);
+    return n;
+}
+
 inline RenderOptions options_from(const RenderParams& params) {
     RenderOptions options;
     options.look = params.look == RenderLook::Plain ? Look::Plain : Look::Natural;
