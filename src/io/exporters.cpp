@@ -244,7 +244,7 @@ void write_state(const std::string& path, const Flower& flower, const Parameters
     write_file_atomically(path, state_text(flower, params, growth, push));
 }
 
-void write_png(const std::string& path, const Image& image) {
+std::string png_bytes(const std::string& path, const Image& image) {
     std::string bytes;
     auto append = [](void* context, void* data, int size) {
         static_cast<std::string*>(context)->append(static_cast<const char*>(data),
@@ -254,7 +254,11 @@ void write_png(const std::string& path, const Image& image) {
                                image.width * 4) == 0) {
         throw IoError(path + ": cannot encode PNG");
     }
-    write_file_atomically(path, bytes);
+    return bytes;
+}
+
+void write_png(const std::string& path, const Image& image) {
+    write_file_atomically(path, png_bytes(path, image));
 }
 
 }  // namespace anthesis::io

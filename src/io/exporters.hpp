@@ -50,5 +50,7 @@ void write_obj(const std::string& path, const Flower& flower, const FlowerMesh& 
 void write_state(const std::string& path, const Flower& flower, const Parameters& params,
                  const FlowerGrowth& growth, const Push* push = nullptr);
 void write_png(const std::string& path, const Image& image);
+// The PNG file's bytes (`path` names it in the error when it cannot be encoded).
+std::string png_bytes(const std::string& path, const Image& image);
 
 }  // namespace anthesis::io

@@ -256,7 +256,7 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
                const PovColours& colours, const std::vector<Obstacle>& obstacles,
                const PovNatural& natural) {
-    std::string veins_file;
+    std::string veins_file, veins_png, veins_bytes;
     if (natural.enabled && natural.vein_width > 0 && natural.vein_height > 0 &&
         natural.vein_values.size() ==
             static_cast<std::size_t>(natural.vein_width) * natural.vein_height) {
@@ -279,10 +279,22 @@ void write_pov(const std::string& path, const Flower& flower, const PovCamera& c
         }
         std::filesystem::path png = path;
         png.replace_extension(".veins.png");
-        write_png(png.string(), veins);
         veins_file = png.filename().string();
+        veins_png = png.string();
+        veins_bytes = png_bytes(veins_png, veins);
     }
-    write_file_atomically(path, pov_text(flower, camera, colours, obstacles, natural, veins_file));
+    // Both files or neither: the scene first (so a failure names it), each into its
+    // temporary file, then both put in place.
+    AtomicFile scene(path);
+    scene.write(pov_text(flower, camera, colours, obstacles, natural, veins_file));
+    if (veins_png.empty()) {
+        scene.commit();
+        return;
+    }
+    AtomicFile map(veins_png);
+    map.write(veins_bytes);
+    map.commit();
+    scene.commit();
 }
 
 }  // namespace anthesis::io
