@@ -1,6 +1,7 @@
 // The natural look (MODEL.md §18): the sky, the ground, the sun's soft shadow and the
 // petals' colour map, veins and translucency, in linear light with a filmic tone curve.
 #include "render/gl.hpp"
+#include "render/gl_helpers.hpp"
 #include "render/renderer.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -25,6 +26,8 @@ extern "C" const char anthesis_shader_ground_shadow_frag[];
 
 namespace anthesis::render {
 
+using namespace detail;
+
 namespace {
 
 // The texture units the natural programs read: the shadow map and the vein map.
@@ -43,14 +46,6 @@ constexpr float kHazeNearCm = 25.0f, kHazeFarCm = 140.0f;
 // A fragment shader of the natural look: the version, common.glsl, then its own text.
 std::string natural_fragment(const char* body) {
     return std::string("#version 330 core\n") + anthesis_shader_common_glsl + "\n" + body;
-}
-
-GLint at(GLuint program, const char* name) {
-    return glGetUniformLocation(program, name);
-}
-
-void set3(GLuint program, const char* name, const glm::vec3& v) {
-    glUniform3fv(at(program, name), 1, glm::value_ptr(v));
 }
 
 glm::vec3 srgb_to_linear(const glm::vec3& c) {
@@ -103,26 +98,6 @@ std::vector<std::uint8_t> ground_pattern() {
     return texels;
 }
 
-// A solid mesh appended in the petal shader's vertex layout (its parameters zero).
-void append_solid(const SolidMesh& mesh, std::vector<float>& vertices,
-                  std::vector<std::uint32_t>& indices) {
-    const auto first = static_cast<std::uint32_t>(vertices.size() / kFloatsPerVertex);
-    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
-        for (const Vec3* v : {&mesh.vertices[k], &mesh.normals[k]}) {
-            vertices.push_back(static_cast<float>(v->x()));
-            vertices.push_back(static_cast<float>(v->y()));
-            vertices.push_back(static_cast<float>(v->z()));
-        }
-        vertices.push_back(0.0f);
-        vertices.push_back(0.0f);
-    }
-    for (const auto& t : mesh.triangles) {
-        for (std::uint32_t i : t) {
-            indices.push_back(first + i);
-        }
-    }
-}
-
 // A floret's stage index (openness 0, 0.25, …, 2).
 int floret_stage_index(double openness) {
     return std::clamp(static_cast<int>(std::lround(openness * 4.0)), 0, kFloretStages - 1);
@@ -165,17 +140,7 @@ void Renderer::init_natural() {
     glBindVertexArray(organ_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, organ_vbo_);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, organ_ebo_);
-    {
-        const GLsizei stride = kFloatsPerVertex * sizeof(float);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-        glEnableVertexAttribArray(1);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<const void*>(3 * sizeof(float)));
-        glEnableVertexAttribArray(2);
-        glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<const void*>(6 * sizeof(float)));
-    }
+    petal_vertex_layout();
 
     // The florets: every stage at every level of detail in one buffer (position, normal,
     // part), and the instances (foot and radius, axis and openness) beside it.
@@ -456,9 +421,9 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 8.0f);
     glUseProgram(shadow_program_);
-    glUniformMatrix4fv(at(shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
+    glUniformMatrix4fv(uniform(shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(light));
-    glUniform1i(at(shadow_program_, "u_instanced"), 0);
+    glUniform1i(uniform(shadow_program_, "u_instanced"), 0);
     if (index_count_ > 0) {
         draw_surface(false);
     }
@@ -468,7 +433,7 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
         glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
     }
     if (seed_count_ > 0 && floret_count_ == 0) {
-        glUniform1i(at(shadow_program_, "u_instanced"), 1);
+        glUniform1i(uniform(shadow_program_, "u_instanced"), 1);
         draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);  // the coarsest: a shadow
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
@@ -494,9 +459,9 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
     glClear(GL_COLOR_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
     glUseProgram(ground_shadow_program_);
-    glUniformMatrix4fv(at(ground_shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
+    glUniformMatrix4fv(uniform(ground_shadow_program_, "u_light_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(oblique));
-    glUniform1i(at(ground_shadow_program_, "u_instanced"), 0);
+    glUniform1i(uniform(ground_shadow_program_, "u_instanced"), 0);
     if (index_count_ > 0) {
         draw_surface(false);
     }
@@ -506,7 +471,7 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
         glDrawElements(GL_TRIANGLES, obstacle_index_count_, GL_UNSIGNED_INT, nullptr);
     }
     if (seed_count_ > 0 && floret_count_ == 0) {
-        glUniform1i(at(ground_shadow_program_, "u_instanced"), 1);
+        glUniform1i(uniform(ground_shadow_program_, "u_instanced"), 1);
         draw_seeds(static_cast<int>(kSeedDetails.size()) - 1);
     }
     glEnable(GL_DEPTH_TEST);
@@ -561,62 +526,62 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
 
     auto use = [&](GLuint program) {
         glUseProgram(program);
-        glUniformMatrix4fv(at(program, "u_view_projection"), 1, GL_FALSE,
+        glUniformMatrix4fv(uniform(program, "u_view_projection"), 1, GL_FALSE,
                            glm::value_ptr(view_projection));
-        set3(program, "u_eye", eye);
-        set3(program, "u_sun_dir", sun);
-        set3(program, "u_sun_colour", sun_colour);
-        set3(program, "u_sky_zenith", zenith);
-        set3(program, "u_sky_horizon", horizon);
-        set3(program, "u_ground_bounce", bounce);
-        glUniform1f(at(program, "u_exposure"), look.exposure);
-        glUniform1i(at(program, "u_shadow_map"), kShadowUnit);
-        glUniform1i(at(program, "u_veins"), kVeinUnit);
-        glUniform1i(at(program, "u_ground_pattern"), kGroundPatternUnit);
-        glUniform1i(at(program, "u_ground_shadow"), kGroundShadowUnit);
-        glUniform1i(at(program, "u_shadows"), shadowed ? 1 : 0);
-        glUniformMatrix4fv(at(program, "u_shadow_matrix"), 1, GL_FALSE,
+        set_vec3(program, "u_eye", eye);
+        set_vec3(program, "u_sun_dir", sun);
+        set_vec3(program, "u_sun_colour", sun_colour);
+        set_vec3(program, "u_sky_zenith", zenith);
+        set_vec3(program, "u_sky_horizon", horizon);
+        set_vec3(program, "u_ground_bounce", bounce);
+        glUniform1f(uniform(program, "u_exposure"), look.exposure);
+        glUniform1i(uniform(program, "u_shadow_map"), kShadowUnit);
+        glUniform1i(uniform(program, "u_veins"), kVeinUnit);
+        glUniform1i(uniform(program, "u_ground_pattern"), kGroundPatternUnit);
+        glUniform1i(uniform(program, "u_ground_shadow"), kGroundShadowUnit);
+        glUniform1i(uniform(program, "u_shadows"), shadowed ? 1 : 0);
+        glUniformMatrix4fv(uniform(program, "u_shadow_matrix"), 1, GL_FALSE,
                            glm::value_ptr(shadow_matrix_));
-        glUniform1f(at(program, "u_shadow_texel"), shadow_texel_);
+        glUniform1f(uniform(program, "u_shadow_texel"), shadow_texel_);
     };
 
     if (options.surface) {
         glVertexAttrib1f(3, 1.0f);  // no occlusion given: open to the sky
         use(natural_program_);
-        glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+        glUniform1i(uniform(natural_program_, "u_vertices_per_petal"), 0);
 
         // The petals first: nearest the eye, they hide most of what is drawn after.
         if (index_count_ > 0) {
             const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
-            glUniform1i(at(natural_program_, "u_material"), 0);
-            glUniform1i(at(natural_program_, "u_vertices_per_petal"),
+            glUniform1i(uniform(natural_program_, "u_material"), 0);
+            glUniform1i(uniform(natural_program_, "u_vertices_per_petal"),
                         lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
-            set3(natural_program_, "u_petal_base", srgb_to_linear(look.petal_base));
-            set3(natural_program_, "u_petal_middle", srgb_to_linear(look.petal_middle));
-            set3(natural_program_, "u_petal_tip", srgb_to_linear(look.petal_tip));
-            set3(natural_program_, "u_petal_margin", srgb_to_linear(look.petal_margin));
-            set3(natural_program_, "u_petal_eye", srgb_to_linear(look.petal_eye));
-            glUniform1f(at(natural_program_, "u_eye_size"), look.eye_size);
-            glUniform1f(at(natural_program_, "u_margin_width"), look.margin_width);
-            glUniform1f(at(natural_program_, "u_vein_contrast"), look.veins);
-            glUniform1f(at(natural_program_, "u_translucency"), look.translucency);
-            glUniform1f(at(natural_program_, "u_back_paler"), look.back);
-            glUniform1f(at(natural_program_, "u_hue_variation"), look.hue_variation);
-            glUniform1i(at(natural_program_, "u_variation_seed"),
+            set_vec3(natural_program_, "u_petal_base", srgb_to_linear(look.petal_base));
+            set_vec3(natural_program_, "u_petal_middle", srgb_to_linear(look.petal_middle));
+            set_vec3(natural_program_, "u_petal_tip", srgb_to_linear(look.petal_tip));
+            set_vec3(natural_program_, "u_petal_margin", srgb_to_linear(look.petal_margin));
+            set_vec3(natural_program_, "u_petal_eye", srgb_to_linear(look.petal_eye));
+            glUniform1f(uniform(natural_program_, "u_eye_size"), look.eye_size);
+            glUniform1f(uniform(natural_program_, "u_margin_width"), look.margin_width);
+            glUniform1f(uniform(natural_program_, "u_vein_contrast"), look.veins);
+            glUniform1f(uniform(natural_program_, "u_translucency"), look.translucency);
+            glUniform1f(uniform(natural_program_, "u_back_paler"), look.back);
+            glUniform1f(uniform(natural_program_, "u_hue_variation"), look.hue_variation);
+            glUniform1i(uniform(natural_program_, "u_variation_seed"),
                         static_cast<GLint>(look.variation_seed % 65536u));
             draw_surface(options.lowered_surface);
-            glUniform1i(at(natural_program_, "u_vertices_per_petal"), 0);
+            glUniform1i(uniform(natural_program_, "u_vertices_per_petal"), 0);
         }
 
         // Obstacles: grey solids.
-        glUniform1i(at(natural_program_, "u_material"), 1);
+        glUniform1i(uniform(natural_program_, "u_material"), 1);
         if (obstacle_index_count_ > 0) {
             glBindVertexArray(obstacle_vao_);
             for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
-                set3(natural_program_, "u_albedo",
-                     srgb_to_linear(static_cast<int>(k) == options.highlight_obstacle
-                                        ? options.highlight_obstacle_colour
-                                        : options.obstacle_colour));
+                set_vec3(natural_program_, "u_albedo",
+                         srgb_to_linear(static_cast<int>(k) == options.highlight_obstacle
+                                            ? options.highlight_obstacle_colour
+                                            : options.obstacle_colour));
                 const auto [first, count] = obstacle_indices_[k];
                 glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
                                reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) *
@@ -629,7 +594,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         for (const auto& [range, colour] : {std::pair{stem_indices_, look.stem},
                                             std::pair{receptacle_indices_, look.receptacle}}) {
             if (range.second > 0) {
-                set3(natural_program_, "u_albedo", srgb_to_linear(colour));
+                set_vec3(natural_program_, "u_albedo", srgb_to_linear(colour));
                 glDrawElements(
                     GL_TRIANGLES, range.second, GL_UNSIGNED_INT,
                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(range.first) *
@@ -644,32 +609,33 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         }
         const Vec3 c = box.center();
         const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
-        glUniform1i(at(natural_program_, "u_material"), 2);
-        set3(natural_program_, "u_albedo", srgb_to_linear(look.ground));
-        set3(natural_program_, "u_soil", srgb_to_linear(glm::vec3(0.30f, 0.24f, 0.16f)));
-        glUniformMatrix4fv(at(natural_program_, "u_ground_shadow_matrix"), 1, GL_FALSE,
+        glUniform1i(uniform(natural_program_, "u_material"), 2);
+        set_vec3(natural_program_, "u_albedo", srgb_to_linear(look.ground));
+        set_vec3(natural_program_, "u_soil", srgb_to_linear(glm::vec3(0.30f, 0.24f, 0.16f)));
+        glUniformMatrix4fv(uniform(natural_program_, "u_ground_shadow_matrix"), 1, GL_FALSE,
                            glm::value_ptr(shadowed ? ground_shadow_matrix_ : glm::mat4(0.0f)));
-        set3(natural_program_, "u_focus",
-             glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
+        set_vec3(natural_program_, "u_focus",
+                 glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
         const float haze_far = std::max(kHazeFar * size, kHazeFarCm);
-        glUniform1f(at(natural_program_, "u_haze_near"), std::max(kHazeNear * size, kHazeNearCm));
-        glUniform1f(at(natural_program_, "u_haze_far"), haze_far);
+        glUniform1f(uniform(natural_program_, "u_haze_near"),
+                    std::max(kHazeNear * size, kHazeNearCm));
+        glUniform1f(uniform(natural_program_, "u_haze_far"), haze_far);
         // Wide enough that its edge is lost in the haze.
         draw_ground_square(ground, 1.3 * haze_far / 10.0);
 
         // The disc florets, or else the seeds as closed spheres, their far sides culled.
         if (floret_count_ > 0) {
             use(floret_program_);
-            glUniform1i(at(floret_program_, "u_material"), 3);
-            set3(floret_program_, "u_floret_bud", srgb_to_linear(look.floret_bud));
-            set3(floret_program_, "u_floret_open", srgb_to_linear(look.floret_open));
-            set3(floret_program_, "u_floret_spent", srgb_to_linear(look.floret_spent));
-            set3(floret_program_, "u_floret_pollen", srgb_to_linear(look.floret_pollen));
+            glUniform1i(uniform(floret_program_, "u_material"), 3);
+            set_vec3(floret_program_, "u_floret_bud", srgb_to_linear(look.floret_bud));
+            set_vec3(floret_program_, "u_floret_open", srgb_to_linear(look.floret_open));
+            set_vec3(floret_program_, "u_floret_spent", srgb_to_linear(look.floret_spent));
+            set_vec3(floret_program_, "u_floret_pollen", srgb_to_linear(look.floret_pollen));
             draw_florets(camera, height);
         } else if (seed_count_ > 0) {
             use(natural_seed_program_);
-            glUniform1i(at(natural_seed_program_, "u_material"), 1);
-            set3(natural_seed_program_, "u_albedo", srgb_to_linear(look.seed));
+            glUniform1i(uniform(natural_seed_program_, "u_material"), 1);
+            set_vec3(natural_seed_program_, "u_albedo", srgb_to_linear(look.seed));
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
             draw_seeds(choose_seed_detail(camera, height));
@@ -681,7 +647,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     use(sky_program_);
-    glUniformMatrix4fv(at(sky_program_, "u_inverse_view_projection"), 1, GL_FALSE,
+    glUniformMatrix4fv(uniform(sky_program_, "u_inverse_view_projection"), 1, GL_FALSE,
                        glm::value_ptr(glm::inverse(view_projection)));
     glBindVertexArray(empty_vao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);

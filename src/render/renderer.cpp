@@ -2,6 +2,7 @@
 
 #include "io/obstacle_mesh.hpp"
 #include "render/gl.hpp"
+#include "render/gl_helpers.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -23,6 +24,8 @@ extern "C" const char anthesis_shader_seed_vert[];
 extern "C" const char anthesis_shader_seed_frag[];
 
 namespace anthesis::render {
+
+using namespace detail;
 
 namespace {
 
@@ -91,20 +94,6 @@ GLuint link(const char* vert, const char* frag, const char* name) {
     return compile_program(vert, frag, name);
 }
 
-GLint uniform(GLuint program, const char* name) {
-    return glGetUniformLocation(program, name);
-}
-
-void set_vec3(GLuint program, const char* name, const glm::vec3& v) {
-    glUniform3fv(uniform(program, name), 1, glm::value_ptr(v));
-}
-
-void append_point(std::vector<float>& out, const Vec3& p) {
-    out.push_back(static_cast<float>(p.x()));
-    out.push_back(static_cast<float>(p.y()));
-    out.push_back(static_cast<float>(p.z()));
-}
-
 // One arrow from `at` along `force` (dyn): the shaft, and a head of four short lines round
 // its tip (a cone seen from any side). Each vertex is the mass's position and an offset in
 // dyn, which the overlay shader scales to centimetres, so the arrow scale is a uniform.
@@ -161,28 +150,11 @@ int upload_mesh(GLuint vao, GLuint vbo, const FlowerMesh& mesh) {
     return static_cast<int>(mesh.indices.size());
 }
 
-// One vertex in the petal shader's layout: position, normal, and (s, t), unused here.
-void append_vertex(std::vector<float>& out, const Vec3& p, const Vec3& n) {
-    append_point(out, p);
-    append_point(out, n);
-    out.push_back(0.0f);
-    out.push_back(0.0f);
-}
-
 // An obstacle's surface in the petal layout, from the same mesh the OBJ export writes:
 // a sphere fine enough to look round, a box of six flat faces turned by its yaw.
 void append_obstacle(const Obstacle& o, std::vector<float>& vertices,
                      std::vector<std::uint32_t>& indices) {
-    const auto first = static_cast<std::uint32_t>(vertices.size() / kFloatsPerVertex);
-    const io::SolidMesh mesh = io::obstacle_mesh(o, 48, 24);
-    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
-        append_vertex(vertices, mesh.vertices[k], mesh.normals[k]);
-    }
-    for (const auto& t : mesh.triangles) {
-        for (std::uint32_t i : t) {
-            indices.push_back(first + i);
-        }
-    }
+    append_solid(io::obstacle_mesh(o, 48, 24), vertices, indices);
 }
 
 Box3 joined(Box3 a, const Box3& b) {
@@ -202,24 +174,6 @@ Lights lights_for(const Camera& camera) {
 }
 
 Renderer::~Renderer() = default;
-
-namespace {
-
-// The petal shader's vertex layout in the bound VAO and buffer: position, normal and the
-// (s, t) parameters, kFloatsPerVertex floats a vertex.
-void petal_vertex_layout() {
-    const GLsizei stride = kFloatsPerVertex * sizeof(float);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<const void*>(6 * sizeof(float)));
-}
-
-}  // namespace
 
 void Renderer::init() {
     if (petal_program_ != 0) {
