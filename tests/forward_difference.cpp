@@ -1,4 +1,5 @@
 #include "anthesis/forward_difference.hpp"
+#include "anthesis/petal_shape.hpp"
 #include "support/assert_near.hpp"
 #include "support/patches.hpp"
 
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using anthesis::BezierPatch;
 using anthesis::Vec3;
@@ -241,5 +243,67 @@ TEST_CASE("forward_difference: the SIMD paths equal the scalar walk at odd step 
                 check_against_scalar(p, ss, st, path, name);
             }
         }
+    }
+}
+
+TEST_CASE("forward_difference: an outline draws the tip row in to the cut, on the patch") {
+    using anthesis::OutlineKind;
+    using anthesis::PetalOutline;
+    const BezierPatch patch = anthesis::petal_shape(anthesis::PetalShape::Ligulate);
+    const int steps = 32;
+    const std::size_t count = anthesis::vertex_count(steps, steps);
+    // Entire: the forward-differencing walk itself, byte for byte.
+    std::vector<float> plain(count * anthesis::kFloatsPerVertex),
+        same(count * anthesis::kFloatsPerVertex);
+    anthesis::tessellate(patch, steps, steps, plain.data());
+    anthesis::tessellate(patch, PetalOutline{}, steps, steps, same.data());
+    CHECK(plain == same);
+    for (const auto& [kind, name] : anthesis::kOutlineNames) {
+        if (kind == OutlineKind::Entire) {
+            continue;
+        }
+        INFO(name);
+        const PetalOutline o{kind, 4, anthesis::kOutlineDepthMax};
+        std::vector<float> v(count * anthesis::kFloatsPerVertex);
+        anthesis::tessellate(patch, o, steps, steps, v.data());
+        double deepest = 0.0;
+        for (int i = 0; i <= steps; ++i) {
+            for (int j = 0; j <= steps; ++j) {
+                const float* q = v.data() + (i * (steps + 1) + j) * anthesis::kFloatsPerVertex;
+                const double s = q[6], t = q[7];
+                // On the patch at its own (s, t), inside the outline, unit normal.
+                const Vec3 at = patch.evaluate(s, t);
+                CHECK((Vec3(q[0], q[1], q[2]) - at).norm() < 1e-5);
+                CHECK(anthesis::inside_outline(o, s - 1e-6, t));  // (stored as float)
+                CHECK(std::abs(Vec3(q[3], q[4], q[5]).norm() - 1.0) < 1e-5);
+                CHECK(t == Approx(static_cast<double>(j) / steps));
+                if (i == steps) {  // the tip row lies on the cut
+                    CHECK(s == Approx(1.0 - anthesis::outline_cut(o, t)).margin(1e-6));
+                    deepest = std::max(deepest, 1.0 - s);
+                } else {  // rows stay in order along s: no fold even at the deepest cut
+                    const float* up = q + (steps + 1) * anthesis::kFloatsPerVertex;
+                    CHECK(up[6] > q[6]);
+                }
+                if (i == 0) {
+                    CHECK(s == 0.0);  // the base is left where it was
+                }
+            }
+        }
+        // The cut reaches its depth somewhere across the tip (a sinus or the notch).
+        CHECK(deepest > 0.8 * o.depth);
+    }
+    // The notch is deepest in the middle and leaves the shoulders whole; teeth alternate.
+    const PetalOutline notch{OutlineKind::Notched, 3, 0.2};
+    CHECK(anthesis::outline_cut(notch, 0.5) == Approx(0.2));
+    CHECK(anthesis::outline_cut(notch, 0.25) == 0.0);
+    const PetalOutline teeth{OutlineKind::Toothed, 3, 0.2};
+    CHECK(anthesis::outline_cut(teeth, 1.0 / 6.0) == Approx(0.0).margin(1e-12));  // a tooth
+    CHECK(anthesis::outline_cut(teeth, 1.0 / 3.0) == Approx(0.2));                // a sinus
+    const PetalOutline fringe{OutlineKind::Fringed, 10, 0.2};
+    CHECK(anthesis::outline_cut(fringe, 0.05) == Approx(0.0).margin(1e-12));
+    CHECK(anthesis::outline_cut(fringe, 0.1) == Approx(0.2));
+    for (const auto& [kind, name] : anthesis::kOutlineNames) {
+        CHECK(anthesis::outline_from_name(name) == kind);
+        CHECK(anthesis::outline_name(kind) == name);
     }
 }

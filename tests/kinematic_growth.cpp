@@ -4,8 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 using anthesis::Flower;
 using anthesis::Parameters;
@@ -276,4 +278,51 @@ TEST_CASE("kinematic_growth: the seed head lies inside the ring where the petals
     const Flower& last = small.frame(small.frame_count() - 1);
     CHECK(anthesis::head_fit(small.parameters(), small.growth(), last.time) == 1.0);
     CHECK(last.seeds[0].radius == small.growth().centre[2].at(last.time).value);
+}
+
+TEST_CASE("kinematic_growth: seeded variation makes the open petals differ, not the bud") {
+    Parameters p = default_params();
+    p.physics.enabled = false;  // the growth model alone
+    p.petal.count = 8;
+    Parameters varied = p;
+    varied.petal.variation = {0.2, 15.0, 20.0};
+    const anthesis::FlowerGrowth growth = anthesis::make_growth(p);
+    const double open_time = (p.animation.frames - 1) * p.animation.interval;
+    // The bud is the shape's: the variation grows in as the petals open.
+    const Flower bud = anthesis::grow_kinematic(p, growth, 0.0);
+    const Flower bud_varied = anthesis::grow_kinematic(varied, growth, 0.0);
+    for (std::size_t k = 0; k < bud.petals.size(); ++k) {
+        for (std::size_t q = 0; q < 16; ++q) {
+            CHECK((bud.petals[k].patch.p[q] - bud_varied.petals[k].patch.p[q]).norm() < 1e-12);
+        }
+    }
+    auto lengths = [&](const Parameters& params) {
+        const Flower f = anthesis::grow_kinematic(params, growth, open_time);
+        std::vector<double> out;
+        for (const auto& petal : f.petals) {
+            out.push_back((petal.patch.p[15] + petal.patch.p[12] - 2.0 * petal.patch.p[0]).norm());
+        }
+        return out;
+    };
+    const std::vector<double> even = lengths(p), uneven = lengths(varied);
+    const auto [lo, hi] = std::minmax_element(even.begin(), even.end());
+    CHECK(*hi - *lo < 0.01 * *hi);  // without variation the petals differ only by the nest
+    const auto [vlo, vhi] = std::minmax_element(uneven.begin(), uneven.end());
+    INFO("open petal spans " << *vlo << " .. " << *vhi);
+    CHECK(*vhi - *vlo > 0.05 * *vhi);
+    // Each petal's own numbers: the same seed draws the same, another seed others.
+    CHECK(lengths(varied) == uneven);
+    Parameters reseeded = varied;
+    reseeded.seed = varied.seed + 1;
+    CHECK(lengths(reseeded) != uneven);
+    // The quirks stay within what the preset allows.
+    for (int k = 0; k < 50; ++k) {
+        const anthesis::PetalQuirk q = anthesis::petal_quirk(varied, k);
+        CHECK(std::abs(q.length - 1.0) <= 0.2);
+        CHECK(std::abs(q.twist) <= anthesis::deg_to_rad(15.0));
+        CHECK(q.droop >= 0.0);
+        CHECK(q.droop <= anthesis::deg_to_rad(20.0));
+    }
+    // A change of variation is a change of structure: the flower is grown again.
+    CHECK(anthesis::structure_differs(p, varied));
 }

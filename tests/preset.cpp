@@ -644,7 +644,13 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
                                                                   "look.florets.spent=#0a0b0c",
                                                                   "look.bract=#102030",
                                                                   "look.stem=#405060",
-                                                                  "look.receptacle=#708090"});
+                                                                  "look.receptacle=#708090",
+                                                                  "petals.outline.kind=fringed",
+                                                                  "petals.outline.teeth=12",
+                                                                  "petals.outline.depth=0.2",
+                                                                  "petals.variation.length=0.1",
+                                                                  "petals.variation.twist=8",
+                                                                  "petals.variation.droop=30"});
     CHECK_FALSE(p.centre.florets.enabled);
     CHECK(p.centre.florets.start == 1.5);
     CHECK(p.centre.florets.duration == 0.0);
@@ -671,6 +677,10 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(q.centre.florets == p.centre.florets);
     CHECK(q.stem == p.stem);
     CHECK(q.look == p.look);
+    CHECK(p.petal.outline == anthesis::PetalOutline{anthesis::OutlineKind::Fringed, 12, 0.2});
+    CHECK(p.petal.variation == anthesis::PetalVariation{0.1, 8.0, 30.0});
+    CHECK(q.petal.outline == p.petal.outline);
+    CHECK(q.petal.variation == p.petal.variation);
     CHECK(anthesis::io::parameters_to_json(q) == saved);
     // A colour that is not a k/255 is saved as the nearest, which then loads and saves as
     // itself.
@@ -682,8 +692,13 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(back.look.stem == Colour{128 / 255.0, 26 / 255.0, 1.0});
     CHECK(anthesis::io::parameters_to_json(back) == once);
 
-    // None of them changes the flower from its start: the frames stay.
-    CHECK_FALSE(anthesis::structure_differs(defaults, p));
+    // None of the organs' and look's fields changes the flower from its start: the frames
+    // stay. The outline and the variation do (what collides and how the petals grow).
+    anthesis::Parameters organs_only = p;
+    organs_only.petal.outline = defaults.petal.outline;
+    organs_only.petal.variation = defaults.petal.variation;
+    CHECK_FALSE(anthesis::structure_differs(defaults, organs_only));
+    CHECK(anthesis::structure_differs(defaults, p));
 }
 
 TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key", "[preset]") {
@@ -752,6 +767,21 @@ TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key
          "test.json: 'stem.length': expected an object, got 8"},
         {"unknown stem key", [](json& d) { d["stem"]["height"] = 3; },
          "test.json: 'stem.height': unknown key"},
+        {"outline kind unknown", [](json& d) { d["petals"]["outline"]["kind"] = "wavy"; },
+         "test.json: 'petals.outline.kind': expected \"entire\" or \"notched\" or \"toothed\" "
+         "or \"fringed\", got \"wavy\""},
+        {"outline too deep", [](json& d) { d["petals"]["outline"]["depth"] = 0.3; },
+         "test.json: 'petals.outline.depth': expected a number in [0, 0.25], got 0.3"},
+        {"outline no teeth", [](json& d) { d["petals"]["outline"]["teeth"] = 0; },
+         "test.json: 'petals.outline.teeth': expected an integer in 1..40, got 0"},
+        {"unknown outline key", [](json& d) { d["petals"]["outline"]["lobes"] = 2; },
+         "test.json: 'petals.outline.lobes': unknown key"},
+        {"variation twist too far", [](json& d) { d["petals"]["variation"]["twist"] = 50; },
+         "test.json: 'petals.variation.twist': expected a number in [0, 45], got 50"},
+        {"variation length negative", [](json& d) { d["petals"]["variation"]["length"] = -0.1; },
+         "test.json: 'petals.variation.length': expected a number in [0, 0.5], got -0.1"},
+        {"variation droop a word", [](json& d) { d["petals"]["variation"]["droop"] = "far"; },
+         "test.json: 'petals.variation.droop': expected a number, got \"far\""},
     };
     for (const Case& c : cases) {
         json doc = anthesis::io::parameters_to_json(anthesis::Parameters{});

@@ -604,13 +604,12 @@ TEST_CASE("render: natural look: the shadow map is drawn again only when the geo
     CHECK(renderer.shadow_renders() == first + 2);
 }
 
-// Not met yet (issue 20): the lanceolate rays' pointed bases leave wedges of ground between
-// them next to the disc; strap-shaped bases that overlap under the rim (a trimmed outline)
-// or the involucral bracts under them will close them. Hidden ([.]: the suite leaves it
-// out) until then; run it with "[ray-bases]".
+// The rays' strap-shaped bases (a straight base row as wide as a ray's share of the ring,
+// the sunflower preset's points) overlap at the disc's rim. With lanceolate rays, merged
+// to a point at the base, 2,498 of the 4,780 pixels round the rim were ground.
 TEST_CASE(
     "render: natural look: seen from above, no ground shows between the sunflower's ray bases",
-    "[.][ray-bases]") {
+    "[ray-bases]") {
     const anthesis::Parameters params =
         anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/sunflower.json");
     anthesis::Simulation sim(params);
@@ -655,6 +654,53 @@ TEST_CASE(
                 << ground_far << " far out");
     CHECK(ground == 0);
     CHECK(ground_far > 1000);  // the ground is there, and blue, where nothing covers it
+}
+
+TEST_CASE("render: a notched outline shows in the silhouette, where the entire petal is drawn") {
+    // One ligulate petal standing upright, seen face on from outside the flower.
+    anthesis::Parameters params = anthesis::io::load_preset("");
+    params.petal.count = 1;
+    params.centre.seeds = 0;
+    params.petal.shape = anthesis::PetalShape::Ligulate;
+    params.petal.control_points = anthesis::petal_shape(anthesis::PetalShape::Ligulate);
+    params.physics.enabled = false;
+    auto render = [&](const anthesis::PetalOutline& outline, anthesis::Flower& shown) {
+        params.petal.outline = outline;
+        shown = anthesis::make_flower(params);
+        anthesis::render::OffscreenContext context;
+        context.renderer().set_flower(shown, anthesis::tessellate(shown, 32));
+        anthesis::render::Camera camera;
+        camera.frame(shown.bounds());
+        camera.yaw_deg = static_cast<float>(shown.petals[0].base_angle_deg);
+        camera.pitch_deg = 0.0f;
+        return std::pair{context.render(camera, plain(), 240, 320), camera};
+    };
+    const anthesis::PetalOutline notched{anthesis::OutlineKind::Notched, 3, 0.2};
+    anthesis::Flower flower;
+    const auto [cut, camera] = render(notched, flower);
+    REQUIRE(flower.petals.size() == 1);
+    CHECK(flower.petals[0].outline == notched);
+    anthesis::Flower whole_flower;
+    const auto [whole, whole_camera] = render(anthesis::PetalOutline{}, whole_flower);
+    const anthesis::BezierPatch& patch = flower.petals[0].patch;
+    const anthesis::render::RenderOptions o = plain();
+    auto background = [&](const anthesis::io::Image& image, const anthesis::render::Camera& cam,
+                          double s, double t) {
+        const glm::vec2 at = to_pixel(cam, patch.evaluate(s, t), image.width, image.height);
+        const std::uint8_t* px = image.pixel(static_cast<int>(at.x), static_cast<int>(at.y));
+        return near(px, static_cast<int>(o.background.r * 255 + 0.5f),
+                    static_cast<int>(o.background.g * 255 + 0.5f),
+                    static_cast<int>(o.background.b * 255 + 0.5f), 2);
+    };
+    // Half way down the notch, in the middle: background; at the shoulders, petal. The
+    // entire petal covers both.
+    const double s = 1.0 - 0.5 * notched.depth;
+    CHECK(background(cut, camera, s, 0.5));
+    CHECK_FALSE(background(cut, camera, s, 0.2));
+    CHECK_FALSE(background(cut, camera, s, 0.8));
+    CHECK_FALSE(background(cut, camera, 0.6, 0.5));  // below the notch the blade is whole
+    CHECK_FALSE(background(whole, whole_camera, s, 0.5));
+    CHECK_FALSE(background(whole, whole_camera, s, 0.2));
 }
 
 TEST_CASE("render: natural look: the veins show as contrast across the petals") {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/petal_outline.hpp"
 
 #include <algorithm>
 #include <array>
@@ -16,6 +17,7 @@ struct PetalState {
     int index = 0;                // phyllotactic order, which is also the priority order
     double base_angle_deg = 0.0;  // the base's angle about the flower axis (+z)
     BezierPatch patch;            // world coordinates, row 0 at the base
+    PetalOutline outline;         // how its tip is trimmed (what is drawn and collides)
     // Per channel (length, width, curvature, opening, mass): how far from initial to final
     // the channel has grown, 0..1, and its current value.
     std::array<double, 5> progress{};

@@ -1,5 +1,6 @@
 // A whole flower tessellated for the renderer and the exporters: every petal's float
-// vertices (forward_difference.hpp) in one vertex and index buffer.
+// vertices (forward_difference.hpp), each drawn in to its outline (petal_outline.hpp), in
+// one vertex and index buffer.
 #pragma once
 
 #include "anthesis/flower.hpp"
@@ -35,7 +36,7 @@ inline FlowerMesh tessellate(const Flower& flower, int steps) {
     for (std::size_t k = 0; k < flower.petals.size(); ++k) {
         mesh.petal_first_vertex.push_back(k * per_petal);
         mesh.petal_first_index.push_back(mesh.indices.size());
-        tessellate(flower.petals[k].patch, steps, steps,
+        tessellate(flower.petals[k].patch, flower.petals[k].outline, steps, steps,
                    mesh.vertices.data() + k * per_petal * kFloatsPerVertex);
         append_grid_indices(steps, steps, static_cast<std::uint32_t>(k * per_petal), mesh.indices);
     }

@@ -12,6 +12,7 @@
 
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/detail/tessellate_simd.hpp"
+#include "anthesis/petal_outline.hpp"
 #include "anthesis/surface_walk.hpp"
 
 #include <algorithm>
@@ -35,6 +36,37 @@ inline void tessellate(const BezierPatch& patch, int steps_s, int steps_t, float
     }
 #endif
     detail::tessellate_scalar(patch, steps_s, steps_t, out);
+}
+
+// One patch's float vertices (kFloatsPerVertex each, the forward-differencing layout and
+// order: i along s, j along t) with every row drawn in to the outline; (s, t) in the
+// vertex are the patch's own parameters at the point, so the colour map and the veins
+// stay on the petal. An entire outline is the forward-differencing walk itself.
+inline void tessellate(const BezierPatch& patch, const PetalOutline& outline, int steps_s,
+                       int steps_t, float* out) {
+    if (!outline.trims()) {
+        tessellate(patch, steps_s, steps_t, out);
+        return;
+    }
+    checked_vertex_count(steps_s, steps_t, "tessellate (outline)");
+    std::size_t index = 0;
+    for (int i = 0; i <= steps_s; ++i) {
+        for (int j = 0; j <= steps_t; ++j, ++index) {
+            const double t = static_cast<double>(j) / steps_t;
+            const double s = outline_s(outline, static_cast<double>(i) / steps_s, t);
+            const Vec3 p = patch.evaluate_de_casteljau(s, t).position;
+            const Vec3 n = patch.normal(s, t);
+            float* v = out + index * kFloatsPerVertex;
+            v[0] = static_cast<float>(p.x());
+            v[1] = static_cast<float>(p.y());
+            v[2] = static_cast<float>(p.z());
+            v[3] = static_cast<float>(n.x());
+            v[4] = static_cast<float>(n.y());
+            v[5] = static_cast<float>(n.z());
+            v[6] = static_cast<float>(s);
+            v[7] = static_cast<float>(t);
+        }
+    }
 }
 
 // Two triangles per grid cell, counter-clockwise seen from the side ∂P/∂s × ∂P/∂t points to.

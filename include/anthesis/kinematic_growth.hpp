@@ -4,6 +4,7 @@
 // radius. The bud's pose is drawn here; it is found by bud_nesting.hpp (make_growth).
 #pragma once
 
+#include "anthesis/detail/random.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/growth_function.hpp"
 #include "anthesis/parameters.hpp"
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -196,6 +198,29 @@ inline PetalBase petal_base_at(const Parameters& params, const FlowerGrowth& gro
 // grows on its own clock (MODEL.md §5.5).
 using PointValues = std::array<ShapeValues, kPatchPoints>;
 
+// One petal's own variation (PetalVariation), drawn from the preset's seed and the petal's
+// index: its growth in length times `length`, and at full opening its tip twisted by
+// `twist` and bent out by `droop` (radians).
+struct PetalQuirk {
+    double length = 1.0;
+    double twist = 0.0;
+    double droop = 0.0;
+};
+
+inline PetalQuirk petal_quirk(const Parameters& params, int petal) {
+    const PetalVariation& v = params.petal.variation;
+    if (v == PetalVariation{}) {
+        return {};
+    }
+    auto draw = [&](std::uint64_t salt) {  // uniform in [−1, 1)
+        const std::uint64_t key =
+            params.seed ^ (0x50455441ULL * (static_cast<std::uint64_t>(petal) + 1) + salt);
+        return 2.0 * detail::unit_double(detail::splitmix(key)) - 1.0;
+    };
+    return {1.0 + v.length * draw(0x4C454E47ULL), deg_to_rad(v.twist_deg * draw(0x54574953ULL)),
+            deg_to_rad(v.droop_deg * 0.5 * (1.0 + draw(0x44524F4FULL)))};
+}
+
 // What placing a petal's points needs of the parameters, worked out once: the growth
 // weights of the shape and the bud's tip height.
 struct PetalPointContext {
@@ -234,9 +259,22 @@ inline Vec3 petal_point(const Parameters& params, const PetalPointContext& conte
     const double opening = vk[static_cast<std::size_t>(PetalChannel::Opening)];
     const double width_scale =
         unroll_at(bud.narrow, open_channel.initial, open_channel.final_value, opening);
-    const Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)) * width_scale,
-                     q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
-                     q.z() + w * relative(PetalChannel::Length) * context.tip_length);
+    const PetalQuirk quirk = petal_quirk(params, base.index);
+    Vec3 grown(q.x() * (1.0 + w * relative(PetalChannel::Width)) * width_scale,
+               q.y() * (1.0 + w * relative(PetalChannel::Curvature)) * depth_scale,
+               q.z() + w * relative(PetalChannel::Length) * quirk.length * context.tip_length);
+    if (quirk.twist != 0.0 || quirk.droop != 0.0) {
+        // Grown in with the opening, more towards the tip (the row's weight): a twist
+        // about the midline (the local z axis), then a bend about the base's width axis
+        // in the opening's sense (outwards).
+        const double progress =
+            opening_progress(open_channel.initial, open_channel.final_value, opening);
+        const double twist = quirk.twist * w * progress, droop = quirk.droop * w * progress;
+        const double ct = std::cos(twist), st = std::sin(twist);
+        grown = Vec3(ct * grown.x() - st * grown.y(), st * grown.x() + ct * grown.y(), grown.z());
+        const double cd = std::cos(droop), sd = std::sin(droop);
+        grown = Vec3(grown.x(), cd * grown.y() - sd * grown.z(), cd * grown.z() + sd * grown.y());
+    }
     const double scale =
         nest_at(bud.scale, open_channel.initial, open_channel.final_value, opening);
     Vec3 at = to_world(open, grown);
@@ -383,6 +421,7 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
         petal.index = b.index;
         petal.base_angle_deg = wrap_deg(b.angle_deg);
         petal.patch.p = petal_points(params, b, shape, 1.0, growth.bud_of(b.index));
+        petal.outline = params.petal.outline;
         petal.progress = progress;
         petal.value = value;
         flower.petals.push_back(petal);

@@ -44,6 +44,12 @@ inline constexpr int kHistoryLeast = 2;
 inline constexpr IntRange kPetals{1, 89};
 inline constexpr Range kNesting{0.0, 0.5};
 inline constexpr IntRange kSeeds{0, 5000};
+// The petal's outline (PetalOutline) and its variation (PetalVariation).
+inline constexpr IntRange kOutlineTeeth{1, kOutlineTeethMax};
+inline constexpr Range kOutlineDepth{0.0, kOutlineDepthMax};  // of the length
+inline constexpr Range kVariationLength{0.0, 0.5};            // ± share of the growth
+inline constexpr Range kVariationTwist{0.0, 45.0};            // ± degrees
+inline constexpr Range kVariationDroop{0.0, 60.0};            // degrees
 // The panel's matrix editor clamps a control point coordinate to ±this (cm); presets take
 // any finite number.
 inline constexpr double kControlPoint = 100.0;

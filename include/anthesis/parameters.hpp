@@ -7,6 +7,7 @@
 
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/genetic_algorithm.hpp"
+#include "anthesis/petal_outline.hpp"
 #include "anthesis/petal_shape.hpp"
 
 #include <array>
@@ -59,6 +60,18 @@ inline BezierPatch slender_ovate_petal() {
     return patch;
 }
 
+// Seeded variation between the petals (MODEL.md §20.2), so that no two are alike: each
+// petal draws its own numbers from Parameters::seed and its index, the same every run.
+// All of it grows in as the petal opens (the bud is as the shape gives it): the length's
+// share of the growth, a twist of the tip about the petal's midline, and a droop that
+// bends it further out towards the tip.
+struct PetalVariation {
+    double length = 0.0;     // ± this share of the growth in length, 0..0.5
+    double twist_deg = 0.0;  // ± degrees the tip turns about the midline, 0..45
+    double droop_deg = 0.0;  // 0 to this many degrees the tip bends further out, 0..60
+    bool operator==(const PetalVariation&) const = default;
+};
+
 struct PetalParams {
     int count = 5;                         // petals, placed by phyllotaxis, 1..89
     PetalShape shape = PetalShape::Ovate;  // the shape the control points came from
@@ -73,6 +86,8 @@ struct PetalParams {
     // petal's frame: x across the width, y the depth (towards the axis), z along the length.
     BezierPatch control_points = slender_ovate_petal();
     PetalGrowthParams growth;
+    PetalOutline outline;  // the tip's trim: entire (none), notched, toothed, fringed
+    PetalVariation variation;
 };
 
 // The flower centre (MODEL.md §3.2–3.3): seeds by θ = k·137.5°, r = D·√k, rising to a cone
@@ -309,13 +324,15 @@ struct Parameters {
 };
 
 // Whether going from parameters a to b changes the flower from its start (the bud,
-// the counts, initial values, the interval, the seed), not only from a later frame. The
+// the counts, the outline and the petals' variation, initial values, the interval, the
+// seed), not only from a later frame. The
 // florets, the stem and the look are drawn from each frame as it is: none of them enters.
 inline bool structure_differs(const Parameters& a, const Parameters& b) {
     if (a.seed != b.seed || a.animation.interval != b.animation.interval ||
         a.petal.count != b.petal.count || a.petal.shape != b.petal.shape ||
         a.petal.nesting != b.petal.nesting || a.centre.seeds != b.centre.seeds ||
-        a.physics.enabled != b.physics.enabled) {
+        a.physics.enabled != b.physics.enabled || !(a.petal.outline == b.petal.outline) ||
+        !(a.petal.variation == b.petal.variation)) {
         return true;
     }
     for (std::size_t k = 0; k < 16; ++k) {

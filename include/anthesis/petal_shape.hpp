@@ -12,15 +12,16 @@
 
 namespace anthesis {
 
-enum class PetalShape { User, Ovate, Lanceolate, Cordate, Spatulate, Asymmetrical };
+enum class PetalShape { User, Ovate, Lanceolate, Cordate, Spatulate, Asymmetrical, Ligulate };
 
-inline constexpr std::array<std::pair<PetalShape, std::string_view>, 6> kPetalShapeNames{{
+inline constexpr std::array<std::pair<PetalShape, std::string_view>, 7> kPetalShapeNames{{
     {PetalShape::User, "user"},
     {PetalShape::Ovate, "ovate"},
     {PetalShape::Lanceolate, "lanceolate"},
     {PetalShape::Cordate, "cordate"},
     {PetalShape::Spatulate, "spatulate"},
     {PetalShape::Asymmetrical, "asymmetrical"},
+    {PetalShape::Ligulate, "ligulate"},
 }};
 
 inline std::string_view shape_name(PetalShape shape) {
@@ -75,6 +76,15 @@ inline BezierPatch petal_shape(PetalShape shape) {
             return detail::symmetric_patch({base, RowSpec{0.55, 0.22, 0.45, -0.2, 0.9, 1.0},
                                             RowSpec{0.6, 0.25, 0.5, -0.15, 2.3, 2.5},
                                             RowSpec{0, 0, 0.25, 0.25, 3.8, 3.8}});
+        case PetalShape::Ligulate:
+            // A composite head's ray (a ligule): a strap whose base is not merged but a
+            // short straight row as wide as the ray's share of the ring, so that neighbours
+            // overlap at the rim of the disc; near-parallel sides and a broad, slightly
+            // rounded tip that an outline can notch or tooth.
+            return detail::symmetric_patch({RowSpec{0.3, 0.12, 0.0, 0.0, 0.0, 0.0},
+                                            RowSpec{0.55, 0.22, 0.3, -0.12, 1.2, 1.25},
+                                            RowSpec{0.6, 0.24, 0.3, -0.1, 2.6, 2.65},
+                                            RowSpec{0.4, 0.16, 0.15, 0.1, 3.7, 3.85}});
         case PetalShape::Spatulate:  // a narrow claw widening into a broad, rounded blade
             return detail::symmetric_patch({base, RowSpec{0.25, 0.1, 0.2, -0.05, 1.1, 1.2},
                                             RowSpec{1.4, 0.55, 0.9, -0.25, 2.6, 2.8},

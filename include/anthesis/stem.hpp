@@ -5,6 +5,7 @@
 // and petals, so they grow with the flower. Geometry only, deterministic.
 #pragma once
 
+#include "anthesis/detail/random.hpp"
 #include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/growth_function.hpp"
@@ -126,21 +127,9 @@ struct StemCurve {
     Vec3 foot() const { return point(length); }
 };
 
-namespace detail {
-
-inline std::uint64_t splitmix(std::uint64_t z) {
-    z += 0x9E3779B97F4A7C15ULL;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-}
-
-}  // namespace detail
-
 // The way the stem's foot leans, drawn from the preset's seed: a unit horizontal vector.
 inline Vec3 stem_lean(std::uint64_t seed) {
-    const double u =
-        static_cast<double>(detail::splitmix(seed ^ 0x5354454D4C45414EULL) >> 11) * 0x1.0p-53;
+    const double u = detail::unit_double(detail::splitmix(seed ^ 0x5354454D4C45414EULL));
     const double a = 2.0 * kPi * u;
     return Vec3(std::cos(a), std::sin(a), 0.0);
 }

@@ -283,6 +283,30 @@ void read_stem(const json& stem_json, const std::string& source, StemParams& out
     f.finish();
 }
 
+void read_outline(Fields& petals, const std::string& source, PetalOutline& out) {
+    const json* v = petals.optional("outline");
+    if (v == nullptr) {
+        return;
+    }
+    Fields f(*v, petals.key("outline"), source);
+    read_choice(f, "kind", source, kOutlineNames, out.kind);
+    read_range_field(f, "teeth", source, ranges::kOutlineTeeth, out.teeth);
+    read_range_field(f, "depth", source, ranges::kOutlineDepth, out.depth);
+    f.finish();
+}
+
+void read_variation(Fields& petals, const std::string& source, PetalVariation& out) {
+    const json* v = petals.optional("variation");
+    if (v == nullptr) {
+        return;
+    }
+    Fields f(*v, petals.key("variation"), source);
+    read_range_field(f, "length", source, ranges::kVariationLength, out.length);
+    read_range_field(f, "twist", source, ranges::kVariationTwist, out.twist_deg);
+    read_range_field(f, "droop", source, ranges::kVariationDroop, out.droop_deg);
+    f.finish();
+}
+
 void read_look(const json& look_json, const std::string& source, LookParams& out) {
     Fields f(look_json, "look", source);
     if (const json* v = f.optional("petal")) {
@@ -501,6 +525,8 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
             }
             growth.finish();
         }
+        read_outline(petals, source, params.petal.outline);
+        read_variation(petals, source, params.petal.variation);
         petals.finish();
     }
 
@@ -579,7 +605,15 @@ json parameters_to_json(const Parameters& params) {
                   {"shape", std::string(shape_name(params.petal.shape))},
                   {"nesting", params.petal.nesting},
                   {"control_points", cps},
-                  {"growth", petal_growth}}},
+                  {"growth", petal_growth},
+                  {"outline",
+                   {{"kind", choice_name(kOutlineNames, params.petal.outline.kind)},
+                    {"teeth", params.petal.outline.teeth},
+                    {"depth", params.petal.outline.depth}}},
+                  {"variation",
+                   {{"length", params.petal.variation.length},
+                    {"twist", params.petal.variation.twist_deg},
+                    {"droop", params.petal.variation.droop_deg}}}}},
                 {"centre",
                  {{"seeds", params.centre.seeds},
                   {"growth", centre_growth},

@@ -38,6 +38,47 @@ std::string strain_text(const Flower& flower, const PhysicsParams& physics) {
 
 namespace {
 
+// The petal's outline and its seeded variation (MODEL.md §20), under the shape.
+void outline_controls(AppState& state) {
+    PetalOutline& o = state.params.petal.outline;
+    int kind = static_cast<int>(o.kind);
+    std::array<const char*, kOutlineNames.size()> kinds{};
+    for (std::size_t k = 0; k < kOutlineNames.size(); ++k) {
+        kinds[k] = kOutlineNames[k].second.data();
+    }
+    bool changed = false;
+    if (ImGui::Combo("Outline", &kind, kinds.data(), static_cast<int>(kinds.size()))) {
+        o.kind = static_cast<OutlineKind>(kind);
+        changed = true;
+    }
+    tooltip(
+        "How the petal's tip is cut: entire, one notch (cosmos), rounded teeth (a daisy's "
+        "ray) or a fringe of pointed teeth (a carnation); the mesh follows the cut");
+    if (o.kind != OutlineKind::Entire) {
+        if (o.kind != OutlineKind::Notched) {
+            int teeth = o.teeth;
+            if (ImGui::SliderInt("Teeth", &teeth, ranges::kOutlineTeeth.lo,
+                                 ranges::kOutlineTeeth.hi)) {
+                o.teeth = std::clamp(teeth, ranges::kOutlineTeeth.lo, ranges::kOutlineTeeth.hi);
+                changed = true;
+            }
+            tooltip("Teeth across the tip");
+        }
+        changed |= slider("Cut depth", o.depth, ranges::kOutlineDepth, "%.2f", false,
+                          "How deep the cut goes, as a share of the petal's length");
+    }
+    PetalVariation& v = state.params.petal.variation;
+    changed |= slider("Vary length", v.length, ranges::kVariationLength, "%.2f", false,
+                      "Each petal's growth in length differs by up to this share (seeded)");
+    changed |= slider("Vary twist (deg)", v.twist_deg, ranges::kVariationTwist, "%.0f", false,
+                      "Each open petal's tip turns about its midline by up to this (seeded)");
+    changed |= slider("Vary droop (deg)", v.droop_deg, ranges::kVariationDroop, "%.0f", false,
+                      "Each open petal bends out towards its tip by up to this (seeded)");
+    if (changed) {
+        state.commit();
+    }
+}
+
 constexpr ChannelRow kPetalRows[5] = {
     {"length", "factor of the bud's length", "How long the petal grows", ranges::kPetalChannels[0]},
     {"width", "factor of the bud's width", "How wide the petal grows", ranges::kPetalChannels[1]},
@@ -145,11 +186,11 @@ void per_flower_sections(AppState& state) {
         }
         tooltip("Number of seeds in the head: seed k at angle k*137.508 deg, radius D*sqrt(k)");
         int shape = static_cast<int>(state.params.petal.shape);
-        const char* shapes[6];
+        std::array<const char*, kPetalShapeNames.size()> shapes{};
         for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
             shapes[k] = kPetalShapeNames[k].second.data();
         }
-        if (ImGui::Combo("Shape", &shape, shapes, 6)) {
+        if (ImGui::Combo("Shape", &shape, shapes.data(), static_cast<int>(shapes.size()))) {
             state.params.petal.shape = static_cast<PetalShape>(shape);
             if (state.params.petal.shape != PetalShape::User) {
                 state.params.petal.control_points = petal_shape(state.params.petal.shape);
@@ -159,6 +200,7 @@ void per_flower_sections(AppState& state) {
         tooltip(
             "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
             "points; 'user' keeps what the matrix editor holds.");
+        outline_controls(state);
     }
 
     if (ImGui::CollapsingHeader("Flower centre growth")) {
