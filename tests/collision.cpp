@@ -433,3 +433,46 @@ TEST_CASE("collision: asking only for b's points gives b's points, and stops whe
     CHECK(pruned > 100);  // the pruning does skip work
     CHECK(stopped > 50);  // and the stop does end searches early
 }
+
+TEST_CASE("collision: a petal's outline cuts what collides: nothing meets the notch") {
+    using anthesis::BezierPatch;
+    using anthesis::Vec3;
+    const BezierPatch petal = anthesis::petal_shape(anthesis::PetalShape::Ligulate);
+    const anthesis::PetalOutline notch{anthesis::OutlineKind::Notched, 3, 0.2};
+    // A small flat square through the petal where the notch cuts it away (s = 0.93 of the
+    // length in the middle), standing across the blade.
+    auto square_at = [&](double s, double t) {
+        const anthesis::SurfacePoint at = petal.evaluate_de_casteljau(s, t);
+        const Vec3 n = at.ds.cross(at.dt).normalized(), along = at.ds.normalized();
+        BezierPatch sq;
+        for (int i = 0; i < 4; ++i) {
+            for (int j = 0; j < 4; ++j) {
+                sq(i, j) =
+                    at.position + (i / 3.0 - 0.5) * 0.12 * n + (j / 3.0 - 0.5) * 0.08 * along;
+            }
+        }
+        return sq;
+    };
+    const BezierPatch in_notch = square_at(0.93, 0.5), on_blade = square_at(0.6, 0.5);
+    const anthesis::HierarchyParams hp{};
+    CHECK(anthesis::patch_collision(petal, in_notch, hp).collide);
+    CHECK_FALSE(anthesis::patch_collision(petal, in_notch, hp, notch).collide);
+    CHECK(anthesis::patch_collision(petal, on_blade, hp, notch).collide);  // below the cut
+    // The exact checker sees the same: the trimmed mesh misses the square in the notch.
+    using anthesis::TriangleTree;
+    const TriangleTree whole(anthesis::patch_mesh(petal, 32)),
+        cut(anthesis::patch_mesh(petal, 32, notch)), square(anthesis::patch_mesh(in_notch, 8)),
+        blade(anthesis::patch_mesh(on_blade, 8));
+    CHECK(whole.intersects(square));
+    CHECK_FALSE(cut.intersects(square));
+    CHECK(cut.intersects(blade));
+    // And a flower's petals carry their outline into the checks.
+    anthesis::Flower f;
+    f.petals.resize(2);
+    f.petals[0].patch = petal;
+    f.petals[0].outline = notch;
+    f.petals[1].patch = in_notch;
+    CHECK(anthesis::exact_collisions(f).empty());
+    f.petals[0].outline = {};
+    CHECK(anthesis::exact_collisions(f).size() == 1);
+}

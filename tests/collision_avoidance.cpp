@@ -324,6 +324,14 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "collision_avoidance: cosmos pressed K opens as far, with no intersecting frame and "
+    "every point grown",
+    "[slow][release-only]") {
+    // 8 broad rays that overlap in the bud, each with its own length, twist and droop.
+    check_preset_with_k("cosmos");
+}
+
+TEST_CASE(
     "collision_avoidance: sunflower pressed K opens as far, with no intersecting frame and "
     "every point grown",
     "[slow][release-only]") {

@@ -220,13 +220,14 @@ TEST_CASE("petal_shape: the thesis's shapes") {
 
 namespace {
 
-// The smallest distance from the axis of any petal's base-row control point: the ring
+// The smallest distance from the axis of any petal's base row (its curve, sampled): the ring
 // where the petals stand (a straight base row is tangent to it, a wrapped one lies on it).
 double base_ring(const Flower& f) {
     double ring = 1e300;
     for (const auto& petal : f.petals) {
-        for (std::size_t k = 0; k < 4; ++k) {
-            ring = std::min(ring, std::hypot(petal.patch.p[k].x(), petal.patch.p[k].y()));
+        for (int k = 0; k <= 16; ++k) {  // along the base row's curve (s = 0)
+            const Vec3 q = petal.patch.evaluate(0.0, k / 16.0);
+            ring = std::min(ring, std::hypot(q.x(), q.y()));
         }
     }
     return ring;

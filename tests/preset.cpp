@@ -357,7 +357,8 @@ TEST_CASE("preset: every shipped preset loads") {
     const auto daisy =
         anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/daisy-13.json");
     CHECK(daisy.petal.count == 13);
-    CHECK(daisy.petal.shape == anthesis::PetalShape::Lanceolate);
+    CHECK(daisy.petal.shape == anthesis::PetalShape::Ligulate);
+    CHECK(daisy.petal.outline == anthesis::PetalOutline{anthesis::OutlineKind::Toothed, 3, 0.06});
 }
 
 TEST_CASE("preset: growth channels are checked against their ranges") {

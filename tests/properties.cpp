@@ -136,8 +136,16 @@ Parameters random_parameters(std::mt19937_64& rng) {
     // Nesting steps the bud's scale down by `nesting` until it is clear: tiny steps cost
     // 0.8 / nesting exact checks per petal, so it is drawn from [0.01, 0.5] (or 0).
     p.petal.nesting = chance(rng, 0.6) ? 0.0 : uniform(rng, 0.01, R::kNesting.hi);
-    const int shape = index_random(rng, static_cast<int>(kPetalShapeNames.size()));
+    // The thesis's six shapes by the stream (so the sets found wanting stay the sets they
+    // were), the ligulate ray and the outline by bits of the set's seed, drawn already.
+    const int shape = index_random(rng, 6);
     p.petal.shape = kPetalShapeNames[static_cast<std::size_t>(shape)].first;
+    if (p.petal.shape == PetalShape::Ovate && ((p.seed >> 5) & 1U) != 0) {
+        p.petal.shape = PetalShape::Ligulate;
+    }
+    p.petal.outline.kind = anthesis::kOutlineNames[(p.seed >> 7) & 3U].first;
+    p.petal.outline.teeth = 1 + static_cast<int>((p.seed >> 9) % R::kOutlineTeeth.hi);
+    p.petal.outline.depth = R::kOutlineDepth.hi * static_cast<double>((p.seed >> 16) % 101) / 100.0;
     if (p.petal.shape == PetalShape::User) {
         // A named shape, moved by up to a random amount (to the editor's ±100 cm).
         const auto from = kPetalShapeNames[static_cast<std::size_t>(index_random(rng, 5))].first;

@@ -55,13 +55,15 @@ struct Environment {
     std::vector<BezierPatch> patches;
     std::vector<Box3> patch_bounds;
     std::vector<std::pair<int, int>> patch_owner;  // (flower, petal) of each patch
+    std::vector<PetalOutline> patch_outlines;      // each patch's petal's outline
     std::vector<Obstacle> obstacles;
     Ground ground;
 
-    void add_patch(const BezierPatch& p, int flower, int petal) {
+    void add_patch(const BezierPatch& p, int flower, int petal, const PetalOutline& outline = {}) {
         patches.push_back(p);
         patch_bounds.push_back(p.bounds());
         patch_owner.emplace_back(flower, petal);
+        patch_outlines.push_back(outline);
     }
     bool empty() const { return patches.empty() && obstacles.empty() && !ground.enabled; }
 };
@@ -112,12 +114,13 @@ struct HierarchyCache {
     std::vector<PatchTree> petals, environment;
     PatchTree trial;
 
-    static PatchTree& of(std::vector<PatchTree>& trees, std::size_t i, const BezierPatch& p) {
+    static PatchTree& of(std::vector<PatchTree>& trees, std::size_t i, const BezierPatch& p,
+                         const PetalOutline& outline = {}) {
         if (trees.size() <= i) {
             trees.resize(i + 1);
         }
-        if (!trees[i].holds(p)) {
-            trees[i].reset(p);
+        if (!trees[i].holds(p, outline)) {
+            trees[i].reset(p, outline);
         }
         return trees[i];
     }
@@ -147,7 +150,8 @@ inline void collide_with_environment(PatchTree& tree, const Environment& env,
             continue;
         }
         const PatchCollision pc = trial_pair(
-            HierarchyCache::of(cache.environment, q, env.patches[q]), tree, hp, out, query);
+            HierarchyCache::of(cache.environment, q, env.patches[q], env.patch_outlines[q]), tree,
+            hp, out, query);
         out.count(pc);
         if (pc.collide) {
             out.with_patches.push_back(static_cast<int>(q));
@@ -178,9 +182,10 @@ inline void collide_with_environment(PatchTree& tree, const Environment& env,
 }
 
 inline void collide_with_environment(const BezierPatch& patch, const Environment& env,
-                                     const HierarchyParams& hp, TrialCollision& out) {
+                                     const HierarchyParams& hp, TrialCollision& out,
+                                     const PetalOutline& outline = {}) {
     HierarchyCache cache;
-    cache.trial.reset(patch);
+    cache.trial.reset(patch, outline);
     collide_with_environment(cache.trial, env, hp, out, cache);
 }
 
@@ -200,14 +205,15 @@ inline TrialCollision collide_with_decided(
         penalty,  !penalty,      query == TrialQuery::PointsOnly ? stop_at : kPatchPoints + 1};
     HierarchyCache local;
     HierarchyCache& trees = cache != nullptr ? *cache : local;
-    trees.trial.reset(trial.patch);
+    trees.trial.reset(trial.patch, trial.outline);
     const Box3 box = trees.trial.node(0).box;
     for (std::size_t q = 0; q < decided.size(); ++q) {
         if (q == petal || !box.intersects(decided[q].patch.bounds())) {
             continue;
         }
-        const PatchCollision pc = trial_pair(HierarchyCache::of(trees.petals, q, decided[q].patch),
-                                             trees.trial, hp, out, query);
+        const PatchCollision pc =
+            trial_pair(HierarchyCache::of(trees.petals, q, decided[q].patch, decided[q].outline),
+                       trees.trial, hp, out, query);
         out.count(pc);
         if (!pc.collide) {
             continue;
@@ -519,7 +525,7 @@ inline void detect_collisions(const CollisionParams& cp, Flower& flower,
     if (env != nullptr) {
         for (auto& petal : flower.petals) {
             TrialCollision hit;
-            collide_with_environment(petal.patch, *env, hp, hit);
+            collide_with_environment(petal.patch, *env, hp, hit, petal.outline);
             petal.colliding = hit.flags;
         }
     }
@@ -529,7 +535,8 @@ inline void detect_collisions(const CollisionParams& cp, Flower& flower,
             if (!pa.patch.bounds().intersects(pb.patch.bounds())) {
                 continue;
             }
-            const PatchCollision pc = patch_collision(pa.patch, pb.patch, hp);
+            const PatchCollision pc =
+                patch_collision(pa.patch, pb.patch, hp, pa.outline, pb.outline);
             if (pc.collide) {
                 flower.collisions.emplace_back(static_cast<int>(a), static_cast<int>(b));
                 for (std::size_t k = 0; k < kPatchPoints; ++k) {

@@ -138,7 +138,7 @@ inline std::vector<std::pair<int, int>> exact_collisions(const Flower& flower,
     std::vector<TriangleTree> trees;
     trees.reserve(flower.petals.size());
     for (const PetalState& p : flower.petals) {
-        trees.emplace_back(patch_mesh(p.patch, steps));
+        trees.emplace_back(patch_mesh(p.patch, steps, p.outline));
     }
     std::vector<std::pair<int, int>> pairs;
     for (std::size_t a = 0; a < trees.size(); ++a) {

@@ -11,6 +11,7 @@
 
 #include "anthesis/bezier_patch.hpp"
 #include "anthesis/hull_query.hpp"
+#include "anthesis/petal_outline.hpp"
 #include "anthesis/triangle_mesh.hpp"
 #include "anthesis/triangle_predicates.hpp"
 
@@ -113,7 +114,42 @@ struct LeafMesh {
     Box3 box;
 
     LeafMesh() = default;
-    LeafMesh(const BezierPatch& patch, int steps) : mesh(patch_mesh(patch, steps)) {
+    LeafMesh(const BezierPatch& patch, int steps) : mesh(patch_mesh(patch, steps)) { box_up(); }
+    // A leaf of a patch trimmed by `outline`: its samples beyond the outline are drawn back
+    // onto it along s (the sub-patch evaluated where the outline crosses that column), and
+    // the triangles wholly beyond it dropped, so the leaf holds only what is drawn.
+    LeafMesh(const SubPatch& sub, int steps, const PetalOutline& outline)
+        : mesh(patch_mesh(sub.patch, steps)) {
+        if (outline.trims()) {
+            trim(sub, steps, outline);
+        }
+        box_up();
+    }
+
+    void trim(const SubPatch& sub, int steps, const PetalOutline& outline) {
+        const int row = steps + 1;
+        std::vector<bool> beyond(mesh.vertices.size(), false);
+        for (int i = 0; i <= steps; ++i) {
+            for (int j = 0; j <= steps; ++j) {
+                const double u = static_cast<double>(i) / steps, v = static_cast<double>(j) / steps;
+                const double s = sub.s0 + u * (sub.s1 - sub.s0), t = sub.t0 + v * (sub.t1 - sub.t0);
+                const double reach = 1.0 - outline_cut(outline, t);
+                if (s > reach) {
+                    const auto k = static_cast<std::size_t>(i * row + j);
+                    beyond[k] = true;
+                    const double back = std::clamp((reach - sub.s0) / (sub.s1 - sub.s0), 0.0, 1.0);
+                    mesh.vertices[k] = sub.patch.evaluate_de_casteljau(back, v).position;
+                }
+            }
+        }
+        std::erase_if(mesh.triangles, [&](const std::array<int, 3>& tri) {
+            return beyond[static_cast<std::size_t>(tri[0])] &&
+                   beyond[static_cast<std::size_t>(tri[1])] &&
+                   beyond[static_cast<std::size_t>(tri[2])];
+        });
+    }
+
+    void box_up() {
         boxes.reserve(mesh.triangles.size());
         for (const auto& t : mesh.triangles) {
             Box3 b;
@@ -175,17 +211,30 @@ class PatchTree {
     };
 
     PatchTree() = default;
-    explicit PatchTree(const BezierPatch& patch) { reset(patch); }
+    explicit PatchTree(const BezierPatch& patch, const PetalOutline& outline = {}) {
+        reset(patch, outline);
+    }
 
-    // Starts over on another patch (keeping the memory).
-    void reset(const BezierPatch& patch) {
+    // Starts over on another patch (keeping the memory), trimmed by `outline`: its nodes
+    // wholly beyond the outline meet nothing, and its leaves hold only what is drawn.
+    void reset(const BezierPatch& patch, const PetalOutline& outline = {}) {
         nodes_.clear();
         leaf_count_ = 0;
+        outline_ = outline;
         nodes_.push_back(make(detail::SubPatch{patch}));
     }
-    // Whether this tree is of exactly that patch.
-    bool holds(const BezierPatch& patch) const {
-        return !nodes_.empty() && nodes_.front().sub.patch.p == patch.p;
+    // Whether this tree is of exactly that patch and outline.
+    bool holds(const BezierPatch& patch, const PetalOutline& outline = {}) const {
+        return !nodes_.empty() && nodes_.front().sub.patch.p == patch.p && outline_ == outline;
+    }
+    const PetalOutline& outline() const { return outline_; }
+    // Whether node i's region lies wholly beyond the outline (it is not drawn).
+    bool beyond_outline(int i) const {
+        if (!outline_.trims()) {
+            return false;
+        }
+        const detail::SubPatch& sub = nodes_[static_cast<std::size_t>(i)].sub;
+        return sub.s0 > 1.0 - outline_min_cut(outline_, sub.t0, sub.t1);
     }
 
     const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
@@ -215,7 +264,7 @@ class PatchTree {
                 leaves_.resize(slot + 1);
                 leaf_steps_.resize(slot + 1);
             }
-            leaves_[slot] = detail::LeafMesh(n.sub.patch, steps);
+            leaves_[slot] = detail::LeafMesh(n.sub, steps, outline_);
             leaf_steps_[slot] = steps;
         }
         return leaves_[static_cast<std::size_t>(n.leaf)];
@@ -231,6 +280,7 @@ class PatchTree {
     }
 
     std::vector<Node> nodes_;
+    PetalOutline outline_;
     std::vector<detail::LeafMesh> leaves_;
     std::vector<int> leaf_steps_;
     std::size_t leaf_count_ = 0;
@@ -251,6 +301,9 @@ inline void descend(PatchTree& ta, int a, PatchTree& tb, int b, const HierarchyP
     if (!params.penetration && out.collide && region_flagged(ta.node(a).sub, out.points_a) &&
         region_flagged(tb.node(b).sub, out.points_b)) {
         return;
+    }
+    if (ta.beyond_outline(a) || tb.beyond_outline(b)) {
+        return;  // a region cut off by its petal's outline: nothing there is drawn
     }
     const double margin = 0.5 * params.clearance;
     Box3 box_a = ta.node(a).box;
@@ -330,8 +383,10 @@ inline PatchCollision patch_collision(PatchTree& a, PatchTree& b, const Hierarch
 }
 
 inline PatchCollision patch_collision(const BezierPatch& a, const BezierPatch& b,
-                                      const HierarchyParams& params = {}) {
-    PatchTree ta(a), tb(b);
+                                      const HierarchyParams& params = {},
+                                      const PetalOutline& outline_a = {},
+                                      const PetalOutline& outline_b = {}) {
+    PatchTree ta(a, outline_a), tb(b, outline_b);
     return patch_collision(ta, tb, params);
 }
 

@@ -228,6 +228,9 @@ template <typename HullTest, typename LeafTest, typename Depth>
 void descend_solid(PatchTree& tree, int a, const Box3& solid, const HierarchyParams& params,
                    PatchCollision& out, const HullTest& hits, const LeafTest& leaf,
                    const Depth& depth_of) {
+    if (tree.beyond_outline(a)) {
+        return;  // cut off by the petal's outline: not drawn
+    }
     Box3 box = tree.node(a).box;
     box.min().array() -= params.clearance;
     box.max().array() += params.clearance;
@@ -277,8 +280,9 @@ inline PatchCollision patch_obstacle_collision(PatchTree& tree, const Obstacle& 
 }
 
 inline PatchCollision patch_obstacle_collision(const BezierPatch& patch, const Obstacle& o,
-                                               const HierarchyParams& params = {}) {
-    PatchTree tree(patch);
+                                               const HierarchyParams& params = {},
+                                               const PetalOutline& outline = {}) {
+    PatchTree tree(patch, outline);
     return patch_obstacle_collision(tree, o, params);
 }
 
@@ -305,11 +309,12 @@ inline PatchCollision patch_ground_collision(PatchTree& tree, const Ground& g,
 }
 
 inline PatchCollision patch_ground_collision(const BezierPatch& patch, const Ground& g,
-                                             const HierarchyParams& params = {}) {
+                                             const HierarchyParams& params = {},
+                                             const PetalOutline& outline = {}) {
     if (!g.enabled) {
         return {};
     }
-    PatchTree tree(patch);
+    PatchTree tree(patch, outline);
     return patch_ground_collision(tree, g, params);
 }
 

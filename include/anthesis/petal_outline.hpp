@@ -101,6 +101,33 @@ inline double outline_s(const PetalOutline& o, double s, double t) {
     return s - a * s2 * s2;
 }
 
+// The least cut over t in [t0, t1]: 0 where the interval holds a tooth's middle (or
+// reaches past the notch); else the cut is monotonic between a tooth's middle and the
+// next sinus, so the least is at an end. A region of the patch [s0, s1] × [t0, t1] lies
+// wholly beyond the outline when s0 > 1 − outline_min_cut(t0, t1).
+inline double outline_min_cut(const PetalOutline& o, double t0, double t1) {
+    switch (o.kind) {
+        case OutlineKind::Notched:
+            if (t0 <= 0.3 || t1 >= 0.7) {
+                return 0.0;
+            }
+            break;
+        case OutlineKind::Toothed:
+        case OutlineKind::Fringed: {
+            // The first tooth middle (k + ½)/n at or after t0.
+            const double k = std::ceil(o.teeth * t0 - 0.5);
+            if ((k + 0.5) / o.teeth <= t1) {
+                return 0.0;
+            }
+            break;
+        }
+        case OutlineKind::Entire:
+        default:
+            return 0.0;
+    }
+    return std::min(outline_cut(o, t0), outline_cut(o, t1));
+}
+
 // Whether (s, t) of the patch lies inside the outline (what is drawn).
 inline bool inside_outline(const PetalOutline& o, double s, double t) {
     return s <= 1.0 - outline_cut(o, t) + 1e-12;

@@ -240,7 +240,7 @@ class SceneSimulation {
             for (const PetalState& p : states[j]->petals) {
                 const BezierPatch world = other.apply(p.patch);
                 if (world.bounds().intersects(mine)) {
-                    env.add_patch(at.invert(world), static_cast<int>(j), p.index);
+                    env.add_patch(at.invert(world), static_cast<int>(j), p.index, p.outline);
                 }
             }
         }
@@ -434,19 +434,26 @@ class SceneSimulation {
                     }
                     for (std::size_t b = 0; b < world[j].size(); ++b) {
                         if (box.intersects(bounds[j][b]) &&
-                            patch_collision(world[i][a], world[j][b], hp).collide) {
+                            patch_collision(world[i][a], world[j][b], hp,
+                                            f.flowers[i].petals[a].outline,
+                                            f.flowers[j].petals[b].outline)
+                                .collide) {
                             f.contacts.push_back({static_cast<int>(i), static_cast<int>(a),
                                                   static_cast<int>(j), static_cast<int>(b)});
                         }
                     }
                 }
                 for (std::size_t o = 0; o < s.scene.obstacles.size(); ++o) {
-                    if (patch_obstacle_collision(world[i][a], s.scene.obstacles[o], hp).collide) {
+                    if (patch_obstacle_collision(world[i][a], s.scene.obstacles[o], hp,
+                                                 f.flowers[i].petals[a].outline)
+                            .collide) {
                         f.contacts.push_back(
                             {static_cast<int>(i), static_cast<int>(a), -1, static_cast<int>(o)});
                     }
                 }
-                if (patch_ground_collision(world[i][a], s.scene.ground, hp).collide) {
+                if (patch_ground_collision(world[i][a], s.scene.ground, hp,
+                                           f.flowers[i].petals[a].outline)
+                        .collide) {
                     f.contacts.push_back({static_cast<int>(i), static_cast<int>(a), -1, -1});
                 }
             }
@@ -468,7 +475,7 @@ inline std::vector<SceneContact> exact_scene_contacts(const SceneParams& scene, 
     for (std::size_t i = 0; i < n; ++i) {
         for (const PetalState& p : f.flowers[i].petals) {
             world[i].push_back(scene.flowers[i].placement.apply(p.patch));
-            trees[i].emplace_back(patch_mesh(world[i].back(), steps));
+            trees[i].emplace_back(patch_mesh(world[i].back(), steps, p.outline));
         }
     }
     for (std::size_t i = 0; i < n; ++i) {

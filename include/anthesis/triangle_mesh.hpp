@@ -1,9 +1,11 @@
-// A patch as triangles: its forward-differenced samples, two triangles a grid cell. What
+// A patch as triangles: its forward-differenced samples, two triangles a grid cell (drawn
+// in to its outline where one trims it). What
 // the exact checker (exact_check.hpp), the hierarchy's leaves (hull_hierarchy.hpp) and
 // the obstacles (obstacle.hpp) test.
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/petal_outline.hpp"
 #include "anthesis/surface_walk.hpp"
 
 #include <array>
@@ -17,10 +19,28 @@ struct TriangleMesh {
     std::vector<std::array<int, 3>> triangles;
 };
 
-// A patch forward-differenced at steps × steps, two triangles per cell.
-inline TriangleMesh patch_mesh(const BezierPatch& patch, int steps) {
+// A patch forward-differenced at steps × steps, two triangles per cell; with an outline
+// that trims it, the rows drawn in to the outline as the renderer's mesh is
+// (petal_outline.hpp, forward_difference.hpp), so what is tested is what is drawn.
+inline TriangleMesh patch_mesh(const BezierPatch& patch, int steps,
+                               const PetalOutline& outline = {}) {
     TriangleMesh mesh;
-    mesh.vertices = tessellate_double(patch, steps, steps).positions;
+    if (outline.trims()) {
+        checked_vertex_count(steps, steps, "patch_mesh (outline)");
+        mesh.vertices.reserve(static_cast<std::size_t>(steps + 1) * (steps + 1));
+        for (int i = 0; i <= steps; ++i) {
+            for (int j = 0; j <= steps; ++j) {
+                const double t = static_cast<double>(j) / steps;
+                mesh.vertices.push_back(
+                    patch
+                        .evaluate_de_casteljau(
+                            outline_s(outline, static_cast<double>(i) / steps, t), t)
+                        .position);
+            }
+        }
+    } else {
+        mesh.vertices = tessellate_double(patch, steps, steps).positions;
+    }
     const int row = steps + 1;
     for (int i = 0; i < steps; ++i) {
         for (int j = 0; j < steps; ++j) {

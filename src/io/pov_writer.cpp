@@ -1,5 +1,6 @@
 #include "io/pov_writer.hpp"
 
+#include "anthesis/forward_difference.hpp"
 #include "io/atomic_file.hpp"
 #include "io/exporters.hpp"
 
@@ -10,6 +11,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace anthesis::io {
 
@@ -41,6 +44,45 @@ std::string mesh2(const SolidMesh& mesh, const std::string& texture) {
                std::to_string(t[2]) + ">";
     }
     out += " }\n  " + texture + "\n}\n";
+    return out;
+}
+
+// A petal whose outline trims its tip (MODEL.md §20): POV-Ray's bicubic_patch cannot be
+// trimmed, so the petal is the mesh the renderer draws, drawn in to its outline, with the
+// patch's own (t, s) as each vertex's uv (what a bicubic_patch's uv_mapping gives), so
+// the same PetalTexture lies on it.
+std::string trimmed_petal(const PetalState& petal) {
+    constexpr int kSteps = 24;
+    std::vector<float> v(vertex_count(kSteps, kSteps) * kFloatsPerVertex);
+    tessellate(petal.patch, petal.outline, kSteps, kSteps, v.data());
+    const std::size_t n = v.size() / kFloatsPerVertex;
+    auto at = [&](std::size_t k, int c) {
+        return static_cast<double>(v[k * kFloatsPerVertex + c]);
+    };
+    std::string out = "mesh2 {\n  vertex_vectors { " + std::to_string(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        out += ", " + vec(Vec3(at(k, 0), at(k, 1), at(k, 2)));
+    }
+    out += " }\n  normal_vectors { " + std::to_string(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        out += ", " + vec(Vec3(at(k, 3), at(k, 4), at(k, 5)));
+    }
+    out += " }\n  uv_vectors { " + std::to_string(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        char uv[64];
+        std::snprintf(uv, sizeof uv, ", <%.6g, %.6g>", at(k, 7), at(k, 6));
+        out += uv;
+    }
+    std::vector<std::uint32_t> indices;
+    append_grid_indices(kSteps, kSteps, 0, indices);
+    std::string faces;
+    for (std::size_t k = 0; k + 2 < indices.size(); k += 3) {
+        faces += ", <" + std::to_string(indices[k]) + ", " + std::to_string(indices[k + 1]) + ", " +
+                 std::to_string(indices[k + 2]) + ">";
+    }
+    const std::string count = std::to_string(indices.size() / 3);
+    out += " }\n  face_indices { " + count + faces + " }\n  uv_indices { " + count + faces +
+           " }\n  texture { PetalTexture }\n}\n";
     return out;
 }
 
@@ -159,6 +201,10 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     for (const PetalState& petal : flower.petals) {
         out += "// petal " + std::to_string(petal.index) + ", base at " +
                std::to_string(petal.base_angle_deg) + " deg\n";
+        if (petal.outline.trims()) {
+            out += trimmed_petal(petal);
+            continue;
+        }
         out += "bicubic_patch {\n  type 1 flatness 0.001 u_steps 4 v_steps 4\n";
         for (int i = 0; i < 4; ++i) {
             out += "  ";
