@@ -157,7 +157,7 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
 
 TEST_CASE("bud: every shipped preset's bud is clear and closed", "[bud]") {
     for (const char* name : {"default", "daisy-13", "head-21", "rudbeckia", "life-cycle", "fig-7-5",
-                             "fig-4-11", "fig-6-4", "sunflower", "cosmos"}) {
+                             "fig-4-11", "fig-6-4", "sunflower", "cosmos", "anemone"}) {
         INFO(name);
         const Parameters p = preset(name);
         const Flower bud = anthesis::grow_kinematic(p, make_growth(p), 0.0);

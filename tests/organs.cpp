@@ -4,6 +4,7 @@
 #include "anthesis/kinematic_growth.hpp"
 #include "anthesis/parameters.hpp"
 #include "anthesis/solid_mesh.hpp"
+#include "anthesis/stamens.hpp"
 #include "anthesis/stem.hpp"
 
 #include <catch2/catch.hpp>
@@ -518,4 +519,55 @@ TEST_CASE("organs: the receptacle closes the head's underside and grows with it"
     // And the same every time.
     CHECK(anthesis::receptacle_mesh(open, params.stem, 12.0, 8, 24).vertices ==
           anthesis::receptacle_mesh(open, params.stem, 12.0, 8, 24).vertices);
+}
+
+TEST_CASE("organs: stamens stand in their ring, lean out and lengthen as the flower opens",
+          "[organs]") {
+    Parameters p;
+    p.physics.enabled = false;
+    p.centre.seeds = 0;
+    p.stamens.enabled = true;
+    p.stamens.count = 80;
+    const anthesis::FlowerGrowth g = anthesis::make_growth(p);
+    const Flower bud = anthesis::grow_kinematic(p, g, 0.0);
+    const Flower open = anthesis::grow_kinematic(p, g, (p.animation.frames - 1) * 0.05);
+    const double ring = anthesis::petal_ring(open);
+    REQUIRE(ring > 0.0);
+    auto lean = [](const anthesis::Stamen& s) {
+        const Vec3 d = s.tip - s.foot;
+        return std::atan2(std::hypot(d.x(), d.y()), d.z());
+    };
+    const auto at_bud = anthesis::stamens_of(bud, p.stamens, p.seed);
+    const auto at_open = anthesis::stamens_of(open, p.stamens, p.seed);
+    REQUIRE(at_open.size() == 80);
+    double bud_lean = 0.0, open_lean = 0.0, bud_length = 0.0, open_length = 0.0;
+    for (std::size_t k = 0; k < at_open.size(); ++k) {
+        const anthesis::Stamen& s = at_open[k];
+        const double r = std::hypot(s.foot.x(), s.foot.y());
+        CHECK(r >= p.stamens.inner * ring - 1e-9);  // in the ring between pistil and petals
+        CHECK(r <= p.stamens.outer * ring + 1e-9);
+        CHECK(s.foot.z() == 0.0);
+        CHECK(s.tip.z() > s.foot.z());  // they rise
+        // Leaning outwards: the tip further from the axis than the foot.
+        CHECK(std::hypot(s.tip.x(), s.tip.y()) > r);
+        bud_lean += lean(at_bud[k]);
+        open_lean += lean(s);
+        bud_length += (at_bud[k].tip - at_bud[k].foot).norm();
+        open_length += (s.tip - s.foot).norm();
+    }
+    CHECK(open_lean > bud_lean + 0.25 * 80);  // radians, summed: they spread as it opens
+    CHECK(open_length > 1.5 * bud_length);
+    // The same seed the same stamens; the meshes: an anther and a closed pistil.
+    const auto again = anthesis::stamens_of(open, p.stamens, p.seed);
+    CHECK(again[7].tip == at_open[7].tip);
+    const anthesis::StamenMeshes m = anthesis::stamen_meshes(open, p.stamens, p.seed);
+    CHECK(closed(m.anthers));
+    CHECK(closed(m.pistil));
+    CHECK(m.filaments.triangles.size() == 80u * 4u * 5u * 2u);
+    for (const Vec3& n : m.anthers.normals) {
+        CHECK(std::abs(n.norm() - 1.0) < 1e-9);
+    }
+    // Off: nothing drawn.
+    p.stamens.enabled = false;
+    CHECK(anthesis::stamen_meshes(open, p.stamens, p.seed).anthers.triangles.empty());
 }

@@ -651,7 +651,11 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
                                                                   "petals.outline.depth=0.2",
                                                                   "petals.variation.length=0.1",
                                                                   "petals.variation.twist=8",
-                                                                  "petals.variation.droop=30"});
+                                                                  "petals.variation.droop=30",
+                                                                  "stamens.enabled=true",
+                                                                  "stamens.count=33",
+                                                                  "stamens.pistil=0",
+                                                                  "look.anther=#aa5500"});
     CHECK_FALSE(p.centre.florets.enabled);
     CHECK(p.centre.florets.start == 1.5);
     CHECK(p.centre.florets.duration == 0.0);
@@ -682,6 +686,11 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(p.petal.variation == anthesis::PetalVariation{0.1, 8.0, 30.0});
     CHECK(q.petal.outline == p.petal.outline);
     CHECK(q.petal.variation == p.petal.variation);
+    CHECK(p.stamens.enabled);
+    CHECK(p.stamens.count == 33);
+    CHECK(p.stamens.pistil == 0.0);
+    CHECK(q.stamens == p.stamens);
+    CHECK(p.look.anther == Colour{0xaa / 255.0, 0x55 / 255.0, 0.0});
     CHECK(anthesis::io::parameters_to_json(q) == saved);
     // A colour that is not a k/255 is saved as the nearest, which then loads and saves as
     // itself.
@@ -698,6 +707,7 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     anthesis::Parameters organs_only = p;
     organs_only.petal.outline = defaults.petal.outline;
     organs_only.petal.variation = defaults.petal.variation;
+    CHECK(organs_only.stamens != defaults.stamens);  // drawing only, like the stem
     CHECK_FALSE(anthesis::structure_differs(defaults, organs_only));
     CHECK(anthesis::structure_differs(defaults, p));
 }
@@ -777,6 +787,21 @@ TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key
          "test.json: 'petals.outline.teeth': expected an integer in 1..40, got 0"},
         {"unknown outline key", [](json& d) { d["petals"]["outline"]["lobes"] = 2; },
          "test.json: 'petals.outline.lobes': unknown key"},
+        {"stamens count zero", [](json& d) { d["stamens"]["count"] = 0; },
+         "test.json: 'stamens.count': expected an integer in 1..2000, got 0"},
+        {"stamens ring inside out",
+         [](json& d) {
+             d["stamens"]["inner"] = 0.9;
+             d["stamens"]["outer"] = 0.5;
+         },
+         "test.json: 'stamens.inner': the ring's inner edge (0.900000) lies beyond its outer "
+         "edge (0.500000)"},
+        {"stamens spread too far", [](json& d) { d["stamens"]["spread"] = 120; },
+         "test.json: 'stamens.spread': expected a number in [0, 90], got 120"},
+        {"unknown stamens key", [](json& d) { d["stamens"]["style"] = 1; },
+         "test.json: 'stamens.style': unknown key"},
+        {"anther colour", [](json& d) { d["look"]["anther"] = "gold"; },
+         "test.json: 'look.anther': expected a colour '#rrggbb', got \"gold\""},
         {"variation twist too far", [](json& d) { d["petals"]["variation"]["twist"] = 50; },
          "test.json: 'petals.variation.twist': expected a number in [0, 45], got 50"},
         {"variation length negative", [](json& d) { d["petals"]["variation"]["length"] = -0.1; },

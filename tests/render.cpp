@@ -703,6 +703,52 @@ TEST_CASE("render: a notched outline shows in the silhouette, where the entire p
     CHECK_FALSE(background(whole, whole_camera, s, 0.2));
 }
 
+TEST_CASE("render: natural look: the anemone's stamens ring its pistil with golden anthers") {
+    anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/anemone.json");
+    REQUIRE(params.stamens.enabled);
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    options.natural.shadow_size = 0;
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.pitch_deg = 80.0f;
+    const int w = 320, h = 320;
+    // Golden pixels (red and green well over blue) within the stamens' reach of the axis.
+    auto golden = [&](const anthesis::render::Organs& organs) {
+        renderer.set_organs(organs);
+        const anthesis::io::Image image = context.render(camera, options, w, h);
+        const glm::vec2 centre = to_pixel(camera, anthesis::Vec3(0, 0, 0.3), w, h);
+        const float reach = glm::length(
+            to_pixel(camera, anthesis::Vec3(anthesis::petal_ring(open), 0, 0.3), w, h) - centre);
+        int n = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const std::uint8_t* px = image.pixel(x, y);
+                if (glm::length(glm::vec2(x, y) - centre) < 1.6f * reach && px[0] > 160 &&
+                    px[1] > 110 && px[2] + 90 < px[1] && px[0] > px[1]) {
+                    ++n;
+                }
+            }
+        }
+        return n;
+    };
+    anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
+    REQUIRE_FALSE(organs.anthers.triangles.empty());
+    REQUIRE_FALSE(organs.pistil.triangles.empty());
+    const int with = golden(organs);
+    organs.filaments = {};
+    organs.anthers = {};
+    organs.pistil = {};
+    const int without = golden(organs);
+    INFO(with << " golden pixels with the stamens, " << without << " without");
+    CHECK(with > 150);
+    CHECK(without * 4 < with);
+}
+
 TEST_CASE("render: natural look: the veins show as contrast across the petals") {
     const anthesis::Parameters params = anthesis::io::load_preset("");
     anthesis::Simulation sim(params);

@@ -116,8 +116,8 @@ struct LeafMesh {
     LeafMesh() = default;
     LeafMesh(const BezierPatch& patch, int steps) : mesh(patch_mesh(patch, steps)) { box_up(); }
     // A leaf of a patch trimmed by `outline`: its samples beyond the outline are drawn back
-    // onto it along s (the sub-patch evaluated where the outline crosses that column), and
-    // the triangles wholly beyond it dropped, so the leaf holds only what is drawn.
+    // along s onto it (where the outline crosses that column), and the triangles wholly
+    // beyond it dropped, so the leaf holds only what is drawn.
     LeafMesh(const SubPatch& sub, int steps, const PetalOutline& outline)
         : mesh(patch_mesh(sub.patch, steps)) {
         if (outline.trims()) {
@@ -137,7 +137,10 @@ struct LeafMesh {
                 if (s > reach) {
                     const auto k = static_cast<std::size_t>(i * row + j);
                     beyond[k] = true;
-                    const double back = std::clamp((reach - sub.s0) / (sub.s1 - sub.s0), 0.0, 1.0);
+                    // The sub-patch is the whole patch's polynomial over its region, so
+                    // it gives the point on the outline even below its own s0: the leaf's
+                    // triangles are then exactly the exact checker's (patch_mesh).
+                    const double back = (reach - sub.s0) / (sub.s1 - sub.s0);
                     mesh.vertices[k] = sub.patch.evaluate_de_casteljau(back, v).position;
                 }
             }

@@ -75,6 +75,14 @@ inline constexpr Range kFloretOpenTime{0.01, 1000.0};
 inline constexpr ChannelRange kStemLength{0.0, 100.0, false};  // cm, initial and final
 inline constexpr Range kStemRadius{0.01, 5.0};                 // cm
 inline constexpr Range kStemBend{0.0, 90.0};                   // degrees
+// ---- stamens ----------------------------------------------------------------------------
+inline constexpr IntRange kStamens{1, 2000};
+inline constexpr Range kStamenRing{0.0, 1.0};        // of the petals' ring radius
+inline constexpr Range kStamenLength{0.01, 20.0};    // cm
+inline constexpr Range kStamenSpread{0.0, 90.0};     // degrees
+inline constexpr Range kFilamentRadius{0.001, 0.5};  // cm
+inline constexpr Range kAntherSize{0.001, 1.0};      // cm
+inline constexpr Range kPistilHeight{0.0, 20.0};     // cm
 
 // ---- look -------------------------------------------------------------------------------
 inline constexpr Range kColourChannel{0.0, 1.0};  // each of a colour's r, g, b

@@ -135,6 +135,22 @@ struct StemParams {
     bool operator==(const StemParams&) const = default;
 };
 
+// Stamens and the pistil (MODEL.md §19.5), for flowers that are not composite heads: a
+// ring of filaments between the pistil and the petals, each with an anther, leaning out
+// and lengthening as the petals open. Drawing only, like the stem.
+struct StamenParams {
+    bool enabled = false;
+    int count = 60;            // 1..2000
+    double inner = 0.3;        // the ring they stand in, shares of the petals' ring radius,
+    double outer = 0.75;       //   0..1, inner ≤ outer
+    double length = 0.8;       // cm, a grown filament, 0.01..20
+    double spread_deg = 40.0;  // degrees the outer ones lean out once open, 0..90
+    double filament = 0.012;   // cm, a filament's radius, 0.001..0.5
+    double anther = 0.05;      // cm, an anther's half-length, 0.001..1
+    double pistil = 0.5;       // cm, the pistil's height (0: none), 0..20
+    bool operator==(const StamenParams&) const = default;
+};
+
 // How the organs are coloured (MODEL.md §19.4): sRGB, each channel 0..1. Plain data for
 // the renderer and the exporters; nothing simulated depends on it.
 using Colour = std::array<double, 3>;
@@ -175,6 +191,9 @@ struct LookParams {
     PetalLook petal;
     FloretLook florets;
     Colour bract = srgb(0.30, 0.45, 0.16);
+    Colour filament = srgb(0.93, 0.90, 0.62);
+    Colour anther = srgb(0.96, 0.76, 0.12);
+    Colour pistil = srgb(0.62, 0.74, 0.25);
     Colour stem = srgb(0.3333, 0.5412, 0.2078);
     Colour receptacle = srgb(0.3725, 0.5412, 0.2000);
     bool operator==(const LookParams&) const = default;
@@ -320,6 +339,7 @@ struct Parameters {
     PhysicsParams physics;
     CollisionParams collision;
     StemParams stem;
+    StamenParams stamens;
     LookParams look;
 };
 

@@ -19,27 +19,29 @@ struct TriangleMesh {
     std::vector<std::array<int, 3>> triangles;
 };
 
-// A patch forward-differenced at steps × steps, two triangles per cell; with an outline
-// that trims it, the rows drawn in to the outline as the renderer's mesh is
-// (petal_outline.hpp, forward_difference.hpp), so what is tested is what is drawn.
+// A patch forward-differenced at steps × steps, two triangles per cell. With an outline
+// that trims it, the samples beyond the outline are drawn back along s onto it and the
+// triangles wholly beyond it dropped — what the hierarchy's leaves do (hull_hierarchy.hpp),
+// so at 32 steps the exact checker and the hierarchy at depth 3 with 4-step leaves test
+// the same triangles.
 inline TriangleMesh patch_mesh(const BezierPatch& patch, int steps,
                                const PetalOutline& outline = {}) {
     TriangleMesh mesh;
+    mesh.vertices = tessellate_double(patch, steps, steps).positions;
+    std::vector<bool> beyond;
     if (outline.trims()) {
-        checked_vertex_count(steps, steps, "patch_mesh (outline)");
-        mesh.vertices.reserve(static_cast<std::size_t>(steps + 1) * (steps + 1));
+        beyond.assign(mesh.vertices.size(), false);
         for (int i = 0; i <= steps; ++i) {
             for (int j = 0; j <= steps; ++j) {
-                const double t = static_cast<double>(j) / steps;
-                mesh.vertices.push_back(
-                    patch
-                        .evaluate_de_casteljau(
-                            outline_s(outline, static_cast<double>(i) / steps, t), t)
-                        .position);
+                const double s = static_cast<double>(i) / steps, t = static_cast<double>(j) / steps;
+                const double reach = 1.0 - outline_cut(outline, t);
+                if (s > reach) {
+                    const auto k = static_cast<std::size_t>(i * (steps + 1) + j);
+                    beyond[k] = true;
+                    mesh.vertices[k] = patch.evaluate_de_casteljau(reach, t).position;
+                }
             }
         }
-    } else {
-        mesh.vertices = tessellate_double(patch, steps, steps).positions;
     }
     const int row = steps + 1;
     for (int i = 0; i < steps; ++i) {
@@ -48,6 +50,12 @@ inline TriangleMesh patch_mesh(const BezierPatch& patch, int steps,
             mesh.triangles.push_back({v00, v10, v01});
             mesh.triangles.push_back({v10, v11, v01});
         }
+    }
+    if (!beyond.empty()) {
+        std::erase_if(mesh.triangles, [&](const std::array<int, 3>& t) {
+            return beyond[static_cast<std::size_t>(t[0])] &&
+                   beyond[static_cast<std::size_t>(t[1])] && beyond[static_cast<std::size_t>(t[2])];
+        });
     }
     // Cells collapsed at a merged row (the petal's base) give zero-area triangles: drop
     // them, they are points or segments already on their neighbours.

@@ -263,7 +263,10 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     if (natural.enabled) {
         for (const auto& [mesh, colour] :
              {std::pair{&natural.stem, natural.stem_colour},
-              std::pair{&natural.receptacle, natural.receptacle_colour}}) {
+              std::pair{&natural.receptacle, natural.receptacle_colour},
+              std::pair{&natural.filaments, natural.filament_colour},
+              std::pair{&natural.anthers, natural.anther_colour},
+              std::pair{&natural.pistil, natural.pistil_colour}}) {
             if (!mesh->triangles.empty()) {
                 out += mesh2(*mesh, "texture { pigment { srgb " + vec(colour) +
                                         " } finish { ambient 0.05 diffuse 0.75 specular 0.05 } }");

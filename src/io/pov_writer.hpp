@@ -55,6 +55,8 @@ struct PovNatural {
     Vec3 floret_bud, floret_open, floret_pollen, floret_spent;
     SolidMesh stem, receptacle;
     Vec3 stem_colour, receptacle_colour;
+    SolidMesh filaments, anthers, pistil;  // stamens.hpp, when the preset has them
+    Vec3 filament_colour, anther_colour, pistil_colour;
     bool radiosity = false;  // POV-Ray's global illumination: slower, softer
 };
 

@@ -283,6 +283,31 @@ void read_stem(const json& stem_json, const std::string& source, StemParams& out
     f.finish();
 }
 
+void read_stamens(const json& stamens_json, const std::string& source, StamenParams& out) {
+    Fields f(stamens_json, "stamens", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    read_range_field(f, "count", source, ranges::kStamens, out.count);
+    read_range_field(f, "inner", source, ranges::kStamenRing, out.inner);
+    read_range_field(f, "outer", source, ranges::kStamenRing, out.outer);
+    if (out.inner > out.outer) {
+        throw PresetError(source + ": 'stamens.inner': the ring's inner edge (" +
+                          std::to_string(out.inner) + ") lies beyond its outer edge (" +
+                          std::to_string(out.outer) + ")");
+    }
+    read_range_field(f, "length", source, ranges::kStamenLength, out.length);
+    read_range_field(f, "spread", source, ranges::kStamenSpread, out.spread_deg);
+    read_range_field(f, "filament", source, ranges::kFilamentRadius, out.filament);
+    read_range_field(f, "anther", source, ranges::kAntherSize, out.anther);
+    read_range_field(f, "pistil", source, ranges::kPistilHeight, out.pistil);
+    f.finish();
+}
+
+json stamens_json(const StamenParams& s) {
+    return {{"enabled", s.enabled},   {"count", s.count},   {"inner", s.inner},
+            {"outer", s.outer},       {"length", s.length}, {"spread", s.spread_deg},
+            {"filament", s.filament}, {"anther", s.anther}, {"pistil", s.pistil}};
+}
+
 void read_outline(Fields& petals, const std::string& source, PetalOutline& out) {
     const json* v = petals.optional("outline");
     if (v == nullptr) {
@@ -334,6 +359,9 @@ void read_look(const json& look_json, const std::string& source, LookParams& out
         fl.finish();
     }
     read_colour_field(f, "bract", source, out.bract);
+    read_colour_field(f, "filament", source, out.filament);
+    read_colour_field(f, "anther", source, out.anther);
+    read_colour_field(f, "pistil", source, out.pistil);
     read_colour_field(f, "stem", source, out.stem);
     read_colour_field(f, "receptacle", source, out.receptacle);
     f.finish();
@@ -439,6 +467,9 @@ json look_json(const LookParams& l) {
               {"pollen", colour_hex(f.pollen)},
               {"spent", colour_hex(f.spent)}}},
             {"bract", colour_hex(l.bract)},
+            {"filament", colour_hex(l.filament)},
+            {"anther", colour_hex(l.anther)},
+            {"pistil", colour_hex(l.pistil)},
             {"stem", colour_hex(l.stem)},
             {"receptacle", colour_hex(l.receptacle)}};
 }
@@ -568,6 +599,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (const json* v = top.optional("collision")) {
         read_collision(*v, source, params.collision);
     }
+    if (const json* v = top.optional("stamens")) {
+        read_stamens(*v, source, params.stamens);
+    }
     if (const json* v = top.optional("stem")) {
         read_stem(*v, source, params.stem);
     }
@@ -626,6 +660,7 @@ json parameters_to_json(const Parameters& params) {
                 {"physics", physics_json(params.physics)},
                 {"collision", collision_json(params.collision)},
                 {"stem", stem_json(params.stem)},
+                {"stamens", stamens_json(params.stamens)},
                 {"look", look_json(params.look)}};
 }
 

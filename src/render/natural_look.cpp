@@ -277,11 +277,13 @@ void Renderer::set_veins(int width, int height, const std::vector<float>& values
 void Renderer::set_organs(const Organs& organs) {
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
-    append_solid(organs.stem, vertices, indices);
-    stem_indices_ = {0, static_cast<int>(indices.size())};
-    append_solid(organs.receptacle, vertices, indices);
-    receptacle_indices_ = {stem_indices_.second,
-                           static_cast<int>(indices.size()) - stem_indices_.second};
+    const std::array<const SolidMesh*, 5> solids{
+        &organs.stem, &organs.receptacle, &organs.filaments, &organs.anthers, &organs.pistil};
+    for (std::size_t k = 0; k < solids.size(); ++k) {
+        const int first = static_cast<int>(indices.size());
+        append_solid(*solids[k], vertices, indices);
+        organ_indices_[k] = {first, static_cast<int>(indices.size()) - first};
+    }
     glBindVertexArray(organ_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, organ_vbo_);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
@@ -322,7 +324,7 @@ void Renderer::set_organs(const Organs& organs) {
 }
 
 void Renderer::draw_organs_depth() {
-    const int count = stem_indices_.second + receptacle_indices_.second;
+    const int count = organ_indices_.back().first + organ_indices_.back().second;
     if (count > 0) {
         glBindVertexArray(organ_vao_);
         glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
@@ -589,10 +591,13 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             }
         }
 
-        // The stem and the receptacle.
+        // The stem, the receptacle, and the stamens and pistil.
         glBindVertexArray(organ_vao_);
-        for (const auto& [range, colour] : {std::pair{stem_indices_, look.stem},
-                                            std::pair{receptacle_indices_, look.receptacle}}) {
+        const std::array<glm::vec3, 5> colours{look.stem, look.receptacle, look.filament,
+                                               look.anther, look.pistil};
+        for (std::size_t k = 0; k < organ_indices_.size(); ++k) {
+            const std::pair<int, int>& range = organ_indices_[k];
+            const glm::vec3& colour = colours[k];
             if (range.second > 0) {
                 set_vec3(natural_program_, "u_albedo", srgb_to_linear(colour));
                 glDrawElements(

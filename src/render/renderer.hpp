@@ -62,6 +62,9 @@ struct NaturalLook {
     glm::vec3 floret_spent{0.30f, 0.17f, 0.06f};
     glm::vec3 stem{0.33f, 0.50f, 0.20f};
     glm::vec3 receptacle{0.38f, 0.50f, 0.18f};
+    glm::vec3 filament{0.93f, 0.90f, 0.62f};
+    glm::vec3 anther{0.96f, 0.76f, 0.12f};
+    glm::vec3 pistil{0.62f, 0.74f, 0.25f};
     glm::vec3 ground{0.24f, 0.29f, 0.15f};  // leaves and soil, seen out of focus
     glm::vec3 sky_zenith{0.38f, 0.58f, 0.86f};
     glm::vec3 sky_horizon{0.82f, 0.87f, 0.92f};
@@ -82,6 +85,7 @@ struct NaturalLook {
 struct Organs {
     std::vector<Floret> florets;
     SolidMesh stem, receptacle;
+    SolidMesh filaments, anthers, pistil;  // stamens.hpp, when the preset has them
 };
 
 // The floret meshes the renderer keeps: openness 0, 0.25, …, 2 (each floret is drawn with
@@ -274,7 +278,9 @@ class Renderer {
     // Organs: the stem's and the receptacle's triangles (petal layout), and the florets:
     // one mesh per stage and level of detail, and the instances sorted by stage.
     unsigned organ_vao_ = 0, organ_vbo_ = 0, organ_ebo_ = 0;
-    std::pair<int, int> stem_indices_{0, 0}, receptacle_indices_{0, 0};  // first, count
+    // first, count of each solid organ's triangles' indices: the stem, the receptacle, the
+    // filaments, the anthers and the pistil (Organs' order).
+    std::array<std::pair<int, int>, 5> organ_indices_{};
     unsigned floret_program_ = 0, floret_vao_ = 0, floret_vbo_ = 0, floret_ebo_ = 0;
     unsigned floret_instances_ = 0;
     std::array<std::array<std::pair<int, int>, kFloretStages>, kFloretDetails> floret_meshes_{};

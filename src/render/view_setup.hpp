@@ -8,11 +8,14 @@
 #include "anthesis/parameters.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/stamens.hpp"
 #include "anthesis/stem.hpp"
 #include "anthesis/venation.hpp"
 #include "io/pov_writer.hpp"
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
+
+#include <utility>
 
 namespace anthesis::render {
 
@@ -103,6 +106,12 @@ inline Organs organs_of(const Flower& flower, const Parameters& params) {
         organs.stem = stem_mesh(flower, params.stem, flower.time, params.seed, 24, 12);
     }
     organs.receptacle = receptacle_mesh(flower, params.stem, flower.time, 10, 32);
+    if (params.stamens.enabled) {
+        StamenMeshes stamens = stamen_meshes(flower, params.stamens, params.seed);
+        organs.filaments = std::move(stamens.filaments);
+        organs.anthers = std::move(stamens.anthers);
+        organs.pistil = std::move(stamens.pistil);
+    }
     return organs;
 }
 
@@ -147,6 +156,12 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.receptacle = organs.receptacle;
     n.stem_colour = v(l.stem);
     n.receptacle_colour = v(l.receptacle);
+    n.filaments = organs.filaments;
+    n.anthers = organs.anthers;
+    n.pistil = organs.pistil;
+    n.filament_colour = v(l.filament);
+    n.anther_colour = v(l.anther);
+    n.pistil_colour = v(l.pistil);
     return n;
 }
 
@@ -222,6 +237,9 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
     n.floret_spent = c(params.look.florets.spent);
     n.stem = c(params.look.stem);
     n.receptacle = c(params.look.receptacle);
+    n.filament = c(params.look.filament);
+    n.anther = c(params.look.anther);
+    n.pistil = c(params.look.pistil);
     if (params.stem.enabled) {  // the stem's foot stands on the ground
         n.ground_height = -static_cast<float>(std::max(params.stem.length.final_value,
                                                        params.stem.length.initial)) *

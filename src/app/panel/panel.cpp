@@ -38,6 +38,33 @@ std::string strain_text(const Flower& flower, const PhysicsParams& physics) {
 
 namespace {
 
+// Stamens and the pistil (MODEL.md §19.5): drawn from each frame, so a change redraws and
+// recomputes nothing.
+void stamen_controls(AppState& state) {
+    StamenParams& st = state.params.stamens;
+    bool changed = ImGui::Checkbox("Stamens", &st.enabled);
+    tooltip(
+        "A ring of stamens round a pistil, for a flower that is not a composite head: they "
+        "lean out and lengthen as the petals open");
+    if (st.enabled) {
+        int count = st.count;
+        if (ImGui::SliderInt("Stamen count", &count, ranges::kStamens.lo, 400)) {
+            st.count = std::clamp(count, ranges::kStamens.lo, ranges::kStamens.hi);
+            changed = true;
+        }
+        tooltip("How many stamens, placed by the golden angle in their ring");
+        changed |= slider("Stamen length (cm)", st.length, 0.05, 3.0, "%.2f", false,
+                          "A grown filament's length; it grows from 40% as the flower opens");
+        changed |= slider("Stamen spread (deg)", st.spread_deg, ranges::kStamenSpread, "%.0f",
+                          false, "How far the outer stamens lean out once the flower is open");
+        changed |= slider("Pistil (cm)", st.pistil, 0.0, 2.0, "%.2f", false,
+                          "The pistil's height in the middle (0: none)");
+    }
+    if (changed) {
+        state.commit();
+    }
+}
+
 // The petal's outline and its seeded variation (MODEL.md §20), under the shape.
 void outline_controls(AppState& state) {
     PetalOutline& o = state.params.petal.outline;
@@ -482,6 +509,7 @@ void draw_panel(AppState& state) {
             tooltip(
                 "How high the sun stands above the horizon: low light glows through "
                 "the petals seen against it.");
+            stamen_controls(state);
         }
         if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
             state.options.control_net = state.params.render.control_net;
