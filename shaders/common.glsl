@@ -50,6 +50,7 @@ vec3 ambient(vec3 n) {
 // 2×2 comparison filter on a ring `spread` texels wide, so the edge is soft (a ground far
 // below the flower takes a wide ring: the penumbra grows with the distance to the
 // occluder).
+// spread 0: one tap (what a disc floret a few pixels across takes).
 float sun_visibility(vec3 world, float spread) {
     if (u_shadows == 0) {
         return 1.0;
@@ -58,6 +59,9 @@ float sun_visibility(vec3 world, float spread) {
     vec3 q = p.xyz / p.w;
     if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0 || q.z > 1.0) {
         return 1.0;
+    }
+    if (spread == 0.0) {
+        return texture(u_shadow_map, q);
     }
     float d = spread * u_shadow_texel;
     float s = texture(u_shadow_map, vec3(q.xy + vec2(-d, -0.4 * d), q.z)) +

@@ -3,6 +3,10 @@
 // obstacles); and the ground fading into the haze. Lit by the sun with its soft shadow
 // and by the sky's hemisphere. Every colour uniform here is linear already. What a
 // software rasteriser shades a million times a frame is kept to a few texture reads.
+//
+// Each material is its own program: the renderer defines MATERIAL before this text, so
+// the compiler drops the other materials' code (llvmpipe runs both sides of a branch it
+// cannot prove uniform, so one program for all would shade every pixel as all four).
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_param;
@@ -11,7 +15,7 @@ in vec3 v_colour;  // a floret's colour (its stage and part)
 flat in mat3 v_tint;  // the petal's own turn of hue (identity elsewhere)
 
 uniform vec3 u_eye;
-uniform int u_material;  // 0 petal, 1 solid, 2 ground, 3 floret
+const int kMaterial = MATERIAL;  // 0 petal, 1 solid, 2 ground, 3 floret
 
 // Petals.
 uniform vec3 u_petal_base, u_petal_middle, u_petal_tip, u_petal_margin, u_petal_eye;
@@ -59,7 +63,7 @@ void main() {
         n = -n;  // two-sided: shade the side we see
     }
     vec3 l = u_sun_dir;
-    if (u_material == 2) {  // the ground: leaves and soil out of focus
+    if (kMaterial == 2) {  // the ground: leaves and soil out of focus
         vec2 p = v_world.xy;
         vec2 pattern = texture(u_ground_pattern, p * 0.021).rg;
         vec3 albedo = mix(u_albedo, u_soil, pattern.g) * (0.3 + 1.4 * pattern.r);
@@ -74,16 +78,17 @@ void main() {
         return;
     }
 
-    float sun = sun_visibility(v_world, 1.5);
+    // (A floret is a few pixels across: one tap of the 2×2 filter shades it as well as four.)
+    float sun = sun_visibility(v_world, kMaterial == 3 ? 0.0 : 1.5);
     float occlusion = v_occlusion;
-    if (u_material == 3) {  // a floret: matte, thin lobes let a little light through
+    if (kMaterial == 3) {  // a floret: matte, thin lobes let a little light through
         float nl = dot(n, l);
         vec3 lit = v_colour * (u_sun_colour * (max(nl, 0.0) + 0.3 * max(-nl, 0.0)) * sun +
                                ambient(n) * occlusion);
         frag_colour = output_colour(lit);
         return;
     }
-    if (u_material == 1) {  // a solid: matte, a faint sheen
+    if (kMaterial == 1) {  // a solid: matte, a faint sheen
         float diffuse = max(dot(n, l), 0.0);
         vec3 h = normalize(l + v);
         float gloss = 0.04 * pow(max(dot(n, h), 0.0), 30.0) * sun;

@@ -126,6 +126,11 @@ int main(int argc, char** argv) {
     app.add_option("--png", png_path,
                    "write rendered frames as PNG (PATTERN, e.g. out/f_%04d.png)");
     app.add_option("--size", size_text, "image size WxH (default 960x720)");
+    int antialiasing = anthesis::render::kDefaultAntialiasing;
+    app.add_option("--aa", antialiasing,
+                   "antialiasing of --png and --gif, samples a pixel: 1 none, 4 4x multisampling "
+                   "(the default), 16 4x multisampling at twice the size averaged down (thin "
+                   "petal tips and florets stay whole; some 3x the time)");
     app.add_option("--obj", obj_path, "write the tessellated petals as Wavefront OBJ (PATTERN)");
     bool obj_seeds = false;
     app.add_flag("--obj-seeds", obj_seeds, "also write the seeds into the OBJ, as small spheres");
@@ -163,6 +168,11 @@ int main(int argc, char** argv) {
         pov_path.empty() && !print_hash) {
         return fail(
             "nothing to write: give --png, --gif, --pov, --obj, --state or --hash (see --help)");
+    }
+    if (!anthesis::render::valid_antialiasing(antialiasing)) {
+        return fail("--aa " + std::to_string(antialiasing) +
+                    ": expected 1 (none), 4 (4x multisampling, the default) or 16 (4x "
+                    "multisampling at twice the size, averaged down)");
     }
     float yaw = 0.0f, pitch = 0.0f;
     if (!view_text.empty()) {
@@ -340,7 +350,7 @@ int main(int argc, char** argv) {
                     context->renderer().set_organs(anthesis::render::organs_of(flower, *params));
                 }
                 const anthesis::io::Image image =
-                    context->render(camera, options, size.width, size.height);
+                    context->render(camera, options, size.width, size.height, antialiasing);
                 if (!png_path.empty()) {
                     anthesis::io::write_png(anthesis::io::frame_path(png_path, frame), image);
                 }

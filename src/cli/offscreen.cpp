@@ -94,10 +94,10 @@ Renderer& OffscreenContext::renderer() {
 }
 
 io::Image OffscreenContext::render(const Camera& camera, const RenderOptions& options, int width,
-                                   int height) {
+                                   int height, int samples) {
     check_image_size(width, height);  // before OSMesa allocates a buffer of that size
     make_current(width, height);
-    return impl_->target->render(renderer(), camera, options, width, height);
+    return impl_->target->render(renderer(), camera, options, width, height, samples);
 }
 
 }  // namespace anthesis::render

@@ -35,8 +35,10 @@ class OffscreenContext {
     // The renderer living in this context (initialised on first use).
     Renderer& renderer();
 
-    // Draws the renderer's current geometry at width × height and reads the pixels back.
-    io::Image render(const Camera& camera, const RenderOptions& options, int width, int height);
+    // Draws the renderer's current geometry at width × height, antialiased with `samples` a
+    // pixel (ImageTarget: 1, 4 or 16), and reads the pixels back.
+    io::Image render(const Camera& camera, const RenderOptions& options, int width, int height,
+                     int samples = kDefaultAntialiasing);
 
   private:
     void make_current(int width, int height);

@@ -10,30 +10,46 @@
 namespace anthesis::render {
 
 ImageTarget::~ImageTarget() {
-    if (msaa_fbo_ != 0) {
-        const GLuint fbos[] = {msaa_fbo_, resolve_fbo_};
-        const GLuint rbos[] = {msaa_colour_, msaa_depth_, resolve_colour_};
-        glDeleteFramebuffers(2, fbos);
-        glDeleteRenderbuffers(3, rbos);
+    if (draw_fbo_ != 0) {
+        const GLuint fbos[] = {draw_fbo_, big_fbo_, resolve_fbo_};
+        const GLuint rbos[] = {draw_colour_, draw_depth_, big_colour_, resolve_colour_};
+        glDeleteFramebuffers(3, fbos);
+        glDeleteRenderbuffers(4, rbos);
     }
 }
 
-void ImageTarget::ensure(int width, int height) {
-    if (width == width_ && height == height_) {
+void ImageTarget::ensure(int width, int height, int samples) {
+    if (width == width_ && height == height_ && samples == samples_) {
         return;
     }
-    if (msaa_fbo_ == 0) {
-        glGenFramebuffers(1, &msaa_fbo_);
+    if (draw_fbo_ == 0) {
+        glGenFramebuffers(1, &draw_fbo_);
+        glGenFramebuffers(1, &big_fbo_);
         glGenFramebuffers(1, &resolve_fbo_);
-        glGenRenderbuffers(1, &msaa_colour_);
-        glGenRenderbuffers(1, &msaa_depth_);
+        glGenRenderbuffers(1, &draw_colour_);
+        glGenRenderbuffers(1, &draw_depth_);
+        glGenRenderbuffers(1, &big_colour_);
         glGenRenderbuffers(1, &resolve_colour_);
     }
-    GLint max_samples = 1;
+    width_ = height_ = samples_ = 0;  // until every buffer below is made
+    GLint max_samples = 1, max_side = kMaxImageSide;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    const GLsizei samples = std::clamp(max_samples, 1, 4);
-    if (!attach_renderbuffers(msaa_fbo_, msaa_colour_, msaa_depth_, samples, width, height)) {
-        throw RenderError("the multisampled offscreen framebuffer is incomplete");
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_side);
+    const GLsizei multisamples = samples == 1 ? 0 : std::clamp(max_samples, 1, 4);
+    const int scale = samples == 16 ? 2 : 1;
+    if (width * scale > max_side || height * scale > max_side) {
+        throw RenderError("antialiasing 16 at " + std::to_string(width) + "x" +
+                          std::to_string(height) + " draws " + std::to_string(width * scale) + "x" +
+                          std::to_string(height * scale) + ", over this OpenGL's " +
+                          std::to_string(max_side) + " a side (use 4)");
+    }
+    if (!attach_renderbuffers(draw_fbo_, draw_colour_, draw_depth_, multisamples, width * scale,
+                              height * scale)) {
+        throw RenderError("the offscreen framebuffer is incomplete");
+    }
+    if (scale > 1 &&
+        !attach_renderbuffers(big_fbo_, big_colour_, 0, 0, width * scale, height * scale)) {
+        throw RenderError("the offscreen supersampled framebuffer is incomplete");
     }
     if (!attach_renderbuffers(resolve_fbo_, resolve_colour_, 0, 0, width, height)) {
         throw RenderError("the offscreen resolve framebuffer is incomplete");
@@ -41,6 +57,8 @@ void ImageTarget::ensure(int width, int height) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     width_ = width;
     height_ = height;
+    samples_ = samples;
+    scale_ = scale;
 }
 
 bool attach_renderbuffers(unsigned fbo, unsigned colour, unsigned depth, int samples, int width,
@@ -91,15 +109,40 @@ io::Image ImageTarget::read_back(int width, int height) {
 }
 
 io::Image ImageTarget::render(Renderer& renderer, const Camera& camera,
-                              const RenderOptions& options, int width, int height) {
+                              const RenderOptions& options, int width, int height, int samples) {
     check_image_size(width, height);
-    ensure(width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-    renderer.draw(camera, width, height, options);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
-    glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    if (!valid_antialiasing(samples)) {
+        throw RenderError("antialiasing " + std::to_string(samples) +
+                          ": expected 1 (none), 4 (4x multisampling) or 16 (4x multisampling "
+                          "at twice the size, averaged down)");
+    }
+    ensure(width, height, samples);
+    const int w = width * scale_, h = height * scale_;
+    glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    if (scale_ > 1) {
+        RenderOptions larger = options;  // markers keep their size in the image
+        larger.point_size = options.point_size * static_cast<float>(scale_);
+        renderer.draw(camera, w, h, larger);
+    } else {
+        renderer.draw(camera, w, h, options);
+    }
+    GLuint read_from = draw_fbo_;
+    auto blit = [&](GLuint to, int to_w, int to_h, GLenum filter) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, read_from);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+        glBlitFramebuffer(0, 0, w, h, 0, 0, to_w, to_h, GL_COLOR_BUFFER_BIT, filter);
+        read_from = to;
+    };
+    if (samples > 1 && scale_ > 1) {
+        blit(big_fbo_, w, h, GL_NEAREST);  // the multisamples resolved, at twice the size
+    }
+    if (scale_ > 1) {
+        // Linear at exactly half the size: each pixel the mean of its 2 × 2.
+        blit(resolve_fbo_, width, height, GL_LINEAR);
+    } else if (samples > 1) {
+        blit(resolve_fbo_, width, height, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read_from);
     io::Image image = read_back(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const GLenum error = glGetError();

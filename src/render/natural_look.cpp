@@ -43,9 +43,14 @@ constexpr int kGroundPatternSize = 256;
 constexpr float kHazeNear = 1.5f, kHazeFar = 12.0f;
 constexpr float kHazeNearCm = 25.0f, kHazeFarCm = 140.0f;
 
-// A fragment shader of the natural look: the version, common.glsl, then its own text.
-std::string natural_fragment(const char* body) {
-    return std::string("#version 330 core\n") + anthesis_shader_common_glsl + "\n" + body;
+// The materials of natural.frag, each compiled into a program of its own.
+enum Material { kPetal = 0, kSolid = 1, kGround = 2, kFloret = 3 };
+
+// A fragment shader of the natural look: the version, the material it shades (natural.frag),
+// common.glsl, then its own text.
+std::string natural_fragment(const char* body, Material material = kPetal) {
+    return std::string("#version 330 core\n#define MATERIAL ") + std::to_string(material) + "\n" +
+           anthesis_shader_common_glsl + "\n" + body;
 }
 
 glm::vec3 srgb_to_linear(const glm::vec3& c) {
@@ -122,9 +127,15 @@ void Renderer::init_natural() {
     natural_program_ =
         compile_program(anthesis_shader_natural_vert,
                         natural_fragment(anthesis_shader_natural_frag).c_str(), "natural");
-    natural_seed_program_ =
-        compile_program(anthesis_shader_natural_seed_vert,
-                        natural_fragment(anthesis_shader_natural_frag).c_str(), "natural seed");
+    solid_program_ =
+        compile_program(anthesis_shader_natural_vert,
+                        natural_fragment(anthesis_shader_natural_frag, kSolid).c_str(), "solid");
+    ground_program_ =
+        compile_program(anthesis_shader_natural_vert,
+                        natural_fragment(anthesis_shader_natural_frag, kGround).c_str(), "ground");
+    natural_seed_program_ = compile_program(
+        anthesis_shader_natural_seed_vert,
+        natural_fragment(anthesis_shader_natural_frag, kSolid).c_str(), "natural seed");
     sky_program_ = compile_program(anthesis_shader_sky_vert,
                                    natural_fragment(anthesis_shader_sky_frag).c_str(), "sky");
     shadow_program_ =
@@ -144,9 +155,9 @@ void Renderer::init_natural() {
 
     // The florets: every stage at every level of detail in one buffer (position, normal,
     // part), and the instances (foot and radius, axis and openness) beside it.
-    floret_program_ =
-        compile_program(anthesis_shader_natural_floret_vert,
-                        natural_fragment(anthesis_shader_natural_frag).c_str(), "natural floret");
+    floret_program_ = compile_program(
+        anthesis_shader_natural_floret_vert,
+        natural_fragment(anthesis_shader_natural_frag, kFloret).c_str(), "natural floret");
     std::vector<float> floret_vertices;
     std::vector<std::uint32_t> floret_indices;
     for (int detail = 0; detail < kFloretDetails; ++detail) {
@@ -250,10 +261,12 @@ void Renderer::init_natural() {
 
 void Renderer::shutdown_natural() {
     for (GLuint program :
-         {natural_program_, natural_seed_program_, sky_program_, shadow_program_}) {
+         {natural_program_, solid_program_, ground_program_, natural_seed_program_, sky_program_,
+          shadow_program_, ground_shadow_program_, floret_program_}) {
         glDeleteProgram(program);
     }
-    natural_program_ = natural_seed_program_ = sky_program_ = shadow_program_ = 0;
+    natural_program_ = solid_program_ = ground_program_ = natural_seed_program_ = sky_program_ =
+        shadow_program_ = ground_shadow_program_ = floret_program_ = 0;
     glDeleteVertexArrays(1, &empty_vao_);
     glDeleteFramebuffers(1, &shadow_fbo_);
     const GLuint textures[] = {shadow_texture_, veins_texture_};
@@ -329,7 +342,7 @@ void Renderer::draw_organs_depth() {
     }
 }
 
-void Renderer::draw_florets(const Camera& camera, int height) {
+void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
     // The level of detail by the nearest floret's size on screen: under 4 pixels across
     // the coarsest, under 10 the middle one.
     const glm::mat4 to_view = camera.view();
@@ -341,7 +354,12 @@ void Renderer::draw_florets(const Camera& camera, int height) {
                              ? largest_floret_ * 0.5f * static_cast<float>(height) /
                                    (std::tan(0.5f * glm::radians(camera.fov_deg)) * nearest)
                              : std::numeric_limits<float>::infinity();
-    const int detail = pixels < 4.0f ? 2 : pixels < 10.0f ? 1 : 0;
+    const int detail = std::min(kFloretDetails - 1, (pixels < 4.0f    ? 2
+                                                     : pixels < 10.0f ? 1
+                                                                      : 0) +
+                                                        (coarser ? 1 : 0));
+    floret_detail_ = detail;
+    floret_pixels_ = pixels;
     glBindVertexArray(floret_vao_);
     glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
     for (int k = 0; k < kFloretStages; ++k) {
@@ -367,11 +385,12 @@ float Renderer::ground_height(const RenderOptions& options) const {
     return ground_.enabled ? static_cast<float>(ground_.height) : options.natural.ground_height;
 }
 
-void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
+void Renderer::render_shadow_map(const NaturalLook& look, float ground, bool lowered) {
     const glm::vec3 sun = sun_direction(look);
     const int size = std::clamp(look.shadow_size, 64, 4096);
+    lowered = lowered && lowered_index_count_ > 0;
     if (!shadow_dirty_ && sun == shadow_sun_ && ground == shadow_ground_ &&
-        size == shadow_texture_size_) {
+        size == shadow_texture_size_ && lowered == shadow_lowered_) {
         return;
     }
     GLint previous_fbo = 0;
@@ -425,7 +444,7 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
                        glm::value_ptr(light));
     glUniform1i(uniform(shadow_program_, "u_instanced"), 0);
     if (index_count_ > 0) {
-        draw_surface(false);
+        draw_surface(lowered);
     }
     draw_organs_depth();  // (the florets' shadow is the receptacle's top, just below them)
     if (obstacle_index_count_ > 0) {
@@ -463,7 +482,7 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
                        glm::value_ptr(oblique));
     glUniform1i(uniform(ground_shadow_program_, "u_instanced"), 0);
     if (index_count_ > 0) {
-        draw_surface(false);
+        draw_surface(lowered);
     }
     draw_organs_depth();
     if (obstacle_index_count_ > 0) {
@@ -481,6 +500,7 @@ void Renderer::render_shadow_map(const NaturalLook& look, float ground) {
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous_fbo));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     shadow_dirty_ = false;
+    shadow_lowered_ = lowered;
     shadow_sun_ = sun;
     shadow_ground_ = ground;
     ++shadow_renders_;
@@ -492,7 +512,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
     const float ground = ground_height(options);
     const bool shadows = look.shadow_size > 0;
     if (shadows && options.surface) {
-        render_shadow_map(look, ground);
+        render_shadow_map(look, ground, options.lowered_surface);
     }
 
     glViewport(0, 0, width, height);
@@ -553,7 +573,6 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         // The petals first: nearest the eye, they hide most of what is drawn after.
         if (index_count_ > 0) {
             const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
-            glUniform1i(uniform(natural_program_, "u_material"), 0);
             glUniform1i(uniform(natural_program_, "u_vertices_per_petal"),
                         lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
             set_vec3(natural_program_, "u_petal_base", srgb_to_linear(look.petal_base));
@@ -574,11 +593,12 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         }
 
         // Obstacles: grey solids.
-        glUniform1i(uniform(natural_program_, "u_material"), 1);
+        use(solid_program_);
+        glUniform1i(uniform(solid_program_, "u_vertices_per_petal"), 0);
         if (obstacle_index_count_ > 0) {
             glBindVertexArray(obstacle_vao_);
             for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
-                set_vec3(natural_program_, "u_albedo",
+                set_vec3(solid_program_, "u_albedo",
                          srgb_to_linear(static_cast<int>(k) == options.highlight_obstacle
                                             ? options.highlight_obstacle_colour
                                             : options.obstacle_colour));
@@ -594,7 +614,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         for (const auto& [range, colour] : {std::pair{stem_indices_, look.stem},
                                             std::pair{receptacle_indices_, look.receptacle}}) {
             if (range.second > 0) {
-                set_vec3(natural_program_, "u_albedo", srgb_to_linear(colour));
+                set_vec3(solid_program_, "u_albedo", srgb_to_linear(colour));
                 glDrawElements(
                     GL_TRIANGLES, range.second, GL_UNSIGNED_INT,
                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(range.first) *
@@ -602,45 +622,45 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             }
         }
 
-        // The ground, fading into the haze with distance from the flower.
-        Box3 box = bounds();
-        if (box.isEmpty()) {
-            box = Box3(Vec3::Zero(), Vec3::Zero());
-        }
-        const Vec3 c = box.center();
-        const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
-        glUniform1i(uniform(natural_program_, "u_material"), 2);
-        set_vec3(natural_program_, "u_albedo", srgb_to_linear(look.ground));
-        set_vec3(natural_program_, "u_soil", srgb_to_linear(glm::vec3(0.30f, 0.24f, 0.16f)));
-        glUniformMatrix4fv(uniform(natural_program_, "u_ground_shadow_matrix"), 1, GL_FALSE,
-                           glm::value_ptr(shadowed ? ground_shadow_matrix_ : glm::mat4(0.0f)));
-        set_vec3(natural_program_, "u_focus",
-                 glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
-        const float haze_far = std::max(kHazeFar * size, kHazeFarCm);
-        glUniform1f(uniform(natural_program_, "u_haze_near"),
-                    std::max(kHazeNear * size, kHazeNearCm));
-        glUniform1f(uniform(natural_program_, "u_haze_far"), haze_far);
-        // Wide enough that its edge is lost in the haze.
-        draw_ground_square(ground, 1.3 * haze_far / 10.0);
-
         // The disc florets, or else the seeds as closed spheres, their far sides culled.
         if (floret_count_ > 0) {
             use(floret_program_);
-            glUniform1i(uniform(floret_program_, "u_material"), 3);
             set_vec3(floret_program_, "u_floret_bud", srgb_to_linear(look.floret_bud));
             set_vec3(floret_program_, "u_floret_open", srgb_to_linear(look.floret_open));
             set_vec3(floret_program_, "u_floret_spent", srgb_to_linear(look.floret_spent));
             set_vec3(floret_program_, "u_floret_pollen", srgb_to_linear(look.floret_pollen));
-            draw_florets(camera, height);
+            draw_florets(camera, height, options.lowered_surface);
         } else if (seed_count_ > 0) {
             use(natural_seed_program_);
-            glUniform1i(uniform(natural_seed_program_, "u_material"), 1);
             set_vec3(natural_seed_program_, "u_albedo", srgb_to_linear(look.seed));
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
             draw_seeds(choose_seed_detail(camera, height));
             glDisable(GL_CULL_FACE);
         }
+
+        // The ground after everything on it (its pixels under the flower are never shaded),
+        // fading into the haze with distance from the flower.
+        Box3 box = bounds();
+        if (box.isEmpty()) {
+            box = Box3(Vec3::Zero(), Vec3::Zero());
+        }
+        const Vec3 c = box.center();
+        const float size = std::max(static_cast<float>(box.diagonal().norm()), 1.0f);
+        use(ground_program_);
+        glUniform1i(uniform(ground_program_, "u_vertices_per_petal"), 0);
+        set_vec3(ground_program_, "u_albedo", srgb_to_linear(look.ground));
+        set_vec3(ground_program_, "u_soil", srgb_to_linear(glm::vec3(0.30f, 0.24f, 0.16f)));
+        glUniformMatrix4fv(uniform(ground_program_, "u_ground_shadow_matrix"), 1, GL_FALSE,
+                           glm::value_ptr(shadowed ? ground_shadow_matrix_ : glm::mat4(0.0f)));
+        set_vec3(ground_program_, "u_focus",
+                 glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()), ground));
+        const float haze_far = std::max(kHazeFar * size, kHazeFarCm);
+        glUniform1f(uniform(ground_program_, "u_haze_near"),
+                    std::max(kHazeNear * size, kHazeNearCm));
+        glUniform1f(uniform(ground_program_, "u_haze_far"), haze_far);
+        // Wide enough that its edge is lost in the haze.
+        draw_ground_square(ground, 1.3 * haze_far / 10.0);
     }
 
     // The sky last, only where nothing else was drawn (its depth is the far plane's).

@@ -224,6 +224,10 @@ class Renderer {
     int colliding_points() const { return colliding_count_; }
     // The seeds' level of detail in the last picture drawn (kSeedDetails).
     int seed_detail() const { return seed_detail_; }
+    // The florets' level of detail in the last picture drawn (floret_mesh's, 0 finest) and
+    // how many pixels across the nearest one was.
+    int floret_detail() const { return floret_detail_; }
+    float floret_pixels() const { return floret_pixels_; }
 
     // A vein map over the petals' (s, t), `width` × `height` values in 0..1 row by row
     // (s down the rows, t along them), which the natural look darkens the petals along;
@@ -234,18 +238,22 @@ class Renderer {
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);
 
     // How many times the sun's shadow map was drawn (it is drawn again only when the
-    // geometry or the sun changes).
+    // geometry or the sun changes, or a lowered picture follows a full one or the other way
+    // round: a lowered picture's shadow is cast by its coarser petals).
     int shadow_renders() const { return shadow_renders_; }
 
   private:
     void init_natural();
     void draw_organs_depth();  // the stem and the receptacle into a bound shadow pass
-    void draw_florets(const Camera& camera, int height);
+    // `coarser`: one level of detail coarser than the picture's size asks for (a lowered
+    // picture, RenderOptions::lowered_surface).
+    void draw_florets(const Camera& camera, int height, bool coarser);
     void shutdown_natural();
     void draw_natural(const Camera& camera, int width, int height, const RenderOptions& options);
     void draw_plain(const Camera& camera, int width, int height, const RenderOptions& options);
     void draw_overlays(const glm::mat4& view_projection, const RenderOptions& options);
-    void render_shadow_map(const NaturalLook& look, float ground_height);
+    // `lowered`: from the coarser petals of set_lowered_surface (a lowered picture's shadow).
+    void render_shadow_map(const NaturalLook& look, float ground_height, bool lowered);
     // The seeds' level of detail for this camera (kSeedDetails), also kept in seed_detail_.
     int choose_seed_detail(const Camera& camera, int height);
     void draw_seeds(int level);
@@ -255,7 +263,9 @@ class Renderer {
     void draw_ground_square(double height, double scale);
     float ground_height(const RenderOptions& options) const;
 
-    unsigned natural_program_ = 0, natural_seed_program_ = 0, sky_program_ = 0;
+    // The natural look's programs: one a material (natural.frag), so each shades only its own.
+    unsigned natural_program_ = 0, solid_program_ = 0, ground_program_ = 0;
+    unsigned natural_seed_program_ = 0, sky_program_ = 0;
     unsigned shadow_program_ = 0, ground_shadow_program_ = 0;
     unsigned empty_vao_ = 0;
     // The ground's own shadow: the flower projected along the sun onto the ground plane,
@@ -265,6 +275,7 @@ class Renderer {
     unsigned shadow_fbo_ = 0, shadow_texture_ = 0, veins_texture_ = 0;
     int shadow_texture_size_ = 0;
     bool shadow_dirty_ = true;
+    bool shadow_lowered_ = false;  // the maps were drawn from the coarser petals
     glm::vec3 shadow_sun_{0.0f};
     float shadow_ground_ = 0.0f;
     glm::mat4 shadow_matrix_{1.0f};  // world to the map's [0, 1]³
@@ -280,6 +291,8 @@ class Renderer {
     std::array<std::array<std::pair<int, int>, kFloretStages>, kFloretDetails> floret_meshes_{};
     std::array<std::pair<int, int>, kFloretStages> floret_stage_instances_{};  // first, count
     int floret_count_ = 0;
+    int floret_detail_ = 0;
+    float floret_pixels_ = 0.0f;
     float largest_floret_ = 0.0f;
     std::vector<glm::vec3> floret_feet_;  // for the level of detail
 
