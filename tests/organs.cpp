@@ -295,7 +295,7 @@ TEST_CASE("organs: seen from above, the florets' mouths cover the disc", "[organ
 }
 
 TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
-    for (int detail = 0; detail <= 2; ++detail) {
+    for (int detail = 0; detail <= 3; ++detail) {
         INFO("detail " << detail);
         const SolidMesh finer = anthesis::floret_mesh(1.0, detail == 0 ? 0 : detail - 1);
         for (const double o : {0.0, 0.3, 0.5, 0.8, 1.0, 1.3, 1.5, 1.8, 2.0}) {
@@ -333,7 +333,7 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
         }
         return z;
     };
-    for (int detail = 0; detail <= 2; ++detail) {
+    for (int detail = 0; detail <= 3; ++detail) {
         INFO("detail " << detail);
         // Open (from 0.8): the lobes' tips at radius 1.
         for (const double o : {0.8, 1.0, 1.2}) {

@@ -365,14 +365,17 @@ inline FloretPose floret_pose(double openness) {
 // The floret at `openness` (0..2) in its own frame: axis +z, foot at the origin, height
 // about 1 and, open, the lobes' tips at radius 1 (Floret::radius is the unit). At
 // lobes_detail 0 (the finest) 20 sides, two rings along each lobe, 145 triangles; at 1,
-// 10 sides, 80; at 2, 10 sides and one ring, 50. Triangles that close to a point (the
-// bud's tip) are left out. Normals point out of the floret (the lobes' outer face, which is
-// underneath once they open): draw it two-sided, as the petals.
+// 10 sides, 80; at 2, 10 sides and one ring, 50; at 3, 5 sides (each lobe's middle) and
+// one ring, 30 (a floret a few pixels across in a picture drawn while the view changes). Triangles
+// that close to a point (the bud's tip) are left out. Normals point out of the floret (the lobes'
+// outer face, which is underneath once they open): draw it two-sided, as the petals.
 inline SolidMesh floret_mesh(double openness, int lobes_detail) {
-    const int detail_level = std::clamp(lobes_detail, 0, 2);
+    const int detail_level = std::clamp(lobes_detail, 0, 3);
     const FloretPose pose = floret_pose(openness);
-    const int sides = detail_level == 0 ? 4 * kFloretLobes : 2 * kFloretLobes;
-    const int lobe_rings = detail_level == 2 ? 1 : 2;
+    const int sides = detail_level == 0   ? 4 * kFloretLobes
+                      : detail_level == 3 ? kFloretLobes
+                                          : 2 * kFloretLobes;
+    const int lobe_rings = detail_level >= 2 ? 1 : 2;
     SolidMesh mesh;
     auto e_r = [](double phi) { return Vec3(std::cos(phi), std::sin(phi), 0.0); };
     auto e_phi = [](double phi) { return Vec3(-std::sin(phi), std::cos(phi), 0.0); };
@@ -444,7 +447,7 @@ inline SolidMesh floret_mesh(double openness, int lobes_detail) {
     // A plug in the throat, facing up, that the pollen stands on.
     const double plug_z = 0.92 * pose.throat_height;
     const std::uint32_t plug = mesh.add(Vec3(0.0, 0.0, plug_z), e_z);
-    const int plug_sides = sides / 2;
+    const int plug_sides = detail_level == 3 ? sides : sides / 2;
     for (int j = 0; j < plug_sides; ++j) {
         const double phi = 2.0 * kPi * j / plug_sides;
         mesh.add(0.97 * pose.throat_radius * e_r(phi) + plug_z * e_z, e_z);

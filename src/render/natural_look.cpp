@@ -343,8 +343,9 @@ void Renderer::draw_organs_depth() {
 }
 
 void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
-    // The level of detail by the nearest floret's size on screen: under 4 pixels across
-    // the coarsest, under 10 the middle one.
+    // The level of detail by the nearest floret's radius on screen: under 4 pixels level 2,
+    // under 10 level 1, else the finest; a lowered picture (drawn smaller while the view
+    // changes, and scaled up) two levels coarser, down to level 3 (five sides, only there).
     const glm::mat4 to_view = camera.view();
     float nearest = std::numeric_limits<float>::infinity();
     for (const glm::vec3& foot : floret_feet_) {
@@ -354,10 +355,8 @@ void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
                              ? largest_floret_ * 0.5f * static_cast<float>(height) /
                                    (std::tan(0.5f * glm::radians(camera.fov_deg)) * nearest)
                              : std::numeric_limits<float>::infinity();
-    const int detail = std::min(kFloretDetails - 1, (pixels < 4.0f    ? 2
-                                                     : pixels < 10.0f ? 1
-                                                                      : 0) +
-                                                        (coarser ? 1 : 0));
+    const int by_size = pixels < 4.0f ? 2 : pixels < 10.0f ? 1 : 0;
+    const int detail = std::min(kFloretDetails - 1, by_size + (coarser ? 2 : 0));
     floret_detail_ = detail;
     floret_pixels_ = pixels;
     glBindVertexArray(floret_vao_);

@@ -87,7 +87,7 @@ struct Organs {
 // The floret meshes the renderer keeps: openness 0, 0.25, …, 2 (each floret is drawn with
 // the nearest), at kFloretDetails levels of detail.
 inline constexpr int kFloretStages = 9;
-inline constexpr int kFloretDetails = 3;
+inline constexpr int kFloretDetails = 4;
 
 // The direction towards the natural look's sun.
 glm::vec3 sun_direction(const NaturalLook& look);
@@ -225,7 +225,7 @@ class Renderer {
     // The seeds' level of detail in the last picture drawn (kSeedDetails).
     int seed_detail() const { return seed_detail_; }
     // The florets' level of detail in the last picture drawn (floret_mesh's, 0 finest) and
-    // how many pixels across the nearest one was.
+    // the nearest one's radius in pixels.
     int floret_detail() const { return floret_detail_; }
     float floret_pixels() const { return floret_pixels_; }
 
@@ -245,8 +245,8 @@ class Renderer {
   private:
     void init_natural();
     void draw_organs_depth();  // the stem and the receptacle into a bound shadow pass
-    // `coarser`: one level of detail coarser than the picture's size asks for (a lowered
-    // picture, RenderOptions::lowered_surface).
+    // `coarser`: coarser than the picture's size asks for (a lowered picture,
+    // RenderOptions::lowered_surface).
     void draw_florets(const Camera& camera, int height, bool coarser);
     void shutdown_natural();
     void draw_natural(const Camera& camera, int width, int height, const RenderOptions& options);
