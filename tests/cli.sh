@@ -147,6 +147,22 @@ check "bad --view exits 2" test $? -eq 2
 check "bad --view named" grep -q "^anthesis-render: --view '10,95': expected YAW,PITCH" <<<"$err"
 check "bad --view writes nothing" test ! -e "$tmp/v.png"
 
+# --aa: the antialiasing of PNG and GIF frames, 1, 4 (the default) or 16 samples a pixel;
+# any other is refused, naming the option, before anything is written.
+"$bin/anthesis-render" --frame 100 --png "$tmp/aa1.png" --size 160x120 --aa 1
+"$bin/anthesis-render" --frame 100 --png "$tmp/aa16.png" --size 160x120 --aa 16
+check "--aa 1 renders" test -s "$tmp/aa1.png"
+check "--aa 16 renders" test -s "$tmp/aa16.png"
+check "--aa changes the picture" bash -c "! cmp -s '$tmp/aa1.png' '$tmp/aa16.png'"
+check "--aa 4 is the default" bash -c "'$bin/anthesis-render' --frame 100 --png '$tmp/aa4.png' \
+    --size 160x120 --aa 4 && cmp -s '$tmp/aa4.png' '$tmp/front.png'"
+for bad in 0 99; do
+    err=$("$bin/anthesis-render" --frame 1 --png "$tmp/aa_bad.png" --aa $bad 2>&1)
+    check "bad --aa $bad exits 2" test $? -eq 2
+    check "bad --aa $bad named" grep -q "^anthesis-render: --aa $bad: expected 1 (none), 4" <<<"$err"
+    check "bad --aa $bad writes nothing" test ! -e "$tmp/aa_bad.png"
+done
+
 # Collision detection from the command line: the state gains the pairs and genomes.
 "$bin/anthesis-render" --preset "$presets/fig-7-4.json" --frame 150 --state "$tmp/loose.json" \
     --set collision.enabled=true --set physics.enabled=false

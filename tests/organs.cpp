@@ -303,7 +303,8 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
             const SolidMesh m = anthesis::floret_mesh(o, detail);
             check_mesh(m);
             CHECK(m.triangles.size() <= 150);
-            CHECK(m.triangles.size() >= 30);
+            // (Level 3, five sides, loses five more at the bud's closed tip.)
+            CHECK(m.triangles.size() >= (detail == 3 ? 25u : 30u));
             // Parts: the tube and lobes, and some pollen.
             REQUIRE(m.part.size() == m.vertices.size());
             CHECK(std::count(m.part.begin(), m.part.end(), anthesis::kFloretPollen) >= 6);
@@ -373,7 +374,7 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
     CHECK(a.vertices == b.vertices);
     CHECK(a.triangles == b.triangles);
     CHECK(anthesis::floret_mesh(-1.0, -3).vertices == anthesis::floret_mesh(0.0, 0).vertices);
-    CHECK(anthesis::floret_mesh(5.0, 9).vertices == anthesis::floret_mesh(2.0, 2).vertices);
+    CHECK(anthesis::floret_mesh(5.0, 9).vertices == anthesis::floret_mesh(2.0, 3).vertices);
 }
 
 TEST_CASE("organs: the floret basis turns +z onto the axis", "[organs]") {

@@ -7,6 +7,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -698,4 +701,82 @@ TEST_CASE("render: natural look: the veins show as contrast across the petals") 
                                                 << off);
     CHECK(off == Approx(plain).epsilon(1e-6));
     CHECK(veined > 1.15 * plain);
+}
+
+// Antialiasing (ImageTarget's samples a pixel): where the petals' outline crosses a pixel
+// on the plain look's flat background, the pixel is a blend of the petal (its inner
+// neighbour, across the outline from the background) and the background. Single-sampled,
+// each pixel is one or the other; 4× multisampled, most outline pixels are blends, in
+// quarters; 16 samples (4× multisampled at twice the size, averaged down) blend in finer
+// steps.
+TEST_CASE("render: antialiasing blends the petals' outline into the background") {
+    Scene scene;
+    const anthesis::render::RenderOptions options = plain();
+    const std::array<int, 3> bg{static_cast<int>(options.background.r * 255 + 0.5f),
+                                static_cast<int>(options.background.g * 255 + 0.5f),
+                                static_cast<int>(options.background.b * 255 + 0.5f)};
+    struct Outline {
+        int pixels = 0;            // petal pixels with the background beside them
+        int blended = 0;           // of those, a blend: a tenth to nine tenths of the way
+        double off_quarter = 0.0;  // the blends' mean distance from a multiple of 1/4
+    };
+    auto outline = [&](int samples) {
+        const int w = 320, h = 240;
+        const anthesis::io::Image image =
+            scene.context.render(scene.camera, options, w, h, samples);
+        auto is_bg = [&](int x, int y) { return near(image.pixel(x, y), bg[0], bg[1], bg[2], 2); };
+        Outline o;
+        for (int y = 2; y < h - 2; ++y) {
+            for (int x = 2; x < w - 2; ++x) {
+                if (is_bg(x, y)) {
+                    continue;
+                }
+                for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                    if (!is_bg(x + dx, y + dy) || is_bg(x - dx, y - dy)) {
+                        continue;
+                    }
+                    // How far the pixel is from the background towards its inner neighbour.
+                    const std::uint8_t* p = image.pixel(x, y);
+                    const std::uint8_t* q = image.pixel(x - dx, y - dy);
+                    double along = 0.0, span = 0.0;
+                    for (int c = 0; c < 3; ++c) {
+                        along += (p[c] - bg[c]) * (q[c] - bg[c]);
+                        span += (q[c] - bg[c]) * (q[c] - bg[c]);
+                    }
+                    const double t = std::clamp(along / std::max(span, 1.0), 0.0, 1.0);
+                    ++o.pixels;
+                    if (t > 0.1 && t < 0.9) {
+                        ++o.blended;
+                        o.off_quarter += std::abs(t - std::round(4.0 * t) / 4.0);
+                    }
+                    break;
+                }
+            }
+        }
+        o.off_quarter /= std::max(o.blended, 1);
+        return o;
+    };
+    const Outline none = outline(1), four = outline(4), sixteen = outline(16);
+    INFO("outline pixels " << none.pixels << " / " << four.pixels << " / " << sixteen.pixels
+                           << ", blended " << none.blended << " / " << four.blended << " / "
+                           << sixteen.blended << ", off a quarter " << none.off_quarter << " / "
+                           << four.off_quarter << " / " << sixteen.off_quarter);
+    REQUIRE(none.pixels > 200);
+    REQUIRE(four.pixels > 200);
+    REQUIRE(sixteen.pixels > 200);
+    // Share of the outline blended: without antialiasing only where the petal's own shade
+    // changes at its edge (some 23 %), with it most (some 80 %).
+    auto share = [](const Outline& o) { return static_cast<double>(o.blended) / o.pixels; };
+    CHECK(share(none) < 0.35);
+    CHECK(share(four) > 0.6);
+    CHECK(share(sixteen) > 0.6);
+    CHECK(share(four) > 2.0 * share(none));
+    // 4 samples blend in quarters (0.043 from the nearest quarter on average); 16 in
+    // sixteenths, spread between them (0.063, as far as values spread at random are).
+    CHECK(sixteen.off_quarter > four.off_quarter + 0.01);
+    // The default is 4× multisampling: the same picture as asking for 4.
+    CHECK(scene.render(options, 320, 240).rgba ==
+          scene.context.render(scene.camera, options, 320, 240, 4).rgba);
+    CHECK_THROWS_WITH(scene.context.render(scene.camera, options, 320, 240, 2),
+                      Catch::Contains("antialiasing 2: expected 1 (none), 4"));
 }
