@@ -607,6 +607,38 @@ TEST_CASE("render: natural look: the shadow map is drawn again only when the geo
     CHECK(renderer.shadow_renders() == first + 2);
 }
 
+// The app's lowered view (drawn smaller while it changes): its florets two levels coarser
+// than their size asks for and its shadow cast by the coarser petals; the full picture
+// after it draws the shadow again from the fine ones and the florets at their own level.
+TEST_CASE("render: natural look: a lowered picture takes coarser florets and shadows") {
+    const anthesis::Parameters params = anthesis::io::load_preset("");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    const anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
+    REQUIRE_FALSE(organs.florets.empty());
+    renderer.set_organs(organs);
+    renderer.set_lowered_surface(anthesis::tessellate(open, 8));
+    const anthesis::render::Camera camera = anthesis::render::default_camera(sim);
+    anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    context.render(camera, options, 640, 480);
+    const int full = renderer.floret_detail(), shadows = renderer.shadow_renders();
+    INFO("florets " << renderer.floret_pixels() << " px, level " << full);
+    CHECK(full < 2);
+    options.lowered_surface = true;
+    context.render(camera, options, 640, 480);
+    CHECK(renderer.floret_detail() == std::min(full + 2, anthesis::render::kFloretDetails - 1));
+    CHECK(renderer.shadow_renders() == shadows + 1);  // from the coarser petals
+    context.render(camera, options, 640, 480);
+    CHECK(renderer.shadow_renders() == shadows + 1);  // kept while nothing changes
+    options.lowered_surface = false;
+    context.render(camera, options, 640, 480);
+    CHECK(renderer.floret_detail() == full);
+    CHECK(renderer.shadow_renders() == shadows + 2);  // from the fine ones again
+}
+
 // Not met yet (issue 20): the lanceolate rays' pointed bases leave wedges of ground between
 // them next to the disc; strap-shaped bases that overlap under the rim (a trimmed outline)
 // or the involucral bracts under them will close them. Hidden ([.]: the suite leaves it
