@@ -296,7 +296,7 @@ TEST_CASE("organs: seen from above, the florets' mouths cover the disc", "[organ
 }
 
 TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
-    for (int detail = 0; detail <= 2; ++detail) {
+    for (int detail = 0; detail <= 3; ++detail) {
         INFO("detail " << detail);
         const SolidMesh finer = anthesis::floret_mesh(1.0, detail == 0 ? 0 : detail - 1);
         for (const double o : {0.0, 0.3, 0.5, 0.8, 1.0, 1.3, 1.5, 1.8, 2.0}) {
@@ -304,7 +304,8 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
             const SolidMesh m = anthesis::floret_mesh(o, detail);
             check_mesh(m);
             CHECK(m.triangles.size() <= 150);
-            CHECK(m.triangles.size() >= 30);
+            // (Level 3, five sides, loses five more at the bud's closed tip.)
+            CHECK(m.triangles.size() >= (detail == 3 ? 25u : 30u));
             // Parts: the tube and lobes, and some pollen.
             REQUIRE(m.part.size() == m.vertices.size());
             CHECK(std::count(m.part.begin(), m.part.end(), anthesis::kFloretPollen) >= 6);
@@ -334,7 +335,7 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
         }
         return z;
     };
-    for (int detail = 0; detail <= 2; ++detail) {
+    for (int detail = 0; detail <= 3; ++detail) {
         INFO("detail " << detail);
         // Open (from 0.8): the lobes' tips at radius 1.
         for (const double o : {0.8, 1.0, 1.2}) {
@@ -374,7 +375,7 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
     CHECK(a.vertices == b.vertices);
     CHECK(a.triangles == b.triangles);
     CHECK(anthesis::floret_mesh(-1.0, -3).vertices == anthesis::floret_mesh(0.0, 0).vertices);
-    CHECK(anthesis::floret_mesh(5.0, 9).vertices == anthesis::floret_mesh(2.0, 2).vertices);
+    CHECK(anthesis::floret_mesh(5.0, 9).vertices == anthesis::floret_mesh(2.0, 3).vertices);
 }
 
 TEST_CASE("organs: the floret basis turns +z onto the axis", "[organs]") {
