@@ -367,8 +367,68 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
     return out;
 }
 
+// The sepals close over the petals' bud (MODEL.md §6.6): the sepal whorl, nested among
+// itself by its own rule (make_growth of sepal_whorl()), is scaled up about the receptacle's
+// centre as a whole, by the least factor (scanned 0.01 at a time, bisected to 0.001, then
+// kBudRoom further out) at which no sepal meets a petal of the bud (`petal_bud`); the factor fades as each sepal opens (nest_at), as a petal's nesting
+// does. Returns the factor (1: the sepals were clear as they stood; at most kMostSepalScale,
+// where avoidance is left to part what still meets).
+inline constexpr double kMostSepalScale = 2.0;
+
+inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,
+                         const Flower& petal_bud) {
+    const auto bases = petal_bases_at(sepal_params, sepals, 0.0);
+    const ShapeValues bud = shape_values(sepals, 0.0);
+    BudPlacement petals;
+    for (const PetalState& p : petal_bud.petals) {
+        petals.place(p.patch);
+    }
+    // (The sepals among themselves are their whorl's own bud's: scaled together, they
+    // keep it.)
+    auto clear_at = [&](double c) {
+        for (std::size_t k = 0; k < bases.size(); ++k) {
+            BudPose pose = sepals.bud_of(static_cast<int>(k));
+            pose.scale *= c;
+            BezierPatch patch;
+            patch.p = petal_points(sepal_params, bases[k], bud, 1.0, pose);
+            if (!petals.clear(patch)) {
+                return false;
+            }
+        }
+        return true;
+    };
+    constexpr double kScan = 0.01, kFine = 0.001;
+    double c = 1.0;
+    if (!clear_at(c)) {
+        double met = c;
+        while (c < kMostSepalScale && !clear_at(c += kScan)) {
+            met = c;
+        }
+        if (c >= kMostSepalScale) {
+            c = kMostSepalScale;
+        } else {
+            double lo = met;  // meets at lo, clear at c
+            while (c - lo > kFine) {
+                const double mid = 0.5 * (lo + c);
+                (clear_at(mid) ? c : lo) = mid;
+            }
+            if (clear_at(c + kBudRoom)) {
+                c += kBudRoom;
+            }
+        }
+    }
+    if (sepals.nest.size() < bases.size()) {
+        sepals.nest.resize(bases.size(), 1.0);
+    }
+    for (double& n : sepals.nest) {
+        n *= c;
+    }
+    return c;
+}
+
 // The growth functions of `params`, and the bud nested: the preset's nesting where it
-// gives a clear bud (or the bud is clear as it stands), else the imbricate bud.
+// gives a clear bud (or the bud is clear as it stands), else the imbricate bud; and where
+// the flower has sepals, theirs, closed over the petals' bud (fit_sepals).
 inline FlowerGrowth make_growth(const Parameters& params) {
     FlowerGrowth growth = FlowerGrowth::unposed(params);
     growth.nest = nest_bud(params, growth);
@@ -378,6 +438,13 @@ inline FlowerGrowth make_growth(const Parameters& params) {
         growth.lean = std::move(b.lean);
         growth.wrap = std::move(b.wrap);
         growth.narrow = b.narrow;
+    }
+    if (params.sepals.enabled) {
+        const Parameters sepal_params = sepal_whorl(params);
+        FlowerGrowth sepals = make_growth(sepal_params);
+        sepals.hold_bud = true;
+        fit_sepals(sepal_params, sepals, grow_kinematic(params, growth, 0.0, 0));
+        growth.sepals.push_back(std::move(sepals));
     }
     return growth;
 }

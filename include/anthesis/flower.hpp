@@ -14,6 +14,9 @@ namespace anthesis {
 
 struct PetalState {
     int index = 0;                // phyllotactic order, which is also the priority order
+    // Which whorl: 0 a petal, 1 a sepal (or bract). A flower's petals come first in
+    // Flower::petals (indices 0..count − 1), its sepals after them (MODEL.md §6.6).
+    int whorl = 0;
     double base_angle_deg = 0.0;  // the base's angle about the flower axis (+z)
     BezierPatch patch;            // world coordinates, row 0 at the base
     // Per channel (length, width, curvature, opening, mass): how far from initial to final

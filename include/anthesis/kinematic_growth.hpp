@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace anthesis {
@@ -54,6 +55,23 @@ inline double bud_opening(double lean, double initial, double final, double open
     return opening + lean * (1.0 - opening_progress(initial, final, opening));
 }
 
+// The parameters of a flower's sepal whorl (MODEL.md §6.6): the flower's, with its `petal`
+// the sepals (SepalParams is a PetalParams) and its placement from theirs, so that every
+// per-petal function (petal_point, targets, a petal's steps, collision avoidance) serves
+// the sepals unchanged. The sepals persist: they neither wilt nor fall.
+inline Parameters sepal_whorl(const Parameters& params) {
+    Parameters s = params;
+    s.petal = params.sepals;
+    s.sepals.enabled = false;
+    s.placement.turn_deg =
+        params.sepals.turn * petal_divergence_deg(std::max(1, params.petal.count));
+    s.placement.outset = params.sepals.outset;
+    s.placement.drop = params.sepals.drop;
+    s.physics.wilt.enabled = false;
+    s.physics.fall.enabled = false;
+    return s;
+}
+
 // The growth functions of one flower. A parameter change at time t continues each changed
 // channel from its value at t (GrowthFunction::change), so the past is kept.
 struct FlowerGrowth {
@@ -64,6 +82,12 @@ struct FlowerGrowth {
     // crossing the axis (bud_nesting.hpp); empty: every petal at scale 1, lean 0.
     std::vector<double> nest, lean, wrap;
     double narrow = 0.0;  // every petal's (BudPose::narrow)
+    // The sepal whorl's growth functions and bud pose, with the flower's centre (one entry
+    // where the sepals are enabled, else none): what sepal_whorl()'s parameters grow with.
+    std::vector<FlowerGrowth> sepals;
+    // Every organ's bud held to its shape until it opens (petal_step.hpp bud_hold), not only
+    // a wrapped one's: the sepal whorl's.
+    bool hold_bud = false;
 
     double nest_of(int index) const {
         return index >= 0 && static_cast<std::size_t>(index) < nest.size()
@@ -125,6 +149,10 @@ struct FlowerGrowth {
         for (std::size_t c = 0; c < centre.size(); ++c) {
             apply(centre[c], old_params.centre.channels[c], new_params.centre.channels[c]);
         }
+        if (!sepals.empty()) {
+            changed = sepals.front().change(t, sepal_whorl(old_params), sepal_whorl(new_params)) ||
+                      changed;
+        }
         return changed;
     }
 };
@@ -169,12 +197,33 @@ inline ShapeValues shape_values(const FlowerGrowth& growth, double time) {
 
 // Where the petals stand at time t: after the last seed of a head whose spacing D has
 // grown to its value at t.
+// A whorl's base moved by its placement (Parameters::placement: none for the petals):
+// turned about the axis, out and down.
+inline PetalBase placed_base(PetalBase b, const WhorlPlacement& at) {
+    if (at == WhorlPlacement{}) {
+        return b;
+    }
+    b.angle_deg += at.turn_deg;
+    const double theta = deg_to_rad(wrap_deg(b.angle_deg));
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double r = std::hypot(b.origin.x(), b.origin.y()) + at.outset;
+    b.origin = Vec3(r * c, r * s, b.origin.z() - at.drop);
+    b.e_wid = Vec3(-s, c, 0.0);
+    b.e_dep = b.e_len.cross(b.e_wid);
+    return b;
+}
+
 inline std::vector<PetalBase> petal_bases_at(const Parameters& params, const FlowerGrowth& growth,
                                              double time) {
     SpiralParams head;
     head.D = growth.centre[0].at(time).value;
     head.h = 0.0;
-    return petal_bases(params.petal.count, params.centre.seeds, head, 0.0, kPetalLift);
+    std::vector<PetalBase> bases =
+        petal_bases(params.petal.count, params.centre.seeds, head, 0.0, kPetalLift);
+    for (PetalBase& b : bases) {
+        b = placed_base(b, params.placement);
+    }
+    return bases;
 }
 
 // Petal `petal`'s base alone at time t (petal_bases_at()[petal]).
@@ -183,8 +232,9 @@ inline PetalBase petal_base_at(const Parameters& params, const FlowerGrowth& gro
     SpiralParams head;
     head.D = growth.centre[0].at(time).value;
     head.h = 0.0;
-    return petal_base(static_cast<int>(petal), params.petal.count, params.centre.seeds, head, 0.0,
-                      kPetalLift);
+    return placed_base(petal_base(static_cast<int>(petal), params.petal.count, params.centre.seeds,
+                                  head, 0.0, kPetalLift),
+                       params.placement);
 }
 
 // A petal's 16 control points in world coordinates for channel values `v`: the bud petal
@@ -363,8 +413,72 @@ inline std::vector<Seed> seeds_at(const Parameters& params, const FlowerGrowth& 
     return seeds;
 }
 
+// Whether a flower grows a sepal whorl: enabled, and its growth functions made for it
+// (make_growth gives them; FlowerGrowth::unposed alone does not).
+inline bool has_sepals(const Parameters& params, const FlowerGrowth& growth) {
+    return params.sepals.enabled && !growth.sepals.empty();
+}
+
+// One whorl of a flower's frame (0 the petals, 1 the sepals) as a flower of its own: its
+// organs indexed from 0 as their whorl's parameters know them, the pairs of them found
+// colliding likewise (pairs across the whorls are left out: they are found again).
+inline Flower whorl_of(const Flower& f, int whorl) {
+    Flower out = f;
+    out.petals.clear();
+    out.collisions.clear();
+    int first = -1;
+    for (std::size_t q = 0; q < f.petals.size(); ++q) {
+        if (f.petals[q].whorl == whorl) {
+            if (first < 0) {
+                first = static_cast<int>(q);
+            }
+            out.petals.push_back(f.petals[q]);
+            out.petals.back().index = static_cast<int>(out.petals.size()) - 1;
+            out.petals.back().whorl = 0;
+        }
+    }
+    const int n = static_cast<int>(out.petals.size());
+    for (const auto& [a, b] : f.collisions) {
+        if (a >= first && a < first + n && b >= first && b < first + n) {
+            out.collisions.emplace_back(a - first, b - first);
+        }
+    }
+    return out;
+}
+
+// A flower's petals and its sepals (MODEL.md §6.6) as one frame: the petals first, then the
+// sepals, marked whorl 1 and indexed after the petals, their collisions likewise; the
+// seeds, time and the rest are the petals' frame's, the costs the sum of both.
+inline Flower join_whorls(Flower petals, const Flower& sepals) {
+    const int n = static_cast<int>(petals.petals.size());
+    for (const PetalState& s : sepals.petals) {
+        petals.petals.push_back(s);
+        petals.petals.back().whorl = 1;
+        petals.petals.back().index = n + s.index;
+    }
+    for (const auto& [a, b] : sepals.collisions) {
+        petals.collisions.emplace_back(n + a, n + b);
+    }
+    Flower::Cost& c = petals.cost;
+    const Flower::Cost& d = sepals.cost;
+    c.simulate_ms += d.simulate_ms;
+    c.avoid_ms += d.avoid_ms;
+    c.query_ms += d.query_ms;
+    c.trial_ms += d.trial_ms;
+    c.pair_tests += d.pair_tests;
+    c.hull_tests += d.hull_tests;
+    c.triangle_tests += d.triangle_tests;
+    c.trials += d.trials;
+    c.kept += d.kept;
+    return petals;
+}
+
+// The kinematic flower at time t: its petals and, where it has them, its sepals.
 inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growth, double time,
-                             int frame = 0) {
+                             int frame = 0);
+
+inline Flower grow_whorl_kinematic(const Parameters& params, const FlowerGrowth& growth,
+                                   double time, int frame) {
     Flower flower;
     flower.frame = frame;
     flower.time = time;
@@ -386,6 +500,17 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
         petal.progress = progress;
         petal.value = value;
         flower.petals.push_back(petal);
+    }
+    return flower;
+}
+
+inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growth, double time,
+                             int frame) {
+    Flower flower = grow_whorl_kinematic(params, growth, time, frame);
+    if (has_sepals(params, growth)) {
+        flower = join_whorls(std::move(flower),
+                             grow_whorl_kinematic(sepal_whorl(params), growth.sepals.front(),
+                                                  time, frame));
     }
     return flower;
 }

@@ -75,6 +75,62 @@ struct PetalParams {
     PetalGrowthParams growth;
 };
 
+// The default sepal (MODEL.md §6.6): an ovate patch with a pointed tip, its middle
+// bellied out (−y, away from the axis) and its tip curled in over the petals' bud (+y),
+// narrow enough that five of them stand apart in the bud.
+inline BezierPatch ovate_sepal() {
+    return detail::symmetric_patch({detail::RowSpec{0, 0, 0, 0, 0, 0},
+                                    detail::RowSpec{0.42, 0.18, -0.05, -0.15, 1.0, 1.1},
+                                    detail::RowSpec{0.4, 0.18, -0.1, -0.25, 2.5, 2.7},
+                                    detail::RowSpec{0.03, 0.01, 0.4, 0.4, 4.1, 4.2}});
+}
+
+// The sepals' growth (MODEL.md §6.6): they open first — their opening channel runs
+// faster than the petals' and bends them back past horizontal — and grow little.
+inline PetalGrowthParams sepal_growth() {
+    PetalGrowthParams g;
+    g.channels = {{
+        {1.0, 1.2, 1.2},    // length factor
+        {1.0, 1.6, 1.2},    // width factor
+        {1.0, 0.5, 1.2},    // curvature (depth) factor: the curled tip straightens
+        {0.0, 110.0, 1.8},  // opening angle, degrees: past horizontal, bent back
+        {0.1, 0.3, 1.0},    // mass, g
+    }};
+    return g;
+}
+
+// The sepals, or a composite head's involucral bracts (phyllaries): a second whorl of
+// green patches outside the petals (MODEL.md §6.6). Every field of PetalParams means
+// for a sepal what it means for a petal (count 1..89, the shape its control points came
+// from, the bud's nesting, the bud control points in the sepal's frame, the five growth
+// channels), so every per-petal function serves the sepals through sepal_whorl(). The
+// whorl stands `outset` cm outside the petal ring and `drop` cm below it, turned about
+// the axis by `turn` of the petals' divergence (0.5: between successive petals).
+struct SepalParams : PetalParams {
+    bool enabled = false;
+    double turn = 0.5;     // of the petals' divergence, −1..1
+    double outset = 0.1;   // cm outside the petal ring, 0..5
+    double drop = 0.06;    // cm below it, 0..5
+
+    SepalParams() {
+        count = 5;
+        shape = PetalShape::Ovate;
+        nesting = 0.0;
+        control_points = ovate_sepal();
+        growth = sepal_growth();
+    }
+};
+
+// Where a whorl's organs stand against the petal ring (kinematic_growth.hpp
+// petal_base_at): turned about the axis by `turn_deg`, `outset` cm further out and `drop`
+// cm lower. Zero for the petals; sepal_whorl() sets it from SepalParams.
+struct WhorlPlacement {
+    double turn_deg = 0.0;
+    double outset = 0.0;
+    double drop = 0.0;
+    bool operator==(const WhorlPlacement&) const = default;
+};
+
 // The flower centre (MODEL.md §3.2–3.3): seeds by θ = k·137.5°, r = D·√k, rising to a cone
 // of height h·N at the centre (seed k at h·(N + 1 − k)); D, h and the seed radius grow on
 // their own channels.
@@ -306,6 +362,9 @@ struct Parameters {
     CollisionParams collision;
     StemParams stem;
     LookParams look;
+    SepalParams sepals;
+    // Set only in a sepal whorl's own parameters (sepal_whorl()): where its organs stand.
+    WhorlPlacement placement;
 };
 
 // Whether going from parameters a to b changes the flower from its start (the bud,
@@ -331,6 +390,23 @@ inline bool structure_differs(const Parameters& a, const Parameters& b) {
     for (std::size_t c = 0; c < a.centre.channels.size(); ++c) {
         if (a.centre.channels[c].initial != b.centre.channels[c].initial) {
             return true;
+        }
+    }
+    // The sepals' bud and placement (their finals and rates change from a frame on).
+    const SepalParams &sa = a.sepals, &sb = b.sepals;
+    if (sa.enabled != sb.enabled) {
+        return true;
+    }
+    if (sa.enabled) {
+        if (sa.count != sb.count || sa.shape != sb.shape || sa.nesting != sb.nesting ||
+            sa.turn != sb.turn || sa.outset != sb.outset || sa.drop != sb.drop ||
+            sa.control_points.p != sb.control_points.p) {
+            return true;
+        }
+        for (std::size_t c = 0; c < sa.growth.channels.size(); ++c) {
+            if (sa.growth.channels[c].initial != sb.growth.channels[c].initial) {
+                return true;
+            }
         }
     }
     return false;

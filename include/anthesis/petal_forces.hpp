@@ -9,6 +9,7 @@
 #include "anthesis/petal_step.hpp"
 #include "anthesis/petal_targets.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -91,10 +92,20 @@ inline std::vector<PetalForces> flower_forces(const Parameters& params, const Fl
     if (!flower.physics) {
         return out;
     }
+    // A sepal (whorl 1, after the petals) by its whorl's parameters and its index there;
+    // the push names it by its index in the flower.
+    const bool sepals = has_sepals(params, growth);
+    const Parameters sepal_params = sepals ? sepal_whorl(params) : Parameters{};
+    std::size_t first_sepal = flower.petals.size();
     for (std::size_t p = 0; p < flower.petals.size(); ++p) {
         const PetalState& state = flower.petals[p];
-        out[p].mass = point_masses(params, growth, state);
-        out[p].growth = growth_forces(params, growth, p, state);
+        const bool sepal = sepals && state.whorl == 1;
+        first_sepal = sepal ? std::min(first_sepal, p) : first_sepal;
+        const Parameters& at = sepal ? sepal_params : params;
+        const FlowerGrowth& g = sepal ? growth.sepals.front() : growth;
+        const std::size_t local = sepal ? p - first_sepal : p;
+        out[p].mass = point_masses(at, g, state);
+        out[p].growth = growth_forces(at, g, local, state);
         out[p].push = push_force(push, p, state);
     }
     return out;

@@ -99,9 +99,11 @@ inline void rest_on_ground(PetalNet& net, const GroundPlane& ground, double fric
 // frames, into the petals around it; held (as a real bud's sepals and neighbours hold it)
 // it opens out of the bud first. Each point is drawn to its target by a goal spring of
 // this share of the hinge's stiffness.
+// A sepal whorl (FlowerGrowth::hold_bud) holds its bud so too: a sepal closed over the
+// petals' bud leans in over them, and the net alone would let it tip inwards.
 inline double bud_hold(const FlowerGrowth& growth, std::size_t petal, double t,
                        const PointLag& lag) {
-    if (growth.wrap_of(static_cast<int>(petal)) == 0.0) {
+    if (growth.wrap_of(static_cast<int>(petal)) == 0.0 && !growth.hold_bud) {
         return 0.0;
     }
     constexpr std::size_t kOpen = static_cast<std::size_t>(PetalChannel::Opening);
@@ -339,9 +341,13 @@ inline Flower physics_start(const Parameters& params, const FlowerGrowth& growth
     Flower flower = grow_kinematic(params, growth, 0.0, 0);
     flower.physics = true;
     flower.gravity = params.physics.gravity;
-    for (std::size_t p = 0; p < flower.petals.size(); ++p) {
-        PetalState& petal = flower.petals[p];
-        petal.velocity = petal_targets(params, growth, p, 0.0).velocity;
+    const Parameters sepals = has_sepals(params, growth) ? sepal_whorl(params) : Parameters{};
+    for (PetalState& petal : flower.petals) {  // each by its whorl's parameters and index
+        const bool sepal = petal.whorl == 1;
+        const std::size_t local =
+            static_cast<std::size_t>(sepal ? petal.index - params.petal.count : petal.index);
+        petal.velocity = sepal ? petal_targets(sepals, growth.sepals.front(), local, 0.0).velocity
+                               : petal_targets(params, growth, local, 0.0).velocity;
     }
     return flower;
 }

@@ -112,7 +112,7 @@ class SceneSimulation {
         for (std::size_t i = 0; i < settled.flowers.size(); ++i) {
             const Parameters& p = now.runs[i];
             if (p.physics.enabled) {
-                settled.flowers[i] = physics_relax(p, now.growth[i], current.flowers[i],
+                settled.flowers[i] = flower_relax(p, now.growth[i], current.flowers[i],
                                                    p.animation.interval, push_on(push(), i));
                 any = true;
             }

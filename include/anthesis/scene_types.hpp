@@ -25,6 +25,11 @@ inline bool channels_equal(const Parameters& a, const Parameters& b) {
             return false;
         }
     }
+    for (std::size_t c = 0; c < a.sepals.growth.channels.size(); ++c) {
+        if (!(a.sepals.growth.channels[c] == b.sepals.growth.channels[c])) {
+            return false;
+        }
+    }
     return true;
 }
 

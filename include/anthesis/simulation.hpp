@@ -64,9 +64,9 @@ inline bool within_bounds(const Flower& f) {
 // holds the collisions found (by the avoidance, or detected after the step). A step that
 // leaves every bound sets `error`; the frame is then not to be kept. The one rule for a
 // flower's frames: Simulation's and each flower's of a scene.
-inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
-                           double t, const Flower* previous, const Push* push, std::string& error,
-                           const Environment* env = nullptr) {
+inline Flower whorl_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
+                          double t, const Flower* previous, const Push* push, std::string& error,
+                          const Environment* env = nullptr) {
     Flower f;
     if (!params.physics.enabled) {
         f = grow_kinematic(params, growth, t, frame);
@@ -88,6 +88,122 @@ inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth,
     if (params.collision.enabled) {
         detect_collisions(params.collision, f, env);
     }
+    return f;
+}
+
+// The push on a flower's sepal whorl as that whorl knows it (its sepal `first` places into
+// the flower: the petal count), or nullptr where it is on a petal or there is none; and on
+// the petals, nullptr where it is on a sepal.
+inline std::optional<Push> sepal_push(const Push* push, int first) {
+    if (push == nullptr || push->petal < first) {
+        return std::nullopt;
+    }
+    Push p = *push;
+    p.petal -= first;
+    return p;
+}
+inline const Push* petal_push(const Push* push, int first) {
+    return push != nullptr && push->petal < first ? push : nullptr;
+}
+
+// Which petals meet which sepals in a joined frame (join_whorls), among those whose points
+// were found colliding: added to its collisions (petal, sepal) by their indices in it.
+inline void add_whorl_contacts(const CollisionParams& cp, Flower& f) {
+    const HierarchyParams hp{cp.depth, cp.leaf_steps, cp.clearance, false};
+    auto touched = [](const PetalState& p) {
+        return std::any_of(p.colliding.begin(), p.colliding.end(), [](bool b) { return b; });
+    };
+    for (std::size_t a = 0; a < f.petals.size(); ++a) {
+        if (f.petals[a].whorl != 0 || !touched(f.petals[a])) {
+            continue;
+        }
+        for (std::size_t b = 0; b < f.petals.size(); ++b) {
+            if (f.petals[b].whorl != 1 || !touched(f.petals[b]) ||
+                !f.petals[a].patch.bounds().intersects(f.petals[b].patch.bounds())) {
+                continue;
+            }
+            if (patch_collision(f.petals[a].patch, f.petals[b].patch, hp).collide) {
+                f.collisions.emplace_back(static_cast<int>(a), static_cast<int>(b));
+            }
+        }
+    }
+}
+
+// The environment `env` (or none) with one whorl's patches added, owned by flower −1 and
+// their indices in the joined frame from `first`.
+inline Environment with_whorl(const Environment* env, const Flower& whorl, int first) {
+    Environment out = env != nullptr ? *env : Environment{};
+    for (const PetalState& p : whorl.petals) {
+        out.add_patch(p.patch, -1, first + p.index);
+    }
+    return out;
+}
+
+// The frame of a flower with sepals (MODEL.md §6.6): the petals stepped first, against the
+// sepals where they were (and `env`), then the sepals against the petals' new states, and
+// the two joined (join_whorls). Without sepals, the petals alone (whorl_frame).
+inline Flower flower_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
+                           double t, const Flower* previous, const Push* push, std::string& error,
+                           const Environment* env = nullptr) {
+    if (!has_sepals(params, growth)) {
+        return whorl_frame(params, growth, frame, t, previous, push, error, env);
+    }
+    const Parameters sepal_params = sepal_whorl(params);
+    const FlowerGrowth& sepal_growth = growth.sepals.front();
+    const int n = params.petal.count;
+    const bool detect = params.collision.enabled;
+    if (!params.physics.enabled || previous == nullptr) {
+        // The kinematic model and the bud: both whorls at once, then detection over all.
+        Flower f = params.physics.enabled ? physics_start(params, growth)
+                                          : grow_kinematic(params, growth, t, frame);
+        if (detect) {
+            detect_collisions(params.collision, f, env);
+        }
+        return f;
+    }
+    const bool avoid = detect && params.collision.response != CollisionResponse::Detect;
+    const Flower petals_before = whorl_of(*previous, 0), sepals_before = whorl_of(*previous, 1);
+    const std::optional<Push> on_sepal = sepal_push(push, n);
+    const Push* on_petal = petal_push(push, n);
+    Flower f;
+    if (avoid) {
+        const Environment around_petals = with_whorl(env, sepals_before, n);
+        Flower petals = physics_frame_avoiding(params, growth, petals_before, t, frame, on_petal,
+                                               &around_petals);
+        const Environment around_sepals = with_whorl(env, petals, 0);
+        Flower sepals = physics_frame_avoiding(sepal_params, sepal_growth, sepals_before, t, frame,
+                                               on_sepal ? &*on_sepal : nullptr, &around_sepals);
+        f = join_whorls(std::move(petals), sepals);
+        add_whorl_contacts(params.collision, f);
+    } else {
+        f = join_whorls(physics_frame(params, growth, petals_before, t, frame, on_petal),
+                        physics_frame(sepal_params, sepal_growth, sepals_before, t, frame,
+                                      on_sepal ? &*on_sepal : nullptr));
+    }
+    if (!within_bounds(f)) {
+        error = divergence_message(frame, t);
+        return f;
+    }
+    if (detect && !avoid) {
+        detect_collisions(params.collision, f, env);
+    }
+    return f;
+}
+
+// The same frame after one frame's worth of steps with time held (physics_relax), each
+// whorl by its own parameters, the push on the one it names.
+inline Flower flower_relax(const Parameters& params, const FlowerGrowth& growth,
+                           const Flower& current, double frame_interval, const Push* push) {
+    if (!has_sepals(params, growth)) {
+        return physics_relax(params, growth, current, frame_interval, push);
+    }
+    const int n = params.petal.count;
+    const std::optional<Push> on_sepal = sepal_push(push, n);
+    Flower f = join_whorls(
+        physics_relax(params, growth, whorl_of(current, 0), frame_interval, petal_push(push, n)),
+        physics_relax(sepal_whorl(params), growth.sepals.front(), whorl_of(current, 1),
+                      frame_interval, on_sepal ? &*on_sepal : nullptr));
+    f.collisions = current.collisions;
     return f;
 }
 
@@ -162,7 +278,7 @@ class Simulation {
         const Flower& current = frame(k);
         const std::optional<Push>& push = history_.push();
         history_.settle(current.frame,
-                        physics_relax(now.params, now.growth, current,
+                        flower_relax(now.params, now.growth, current,
                                       now.params.animation.interval, push ? &*push : nullptr));
     }
 
