@@ -9,6 +9,7 @@ in vec2 v_param;
 in float v_occlusion;
 in vec3 v_colour;  // a floret's colour (its stage and part)
 flat in mat3 v_tint;  // the petal's own turn of hue (identity elsewhere)
+flat in float v_sepal;  // 1 on a sepal (or bract), 0 elsewhere
 
 uniform vec3 u_eye;
 uniform int u_material;  // 0 petal, 1 solid, 2 ground, 3 floret
@@ -17,6 +18,7 @@ uniform int u_material;  // 0 petal, 1 solid, 2 ground, 3 floret
 uniform vec3 u_petal_base, u_petal_middle, u_petal_tip, u_petal_margin, u_petal_eye;
 uniform float u_eye_size, u_margin_width, u_vein_contrast, u_translucency, u_back_paler;
 uniform sampler2D u_veins;  // vein strength over (t, s)
+uniform vec3 u_bract;       // the sepals' green
 
 // Solids and the ground.
 uniform vec3 u_albedo;
@@ -29,7 +31,23 @@ uniform float u_haze_near, u_haze_far;
 
 out vec4 frag_colour;
 
+// A sepal: the bract's green, darker at the base, its veins fainter, no eye or margin; its
+// outer side paler and greyer than a petal's.
+vec3 sepal_albedo(vec2 st, bool outer) {
+    vec3 c = u_bract * mix(0.7, 1.1, smoothstep(0.0, 0.8, st.x));
+    c = max(v_tint * c, vec3(0.0));
+    float vein = sqrt(texture(u_veins, vec2(st.y, st.x)).r) * 0.5 * u_vein_contrast;
+    c = mix(c, c * 0.7, vein);
+    if (outer) {
+        c = mix(c, vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))) * 1.2 + 0.04, 0.4);
+    }
+    return c;
+}
+
 vec3 petal_albedo(vec2 st, bool outer) {
+    if (v_sepal > 0.5) {
+        return sepal_albedo(st, outer);
+    }
     float s = st.x, across = abs(2.0 * st.y - 1.0);
     vec3 c = mix(u_petal_base, u_petal_middle, smoothstep(0.0, 0.5, s));
     c = mix(c, u_petal_tip, smoothstep(0.5, 1.0, s));
@@ -104,12 +122,13 @@ void main() {
     // Matte: a little wrapped diffuse and no highlight; velvet brightens towards grazing.
     float nl = dot(n, l);
     float diffuse = max((nl + 0.2) / 1.2, 0.0);
-    float through = max(-nl, 0.0) * u_translucency * thin;
+    float translucency = v_sepal > 0.5 ? 0.3 * u_translucency : u_translucency;  // sepals: thicker
+    float through = max(-nl, 0.0) * translucency * thin;
     float grazing = pow(1.0 - max(dot(n, v), 0.0), 3.0);
     vec3 transmitted = sqrt(albedo) * albedo;  // light through a petal is more saturated
     vec3 sky = ambient(n) * occlusion;
     vec3 lit = albedo * (u_sun_colour * diffuse * sun + sky * (1.0 + 0.25 * grazing)) +
                transmitted * (u_sun_colour * through * sun +
-                              ambient(-n) * 0.35 * u_translucency * thin * occlusion);
+                              ambient(-n) * 0.35 * translucency * thin * occlusion);
     frag_colour = output_colour(lit);
 }

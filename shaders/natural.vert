@@ -11,6 +11,7 @@ uniform mat4 u_view_projection;
 uniform int u_vertices_per_petal;  // > 0 for the petals: which petal a vertex belongs to
 uniform float u_hue_variation;     // the largest turn of a petal's hue, of the full circle
 uniform int u_variation_seed;
+uniform sampler2D u_whorls;  // per petal number: 1 for a sepal (Renderer::upload_whorls)
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -18,6 +19,7 @@ out vec2 v_param;
 out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
+flat out float v_sepal;
 
 float hash(int n) {
     uint x = uint(n) * 747796405u + 2891336453u;
@@ -42,7 +44,9 @@ void main() {
     v_normal = a_normal;
     v_param = a_param;
     v_occlusion = a_occlusion;
-    v_tint = u_vertices_per_petal > 0 ? petal_tint(gl_VertexID / u_vertices_per_petal) : mat3(1.0);
+    int petal = u_vertices_per_petal > 0 ? gl_VertexID / u_vertices_per_petal : -1;
+    v_tint = petal >= 0 ? petal_tint(petal) : mat3(1.0);
+    v_sepal = petal >= 0 ? texelFetch(u_whorls, ivec2(petal % 256, petal / 256), 0).r : 0.0;
     v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

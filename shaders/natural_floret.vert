@@ -17,6 +17,7 @@ out vec2 v_param;
 out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
+flat out float v_sepal;
 
 void main() {
     // The floret's frame, as floret_basis() builds it.
@@ -36,5 +37,6 @@ void main() {
     float pollen = smoothstep(0.6, 0.9, o) * (1.0 - smoothstep(1.3, 1.7, o));
     v_colour = a_part > 0.5 ? mix(body, u_floret_pollen, pollen) : body;
     v_tint = mat3(1.0);
+    v_sepal = 0.0;
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

@@ -11,6 +11,7 @@ out vec2 v_param;
 out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
+flat out float v_sepal;
 
 void main() {
     v_normal = a_position;
@@ -19,6 +20,7 @@ void main() {
     // The lower half sits among its neighbours and on the receptacle: darker.
     v_occlusion = 0.45 + 0.55 * smoothstep(-0.6, 0.7, a_position.z);
     v_tint = mat3(1.0);
+    v_sepal = 0.0;
     v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

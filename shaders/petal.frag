@@ -5,6 +5,7 @@
 in vec3 v_world;
 in vec3 v_normal;
 in vec2 v_param;
+flat in float v_sepal;  // 1 on a sepal: a fixed green
 
 uniform vec3 u_eye;
 uniform vec3 u_key_dir;     // towards the key light
@@ -24,7 +25,8 @@ void main() {
         n = -n;  // two-sided: shade the side we see
     }
     float along = smoothstep(0.0, 1.0, v_param.x);
-    vec3 albedo = to_linear(mix(u_base_colour, u_tip_colour, along));
+    vec3 albedo = v_sepal > 0.5 ? to_linear(mix(vec3(0.22, 0.36, 0.12), vec3(0.36, 0.52, 0.2), along))
+                                : to_linear(mix(u_base_colour, u_tip_colour, along));
     if (back) {
         albedo = mix(albedo, vec3(1.0), 0.12);  // the outer side of a petal is paler
     }

@@ -54,6 +54,12 @@ inline constexpr std::array<ChannelRange, 5> kPetalChannels{{
     {-90.0, 180.0, false},  // opening, degrees
     {0.0, 1000.0, false},   // mass, g
 }};
+// The sepal whorl (SepalParams): its count, nesting and channels as the petals'; its turn
+// of the petals' divergence, and how far out and down it stands, cm.
+inline constexpr IntRange kSepals{1, 89};
+inline constexpr Range kSepalTurn{-1.0, 1.0};
+inline constexpr Range kSepalOutset{0.0, 5.0};
+inline constexpr Range kSepalDrop{0.0, 5.0};
 inline constexpr std::array<ChannelRange, 3> kCentreChannels{{
     {0.0, 10.0, true},   // spacing D, cm
     {-1.0, 1.0, false},  // cone height per seed, cm

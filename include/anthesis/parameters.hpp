@@ -85,6 +85,29 @@ inline BezierPatch ovate_sepal() {
                                     detail::RowSpec{0.03, 0.01, 0.4, 0.4, 4.1, 4.2}});
 }
 
+// A composite head's involucral bract: long, narrow and pointed (a merged tip), bellied
+// out a little and its tip curled in over the rays.
+inline BezierPatch lanceolate_bract() {
+    return detail::symmetric_patch({detail::RowSpec{0, 0, 0, 0, 0, 0},
+                                    detail::RowSpec{0.28, 0.11, -0.02, -0.1, 1.0, 1.05},
+                                    detail::RowSpec{0.24, 0.1, -0.05, -0.14, 2.4, 2.5},
+                                    detail::RowSpec{0, 0, 0.35, 0.35, 3.9, 3.9}});
+}
+
+// The bud control points a named shape gives a sepal: the ovate sepal, the lanceolate
+// bract, or the petal's shape of that name for the others.
+inline BezierPatch sepal_shape(PetalShape shape) {
+    switch (shape) {
+        case PetalShape::Ovate:
+        case PetalShape::User:
+            return ovate_sepal();
+        case PetalShape::Lanceolate:
+            return lanceolate_bract();
+        default:
+            return petal_shape(shape);
+    }
+}
+
 // The sepals' growth (MODEL.md §6.6): they open first — their opening channel runs
 // faster than the petals' and bends them back past horizontal — and grow little.
 inline PetalGrowthParams sepal_growth() {

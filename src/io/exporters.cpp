@@ -181,6 +181,9 @@ nlohmann::json state_json(const Flower& flower, const std::vector<PetalForces>& 
         nlohmann::json entry{{"index", petal.index},  {"base_angle_deg", petal.base_angle_deg},
                              {"control_points", cps}, {"progress", progress},
                              {"value", value},        {"colliding_points", colliding}};
+        if (petal.whorl == 1) {
+            entry["whorl"] = "sepal";  // after the petals (MODEL.md §6.6); a petal has none
+        }
         if (petal.genome.size() == 64) {
             std::string bits;
             for (std::uint8_t b : petal.genome) {

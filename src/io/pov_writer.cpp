@@ -156,9 +156,16 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     }
     out += "#declare SeedTexture = texture { pigment { srgb " + vec(colours.seed) +
            " } finish { ambient 0.2 diffuse 0.8 specular 0.15 } }\n";
+    // The sepals (or bracts): green, darker at the base, less light through than a petal.
+    const Vec3 bract = natural.enabled ? natural.bract : colours.bract;
+    out += "#declare SepalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
+           "    [0 srgb " +
+           vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " +
+           vec(1.1 * bract) + "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
     for (const PetalState& petal : flower.petals) {
-        out += "// petal " + std::to_string(petal.index) + ", base at " +
-               std::to_string(petal.base_angle_deg) + " deg\n";
+        const bool sepal = petal.whorl == 1;
+        out += std::string(sepal ? "// sepal " : "// petal ") + std::to_string(petal.index) +
+               ", base at " + std::to_string(petal.base_angle_deg) + " deg\n";
         out += "bicubic_patch {\n  type 1 flatness 0.001 u_steps 4 v_steps 4\n";
         for (int i = 0; i < 4; ++i) {
             out += "  ";
@@ -170,7 +177,8 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
                 out += "\n";
             }
         }
-        out += "  texture { PetalTexture }\n}\n";  // default uv: u along a row, v across rows
+        // default uv: u along a row, v across rows
+        out += sepal ? "  texture { SepalTexture }\n}\n" : "  texture { PetalTexture }\n}\n";
     }
     if (natural.enabled && !natural.florets.empty()) {
         // The disc florets: one mesh per stage (openness 0, 0.25, …, 2), each floret an

@@ -30,6 +30,7 @@ struct PovColours {
     Vec3 tip{0.92, 0.38, 0.55};
     Vec3 seed{0.62, 0.42, 0.10};
     Vec3 obstacle{0.62, 0.64, 0.68};  // the renderer's obstacle grey
+    Vec3 bract{0.30, 0.45, 0.16};     // the plain look's sepals: a fixed green
 };
 
 // The natural look in POV-Ray (MODEL.md §18): what the OpenGL renderer's natural look
@@ -55,6 +56,7 @@ struct PovNatural {
     Vec3 floret_bud, floret_open, floret_pollen, floret_spent;
     SolidMesh stem, receptacle;
     Vec3 stem_colour, receptacle_colour;
+    Vec3 bract{0.30, 0.45, 0.16};  // the sepals (or bracts)
     bool radiosity = false;  // POV-Ray's global illumination: slower, softer
 };
 

@@ -283,6 +283,50 @@ void read_stem(const json& stem_json, const std::string& source, StemParams& out
     f.finish();
 }
 
+// The sepal whorl: its organ's keys as the petals' ("shape" brings sepal_shape()'s
+// points), its placement and whether it is grown.
+void read_sepals(const json& sepals_json, const std::string& source, SepalParams& out) {
+    Fields f(sepals_json, "sepals", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    if (const json* v = f.optional("count")) {
+        out.count = read_range(*v, f.key("count"), source, ranges::kSepals);
+    }
+    read_range_field(f, "nesting", source, ranges::kNesting, out.nesting);
+    if (const json* v = f.optional("shape")) {
+        std::string names;
+        for (const auto& [shape, name] : kPetalShapeNames) {
+            names += (names.empty() ? "" : ", ") + std::string(name);
+        }
+        if (!v->is_string() || !shape_from_name(v->get<std::string>())) {
+            fail(source, f.key("shape"), "one of " + names, *v);
+        }
+        out.shape = *shape_from_name(v->get<std::string>());
+        out.control_points = sepal_shape(out.shape);
+    }
+    if (const json* cps = f.optional("control_points")) {
+        const std::string key = f.key("control_points");
+        if (!cps->is_array() || cps->size() != 16) {
+            fail(source, key, "16 control points [x, y, z], row by row from the base", *cps);
+        }
+        for (std::size_t k = 0; k < 16; ++k) {
+            out.control_points.p[k] =
+                read_vec3((*cps)[k], key + "[" + std::to_string(k) + "]", source);
+        }
+    }
+    if (const json* growth_json = f.optional("growth")) {
+        Fields growth(*growth_json, f.key("growth"), source);
+        for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
+            read_channel(growth, std::string(kPetalChannelNames[c]), source,
+                         ranges::kPetalChannels[c], out.growth.channels[c]);
+        }
+        growth.finish();
+    }
+    read_range_field(f, "turn", source, ranges::kSepalTurn, out.turn);
+    read_range_field(f, "outset", source, ranges::kSepalOutset, out.outset);
+    read_range_field(f, "drop", source, ranges::kSepalDrop, out.drop);
+    f.finish();
+}
+
 void read_look(const json& look_json, const std::string& source, LookParams& out) {
     Fields f(look_json, "look", source);
     if (const json* v = f.optional("petal")) {
@@ -392,6 +436,26 @@ json stem_json(const StemParams& s) {
             {"length", channel_json(s.length)},
             {"radius", s.radius},
             {"bend", s.bend_deg}};
+}
+
+json sepals_json(const SepalParams& s) {
+    json cps = json::array();
+    for (const Vec3& q : s.control_points.p) {
+        cps.push_back({q.x(), q.y(), q.z()});
+    }
+    json growth = json::object();
+    for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
+        growth[std::string(kPetalChannelNames[c])] = channel_json(s.growth.channels[c]);
+    }
+    return json{{"enabled", s.enabled},
+                {"count", s.count},
+                {"shape", std::string(shape_name(s.shape))},
+                {"nesting", s.nesting},
+                {"control_points", cps},
+                {"growth", growth},
+                {"turn", s.turn},
+                {"outset", s.outset},
+                {"drop", s.drop}};
 }
 
 json look_json(const LookParams& l) {
@@ -548,6 +612,9 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
     if (const json* v = top.optional("look")) {
         read_look(*v, source, params.look);
     }
+    if (const json* v = top.optional("sepals")) {
+        read_sepals(*v, source, params.sepals);
+    }
     top.finish();
     return params;
 }
@@ -592,7 +659,8 @@ json parameters_to_json(const Parameters& params) {
                 {"physics", physics_json(params.physics)},
                 {"collision", collision_json(params.collision)},
                 {"stem", stem_json(params.stem)},
-                {"look", look_json(params.look)}};
+                {"look", look_json(params.look)},
+                {"sepals", sepals_json(params.sepals)}};
 }
 
 void save_preset(const std::string& path, const Parameters& params) {

@@ -569,6 +569,12 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             glUniform1f(uniform(natural_program_, "u_hue_variation"), look.hue_variation);
             glUniform1i(uniform(natural_program_, "u_variation_seed"),
                         static_cast<GLint>(look.variation_seed % 65536u));
+            // The sepals: the bract colour, no eye, their own paler back.
+            set_vec3(natural_program_, "u_bract", srgb_to_linear(look.bract));
+            glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kWhorlUnit));
+            glBindTexture(GL_TEXTURE_2D, whorl_texture_);
+            glActiveTexture(GL_TEXTURE0);
+            glUniform1i(uniform(natural_program_, "u_whorls"), kWhorlUnit);
             draw_surface(options.lowered_surface);
             glUniform1i(uniform(natural_program_, "u_vertices_per_petal"), 0);
         }

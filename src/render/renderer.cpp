@@ -287,6 +287,8 @@ void Renderer::shutdown() {
     }
     glDeleteProgram(petal_program_);
     glDeleteProgram(overlay_program_);
+    glDeleteTextures(1, &whorl_texture_);
+    whorl_texture_ = 0;
     glDeleteProgram(seed_program_);
     shutdown_natural();
     const GLuint arrays[] = {mesh_vao_,     net_vao_,    points_vao_,    seed_vao_,
@@ -340,12 +342,33 @@ Box3 Renderer::bounds() const {
     return joined(flower_box_, obstacle_box_);
 }
 
+void Renderer::upload_whorls(const Flower& flower) {
+    const std::size_t n = std::max<std::size_t>(1, flower.petals.size());
+    const std::size_t rows = (n + kWhorlRow - 1) / kWhorlRow;
+    std::vector<unsigned char> whorl(rows * kWhorlRow, 0);
+    for (std::size_t q = 0; q < flower.petals.size(); ++q) {
+        whorl[q] = flower.petals[q].whorl == 1 ? 255 : 0;
+    }
+    if (whorl_texture_ == 0) {
+        glGenTextures(1, &whorl_texture_);
+    }
+    glBindTexture(GL_TEXTURE_2D, whorl_texture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kWhorlRow, static_cast<GLsizei>(rows), 0, GL_RED,
+                 GL_UNSIGNED_BYTE, whorl.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void Renderer::set_flower(const Flower& flower, const FlowerMesh& mesh,
                           const std::vector<PetalForces>& forces) {
     flower_box_ = flower.bounds();
     ground_extent_ = joined(ground_extent_, flower_box_);
     index_count_ = upload_mesh(mesh_vao_, mesh_vbo_, mesh);
     vertices_per_petal_ = (mesh.steps + 1) * (mesh.steps + 1);
+    upload_whorls(flower);
     lowered_index_count_ = 0;  // of the flower before
     set_organs(Organs{});      // likewise
     shadow_dirty_ = true;
@@ -633,7 +656,17 @@ void Renderer::draw_plain(const Camera& camera, int width, int height,
         use_lit(petal_program_);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
+        // The sepals a fixed green (the whorl of each petal by its number).
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kWhorlUnit));
+        glBindTexture(GL_TEXTURE_2D, whorl_texture_);
+        glActiveTexture(GL_TEXTURE0);
+        glUniform1i(uniform(petal_program_, "u_whorls"), kWhorlUnit);
+        glUniform1i(uniform(petal_program_, "u_vertices_per_petal"),
+                    options.lowered_surface && lowered_index_count_ > 0
+                        ? lowered_vertices_per_petal_
+                        : vertices_per_petal_);
         draw_surface(options.lowered_surface);
+        glUniform1i(uniform(petal_program_, "u_vertices_per_petal"), 0);
     }
 
     if (options.surface && (obstacle_index_count_ > 0 || ground_.enabled)) {

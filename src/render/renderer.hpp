@@ -62,6 +62,7 @@ struct NaturalLook {
     glm::vec3 floret_spent{0.30f, 0.17f, 0.06f};
     glm::vec3 stem{0.33f, 0.50f, 0.20f};
     glm::vec3 receptacle{0.38f, 0.50f, 0.18f};
+    glm::vec3 bract{0.30f, 0.45f, 0.16f};  // the sepals (or bracts): green, no eye
     glm::vec3 ground{0.24f, 0.29f, 0.15f};  // leaves and soil, seen out of focus
     glm::vec3 sky_zenith{0.38f, 0.58f, 0.86f};
     glm::vec3 sky_horizon{0.82f, 0.87f, 0.92f};
@@ -86,6 +87,10 @@ struct Organs {
 
 // The floret meshes the renderer keeps: openness 0, 0.25, …, 2 (each floret is drawn with
 // the nearest), at kFloretDetails levels of detail.
+// The whorl texture (Renderer::upload_whorls): petals a row, and the unit it is read from.
+inline constexpr std::size_t kWhorlRow = 256;
+inline constexpr int kWhorlUnit = 5;
+
 inline constexpr int kFloretStages = 9;
 inline constexpr int kFloretDetails = 3;
 
@@ -271,6 +276,10 @@ class Renderer {
     float shadow_texel_ = 0.0f;
     int shadow_renders_ = 0;
     int vertices_per_petal_ = 0, lowered_vertices_per_petal_ = 0;
+    // Which whorl each petal of the flower is (PetalState::whorl): one byte a petal, 255
+    // for a sepal, kWhorlRow petals a row, read by petal number in the vertex shaders.
+    unsigned whorl_texture_ = 0;
+    void upload_whorls(const Flower& flower);
     // Organs: the stem's and the receptacle's triangles (petal layout), and the florets:
     // one mesh per stage and level of detail, and the instances sorted by stage.
     unsigned organ_vao_ = 0, organ_vbo_ = 0, organ_ebo_ = 0;

@@ -147,6 +147,7 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.receptacle = organs.receptacle;
     n.stem_colour = v(l.stem);
     n.receptacle_colour = v(l.receptacle);
+    n.bract = v(l.bract);
     return n;
 }
 
@@ -222,6 +223,7 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
     n.floret_spent = c(params.look.florets.spent);
     n.stem = c(params.look.stem);
     n.receptacle = c(params.look.receptacle);
+    n.bract = c(params.look.bract);
     if (params.stem.enabled) {  // the stem's foot stands on the ground
         n.ground_height = -static_cast<float>(std::max(params.stem.length.final_value,
                                                        params.stem.length.initial)) *

@@ -49,6 +49,18 @@ constexpr ChannelRow kPetalRows[5] = {
     {"mass", "grams", "The petal's mass, which grows to its maximum", ranges::kPetalChannels[4]},
 };
 
+constexpr ChannelRow kSepalRows[5] = {
+    {"length", "factor of the bud's length", "How long the sepal grows", ranges::kPetalChannels[0]},
+    {"width", "factor of the bud's width", "How wide the sepal grows", ranges::kPetalChannels[1]},
+    {"curvature", "factor of the bud's depth",
+     "How far the sepal's tip stays curled over the bud; below 1 it straightens",
+     ranges::kPetalChannels[2]},
+    {"open", "degrees at the base hinge",
+     "The sepals' opening: faster than the petals' so they open first; past 90 they bend back",
+     ranges::kPetalChannels[3]},
+    {"mass", "grams", "The sepal's mass, which grows to its maximum", ranges::kPetalChannels[4]},
+};
+
 constexpr ChannelRow kCentreRows[3] = {
     {"spacing D", "cm", "Seed spacing: seed k sits at r = D*sqrt(k)", ranges::kCentreChannels[0]},
     {"cone h", "cm per seed", "Cone height: the centre rises h per seed above the rim",
@@ -159,6 +171,53 @@ void per_flower_sections(AppState& state) {
         tooltip(
             "The bud petal's shape (thesis fig. 4.2): picking one replaces the control "
             "points; 'user' keeps what the matrix editor holds.");
+    }
+
+    if (ImGui::CollapsingHeader(state.params.sepals.enabled ? "Sepals: on###Sepals"
+                                                            : "Sepals: off###Sepals")) {
+        SepalParams& s = state.params.sepals;
+        if (ImGui::Checkbox("Sepals (or bracts)", &s.enabled)) {
+            state.commit();
+        }
+        tooltip(
+            "A whorl of green sepals (a composite head's involucral bracts) outside the "
+            "petals: closed over the bud at frame 0, opening first; collision avoidance "
+            "treats them as petals");
+        int count = s.count;
+        if (ImGui::SliderInt("Sepal count", &count, ranges::kSepals.lo, ranges::kSepals.hi)) {
+            s.count = std::clamp(count, ranges::kSepals.lo, ranges::kSepals.hi);
+            state.commit();
+        }
+        int shape = static_cast<int>(s.shape);
+        const char* shapes[6];
+        for (std::size_t k = 0; k < kPetalShapeNames.size(); ++k) {
+            shapes[k] = kPetalShapeNames[k].second.data();
+        }
+        if (ImGui::Combo("Sepal shape", &shape, shapes, 6)) {
+            s.shape = static_cast<PetalShape>(shape);
+            if (s.shape != PetalShape::User) {
+                s.control_points = sepal_shape(s.shape);
+            }
+            state.commit();
+        }
+        tooltip("The bud sepal: ovate (a sepal), lanceolate (a narrow bract) or a petal shape");
+        auto slider = [&](const char* label, double& value, const ranges::Range& r,
+                          const char* tip) {
+            float v = static_cast<float>(value);
+            if (ImGui::SliderFloat(label, &v, static_cast<float>(r.lo), static_cast<float>(r.hi))) {
+                value = std::clamp(static_cast<double>(v), r.lo, r.hi);
+                state.commit();
+            }
+            tooltip(tip);
+        };
+        slider("Turn", s.turn, ranges::kSepalTurn,
+               "The whorl's turn about the axis, of the petals' divergence (0.5: between petals)");
+        slider("Outset (cm)", s.outset, ranges::kSepalOutset,
+               "How far outside the petal ring the sepals stand");
+        slider("Drop (cm)", s.drop, ranges::kSepalDrop, "How far below the petal ring");
+        if (channel_table("sepal_growth", kSepalRows, s.growth.channels.data(), 5)) {
+            state.commit();
+        }
     }
 
     if (ImGui::CollapsingHeader("Flower centre growth")) {
