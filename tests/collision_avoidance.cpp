@@ -264,8 +264,10 @@ double least_progress(const anthesis::FlowerGrowth& growth, const Flower& f) {
     double least = 1.0;
     for (const auto& petal : f.petals) {
         const anthesis::PointLag lag = anthesis::lag_of(petal);
+        // A sepal (after the petals) grows on its whorl's functions.
+        const anthesis::FlowerGrowth& whorl = petal.whorl == 1 ? growth.sepals.front() : growth;
         for (std::size_t c = 0; c < 4; ++c) {
-            const anthesis::GrowthFunction& g = growth.petal[c];
+            const anthesis::GrowthFunction& g = whorl.petal[c];
             if (g.at(0.0).value == g.at(1e9).value) {
                 continue;
             }

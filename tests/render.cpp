@@ -699,3 +699,46 @@ TEST_CASE("render: natural look: the veins show as contrast across the petals") 
     CHECK(off == Approx(plain).epsilon(1e-6));
     CHECK(veined > 1.15 * plain);
 }
+
+TEST_CASE("render: natural look: the daisy's bracts show green under the head") {
+    // The open daisy seen from a little below, with its involucral bracts and without:
+    // the bracts add green pixels (the stem and the receptacle are green in both), and
+    // those lie under the head's centre in the picture.
+    auto green_pixels = [](bool bracts, int& below) {
+        const anthesis::Parameters params = anthesis::io::load_preset(
+            std::string(ANTHESIS_PRESET_DIR) + "/daisy-13.json",
+            {std::string("sepals.enabled=") + (bracts ? "true" : "false")});
+        anthesis::Simulation sim(params);
+        const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+        anthesis::render::OffscreenContext context;
+        anthesis::render::Renderer& renderer = context.renderer();
+        renderer.set_flower(open, anthesis::tessellate(open, 16));
+        renderer.set_organs(anthesis::render::organs_of(open, params));
+        anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+        options.natural.shadow_size = 0;
+        anthesis::render::Camera camera = anthesis::render::default_camera(open);
+        camera.target = glm::vec3(0.0f, 0.0f, 0.0f);
+        camera.pitch_deg = -20.0f;
+        const int w = 240, h = 180;
+        const anthesis::io::Image image = context.render(camera, options, w, h);
+        const glm::vec2 centre = to_pixel(camera, anthesis::Vec3(0, 0, 0), w, h);
+        int green = 0;
+        below = 0;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const std::uint8_t* px = image.pixel(x, y);
+                if (px[1] > px[0] + 12 && px[1] > px[2] + 12) {
+                    ++green;
+                    below += static_cast<float>(y) > centre.y ? 1 : 0;
+                }
+            }
+        }
+        return green;
+    };
+    int below_with = 0, below_without = 0;
+    const int with = green_pixels(true, below_with), without = green_pixels(false, below_without);
+    INFO("green pixels: " << with << " with bracts (" << below_with << " below the centre), "
+                          << without << " without (" << below_without << ")");
+    CHECK(with > without + 300);
+    CHECK(below_with > below_without + 200);
+}

@@ -370,9 +370,9 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
 // The sepals close over the petals' bud (MODEL.md §6.6): the sepal whorl, nested among
 // itself by its own rule (make_growth of sepal_whorl()), is scaled up about the receptacle's
 // centre as a whole, by the least factor (scanned 0.01 at a time, bisected to 0.001, then
-// kBudRoom further out) at which no sepal meets a petal of the bud (`petal_bud`); the factor fades as each sepal opens (nest_at), as a petal's nesting
-// does. Returns the factor (1: the sepals were clear as they stood; at most kMostSepalScale,
-// where avoidance is left to part what still meets).
+// kBudRoom further out) at which no sepal meets a petal of the bud (`petal_bud`); the factor fades
+// as each sepal opens (nest_at), as a petal's nesting does. Returns the factor (1: the sepals were
+// clear as they stood; at most kMostSepalScale, where avoidance is left to part what still meets).
 inline constexpr double kMostSepalScale = 2.0;
 
 inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,

@@ -13,7 +13,7 @@
 namespace anthesis {
 
 struct PetalState {
-    int index = 0;                // phyllotactic order, which is also the priority order
+    int index = 0;  // phyllotactic order, which is also the priority order
     // Which whorl: 0 a petal, 1 a sepal (or bract). A flower's petals come first in
     // Flower::petals (indices 0..count − 1), its sepals after them (MODEL.md §6.6).
     int whorl = 0;

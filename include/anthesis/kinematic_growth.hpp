@@ -508,9 +508,9 @@ inline Flower grow_kinematic(const Parameters& params, const FlowerGrowth& growt
                              int frame) {
     Flower flower = grow_whorl_kinematic(params, growth, time, frame);
     if (has_sepals(params, growth)) {
-        flower = join_whorls(std::move(flower),
-                             grow_whorl_kinematic(sepal_whorl(params), growth.sepals.front(),
-                                                  time, frame));
+        flower = join_whorls(
+            std::move(flower),
+            grow_whorl_kinematic(sepal_whorl(params), growth.sepals.front(), time, frame));
     }
     return flower;
 }

@@ -113,11 +113,11 @@ inline BezierPatch sepal_shape(PetalShape shape) {
 inline PetalGrowthParams sepal_growth() {
     PetalGrowthParams g;
     g.channels = {{
-        {1.0, 1.2, 1.2},    // length factor
-        {1.0, 1.6, 1.2},    // width factor
-        {1.0, 0.5, 1.2},    // curvature (depth) factor: the curled tip straightens
-        {0.0, 110.0, 1.8},  // opening angle, degrees: past horizontal, bent back
-        {0.1, 0.3, 1.0},    // mass, g
+        {1.0, 1.2, 1.2},   // length factor
+        {1.0, 1.6, 1.2},   // width factor
+        {1.0, 0.5, 1.2},   // curvature (depth) factor: the curled tip straightens
+        {0.0, 95.0, 1.8},  // opening angle, degrees: past horizontal, bent back
+        {0.1, 0.3, 1.0},   // mass, g
     }};
     return g;
 }
@@ -131,9 +131,9 @@ inline PetalGrowthParams sepal_growth() {
 // the axis by `turn` of the petals' divergence (0.5: between successive petals).
 struct SepalParams : PetalParams {
     bool enabled = false;
-    double turn = 0.5;     // of the petals' divergence, −1..1
-    double outset = 0.1;   // cm outside the petal ring, 0..5
-    double drop = 0.06;    // cm below it, 0..5
+    double turn = 0.5;    // of the petals' divergence, −1..1
+    double outset = 0.1;  // cm outside the petal ring, 0..5
+    double drop = 0.06;   // cm below it, 0..5
 
     SepalParams() {
         count = 5;

@@ -113,7 +113,7 @@ class SceneSimulation {
             const Parameters& p = now.runs[i];
             if (p.physics.enabled) {
                 settled.flowers[i] = flower_relax(p, now.growth[i], current.flowers[i],
-                                                   p.animation.interval, push_on(push(), i));
+                                                  p.animation.interval, push_on(push(), i));
                 any = true;
             }
         }

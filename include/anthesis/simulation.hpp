@@ -64,8 +64,8 @@ inline bool within_bounds(const Flower& f) {
 // holds the collisions found (by the avoidance, or detected after the step). A step that
 // leaves every bound sets `error`; the frame is then not to be kept. The one rule for a
 // flower's frames: Simulation's and each flower's of a scene.
-inline Flower whorl_frame(const Parameters& params, const FlowerGrowth& growth, int frame,
-                          double t, const Flower* previous, const Push* push, std::string& error,
+inline Flower whorl_frame(const Parameters& params, const FlowerGrowth& growth, int frame, double t,
+                          const Flower* previous, const Push* push, std::string& error,
                           const Environment* env = nullptr) {
     Flower f;
     if (!params.physics.enabled) {
@@ -278,8 +278,8 @@ class Simulation {
         const Flower& current = frame(k);
         const std::optional<Push>& push = history_.push();
         history_.settle(current.frame,
-                        flower_relax(now.params, now.growth, current,
-                                      now.params.animation.interval, push ? &*push : nullptr));
+                        flower_relax(now.params, now.growth, current, now.params.animation.interval,
+                                     push ? &*push : nullptr));
     }
 
     // New parameters, effective from frame k. Growth rates and final values change from

@@ -158,10 +158,11 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
            " } finish { ambient 0.2 diffuse 0.8 specular 0.15 } }\n";
     // The sepals (or bracts): green, darker at the base, less light through than a petal.
     const Vec3 bract = natural.enabled ? natural.bract : colours.bract;
-    out += "#declare SepalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
-           "    [0 srgb " +
-           vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " +
-           vec(1.1 * bract) + "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
+    out +=
+        "#declare SepalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
+        "    [0 srgb " +
+        vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " + vec(1.1 * bract) +
+        "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
     for (const PetalState& petal : flower.petals) {
         const bool sepal = petal.whorl == 1;
         out += std::string(sepal ? "// sepal " : "// petal ") + std::to_string(petal.index) +

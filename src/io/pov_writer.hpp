@@ -57,7 +57,7 @@ struct PovNatural {
     SolidMesh stem, receptacle;
     Vec3 stem_colour, receptacle_colour;
     Vec3 bract{0.30, 0.45, 0.16};  // the sepals (or bracts)
-    bool radiosity = false;  // POV-Ray's global illumination: slower, softer
+    bool radiosity = false;        // POV-Ray's global illumination: slower, softer
 };
 
 // `veins_file`: the name the scene reads the vein map from (beside it), when there is one.

@@ -62,7 +62,7 @@ struct NaturalLook {
     glm::vec3 floret_spent{0.30f, 0.17f, 0.06f};
     glm::vec3 stem{0.33f, 0.50f, 0.20f};
     glm::vec3 receptacle{0.38f, 0.50f, 0.18f};
-    glm::vec3 bract{0.30f, 0.45f, 0.16f};  // the sepals (or bracts): green, no eye
+    glm::vec3 bract{0.30f, 0.45f, 0.16f};   // the sepals (or bracts): green, no eye
     glm::vec3 ground{0.24f, 0.29f, 0.15f};  // leaves and soil, seen out of focus
     glm::vec3 sky_zenith{0.38f, 0.58f, 0.86f};
     glm::vec3 sky_horizon{0.82f, 0.87f, 0.92f};
