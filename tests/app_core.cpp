@@ -79,19 +79,25 @@ struct TempDir {
 }  // namespace
 
 TEST_CASE("worker: a preset's frames are the simulation's and bit for bit", "[app-core]") {
-    const Parameters p = short_default();
-    SimWorker worker(app::preset_document(p, "").scene);
-    worker.show(p.animation.frames - 1);
-    worker.wait_for(p.animation.frames - 1);
-    Simulation sim(p);
-    for (int k = 0; k < p.animation.frames; ++k) {
-        INFO("frame " << k);
-        CHECK(flower_hash(worker, k) == state_hash(sim.frame(k)));
+    // The default flower, and with its sepals (a second whorl, MODEL.md §6.6).
+    for (const bool sepals : {false, true}) {
+        INFO("sepals " << sepals);
+        Parameters p = short_default();
+        p.sepals.enabled = sepals;
+        SimWorker worker(app::preset_document(p, "").scene);
+        worker.show(p.animation.frames - 1);
+        worker.wait_for(p.animation.frames - 1);
+        Simulation sim(p);
+        REQUIRE(sim.frame(0).petals.size() == (sepals ? 10U : 5U));
+        for (int k = 0; k < p.animation.frames; ++k) {
+            INFO("frame " << k);
+            CHECK(flower_hash(worker, k) == state_hash(sim.frame(k)));
+        }
+        const app::WorkerStatus st = worker.status();
+        CHECK(st.computed == p.animation.frames);
+        CHECK(st.error.empty());
+        CHECK_FALSE(st.busy());
     }
-    const app::WorkerStatus st = worker.status();
-    CHECK(st.computed == p.animation.frames);
-    CHECK(st.error.empty());
-    CHECK_FALSE(st.busy());
 }
 
 TEST_CASE("worker: a burst of edits gives the state of the same edits made directly",
