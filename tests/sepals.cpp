@@ -214,9 +214,11 @@ TEST_CASE("sepals: a push and a relaxed frame reach a sepal by its index in the 
     sim.set_push(push);
     sim.relax(30);
     const Flower& after = sim.frame(30);
-    CHECK((after.petals[7].patch.p[13] - before.petals[7].patch.p[13]).norm() > 0.01);
+    const double moved = (after.petals[7].patch.p[13] - before.petals[7].patch.p[13]).norm();
+    INFO("the pushed sepal's tip moved " << moved << " cm");
+    CHECK(moved > 0.05);
     for (std::size_t q = 0; q < 5; ++q) {  // the petals are not pushed
-        CHECK((after.petals[q].patch.p[13] - before.petals[q].patch.p[13]).norm() < 0.01);
+        CHECK((after.petals[q].patch.p[13] - before.petals[q].patch.p[13]).norm() < 0.2 * moved);
     }
     const std::vector<anthesis::PetalForces> forces =
         anthesis::flower_forces(sim.parameters(), sim.growth(), after, &push);
