@@ -5,6 +5,7 @@
 #include "anthesis/collision.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
+#include "anthesis/state_hash.hpp"
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
 #include "support/presets.hpp"
@@ -188,11 +189,13 @@ TEST_CASE("sepals: they open before the petals") {
 TEST_CASE("sepals: with avoidance on, no petal crosses a sepal over the whole animation") {
     const Parameters p = with_sepals({"collision.enabled=true"});
     Simulation sim(p);
-    int crossing = 0;
+    int crossing = 0, petal_sepal = 0;
     for (int f = 0; f < sim.frame_count(); ++f) {
         crossing += anthesis::exact_collisions(sim.frame(f)).empty() ? 0 : 1;
+        petal_sepal += petal_sepal_pairs(sim.frame(f));
     }
     CHECK(crossing == 0);
+    CHECK(petal_sepal == 0);
     // Without it, in the same flower, their nets alone: detection still names any pair by
     // the flower's indices.
     Simulation loose(with_sepals({"collision.enabled=true", "collision.response=\"detect\""}));
