@@ -208,20 +208,27 @@ TEST_CASE("sepals: with avoidance on, no petal crosses a sepal over the whole an
 }
 
 TEST_CASE("sepals: a push and a relaxed frame reach a sepal by its index in the flower") {
-    Simulation sim(with_sepals());
-    const Flower before = sim.frame(30);
+    Simulation sim(with_sepals()), free(with_sepals());
+    const Flower before = sim.frame(150);
     anthesis::Push push;
     push.petal = 7;  // sepal 2
     push.point = 13;
     push.target = before.petals[7].patch.p[13] + Vec3(0.5, 0.0, 0.0);
     sim.set_push(push);
-    sim.relax(30);
-    const Flower& after = sim.frame(30);
-    const double moved = (after.petals[7].patch.p[13] - before.petals[7].patch.p[13]).norm();
+    // Open (no longer held in the bud), both settle with time held, one under the push.
+    for (int n = 0; n < 30; ++n) {
+        sim.relax(150);
+        free.relax(150);
+    }
+    const Flower& after = sim.frame(150);
+    const Flower& unpushed = free.frame(150);
+    const double moved = (after.petals[7].patch.p[13] - unpushed.petals[7].patch.p[13]).norm();
     INFO("the pushed sepal's tip moved " << moved << " cm");
-    CHECK(moved > 0.05);
-    for (std::size_t q = 0; q < 5; ++q) {  // the petals are not pushed
-        CHECK((after.petals[q].patch.p[13] - before.petals[q].patch.p[13]).norm() < 0.2 * moved);
+    CHECK(moved > 0.1);
+    for (std::size_t q = 0; q < 10; ++q) {  // the petals and the other sepals are not pushed
+        if (q != 7) {
+            CHECK(after.petals[q].patch.p == unpushed.petals[q].patch.p);
+        }
     }
     const std::vector<anthesis::PetalForces> forces =
         anthesis::flower_forces(sim.parameters(), sim.growth(), after, &push);
