@@ -716,10 +716,13 @@ TEST_CASE("render: natural look: the daisy's bracts show green under the head") 
         renderer.set_organs(anthesis::render::organs_of(open, params));
         anthesis::render::RenderOptions options = anthesis::render::options_from(params);
         options.natural.shadow_size = 0;
+        options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);  // blue: nothing green but organs
+        options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
+        options.natural.sky_zenith = glm::vec3(0.0f, 0.0f, 1.0f);
         anthesis::render::Camera camera = anthesis::render::default_camera(open);
         camera.target = glm::vec3(0.0f, 0.0f, 0.0f);
-        camera.pitch_deg = -20.0f;
-        const int w = 240, h = 180;
+        camera.pitch_deg = -12.0f;
+        const int w = 360, h = 270;
         const anthesis::io::Image image = context.render(camera, options, w, h);
         const glm::vec2 centre = to_pixel(camera, anthesis::Vec3(0, 0, 0), w, h);
         int green = 0;
@@ -739,6 +742,6 @@ TEST_CASE("render: natural look: the daisy's bracts show green under the head") 
     const int with = green_pixels(true, below_with), without = green_pixels(false, below_without);
     INFO("green pixels: " << with << " with bracts (" << below_with << " below the centre), "
                           << without << " without (" << below_without << ")");
-    CHECK(with > without + 300);
-    CHECK(below_with > below_without + 200);
+    CHECK(with > 3 * without + 300);
+    CHECK(below_with > below_without + 300);
 }
