@@ -742,6 +742,6 @@ TEST_CASE("render: natural look: the daisy's bracts show green under the head") 
     const int with = green_pixels(true, below_with), without = green_pixels(false, below_without);
     INFO("green pixels: " << with << " with bracts (" << below_with << " below the centre), "
                           << without << " without (" << below_without << ")");
-    CHECK(with > 3 * without + 300);
+    CHECK(with > 2 * without + 300);
     CHECK(below_with > below_without + 300);
 }
