@@ -57,12 +57,12 @@ struct Reference {
     std::size_t cursor = 0;  // where the cycle stands; carries over between runs
 };
 
-// Frame `frame` from `previous`, as Simulation::frame computes it.
+// Frame `frame` from `previous`, as Simulation::frame computes it (flower_frame: the petals
+// and, where the preset has them, the sepals).
 anthesis::Flower step(const Reference& r, const anthesis::Flower& previous, int frame) {
     const double t = frame * r.params.animation.interval;
-    return r.params.collision.enabled
-               ? anthesis::physics_frame_avoiding(r.params, r.growth, previous, t, frame)
-               : anthesis::physics_frame(r.params, r.growth, previous, t, frame);
+    std::string error;
+    return anthesis::flower_frame(r.params, r.growth, frame, t, &previous, nullptr, error);
 }
 
 int ga_runs(const anthesis::Flower& f) {

@@ -366,7 +366,8 @@ TEST_CASE(
     Flower cur = f;
     int clear_from = -1;
     for (int k = 101; k <= 140; ++k) {
-        cur = anthesis::physics_frame_avoiding(p, growth, cur, k * p.animation.interval, k);
+        std::string error;  // (the one rule for a frame: the rays, then the bracts)
+        cur = anthesis::flower_frame(p, growth, k, k * p.animation.interval, &cur, nullptr, error);
         const bool clear = anthesis::exact_collisions(cur).empty();
         if (clear && clear_from < 0) {
             clear_from = k;
