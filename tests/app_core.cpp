@@ -191,7 +191,9 @@ TEST_CASE("worker: reads never wait and a new edit stops the work in flight", "[
     CHECK(at_edit < 119);
     const app::FrameSnapshot bud = worker.frame(0);
     REQUIRE(bud);
-    CHECK(bud.frame->flowers.front().petals.size() == 8);
+    // 8 rays, and the preset's 21 bracts after them (MODEL.md §6.6).
+    CHECK(bud.frame->flowers.front().petals.size() ==
+          static_cast<std::size_t>(8 + p.sepals.count * (p.sepals.enabled ? 1 : 0)));
     CHECK(bud.setting->runs.front().petal.count == 8);
 }
 

@@ -187,9 +187,9 @@ TEST_CASE(
         inside += g.nest[k] < 1.0 ? 1 : 0;
     }
     CHECK(inside >= 6);  // shingles: the later petals inside the earlier ones
-    CHECK(later_outside_earlier(bud) == 0);
+    CHECK(later_outside_earlier(anthesis::whorl_of(bud, 0)) == 0);  // the rays (not the bracts)
     // The tips lean in over the centre (the preset's −12°): nearer the axis than the bases.
-    for (const auto& petal : bud.petals) {
+    for (const auto& petal : anthesis::whorl_of(bud, 0).petals) {
         const Vec3& base = petal.patch.p[0];
         CHECK(tip_radius(petal) < std::hypot(base.x(), base.y()));
     }

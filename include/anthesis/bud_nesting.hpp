@@ -369,26 +369,45 @@ inline BudNesting imbricate_bud(const Parameters& params, const FlowerGrowth& gr
 
 // The sepals close over the petals' bud (MODEL.md §6.6): the sepal whorl, nested among
 // itself by its own rule (make_growth of sepal_whorl()), is scaled up about the receptacle's
-// centre as a whole, by the least factor (scanned 0.01 at a time, bisected to 0.001, then
-// kBudRoom further out) at which no sepal meets a petal of the bud (`petal_bud`); the factor fades
-// as each sepal opens (nest_at), as a petal's nesting does. Returns the factor (1: the sepals were
-// clear as they stood; at most kMostSepalScale, where avoidance is left to part what still meets).
+// centre as a whole, by the least factor at which no sepal meets a petal of the bud
+// (`petal_bud`): never less than what keeps every sepal's base kSepalGap outside the
+// petals' bases (else an inner sepal of an imbricate whorl would stand under the head), then
+// scanned 0.01 at a time up to kMostSepalScale, bisected to 0.001, and kBudRoom further out
+// where that is clear too. Where no scale clears the whorl standing as drawn (petals that
+// start open lean out past it), it leans out as well, in 3° steps up to 90°, at the least
+// lean at which some scale clears it. Scale and lean fade as each sepal opens (nest_at,
+// bud_opening), as a petal's pose does. Returns the factor; where nothing clears, the
+// floor and no lean, and avoidance is left to part them.
 inline constexpr double kMostSepalScale = 2.0;
+inline constexpr double kSepalGap = 0.01;  // cm between the petals' bases and the sepals'
 
 inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,
                          const Flower& petal_bud) {
     const auto bases = petal_bases_at(sepal_params, sepals, 0.0);
     const ShapeValues bud = shape_values(sepals, 0.0);
     BudPlacement petals;
+    double ring = 0.0;  // the petals' bases' reach from the axis
     for (const PetalState& p : petal_bud.petals) {
         petals.place(p.patch);
+        for (std::size_t j = 0; j < 4; ++j) {
+            ring = std::max(ring, std::hypot(p.patch.p[j].x(), p.patch.p[j].y()));
+        }
+    }
+    double floor = 1.0;
+    for (std::size_t k = 0; k < bases.size(); ++k) {
+        const double r = sepals.nest_of(static_cast<int>(k)) *
+                         std::hypot(bases[k].origin.x(), bases[k].origin.y());
+        if (r > 0.0) {
+            floor = std::max(floor, (ring + kSepalGap) / r);
+        }
     }
     // (The sepals among themselves are their whorl's own bud's: scaled together, they
     // keep it.)
-    auto clear_at = [&](double c) {
+    auto clear_at = [&](double c, double lean) {
         for (std::size_t k = 0; k < bases.size(); ++k) {
             BudPose pose = sepals.bud_of(static_cast<int>(k));
             pose.scale *= c;
+            pose.lean += lean;
             BezierPatch patch;
             patch.p = petal_points(sepal_params, bases[k], bud, 1.0, pose);
             if (!petals.clear(patch)) {
@@ -397,11 +416,24 @@ inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,
         }
         return true;
     };
-    constexpr double kScan = 0.01, kFine = 0.001;
-    double c = 1.0;
-    if (!clear_at(c)) {
+    constexpr double kScan = 0.01, kCoarse = 0.05, kFine = 0.001, kLeanStep = 3.0;
+    constexpr double kMostLean = 90.0;
+    // The least lean at which some scale clears the whorl (scales kCoarse apart).
+    double lean = 0.0;
+    bool any = false;
+    for (int step = 0; !any && step * kLeanStep <= kMostLean; ++step) {
+        lean = step * kLeanStep;
+        for (double c = floor; !any && c <= kMostSepalScale + 1e-9; c += kCoarse) {
+            any = clear_at(c, lean);
+        }
+    }
+    if (!any) {
+        lean = 0.0;
+    }
+    double c = floor;
+    if (any && !clear_at(c, lean)) {
         double met = c;
-        while (c < kMostSepalScale && !clear_at(c += kScan)) {
+        while (c < kMostSepalScale && !clear_at(c += kScan, lean)) {
             met = c;
         }
         if (c >= kMostSepalScale) {
@@ -410,9 +442,9 @@ inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,
             double lo = met;  // meets at lo, clear at c
             while (c - lo > kFine) {
                 const double mid = 0.5 * (lo + c);
-                (clear_at(mid) ? c : lo) = mid;
+                (clear_at(mid, lean) ? c : lo) = mid;
             }
-            if (clear_at(c + kBudRoom)) {
+            if (clear_at(c + kBudRoom, lean)) {
                 c += kBudRoom;
             }
         }
@@ -420,8 +452,12 @@ inline double fit_sepals(const Parameters& sepal_params, FlowerGrowth& sepals,
     if (sepals.nest.size() < bases.size()) {
         sepals.nest.resize(bases.size(), 1.0);
     }
-    for (double& n : sepals.nest) {
-        n *= c;
+    if (sepals.lean.size() < bases.size()) {
+        sepals.lean.resize(bases.size(), 0.0);
+    }
+    for (std::size_t k = 0; k < bases.size(); ++k) {
+        sepals.nest[k] *= c;
+        sepals.lean[k] += lean;
     }
     return c;
 }
