@@ -172,6 +172,10 @@ add_executable(anthesis src/app/main.cpp src/app/input.cpp src/app/view_interact
                src/app/jobs.cpp src/app/headless.cpp src/app/panel/panel.cpp
                src/app/panel/widgets.cpp src/app/panel/physics.cpp src/app/panel/timeline.cpp
                src/app/panel/collision.cpp src/app/panel/scene.cpp src/app/panel/dialogs.cpp)
+# GCC 12 reports a false "potential null pointer dereference" in CLI11's string splitting
+# (CLI/StringTools.hpp, CLI/Option.hpp) as inlined into the app's main(), since the library
+# grew the sepal whorl (its inlining changed); the rest of the build keeps the warning.
+set_source_files_properties(src/app/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(anthesis PRIVATE anthesis_app_core anthesis_render anthesis_io
                       anthesis_imgui_backends OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB
                       anthesis_warnings)
