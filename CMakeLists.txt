@@ -172,6 +172,10 @@ add_executable(anthesis src/app/main.cpp src/app/input.cpp src/app/view_interact
                src/app/jobs.cpp src/app/headless.cpp src/app/panel/panel.cpp
                src/app/panel/widgets.cpp src/app/panel/physics.cpp src/app/panel/timeline.cpp
                src/app/panel/collision.cpp src/app/panel/scene.cpp src/app/panel/dialogs.cpp)
+# GCC 12 reports a false "potential null pointer dereference" in CLI11's string splitting
+# (CLI/StringTools.hpp, CLI/Option.hpp) as inlined into the app's main(), since the library
+# grew the sepal whorl (its inlining changed); the rest of the build keeps the warning.
+set_source_files_properties(src/app/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 target_link_libraries(anthesis PRIVATE anthesis_app_core anthesis_render anthesis_io
                       anthesis_imgui_backends OpenGL::GL glfw CLI11::CLI11 PkgConfig::STB
                       anthesis_warnings)
@@ -185,7 +189,7 @@ include(Catch)
 # for two cores and keep related cases together; main.cpp (Catch's runner) stands alone.
 set(ANTHESIS_TEST_GROUPS
     "geometry:tests/bezier_patch.cpp tests/forward_difference.cpp tests/opensubdiv.cpp tests/phyllotaxis.cpp tests/organs.cpp tests/growth_function.cpp tests/genetic_algorithm.cpp tests/mass_spring.cpp tests/venation.cpp"
-    "growth:tests/kinematic_growth.cpp tests/bud.cpp tests/petal_physics.cpp tests/collision.cpp tests/collision_avoidance.cpp tests/obstacle.cpp"
+    "growth:tests/kinematic_growth.cpp tests/bud.cpp tests/petal_physics.cpp tests/collision.cpp tests/collision_avoidance.cpp tests/obstacle.cpp tests/sepals.cpp"
     "files:tests/preset.cpp tests/exporters.cpp tests/render.cpp tests/pov.cpp tests/failures.cpp"
     "scenes:tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp"
     "lives:tests/determinism.cpp tests/properties.cpp tests/soak.cpp")

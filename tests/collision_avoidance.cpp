@@ -264,8 +264,10 @@ double least_progress(const anthesis::FlowerGrowth& growth, const Flower& f) {
     double least = 1.0;
     for (const auto& petal : f.petals) {
         const anthesis::PointLag lag = anthesis::lag_of(petal);
+        // A sepal (after the petals) grows on its whorl's functions.
+        const anthesis::FlowerGrowth& whorl = petal.whorl == 1 ? growth.sepals.front() : growth;
         for (std::size_t c = 0; c < 4; ++c) {
-            const anthesis::GrowthFunction& g = growth.petal[c];
+            const anthesis::GrowthFunction& g = whorl.petal[c];
             if (g.at(0.0).value == g.at(1e9).value) {
                 continue;
             }
@@ -372,7 +374,8 @@ TEST_CASE(
     Flower cur = f;
     int clear_from = -1;
     for (int k = 101; k <= 140; ++k) {
-        cur = anthesis::physics_frame_avoiding(p, growth, cur, k * p.animation.interval, k);
+        std::string error;  // (the one rule for a frame: the rays, then the bracts)
+        cur = anthesis::flower_frame(p, growth, k, k * p.animation.interval, &cur, nullptr, error);
         const bool clear = anthesis::exact_collisions(cur).empty();
         if (clear && clear_from < 0) {
             clear_from = k;

@@ -30,16 +30,18 @@ struct Stamen {
     Vec3 direction = Vec3::UnitZ();  // of the filament at its tip
 };
 
-// How far the flower has opened, 0..1: its petals' mean opening progress.
+// How far the flower has opened, 0..1: its petals' mean opening progress (the sepals'
+// whorl left out).
 inline double opening_of(const Flower& flower) {
-    if (flower.petals.empty()) {
-        return 1.0;
-    }
     double sum = 0.0;
+    int n = 0;
     for (const PetalState& p : flower.petals) {
-        sum += p.progress[static_cast<std::size_t>(PetalChannel::Opening)];
+        if (p.whorl == 0) {
+            sum += p.progress[static_cast<std::size_t>(PetalChannel::Opening)];
+            ++n;
+        }
     }
-    return std::clamp(sum / static_cast<double>(flower.petals.size()), 0.0, 1.0);
+    return n == 0 ? 1.0 : std::clamp(sum / n, 0.0, 1.0);
 }
 
 // The ring where the petals stand: the least distance from the axis of any petal's base
@@ -48,6 +50,9 @@ inline double petal_ring(const Flower& flower) {
     double ring = 0.0;
     bool any = false;
     for (const PetalState& p : flower.petals) {
+        if (p.whorl != 0) {
+            continue;  // the sepals stand outside
+        }
         const Vec3 base = p.patch.evaluate(0.0, 0.5);
         const double r = std::hypot(base.x(), base.y());
         ring = any ? std::min(ring, r) : r;

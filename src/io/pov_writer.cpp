@@ -51,7 +51,7 @@ std::string mesh2(const SolidMesh& mesh, const std::string& texture) {
 // trimmed, so the petal is the mesh the renderer draws, drawn in to its outline, with the
 // patch's own (t, s) as each vertex's uv (what a bicubic_patch's uv_mapping gives), so
 // the same PetalTexture lies on it.
-std::string trimmed_petal(const PetalState& petal) {
+std::string trimmed_petal(const PetalState& petal, const std::string& texture) {
     constexpr int kSteps = 24;
     std::vector<float> v(vertex_count(kSteps, kSteps) * kFloatsPerVertex);
     tessellate(petal.patch, petal.outline, kSteps, kSteps, v.data());
@@ -82,7 +82,7 @@ std::string trimmed_petal(const PetalState& petal) {
     }
     const std::string count = std::to_string(indices.size() / 3);
     out += " }\n  face_indices { " + count + faces + " }\n  uv_indices { " + count + faces +
-           " }\n  texture { PetalTexture }\n}\n";
+           " }\n  texture { " + texture + " }\n}\n";
     return out;
 }
 
@@ -198,11 +198,19 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     }
     out += "#declare SeedTexture = texture { pigment { srgb " + vec(colours.seed) +
            " } finish { ambient 0.2 diffuse 0.8 specular 0.15 } }\n";
+    // The sepals (or bracts): green, darker at the base, less light through than a petal.
+    const Vec3 bract = natural.enabled ? natural.bract : colours.bract;
+    out +=
+        "#declare SepalTexture = texture {\n  uv_mapping pigment { gradient y color_map {\n"
+        "    [0 srgb " +
+        vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " + vec(1.1 * bract) +
+        "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
     for (const PetalState& petal : flower.petals) {
-        out += "// petal " + std::to_string(petal.index) + ", base at " +
-               std::to_string(petal.base_angle_deg) + " deg\n";
+        const bool sepal = petal.whorl == 1;
+        out += std::string(sepal ? "// sepal " : "// petal ") + std::to_string(petal.index) +
+               ", base at " + std::to_string(petal.base_angle_deg) + " deg\n";
         if (petal.outline.trims()) {
-            out += trimmed_petal(petal);
+            out += trimmed_petal(petal, sepal ? "SepalTexture" : "PetalTexture");
             continue;
         }
         out += "bicubic_patch {\n  type 1 flatness 0.001 u_steps 4 v_steps 4\n";
@@ -216,7 +224,8 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
                 out += "\n";
             }
         }
-        out += "  texture { PetalTexture }\n}\n";  // default uv: u along a row, v across rows
+        // default uv: u along a row, v across rows
+        out += sepal ? "  texture { SepalTexture }\n}\n" : "  texture { PetalTexture }\n}\n";
     }
     if (natural.enabled && !natural.florets.empty()) {
         // The disc florets: one mesh per stage (openness 0, 0.25, …, 2), each floret an

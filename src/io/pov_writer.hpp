@@ -30,6 +30,7 @@ struct PovColours {
     Vec3 tip{0.92, 0.38, 0.55};
     Vec3 seed{0.62, 0.42, 0.10};
     Vec3 obstacle{0.62, 0.64, 0.68};  // the renderer's obstacle grey
+    Vec3 bract{0.30, 0.45, 0.16};     // the plain look's sepals: a fixed green
 };
 
 // The natural look in POV-Ray (MODEL.md §18): what the OpenGL renderer's natural look
@@ -57,7 +58,8 @@ struct PovNatural {
     Vec3 stem_colour, receptacle_colour;
     SolidMesh filaments, anthers, pistil;  // stamens.hpp, when the preset has them
     Vec3 filament_colour, anther_colour, pistil_colour;
-    bool radiosity = false;  // POV-Ray's global illumination: slower, softer
+    Vec3 bract{0.30, 0.45, 0.16};  // the sepals (or bracts)
+    bool radiosity = false;        // POV-Ray's global illumination: slower, softer
 };
 
 // `veins_file`: the name the scene reads the vein map from (beside it), when there is one.

@@ -162,6 +162,7 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.filament_colour = v(l.filament);
     n.anther_colour = v(l.anther);
     n.pistil_colour = v(l.pistil);
+    n.bract = v(l.bract);
     return n;
 }
 
@@ -240,6 +241,7 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
     n.filament = c(params.look.filament);
     n.anther = c(params.look.anther);
     n.pistil = c(params.look.pistil);
+    n.bract = c(params.look.bract);
     if (params.stem.enabled) {  // the stem's foot stands on the ground
         n.ground_height = -static_cast<float>(std::max(params.stem.length.final_value,
                                                        params.stem.length.initial)) *
