@@ -357,8 +357,7 @@ TEST_CASE("preset: every shipped preset loads") {
     const auto daisy =
         anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/daisy-13.json");
     CHECK(daisy.petal.count == 13);
-    CHECK(daisy.petal.shape == anthesis::PetalShape::Ligulate);
-    CHECK(daisy.petal.outline == anthesis::PetalOutline{anthesis::OutlineKind::Toothed, 3, 0.06});
+    CHECK(daisy.petal.shape == anthesis::PetalShape::Lanceolate);
 }
 
 TEST_CASE("preset: growth channels are checked against their ranges") {

@@ -643,7 +643,9 @@ TEST_CASE("render: natural look: a lowered picture takes coarser florets and sha
 // leave wedges of ground between them next to the disc (2,498 of the 4,780 pixels round
 // the rim). The ligulate shape's strap base closes them (this case passes with it), but
 // 34 overlapping straps keep collision avoidance (K) holding rays back, so the preset
-// keeps its lanceolate rays until the involucral bracts under them close the wedges.
+// keeps its lanceolate rays. Its 21 narrow involucral bracts, bent back under the head,
+// close few of the wedges (2,066 of 4,960 pixels are ground with them): a second, broader
+// row of bracts or rays that layer in two rows is what is left.
 // Hidden ([.]: the suite leaves it out) until then; run it with "[ray-bases]".
 TEST_CASE(
     "render: natural look: seen from above, no ground shows between the sunflower's ray bases",
