@@ -332,15 +332,11 @@ void read_variation(Fields& petals, const std::string& source, PetalVariation& o
     f.finish();
 }
 
-// The sepal whorl: its organ's keys as the petals' ("shape" brings sepal_shape()'s
-// points), its placement and whether it is grown.
-void read_sepals(const json& sepals_json, const std::string& source, SepalParams& out) {
-    Fields f(sepals_json, "sepals", source);
-    read_bool_field(f, "enabled", source, out.enabled);
-    if (const json* v = f.optional("count")) {
-        out.count = read_range(*v, f.key("count"), source, ranges::kSepals);
-    }
-    read_range_field(f, "nesting", source, ranges::kNesting, out.nesting);
+// What petals and sepals share: "shape" (a named shape brings `named`'s points unless the
+// preset gives its own), "control_points" (required with shape 'user' where
+// `user_needs_points`) and "growth", the five channels.
+void read_organ(Fields& f, const std::string& source, BezierPatch (*named)(PetalShape),
+                bool user_needs_points, PetalParams& out) {
     if (const json* v = f.optional("shape")) {
         std::string names;
         for (const auto& [shape, name] : kPetalShapeNames) {
@@ -350,7 +346,7 @@ void read_sepals(const json& sepals_json, const std::string& source, SepalParams
             fail(source, f.key("shape"), "one of " + names, *v);
         }
         out.shape = *shape_from_name(v->get<std::string>());
-        out.control_points = sepal_shape(out.shape);
+        out.control_points = named(out.shape);
     }
     if (const json* cps = f.optional("control_points")) {
         const std::string key = f.key("control_points");
@@ -361,6 +357,9 @@ void read_sepals(const json& sepals_json, const std::string& source, SepalParams
             out.control_points.p[k] =
                 read_vec3((*cps)[k], key + "[" + std::to_string(k) + "]", source);
         }
+    } else if (user_needs_points && out.shape == PetalShape::User) {
+        throw PresetError(source + ": '" + f.key("control_points") +
+                          "': required field is missing (shape 'user' has no points of its own)");
     }
     if (const json* growth_json = f.optional("growth")) {
         Fields growth(*growth_json, f.key("growth"), source);
@@ -370,6 +369,18 @@ void read_sepals(const json& sepals_json, const std::string& source, SepalParams
         }
         growth.finish();
     }
+}
+
+// The sepal whorl: its organ's keys as the petals' ("shape" brings sepal_shape()'s
+// points), its placement and whether it is grown.
+void read_sepals(const json& sepals_json, const std::string& source, SepalParams& out) {
+    Fields f(sepals_json, "sepals", source);
+    read_bool_field(f, "enabled", source, out.enabled);
+    if (const json* v = f.optional("count")) {
+        out.count = read_range(*v, f.key("count"), source, ranges::kSepals);
+    }
+    read_range_field(f, "nesting", source, ranges::kNesting, out.nesting);
+    read_organ(f, source, sepal_shape, false, out);
     read_range_field(f, "turn", source, ranges::kSepalTurn, out.turn);
     read_range_field(f, "outset", source, ranges::kSepalOutset, out.outset);
     read_range_field(f, "drop", source, ranges::kSepalDrop, out.drop);
@@ -586,40 +597,7 @@ Parameters parameters_from_json(const json& doc, const std::string& source) {
         if (const json* v = petals.optional("nesting")) {
             params.petal.nesting = read_range(*v, petals.key("nesting"), source, ranges::kNesting);
         }
-        if (const json* v = petals.optional("shape")) {
-            std::string names;
-            for (const auto& [shape, name] : kPetalShapeNames) {
-                names += (names.empty() ? "" : ", ") + std::string(name);
-            }
-            if (!v->is_string() || !shape_from_name(v->get<std::string>())) {
-                fail(source, petals.key("shape"), "one of " + names, *v);
-            }
-            params.petal.shape = *shape_from_name(v->get<std::string>());
-            // A named shape brings its own points (unless the preset gives them).
-            params.petal.control_points = petal_shape(params.petal.shape);
-        }
-        if (const json* cps = petals.optional("control_points")) {
-            const std::string key = petals.key("control_points");
-            if (!cps->is_array() || cps->size() != 16) {
-                fail(source, key, "16 control points [x, y, z], row by row from the base", *cps);
-            }
-            for (std::size_t k = 0; k < 16; ++k) {
-                params.petal.control_points.p[k] =
-                    read_vec3((*cps)[k], key + "[" + std::to_string(k) + "]", source);
-            }
-        } else if (params.petal.shape == PetalShape::User) {
-            throw PresetError(
-                source + ": '" + petals.key("control_points") +
-                "': required field is missing (shape 'user' has no points of its own)");
-        }
-        if (const json* growth_json = petals.optional("growth")) {
-            Fields growth(*growth_json, petals.key("growth"), source);
-            for (std::size_t c = 0; c < kPetalChannelNames.size(); ++c) {
-                read_channel(growth, std::string(kPetalChannelNames[c]), source,
-                             ranges::kPetalChannels[c], params.petal.growth.channels[c]);
-            }
-            growth.finish();
-        }
+        read_organ(petals, source, petal_shape, true, params.petal);
         read_outline(petals, source, params.petal.outline);
         read_variation(petals, source, params.petal.variation);
         petals.finish();
