@@ -27,14 +27,7 @@ inline void write_vertex(float* v, const Vec3& p, const Vec3& ds, const Vec3& dt
     Vec3 n = ds.cross(dt);
     const double len2 = n.squaredNorm();
     n = len2 > tiny2 ? Vec3(n / std::sqrt(len2)) : patch.normal(s, t);  // as the library does
-    v[0] = static_cast<float>(p.x());
-    v[1] = static_cast<float>(p.y());
-    v[2] = static_cast<float>(p.z());
-    v[3] = static_cast<float>(n.x());
-    v[4] = static_cast<float>(n.y());
-    v[5] = static_cast<float>(n.z());
-    v[6] = static_cast<float>(s);
-    v[7] = static_cast<float>(t);
+    anthesis::store_vertex(v, p, n, s, t);
 }
 
 template <class Evaluate>

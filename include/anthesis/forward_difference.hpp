@@ -54,17 +54,8 @@ inline void tessellate(const BezierPatch& patch, const PetalOutline& outline, in
         for (int j = 0; j <= steps_t; ++j, ++index) {
             const double t = static_cast<double>(j) / steps_t;
             const double s = outline_s(outline, static_cast<double>(i) / steps_s, t);
-            const Vec3 p = patch.evaluate_de_casteljau(s, t).position;
-            const Vec3 n = patch.normal(s, t);
-            float* v = out + index * kFloatsPerVertex;
-            v[0] = static_cast<float>(p.x());
-            v[1] = static_cast<float>(p.y());
-            v[2] = static_cast<float>(p.z());
-            v[3] = static_cast<float>(n.x());
-            v[4] = static_cast<float>(n.y());
-            v[5] = static_cast<float>(n.z());
-            v[6] = static_cast<float>(s);
-            v[7] = static_cast<float>(t);
+            store_vertex(out + index * kFloatsPerVertex, patch.evaluate_de_casteljau(s, t).position,
+                         patch.normal(s, t), s, t);
         }
     }
 }

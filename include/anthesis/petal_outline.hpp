@@ -7,6 +7,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/detail/names.hpp"
 #include "anthesis/phyllotaxis.hpp"
 
 #include <algorithm>
@@ -32,21 +33,11 @@ inline constexpr std::array<std::pair<OutlineKind, std::string_view>, 4> kOutlin
 }};
 
 inline std::string_view outline_name(OutlineKind kind) {
-    for (const auto& [k, name] : kOutlineNames) {
-        if (k == kind) {
-            return name;
-        }
-    }
-    return "entire";
+    return detail::name_in(kOutlineNames, kind, "entire");
 }
 
 inline std::optional<OutlineKind> outline_from_name(std::string_view name) {
-    for (const auto& [k, n] : kOutlineNames) {
-        if (n == name) {
-            return k;
-        }
-    }
-    return std::nullopt;
+    return detail::value_in(kOutlineNames, name);
 }
 
 // The deepest cut, as a share of the petal's length in s: beyond it the rows drawn in to

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/detail/names.hpp"
 
 #include <array>
 #include <optional>
@@ -25,21 +26,11 @@ inline constexpr std::array<std::pair<PetalShape, std::string_view>, 7> kPetalSh
 }};
 
 inline std::string_view shape_name(PetalShape shape) {
-    for (const auto& [s, name] : kPetalShapeNames) {
-        if (s == shape) {
-            return name;
-        }
-    }
-    return "user";
+    return detail::name_in(kPetalShapeNames, shape, "user");
 }
 
 inline std::optional<PetalShape> shape_from_name(std::string_view name) {
-    for (const auto& [s, n] : kPetalShapeNames) {
-        if (n == name) {
-            return s;
-        }
-    }
-    return std::nullopt;
+    return detail::value_in(kPetalShapeNames, name);
 }
 
 namespace detail {

@@ -32,6 +32,18 @@ inline constexpr int kMaxSteps = 512;
 // Floats per vertex in the VBO layout: position xyz, unit normal xyz, then (s, t).
 inline constexpr int kFloatsPerVertex = 8;
 
+// One vertex in the VBO layout: position, unit normal, (s, t).
+inline void store_vertex(float* v, const Vec3& p, const Vec3& n, double s, double t) {
+    v[0] = static_cast<float>(p.x());
+    v[1] = static_cast<float>(p.y());
+    v[2] = static_cast<float>(p.z());
+    v[3] = static_cast<float>(n.x());
+    v[4] = static_cast<float>(n.y());
+    v[5] = static_cast<float>(n.z());
+    v[6] = static_cast<float>(s);
+    v[7] = static_cast<float>(t);
+}
+
 // Forward differences of a cubic a0·u³ + a1·u² + a2·u + a3 at step δ.
 struct CubicDifferences {
     double f = 0, d1 = 0, d2 = 0, d3 = 0;
