@@ -188,7 +188,7 @@ include(Catch)
 # under the sanitizers costs minutes a file; a group does it once. The groups are balanced
 # for two cores and keep related cases together; main.cpp (Catch's runner) stands alone.
 set(ANTHESIS_TEST_GROUPS
-    "geometry:tests/bezier_patch.cpp tests/forward_difference.cpp tests/opensubdiv.cpp tests/phyllotaxis.cpp tests/organs.cpp tests/growth_function.cpp tests/genetic_algorithm.cpp tests/mass_spring.cpp tests/venation.cpp"
+    "geometry:tests/bezier_patch.cpp tests/forward_difference.cpp tests/opensubdiv.cpp tests/phyllotaxis.cpp tests/organs.cpp tests/growth_function.cpp tests/genetic_algorithm.cpp tests/mass_spring.cpp tests/venation.cpp tests/petal_spots.cpp"
     "growth:tests/kinematic_growth.cpp tests/bud.cpp tests/petal_physics.cpp tests/collision.cpp tests/collision_avoidance.cpp tests/obstacle.cpp tests/sepals.cpp"
     "files:tests/preset.cpp tests/exporters.cpp tests/render.cpp tests/pov.cpp tests/failures.cpp"
     "scenes:tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp"

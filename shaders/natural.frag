@@ -21,7 +21,9 @@ const int kMaterial = MATERIAL;  // 0 petal, 1 solid, 2 ground, 3 floret
 // Petals.
 uniform vec3 u_petal_base, u_petal_middle, u_petal_tip, u_petal_margin, u_petal_eye;
 uniform float u_eye_size, u_margin_width, u_vein_contrast, u_translucency, u_back_paler;
-uniform sampler2D u_veins;  // vein strength over (t, s)
+uniform vec3 u_midrib, u_spot;  // the band along the midrib from the base, the spots
+uniform float u_midrib_width, u_midrib_length;
+uniform sampler2D u_veins;  // over (t, s): r the veins' strength, g the spots'
 uniform vec3 u_bract;       // the sepals' green
 
 // Solids and the ground.
@@ -37,10 +39,10 @@ out vec4 frag_colour;
 
 // A sepal: the bract's green, darker at the base, its veins fainter, no eye or margin; its
 // outer side paler and greyer than a petal's.
-vec3 sepal_albedo(vec2 st, bool outer) {
+vec3 sepal_albedo(vec2 st, bool outer, vec2 marks) {
     vec3 c = u_bract * mix(0.7, 1.1, smoothstep(0.0, 0.8, st.x));
     c = max(v_tint * c, vec3(0.0));
-    float vein = sqrt(texture(u_veins, vec2(st.y, st.x)).r) * 0.5 * u_vein_contrast;
+    float vein = sqrt(marks.r) * 0.5 * u_vein_contrast;
     c = mix(c, c * 0.7, vein);
     if (outer) {
         c = mix(c, vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))) * 1.2 + 0.04, 0.4);
@@ -49,8 +51,9 @@ vec3 sepal_albedo(vec2 st, bool outer) {
 }
 
 vec3 petal_albedo(vec2 st, bool outer) {
+    vec2 marks = texture(u_veins, vec2(st.y, st.x)).rg;
     if (v_sepal > 0.5) {
-        return sepal_albedo(st, outer);
+        return sepal_albedo(st, outer, marks);
     }
     float s = st.x, across = abs(2.0 * st.y - 1.0);
     vec3 c = mix(u_petal_base, u_petal_middle, smoothstep(0.0, 0.5, s));
@@ -61,14 +64,19 @@ vec3 petal_albedo(vec2 st, bool outer) {
     if (u_eye_size > 0.0) {
         c = mix(u_petal_eye, c, smoothstep(0.6 * u_eye_size, u_eye_size, s));
     }
+    // The midrib's band: widest at the base, narrowing to a point at its length.
+    float band = u_midrib_width * max(1.0 - s / u_midrib_length, 0.0);
+    c = mix(c, u_midrib, band > 0.0 ? 1.0 - smoothstep(0.6 * band, band, across) : 0.0);
     c = max(v_tint * c, vec3(0.0));
     // Veins: deeper, more saturated lines (the pigment is denser over them).
     // (The square root widens each vein's falloff, so that a vein thinner than a pixel far
     // off still reads as a line rather than vanishing into the mipmap's average.)
-    float vein = sqrt(texture(u_veins, vec2(st.y, st.x)).r) * u_vein_contrast;
+    float vein = sqrt(marks.r) * u_vein_contrast;
     c = mix(c, c * c * 0.55, vein);
     if (outer) {
         c = mix(c, vec3(dot(c, vec3(0.2126, 0.7152, 0.0722))) * 1.1 + 0.05, u_back_paler);
+    } else {
+        c = mix(c, u_spot, marks.g);  // the spots are on the inner face only
     }
     return c;
 }

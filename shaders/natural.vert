@@ -12,6 +12,7 @@ uniform int u_vertices_per_petal;  // > 0 for the petals: which petal a vertex b
 uniform float u_hue_variation;     // the largest turn of a petal's hue, of the full circle
 uniform int u_variation_seed;
 uniform sampler2D u_whorls;  // per petal number: 1 for a sepal (Renderer::upload_whorls)
+uniform float u_petaloid;  // 1: the sepals are tepals, drawn as the petals
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -46,7 +47,9 @@ void main() {
     v_occlusion = a_occlusion;
     int petal = u_vertices_per_petal > 0 ? gl_VertexID / u_vertices_per_petal : -1;
     v_tint = petal >= 0 ? petal_tint(petal) : mat3(1.0);
-    v_sepal = petal >= 0 ? texelFetch(u_whorls, ivec2(petal % 256, petal / 256), 0).r : 0.0;
+    v_sepal = petal >= 0
+                  ? (1.0 - u_petaloid) * texelFetch(u_whorls, ivec2(petal % 256, petal / 256), 0).r
+                  : 0.0;
     v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

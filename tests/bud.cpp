@@ -157,7 +157,7 @@ TEST_CASE("bud: clear for every petal count, shape and opening, without petals.n
 
 TEST_CASE("bud: every shipped preset's bud is clear and closed", "[bud]") {
     for (const char* name : {"default", "daisy-13", "head-21", "rudbeckia", "life-cycle", "fig-7-5",
-                             "fig-4-11", "fig-6-4", "sunflower", "cosmos", "anemone"}) {
+                             "fig-4-11", "fig-6-4", "sunflower", "cosmos", "anemone", "lily"}) {
         INFO(name);
         const Parameters p = preset(name);
         const Flower bud = anthesis::grow_kinematic(p, make_growth(p), 0.0);
@@ -234,10 +234,10 @@ TEST_CASE("head: no petal enters a seed or the receptacle, in any frame of the s
     const std::vector<std::string> names =
         anthesis::testing::kSanitized
             ? std::vector<std::string>{"default", "head-21"}
-            : std::vector<std::string>{"default",   "daisy-13",  "head-21",    "rudbeckia",
-                                       "sunflower", "cosmos",    "life-cycle", "fig-4-11",
-                                       "fig-4-12",  "fig-6-4",   "fig-6-5",    "fig-7-4",
-                                       "fig-7-5",   "fig-7-5-8", "fig-7-5-13"};
+            : std::vector<std::string>{
+                  "default",    "daisy-13",  "head-21",    "rudbeckia", "sunflower", "cosmos",
+                  "life-cycle", "fig-4-11",  "fig-4-12",   "fig-6-4",   "fig-6-5",   "fig-7-4",
+                  "fig-7-5",    "fig-7-5-8", "fig-7-5-13", "anemone",   "lily"};
     const int stride = anthesis::testing::sample_size(1, 8);
     for (const std::string& name : names) {
         anthesis::Simulation sim(preset(name));

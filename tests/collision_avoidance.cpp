@@ -326,11 +326,13 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "collision_avoidance: cosmos pressed K opens as far, with no intersecting frame and "
-    "every point grown",
+    "collision_avoidance: cosmos and the lily pressed K open as far, with no intersecting "
+    "frame and every point grown",
     "[slow][release-only]") {
-    // 8 broad rays that overlap in the bud, each with its own length, twist and droop.
+    // 8 broad rays that overlap in the bud, each with its own length, twist and droop; and
+    // two whorls of three tepals, the outer (the sepals) closed over the inner in the bud.
     check_preset_with_k("cosmos");
+    check_preset_with_k("lily");
 }
 
 TEST_CASE(

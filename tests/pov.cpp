@@ -110,11 +110,11 @@ TEST_CASE(
     const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
     const auto camera = anthesis::render::default_camera(sim);
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
-    const anthesis::Venation veins =
-        anthesis::grow_venation(anthesis::render::venation_for(params));
+    const anthesis::render::PetalMarks marks = anthesis::render::petal_marks(params);
+    REQUIRE(marks.spots.value.empty());  // the sunflower's rays have no spots
     const anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
     const anthesis::io::PovNatural natural =
-        anthesis::render::pov_natural(options, organs, &veins.map, anthesis::Ground{});
+        anthesis::render::pov_natural(options, organs, &marks, anthesis::Ground{});
     REQUIRE(natural.enabled);
     const auto dir =
         std::filesystem::temp_directory_path() / ("anthesis-pov-n-" + std::to_string(::getpid()));
@@ -131,6 +131,9 @@ TEST_CASE(
     CHECK(text.find("pigment { uv_mapping gradient y") != std::string::npos);
     CHECK(text.find("png \"open.veins.png\"") != std::string::npos);
     CHECK(std::filesystem::exists(dir / "open.veins.png"));
+    CHECK_FALSE(std::filesystem::exists(dir / "open.spots.png"));
+    CHECK(text.find("spots.png") == std::string::npos);
+    CHECK(text.find("function {") == std::string::npos);      // no midrib band
     CHECK(text.find("diffuse 0.65, ") != std::string::npos);  // light through from behind
     // One instance per floret, and the stem and receptacle as meshes.
     std::size_t instances = 0;
@@ -160,5 +163,67 @@ TEST_CASE(
     INFO(golden << " golden and " << ground << " ground pixels of " << pw * ph);
     CHECK(golden > 300);
     CHECK(ground > pw * ph / 4);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE(
+    "pov: the lily's tepals: spots from a map beside the scene, the midrib band, sepals "
+    "as petals; POV-Ray renders the spots") {
+    if (std::system("command -v povray > /dev/null 2>&1") != 0) {
+        FAIL("povray is not installed (scripts/install-deps.sh installs it)");
+    }
+    const anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/lily.json");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.pitch_deg = 85.0f;
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("anthesis-pov-l-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const int w = 240, h = 180;
+    // Dark crimson pixels in POV-Ray's picture of the scene written from `p`.
+    auto spot_pixels = [&](const anthesis::Parameters& p, const std::string& name,
+                           std::string& text) {
+        const anthesis::render::RenderOptions options = anthesis::render::options_from(p);
+        const anthesis::render::PetalMarks marks = anthesis::render::petal_marks(p);
+        const anthesis::io::PovNatural natural = anthesis::render::pov_natural(
+            options, anthesis::render::organs_of(open, p), &marks, anthesis::Ground{});
+        const std::string scene = (dir / (name + ".pov")).string();
+        anthesis::io::write_pov(scene, open, anthesis::render::pov_camera(camera, w, h),
+                                anthesis::render::pov_colours(options), {}, natural);
+        text = anthesis::io::read_file(scene);
+        const std::string command = "cd " + dir.string() + " && povray +W" + std::to_string(w) +
+                                    " +H" + std::to_string(h) + " -D +O" + name + ".png " + name +
+                                    ".pov > " + scene + ".log 2>&1";
+        INFO(command);
+        REQUIRE(std::system(command.c_str()) == 0);
+        int pw = 0, ph = 0, channels = 0;
+        std::uint8_t* pixels =
+            stbi_load((dir / (name + ".png")).string().c_str(), &pw, &ph, &channels, 3);
+        REQUIRE(pixels != nullptr);
+        int n = 0;
+        for (int k = 0; k < pw * ph; ++k) {
+            const std::uint8_t* px = pixels + 3 * k;
+            n += px[0] > 2 * px[1] + 25 && px[0] < 150 && px[2] < px[0];
+        }
+        stbi_image_free(pixels);
+        return n;
+    };
+    std::string spotted_text, plain_text;
+    const int spotted = spot_pixels(params, "lily", spotted_text);
+    CHECK(std::filesystem::exists(dir / "lily.spots.png"));
+    CHECK(spotted_text.find("png \"lily.spots.png\"") != std::string::npos);
+    CHECK(spotted_text.find("uv_mapping function {") != std::string::npos);  // the midrib band
+    // The outer three tepals are sepals drawn with the petals' texture.
+    CHECK(spotted_text.find("// sepal") != std::string::npos);
+    CHECK(spotted_text.find("texture { SepalTexture }") == std::string::npos);
+    anthesis::Parameters unspotted = params;
+    unspotted.look.petal.spots.count = 0;
+    const int plain = spot_pixels(unspotted, "plain", plain_text);
+    CHECK_FALSE(std::filesystem::exists(dir / "plain.spots.png"));
+    INFO(spotted << " dark crimson pixels with spots, " << plain << " without");
+    CHECK(spotted > 60);
+    CHECK(spotted > 3 * plain);
     std::filesystem::remove_all(dir);
 }

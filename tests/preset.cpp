@@ -617,44 +617,55 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(std::fabs(defaults.look.petal.base[0] - 0xf3 / 255.0) <= 0.5 / 255.0);
 
     // Every field set, by --set (colours in either case), saved and loaded: the same.
-    const anthesis::Parameters p = anthesis::io::load_preset("", {"centre.florets.enabled=false",
-                                                                  "centre.florets.start=1.5",
-                                                                  "centre.florets.duration=0",
-                                                                  "centre.florets.open_time=0.25",
-                                                                  "stem.enabled=false",
-                                                                  "stem.length.initial=0",
-                                                                  "stem.length.final=30",
-                                                                  "stem.length.rate=2",
-                                                                  "stem.radius=0.4",
-                                                                  "stem.bend=90",
-                                                                  "look.petal.base=#ff0000",
-                                                                  "look.petal.middle=#ABCDEF",
-                                                                  "look.petal.tip=#000000",
-                                                                  "look.petal.margin=#FfFfFf",
-                                                                  "look.petal.eye=#123456",
-                                                                  "look.petal.eye_size=0.3",
-                                                                  "look.petal.margin_width=0.5",
-                                                                  "look.petal.veins=1",
-                                                                  "look.petal.translucency=0",
-                                                                  "look.petal.back=0.7",
-                                                                  "look.petal.hue_variation=0.5",
-                                                                  "look.florets.bud=#010203",
-                                                                  "look.florets.open=#a0b0c0",
-                                                                  "look.florets.pollen=#fefdfc",
-                                                                  "look.florets.spent=#0a0b0c",
-                                                                  "look.bract=#102030",
-                                                                  "look.stem=#405060",
-                                                                  "look.receptacle=#708090",
-                                                                  "petals.outline.kind=fringed",
-                                                                  "petals.outline.teeth=12",
-                                                                  "petals.outline.depth=0.2",
-                                                                  "petals.variation.length=0.1",
-                                                                  "petals.variation.twist=8",
-                                                                  "petals.variation.droop=30",
-                                                                  "stamens.enabled=true",
-                                                                  "stamens.count=33",
-                                                                  "stamens.pistil=0",
-                                                                  "look.anther=#aa5500"});
+    const anthesis::Parameters p =
+        anthesis::io::load_preset("", {"centre.florets.enabled=false",
+                                       "centre.florets.start=1.5",
+                                       "centre.florets.duration=0",
+                                       "centre.florets.open_time=0.25",
+                                       "stem.enabled=false",
+                                       "stem.length.initial=0",
+                                       "stem.length.final=30",
+                                       "stem.length.rate=2",
+                                       "stem.radius=0.4",
+                                       "stem.bend=90",
+                                       "look.petal.base=#ff0000",
+                                       "look.petal.middle=#ABCDEF",
+                                       "look.petal.tip=#000000",
+                                       "look.petal.margin=#FfFfFf",
+                                       "look.petal.eye=#123456",
+                                       "look.petal.eye_size=0.3",
+                                       "look.petal.margin_width=0.5",
+                                       "look.petal.veins=1",
+                                       "look.petal.translucency=0",
+                                       "look.petal.back=0.7",
+                                       "look.petal.hue_variation=0.5",
+                                       "look.florets.bud=#010203",
+                                       "look.florets.open=#a0b0c0",
+                                       "look.florets.pollen=#fefdfc",
+                                       "look.florets.spent=#0a0b0c",
+                                       "look.bract=#102030",
+                                       "look.stem=#405060",
+                                       "look.receptacle=#708090",
+                                       "petals.outline.kind=fringed",
+                                       "petals.outline.teeth=12",
+                                       "petals.outline.depth=0.2",
+                                       "petals.variation.length=0.1",
+                                       "petals.variation.twist=8",
+                                       "petals.variation.droop=30",
+                                       "stamens.enabled=true",
+                                       "stamens.count=33",
+                                       "stamens.pistil=0",
+                                       "look.anther=#aa5500",
+                                       "look.petal.spots.count=77",
+                                       "look.petal.spots.colour=#200010",
+                                       "look.petal.spots.size=0.05",
+                                       "look.petal.spots.from=0.2",
+                                       "look.petal.spots.to=0.9",
+                                       "look.petal.spots.spread=0.4",
+                                       "look.petal.midrib.colour=#00ff00",
+                                       "look.petal.midrib.width=0.25",
+                                       "look.petal.midrib.length=0.75",
+                                       "look.petaloid_sepals=true"});
     CHECK_FALSE(p.centre.florets.enabled);
     CHECK(p.centre.florets.start == 1.5);
     CHECK(p.centre.florets.duration == 0.0);
@@ -690,6 +701,14 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(p.stamens.pistil == 0.0);
     CHECK(q.stamens == p.stamens);
     CHECK(p.look.anther == Colour{0xaa / 255.0, 0x55 / 255.0, 0.0});
+    CHECK(p.look.petal.spots.count == 77);
+    CHECK(p.look.petal.spots.colour == Colour{0x20 / 255.0, 0.0, 0x10 / 255.0});
+    CHECK(p.look.petal.spots.size == 0.05);
+    CHECK(p.look.petal.spots.from == 0.2);
+    CHECK(p.look.petal.spots.to == 0.9);
+    CHECK(p.look.petal.spots.spread == 0.4);
+    CHECK(p.look.petal.midrib == anthesis::PetalMidrib{Colour{0.0, 1.0, 0.0}, 0.25, 0.75});
+    CHECK(p.look.petaloid_sepals);
     CHECK(anthesis::io::parameters_to_json(q) == saved);
     // A colour that is not a k/255 is saved as the nearest, which then loads and saves as
     // itself.
@@ -745,6 +764,25 @@ TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key
          "test.json: 'look.petal.back': expected a number in [0, 1], got 2"},
         {"hue spread too wide", [](json& d) { d["look"]["petal"]["hue_variation"] = 0.51; },
          "test.json: 'look.petal.hue_variation': expected a number in [0, 0.5], got 0.51"},
+        {"too many spots", [](json& d) { d["look"]["petal"]["spots"]["count"] = 2001; },
+         "test.json: 'look.petal.spots.count': expected an integer in 0..2000, got 2001"},
+        {"spots too large", [](json& d) { d["look"]["petal"]["spots"]["size"] = 0.2; },
+         "test.json: 'look.petal.spots.size': expected a number in [0.001, 0.1], got 0.2"},
+        {"spots' band backwards",
+         [](json& d) {
+             d["look"]["petal"]["spots"]["from"] = 0.7;
+             d["look"]["petal"]["spots"]["to"] = 0.3;
+         },
+         "test.json: 'look.petal.spots.from': the spots' band (0.700000 to 0.300000) must "
+         "start before it ends"},
+        {"unknown spot key", [](json& d) { d["look"]["petal"]["spots"]["shape"] = "round"; },
+         "test.json: 'look.petal.spots.shape': unknown key"},
+        {"midrib too wide", [](json& d) { d["look"]["petal"]["midrib"]["width"] = 1.5; },
+         "test.json: 'look.petal.midrib.width': expected a number in [0, 1], got 1.5"},
+        {"midrib length 0", [](json& d) { d["look"]["petal"]["midrib"]["length"] = 0; },
+         "test.json: 'look.petal.midrib.length': expected a number in [0.01, 1], got 0"},
+        {"petaloid a string", [](json& d) { d["look"]["petaloid_sepals"] = "yes"; },
+         "test.json: 'look.petaloid_sepals': expected true or false, got \"yes\""},
         {"unknown petal look", [](json& d) { d["look"]["petal"]["colour"] = "#000000"; },
          "test.json: 'look.petal.colour': unknown key"},
         {"unknown floret colour", [](json& d) { d["look"]["florets"]["ripe"] = "#000000"; },

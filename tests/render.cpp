@@ -955,3 +955,67 @@ TEST_CASE("render: natural look: the daisy's bracts show green under the head") 
     CHECK(with > 2 * without + 300);
     CHECK(below_with > below_without + 300);
 }
+
+TEST_CASE("render: natural look: the lily's tepals carry spots and a green midrib band") {
+    // The open lily seen from above, on a blue sky and ground: its spots are dark crimson
+    // pixels on the tepals that are there only with the spot map; the midrib band adds
+    // yellow-green ones near the centre; and with petaloid sepals off the outer three
+    // tepals turn bract green.
+    anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/lily.json");
+    REQUIRE(params.sepals.enabled);
+    REQUIRE(params.look.petaloid_sepals);
+    REQUIRE(params.look.petal.spots.count > 0);
+    REQUIRE(params.look.petal.midrib.width > 0.0);
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 24));
+    anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    camera.pitch_deg = 85.0f;
+    camera.distance *= 0.5f;  // the tepals fill the picture: their spots a few pixels wide
+    const int w = 400, h = 400;
+    struct Pixels {
+        int spot = 0, band = 0, green = 0;
+    };
+    auto count = [&](const anthesis::Parameters& p) {
+        anthesis::render::VeinUpload().update(renderer, p);
+        anthesis::render::RenderOptions options = anthesis::render::options_from(p);
+        options.natural.shadow_size = 0;
+        options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);
+        options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
+        options.natural.sky_zenith = glm::vec3(0.0f, 0.0f, 1.0f);
+        const anthesis::io::Image image = context.render(camera, options, w, h);
+        Pixels n;
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                const std::uint8_t* px = image.pixel(x, y);
+                const int r = px[0], g = px[1], b = px[2];
+                n.spot += r > 2 * g + 25 && r < 150 && b < r ? 1 : 0;    // dark crimson
+                n.band += r > 140 && g > 140 && g > b + 60 ? 1 : 0;      // yellow-green
+                n.green += g > r + 12 && g > b + 12 && r < 120 ? 1 : 0;  // bract green
+            }
+        }
+        return n;
+    };
+    const Pixels lily = count(params);
+    anthesis::Parameters no_spots = params;
+    no_spots.look.petal.spots.count = 0;
+    const Pixels plain_tepals = count(no_spots);
+    anthesis::Parameters no_band = params;
+    no_band.look.petal.midrib.width = 0.0;
+    const Pixels unbanded = count(no_band);
+    anthesis::Parameters green = params;
+    green.look.petaloid_sepals = false;
+    const Pixels bracts = count(green);
+    INFO("spot pixels " << lily.spot << " with spots, " << plain_tepals.spot << " without; band "
+                        << lily.band << " with, " << unbanded.band << " without; green "
+                        << lily.green << " as tepals, " << bracts.green << " as sepals");
+    CHECK(lily.spot > 400);
+    CHECK(lily.spot > 3 * plain_tepals.spot);
+    CHECK(lily.band > 150);
+    CHECK(lily.band > 2 * unbanded.band);
+    CHECK(bracts.green > 3000);
+    CHECK(bracts.green > 5 * (lily.green + 50));
+}

@@ -243,6 +243,28 @@ inline constexpr Colour srgb(double r, double g, double b) {
     return {colour_byte(r) / 255.0, colour_byte(g) / 255.0, colour_byte(b) / 255.0};
 }
 
+// A petal's spots (MODEL.md §20.4), as a lily's tepals carry them: `count` seeded marks
+// scattered over the inner face between `from` and `to` of its length and within `spread`
+// of its half-width, thinning out and shrinking towards the tip; the largest has radius
+// `size` (of the petal's length), a little longer along the petal than across.
+struct PetalSpots {
+    int count = 0;  // about how many, 0 (none)..2000
+    Colour colour = srgb(0.42, 0.05, 0.12);
+    double size = 0.014;           // radius of the largest, of the length, 0.001..0.1
+    double from = 0.08, to = 0.6;  // along the length, 0..1, from < to
+    double spread = 0.7;           // of the half-width, 0..1
+    bool operator==(const PetalSpots&) const = default;
+};
+
+// A band of colour along the midrib from the base (a lily's green nectary furrow): `width`
+// of the half-width at the base (0: none), narrowing to a point at `length` of the petal.
+struct PetalMidrib {
+    Colour colour = srgb(0.72, 0.80, 0.35);
+    double width = 0.0;   // 0..1
+    double length = 0.5;  // 0.01..1
+    bool operator==(const PetalMidrib&) const = default;
+};
+
 struct PetalLook {
     Colour base = srgb(0.9529, 0.9059, 0.6353);    // at the petal's base
     Colour middle = srgb(0.9490, 0.6431, 0.7686);  // half way along
@@ -255,6 +277,8 @@ struct PetalLook {
     double translucency = 0.55;                    // light through the petal from behind, 0..1
     double back = 0.18;                            // how much paler the outer side is, 0..1
     double hue_variation = 0.02;                   // seeded hue spread between petals, 0..0.5
+    PetalMidrib midrib;
+    PetalSpots spots;
     bool operator==(const PetalLook&) const = default;
 };
 
@@ -270,6 +294,9 @@ struct LookParams {
     PetalLook petal;
     FloretLook florets;
     Colour bract = srgb(0.30, 0.45, 0.16);
+    // The sepal whorl coloured as the petals, with their colour map, midrib and spots
+    // (tepals: a lily's outer three) instead of the bract's green.
+    bool petaloid_sepals = false;
     Colour filament = srgb(0.93, 0.90, 0.62);
     Colour anther = srgb(0.96, 0.76, 0.12);
     Colour pistil = srgb(0.62, 0.74, 0.25);

@@ -163,7 +163,9 @@ inline StamenMeshes stamen_meshes(const Flower& flower, const StamenParams& para
         // The style: a column from the receptacle, and the stigma on it.
         const double open = opening_of(flower);
         const double height = params.pistil * (0.5 + 0.5 * open);
-        const double style = std::max(0.6 * radius, 0.12 * params.pistil);
+        // Slender when tall (a lily's style), stout when short (an anemone's).
+        const double style =
+            std::max(0.6 * radius, std::min(0.12 * params.pistil, 0.04 + 0.02 * params.pistil));
         const auto first = static_cast<std::uint32_t>(out.pistil.vertices.size());
         for (int i = 0; i <= 2; ++i) {
             detail::add_ring(out.pistil, Vec3(0, 0, height * i / 2.0), Vec3::UnitZ(), style, 10);
@@ -173,7 +175,7 @@ inline StamenMeshes stamen_meshes(const Flower& flower, const StamenParams& para
         detail::fan(out.pistil, bottom, first, 10, false);
         const std::uint32_t top = out.pistil.add(Vec3(0, 0, height), Vec3::UnitZ());
         detail::fan(out.pistil, top, first + 20, 10, true);
-        const double knob = std::max(1.8 * style, 0.25 * params.pistil);
+        const double knob = std::max(1.8 * style, 0.25 * std::min(params.pistil, 0.8));
         detail::add_ellipsoid(out.pistil, Vec3(0, 0, height + 0.5 * knob), Vec3::UnitZ(),
                               0.6 * knob, knob, 6, 12);
     }

@@ -100,7 +100,7 @@ void start_render(AppState& state) {
     render::Camera camera = state.camera;
     camera.lens_shift_x = 0.0f;
     try {
-        const Venation veins = grow_venation(render::venation_for(state.params));
+        const render::PetalMarks marks = render::petal_marks(state.params);
         io::write_pov(
             base + ".pov", state.shown(),
             render::pov_camera(camera, state.export_width, state.export_height),
@@ -108,7 +108,7 @@ void start_render(AppState& state) {
             render::pov_natural(state.options,
                                 state.is_scene() ? render::Organs{}
                                                  : render::organs_of(state.shown(), state.params),
-                                &veins.map, state.scene().ground));
+                                &marks, state.scene().ground));
     } catch (const io::IoError& e) {
         state.say(e.what(), true);
         return;

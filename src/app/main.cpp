@@ -388,9 +388,10 @@ int main(int argc, char** argv) {
         }
         keep_recovery(state);
         state.refresh();  // the edits of this frame, and what the worker published meanwhile
-        bool view_changed = false;  // something new uploaded: the view is rendered again
-        veins.update(renderer, state.params);
+        // Something new uploaded: the view is rendered again.
+        bool view_changed = veins.update(renderer, state.params);
         anthesis::render::apply_preset_look(state.options.natural, state.params);
+        state.options.petaloid_sepals = state.params.look.petaloid_sepals;
         if (state.job) {
             view_changed = anthesis::app::step_job(state, renderer, target, state.default_camera());
         }

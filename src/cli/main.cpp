@@ -264,12 +264,12 @@ int main(int argc, char** argv) {
                                       options.obstacle_colour.b);
     const std::vector<anthesis::Obstacle> no_obstacles;
     const std::vector<anthesis::Obstacle>& obstacles = scene ? scene->obstacles : no_obstacles;
-    // The petals' vein map for POV-Ray's scenes (grown once; the OpenGL picture grows its
+    // The petals' vein and spot maps for POV-Ray's scenes (grown once; the OpenGL picture grows its
     // own in the context).
-    const anthesis::Venation pov_veins =
-        pov_path.empty() ? anthesis::Venation{}
-                         : anthesis::grow_venation(anthesis::render::venation_for(
-                               scene ? scene->flowers.front().params : *params));
+    const anthesis::render::PetalMarks pov_marks =
+        pov_path.empty()
+            ? anthesis::render::PetalMarks{}
+            : anthesis::render::petal_marks(scene ? scene->flowers.front().params : *params);
     try {
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
@@ -382,7 +382,7 @@ int main(int argc, char** argv) {
                         options,
                         scene ? anthesis::render::Organs{}
                               : anthesis::render::organs_of(flower, *params),
-                        &pov_veins.map, scene ? scene->ground : anthesis::Ground{}));
+                        &pov_marks, scene ? scene->ground : anthesis::Ground{}));
             }
             if (progress) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,

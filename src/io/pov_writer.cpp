@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <memory>
 
 #include <array>
 #include <cmath>
@@ -88,7 +89,7 @@ std::string trimmed_petal(const PetalState& petal, const std::string& texture) {
 
 // The natural look's sky, ground, sun and petal texture (MODEL.md §18).
 std::string natural_setting(const PovCamera& camera, const PovNatural& n,
-                            const std::string& veins_file) {
+                            const std::string& veins_file, const std::string& spots_file) {
     const double distance = (camera.target - camera.eye).norm();
     std::string out;
     out += "sky_sphere { pigment { gradient z color_map { [0 srgb " + vec(n.sky_horizon) +
@@ -140,13 +141,29 @@ std::string natural_setting(const PovCamera& camera, const PovNatural& n,
            vec(n.margin).substr(1, vec(n.margin).size() - 2) + ", 0>] } }\n" +
            "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
            " specular 0 } }\n";
+    const std::string petal_finish = "  finish { ambient 0.05 diffuse 0.65, " +
+                                     std::to_string(0.6 * n.translucency) + " specular 0 } }\n";
+    auto rgb_of = [](const Vec3& c) { return vec(c).substr(1, vec(c).size() - 2); };
+    if (n.midrib_width > 0.0) {
+        // The midrib's band: b = width·(1 − s/length) about t = ½, its edge a ramp over the
+        // outer 40 % (u = t, v = s under uv_mapping).
+        const std::string band = std::to_string(n.midrib_width) + " * max(0, 1 - y / " +
+                                 std::to_string(std::max(n.midrib_length, 0.01)) + ")";
+        out += "texture { pigment { uv_mapping function { min(1, max(0, (" + band +
+               " - abs(2 * x - 1)) / max(1e-4, 0.4 * " + band +
+               "))) }\n    color_map { [0 rgbt 1] [1 srgbt <" + rgb_of(n.midrib) + ", 0>] } }\n" +
+               petal_finish;
+    }
     if (!veins_file.empty() && n.veins > 0.0) {
         out += "texture { pigment { uv_mapping pigment_pattern { image_map { png \"" + veins_file +
                "\" interpolate 2 } }\n    color_map { [0 rgbt 1] [1 rgbt <" +
                vec(0.45 * n.middle).substr(1, vec(0.45 * n.middle).size() - 2) + ", " +
-               std::to_string(1.0 - n.veins) + ">] } }\n" +
-               "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
-               " specular 0 } }\n";
+               std::to_string(1.0 - n.veins) + ">] } }\n" + petal_finish;
+    }
+    if (!spots_file.empty()) {
+        out += "texture { pigment { uv_mapping pigment_pattern { image_map { png \"" + spots_file +
+               "\" interpolate 2 } }\n    color_map { [0 rgbt 1] [1 srgbt <" + rgb_of(n.spot) +
+               ", 0>] } }\n" + petal_finish;
     }
     return out;
 }
@@ -155,7 +172,7 @@ std::string natural_setting(const PovCamera& camera, const PovNatural& n,
 
 std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
                      const std::vector<Obstacle>& obstacles, const PovNatural& natural,
-                     const std::string& veins_file) {
+                     const std::string& veins_file, const std::string& spots_file) {
     const double aspect = static_cast<double>(camera.width) / camera.height;
     const double pi = 3.14159265358979323846;
     // POV-Ray's camera angle is horizontal; ours is vertical.
@@ -180,7 +197,7 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
                   vec(camera.eye).c_str(), -aspect, h_fov, vec(camera.target).c_str());
     out += cam;
     if (natural.enabled) {
-        out += natural_setting(camera, natural, veins_file);
+        out += natural_setting(camera, natural, veins_file, spots_file);
     } else {
         // The renderer's key and fill lights, far away in their directions.
         const Vec3 key = camera.key_dir.normalized();
@@ -206,9 +223,10 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
         vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " + vec(1.1 * bract) +
         "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
     for (const PetalState& petal : flower.petals) {
-        const bool sepal = petal.whorl == 1;
-        out += std::string(sepal ? "// sepal " : "// petal ") + std::to_string(petal.index) +
-               ", base at " + std::to_string(petal.base_angle_deg) + " deg\n";
+        const bool sepal = petal.whorl == 1 && !natural.petaloid_sepals;
+        out += std::string(petal.whorl == 1 ? "// sepal " : "// petal ") +
+               std::to_string(petal.index) + ", base at " + std::to_string(petal.base_angle_deg) +
+               " deg\n";
         if (petal.outline.trims()) {
             out += trimmed_petal(petal, sepal ? "SepalTexture" : "PetalTexture");
             continue;
@@ -311,47 +329,70 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
     return out;
 }
 
+namespace {
+
+// A map over the petals' (s, t) as a grey PNG beside the scene: its file name for the scene
+// and its path and bytes, or nothing when the map is empty or not width × height.
+// POV-Ray lays an image's top row at v = 1: the rows go in from the tip (s = 1).
+struct MapFile {
+    std::string name, path, bytes;
+};
+MapFile map_file(const std::string& scene_path, const char* extension, int width, int height,
+                 const std::vector<float>& values) {
+    MapFile f;
+    if (width <= 0 || height <= 0 ||
+        values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+        return f;
+    }
+    Image map;
+    map.width = width;
+    map.height = height;
+    map.rgba.resize(static_cast<std::size_t>(width) * height * 4);
+    for (int i = 0; i < height; ++i) {
+        for (int j = 0; j < width; ++j) {
+            const float v = values[static_cast<std::size_t>(i) * width + j];
+            const auto byte =
+                static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
+            std::uint8_t* px =
+                map.rgba.data() + (static_cast<std::size_t>(height - 1 - i) * width + j) * 4;
+            px[0] = px[1] = px[2] = byte;
+            px[3] = 255;
+        }
+    }
+    std::filesystem::path png = scene_path;
+    png.replace_extension(extension);
+    f.name = png.filename().string();
+    f.path = png.string();
+    f.bytes = png_bytes(f.path, map);
+    return f;
+}
+
+}  // namespace
+
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
                const PovColours& colours, const std::vector<Obstacle>& obstacles,
                const PovNatural& natural) {
-    std::string veins_file, veins_png, veins_bytes;
-    if (natural.enabled && natural.vein_width > 0 && natural.vein_height > 0 &&
-        natural.vein_values.size() ==
-            static_cast<std::size_t>(natural.vein_width) * natural.vein_height) {
-        // POV-Ray lays an image's top row at v = 1: the rows go in from the tip (s = 1).
-        Image veins;
-        veins.width = natural.vein_width;
-        veins.height = natural.vein_height;
-        veins.rgba.resize(static_cast<std::size_t>(veins.width) * veins.height * 4);
-        for (int i = 0; i < veins.height; ++i) {
-            for (int j = 0; j < veins.width; ++j) {
-                const float v = natural.vein_values[static_cast<std::size_t>(i) * veins.width + j];
-                const auto byte =
-                    static_cast<std::uint8_t>(std::lround(255.0f * std::clamp(v, 0.0f, 1.0f)));
-                std::uint8_t* px =
-                    veins.rgba.data() +
-                    (static_cast<std::size_t>(veins.height - 1 - i) * veins.width + j) * 4;
-                px[0] = px[1] = px[2] = byte;
-                px[3] = 255;
-            }
-        }
-        std::filesystem::path png = path;
-        png.replace_extension(".veins.png");
-        veins_file = png.filename().string();
-        veins_png = png.string();
-        veins_bytes = png_bytes(veins_png, veins);
+    MapFile veins, spots;
+    if (natural.enabled) {
+        veins = map_file(path, ".veins.png", natural.vein_width, natural.vein_height,
+                         natural.vein_values);
+        spots = map_file(path, ".spots.png", natural.vein_width, natural.vein_height,
+                         natural.spot_values);
     }
-    // Both files or neither: the scene first (so a failure names it), each into its
-    // temporary file, then both put in place.
+    // All the files or none: the scene first (so a failure names it), each into its
+    // temporary file, then all put in place.
     AtomicFile scene(path);
-    scene.write(pov_text(flower, camera, colours, obstacles, natural, veins_file));
-    if (veins_png.empty()) {
-        scene.commit();
-        return;
+    scene.write(pov_text(flower, camera, colours, obstacles, natural, veins.name, spots.name));
+    std::vector<std::unique_ptr<AtomicFile>> maps;
+    for (const MapFile* m : {&veins, &spots}) {
+        if (!m->path.empty()) {
+            maps.push_back(std::make_unique<AtomicFile>(m->path));
+            maps.back()->write(m->bytes);
+        }
     }
-    AtomicFile map(veins_png);
-    map.write(veins_bytes);
-    map.commit();
+    for (auto& m : maps) {
+        m->commit();
+    }
     scene.commit();
 }
 

@@ -51,6 +51,12 @@ struct PovNatural {
     // beside the scene as <scene>.veins.png (none when empty).
     int vein_width = 0, vein_height = 0;
     std::vector<float> vein_values;
+    // The band along the midrib (none at width 0) and the spots: a map of the vein map's
+    // size, written beside the scene as <scene>.spots.png (none when empty).
+    Vec3 midrib{0.72, 0.80, 0.35}, spot{0.42, 0.05, 0.12};
+    double midrib_width = 0.0, midrib_length = 0.5;
+    std::vector<float> spot_values;
+    bool petaloid_sepals = false;  // the sepals take the petals' texture (tepals)
     // The other organs: florets (each a floret_mesh of its stage), stem and receptacle.
     std::vector<Floret> florets;
     Vec3 floret_bud, floret_open, floret_pollen, floret_spent;
@@ -62,12 +68,13 @@ struct PovNatural {
     bool radiosity = false;        // POV-Ray's global illumination: slower, softer
 };
 
-// `veins_file`: the name the scene reads the vein map from (beside it), when there is one.
+// `veins_file`, `spots_file`: the names the scene reads the vein and spot maps from (beside
+// it), when there are any.
 std::string pov_text(const Flower& flower, const PovCamera& camera, const PovColours& colours,
                      const std::vector<Obstacle>& obstacles = {}, const PovNatural& natural = {},
-                     const std::string& veins_file = "");
-// Writes the scene, and with the natural look's vein map the PNG beside it
-// (<path without .pov>.veins.png), each atomically.
+                     const std::string& veins_file = "", const std::string& spots_file = "");
+// Writes the scene, and with the natural look's vein and spot maps the PNGs beside it
+// (<path without .pov>.veins.png, .spots.png), each atomically: all of them or none.
 void write_pov(const std::string& path, const Flower& flower, const PovCamera& camera,
                const PovColours& colours, const std::vector<Obstacle>& obstacles = {},
                const PovNatural& natural = {});

@@ -403,6 +403,30 @@ void read_look(const json& look_json, const std::string& source, LookParams& out
         read_range_field(p, "back", source, ranges::kBackPaler, out.petal.back);
         read_range_field(p, "hue_variation", source, ranges::kHueVariation,
                          out.petal.hue_variation);
+        if (const json* m = p.optional("midrib")) {
+            Fields mf(*m, p.key("midrib"), source);
+            PetalMidrib& midrib = out.petal.midrib;
+            read_colour_field(mf, "colour", source, midrib.colour);
+            read_range_field(mf, "width", source, ranges::kMidribWidth, midrib.width);
+            read_range_field(mf, "length", source, ranges::kMidribLength, midrib.length);
+            mf.finish();
+        }
+        if (const json* sp = p.optional("spots")) {
+            Fields sf(*sp, p.key("spots"), source);
+            PetalSpots& spots = out.petal.spots;
+            read_range_field(sf, "count", source, ranges::kSpots, spots.count);
+            read_colour_field(sf, "colour", source, spots.colour);
+            read_range_field(sf, "size", source, ranges::kSpotSize, spots.size);
+            read_range_field(sf, "from", source, ranges::kSpotExtent, spots.from);
+            read_range_field(sf, "to", source, ranges::kSpotExtent, spots.to);
+            if (!(spots.from < spots.to)) {
+                throw PresetError(source + ": '" + sf.key("from") + "': the spots' band (" +
+                                  std::to_string(spots.from) + " to " + std::to_string(spots.to) +
+                                  ") must start before it ends");
+            }
+            read_range_field(sf, "spread", source, ranges::kSpotExtent, spots.spread);
+            sf.finish();
+        }
         p.finish();
     }
     if (const json* v = f.optional("florets")) {
@@ -414,6 +438,7 @@ void read_look(const json& look_json, const std::string& source, LookParams& out
         fl.finish();
     }
     read_colour_field(f, "bract", source, out.bract);
+    read_bool_field(f, "petaloid_sepals", source, out.petaloid_sepals);
     read_colour_field(f, "filament", source, out.filament);
     read_colour_field(f, "anther", source, out.anther);
     read_colour_field(f, "pistil", source, out.pistil);
@@ -535,13 +560,25 @@ json look_json(const LookParams& l) {
               {"veins", p.veins},
               {"translucency", p.translucency},
               {"back", p.back},
-              {"hue_variation", p.hue_variation}}},
+              {"hue_variation", p.hue_variation},
+              {"midrib",
+               {{"colour", colour_hex(p.midrib.colour)},
+                {"width", p.midrib.width},
+                {"length", p.midrib.length}}},
+              {"spots",
+               {{"count", p.spots.count},
+                {"colour", colour_hex(p.spots.colour)},
+                {"size", p.spots.size},
+                {"from", p.spots.from},
+                {"to", p.spots.to},
+                {"spread", p.spots.spread}}}}},
             {"florets",
              {{"bud", colour_hex(f.bud)},
               {"open", colour_hex(f.open)},
               {"pollen", colour_hex(f.pollen)},
               {"spent", colour_hex(f.spent)}}},
             {"bract", colour_hex(l.bract)},
+            {"petaloid_sepals", l.petaloid_sepals},
             {"filament", colour_hex(l.filament)},
             {"anther", colour_hex(l.anther)},
             {"pistil", colour_hex(l.pistil)},

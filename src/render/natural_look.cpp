@@ -249,8 +249,8 @@ void Renderer::init_natural() {
     // No veins until a map is given: one texel of zero.
     glGenTextures(1, &veins_texture_);
     glBindTexture(GL_TEXTURE_2D, veins_texture_);
-    const float zero = 0.0f;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, 1, 1, 0, GL_RED, GL_FLOAT, &zero);
+    const float zero[2] = {0.0f, 0.0f};
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, 1, 1, 0, GL_RG, GL_FLOAT, zero);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -274,14 +274,26 @@ void Renderer::shutdown_natural() {
     empty_vao_ = shadow_fbo_ = shadow_texture_ = veins_texture_ = 0;
 }
 
-void Renderer::set_veins(int width, int height, const std::vector<float>& values) {
-    if (width < 1 || height < 1 ||
-        values.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
+void Renderer::set_veins(int width, int height, const std::vector<float>& values,
+                         const std::vector<float>& spots) {
+    const std::size_t texels = static_cast<std::size_t>(std::max(width, 0)) *
+                               static_cast<std::size_t>(std::max(height, 0));
+    if (width < 1 || height < 1 || values.size() != texels) {
         throw RenderError("vein map: " + std::to_string(values.size()) + " values for " +
                           std::to_string(width) + " x " + std::to_string(height));
     }
+    if (!spots.empty() && spots.size() != texels) {
+        throw RenderError("spot map: " + std::to_string(spots.size()) + " values for " +
+                          std::to_string(width) + " x " + std::to_string(height));
+    }
+    // One texture, one read a pixel: the veins in red, the spots in green.
+    std::vector<float> marks(2 * texels, 0.0f);
+    for (std::size_t k = 0; k < texels; ++k) {
+        marks[2 * k] = values[k];
+        marks[2 * k + 1] = spots.empty() ? 0.0f : spots[k];
+    }
     glBindTexture(GL_TEXTURE_2D, veins_texture_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, width, height, 0, GL_RED, GL_FLOAT, values.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, width, height, 0, GL_RG, GL_FLOAT, marks.data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -589,8 +601,15 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             glUniform1f(uniform(natural_program_, "u_hue_variation"), look.hue_variation);
             glUniform1i(uniform(natural_program_, "u_variation_seed"),
                         static_cast<GLint>(look.variation_seed % 65536u));
-            // The sepals: the bract colour, no eye, their own paler back.
+            set_vec3(natural_program_, "u_midrib", srgb_to_linear(look.midrib));
+            glUniform1f(uniform(natural_program_, "u_midrib_width"), look.midrib_width);
+            glUniform1f(uniform(natural_program_, "u_midrib_length"),
+                        std::max(look.midrib_length, 0.01f));
+            set_vec3(natural_program_, "u_spot", srgb_to_linear(look.spot));
+            // The sepals: the bract colour, no eye, their own paler back; or as petals.
             set_vec3(natural_program_, "u_bract", srgb_to_linear(look.bract));
+            glUniform1f(uniform(natural_program_, "u_petaloid"),
+                        options.petaloid_sepals ? 1.0f : 0.0f);
             glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kWhorlUnit));
             glBindTexture(GL_TEXTURE_2D, whorl_texture_);
             glActiveTexture(GL_TEXTURE0);

@@ -656,11 +656,12 @@ void Renderer::draw_plain(const Camera& camera, int width, int height,
         use_lit(petal_program_);
         set_vec3(petal_program_, "u_base_colour", options.base_colour);
         set_vec3(petal_program_, "u_tip_colour", options.tip_colour);
-        // The sepals a fixed green (the whorl of each petal by its number).
+        // The sepals a fixed green (the whorl of each petal by its number), unless petaloid.
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kWhorlUnit));
         glBindTexture(GL_TEXTURE_2D, whorl_texture_);
         glActiveTexture(GL_TEXTURE0);
         glUniform1i(uniform(petal_program_, "u_whorls"), kWhorlUnit);
+        glUniform1f(uniform(petal_program_, "u_petaloid"), options.petaloid_sepals ? 1.0f : 0.0f);
         glUniform1i(uniform(petal_program_, "u_vertices_per_petal"),
                     options.lowered_surface && lowered_index_count_ > 0
                         ? lowered_vertices_per_petal_

@@ -54,6 +54,12 @@ struct NaturalLook {
     float translucency = 0.5f;    // 0..1
     float back = 0.15f;           // how much paler the outer side is, 0..1
     float hue_variation = 0.02f;  // seeded per-petal turn of hue, of the full circle
+    // The band along the midrib from the base (none at width 0) and the spots' colour (the
+    // spots themselves are the second channel of the vein map, set_veins).
+    glm::vec3 midrib{0.72f, 0.80f, 0.35f};
+    float midrib_width = 0.0f;   // of the half-width at the base
+    float midrib_length = 0.5f;  // of the length
+    glm::vec3 spot{0.42f, 0.05f, 0.12f};
     unsigned variation_seed = 1;
     glm::vec3 seed{0.40f, 0.26f, 0.08f};  // seeds drawn as spheres (no florets)
     glm::vec3 floret_bud{0.36f, 0.48f, 0.16f};
@@ -104,7 +110,10 @@ glm::vec3 sun_direction(const NaturalLook& look);
 struct RenderOptions {
     Look look = Look::Natural;
     NaturalLook natural;
-    bool surface = true;          // the petals themselves
+    bool surface = true;  // the petals themselves
+    // The sepal whorl drawn as petals (tepals, as a lily's outer three), in either look,
+    // rather than in the bract's green.
+    bool petaloid_sepals = false;
     bool control_net = false;     // the thesis's "Bicubic patch": the control net as lines
     bool control_points = false;  // the thesis's "show control points": markers
     glm::vec3 background{0.13f, 0.14f, 0.17f};   // sRGB
@@ -241,7 +250,10 @@ class Renderer {
     // A vein map over the petals' (s, t), `width` × `height` values in 0..1 row by row
     // (s down the rows, t along them), which the natural look darkens the petals along;
     // until one is given, no veins. Throws RenderError on a size that does not match.
-    void set_veins(int width, int height, const std::vector<float>& values);
+    // `spots`, when not empty, is the petals' spot map of the same size and layout
+    // (petal_spots.hpp), drawn in NaturalLook::spot on their inner face.
+    void set_veins(int width, int height, const std::vector<float>& values,
+                   const std::vector<float>& spots = {});
 
     // Clears and draws the flower in a width × height viewport of the bound framebuffer.
     void draw(const Camera& camera, int width, int height, const RenderOptions& options);

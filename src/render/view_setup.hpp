@@ -6,6 +6,7 @@
 #include "anthesis/florets.hpp"
 #include "anthesis/flower.hpp"
 #include "anthesis/parameters.hpp"
+#include "anthesis/petal_spots.hpp"
 #include "anthesis/scene.hpp"
 #include "anthesis/simulation.hpp"
 #include "anthesis/stamens.hpp"
@@ -115,10 +116,47 @@ inline Organs organs_of(const Flower& flower, const Parameters& params) {
     return organs;
 }
 
+// The vein pattern of a flower's open petal (MODEL.md §17): grown in a blade of the open
+// petal's proportions — the bud petal's width over its length, each times its growth
+// factor's final value — from the preset's seed.
+inline VenationParams venation_for(const Parameters& params) {
+    double width = 0.0, length = 0.0;
+    for (const Vec3& q : params.petal.control_points.p) {
+        width = std::max(width, std::abs(q.x()));
+        length = std::max(length, std::abs(q.z()));
+    }
+    const PetalGrowthParams& g = params.petal.growth;
+    const double grown = (2.0 * width * g[PetalChannel::Width].final_value) /
+                         std::max(1e-9, length * g[PetalChannel::Length].final_value);
+    VenationParams v;
+    v.seed = params.seed;
+    v.aspect = std::clamp(std::isfinite(grown) ? grown : 0.35, 0.1, 1.2);
+    return v;
+}
+
+// What is drawn on every petal, grown once per shape: its veins and its spots (MODEL.md
+// §17, §20.4), the spots in the same blade and on a map of the same size as the veins'.
+struct PetalMarks {
+    Venation veins;
+    VeinMap spots;  // empty: no spots
+};
+
+inline PetalMarks petal_marks(const Parameters& params) {
+    const VenationParams v = venation_for(params);
+    PetalMarks marks;
+    marks.veins = grow_venation(v);
+    const PetalSpots& spots = params.look.petal.spots;
+    if (spots.count > 0) {
+        marks.spots = spot_map(spots, ovate_half_width(v.aspect), params.seed,
+                               marks.veins.map.width, marks.veins.map.height);
+    }
+    return marks;
+}
+
 // The natural look for POV-Ray (io::PovNatural): the options' colours and sun, the
 // organs, the vein map (or none) and where the ground lies; disabled in the plain look.
 inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
-                                  const VeinMap* veins, const Ground& scene_ground) {
+                                  const PetalMarks* marks, const Ground& scene_ground) {
     io::PovNatural n;
     n.enabled = o.look == Look::Natural;
     if (!n.enabled) {
@@ -142,10 +180,16 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.margin_width = l.margin_width;
     n.veins = l.veins;
     n.translucency = l.translucency;
-    if (veins != nullptr) {
-        n.vein_width = veins->width;
-        n.vein_height = veins->height;
-        n.vein_values = veins->value;
+    n.midrib = v(l.midrib);
+    n.midrib_width = l.midrib_width;
+    n.midrib_length = l.midrib_length;
+    n.spot = v(l.spot);
+    n.petaloid_sepals = o.petaloid_sepals;
+    if (marks != nullptr) {
+        n.vein_width = marks->veins.map.width;
+        n.vein_height = marks->veins.map.height;
+        n.vein_values = marks->veins.map.value;
+        n.spot_values = marks->spots.value;
     }
     n.florets = organs.florets;
     n.floret_bud = v(l.floret_bud);
@@ -174,41 +218,29 @@ inline RenderOptions options_from(const RenderParams& params) {
     return options;
 }
 
-// The vein pattern of a flower's open petal (MODEL.md §17): grown in a blade of the open
-// petal's proportions — the bud petal's width over its length, each times its growth
-// factor's final value — from the preset's seed.
-inline VenationParams venation_for(const Parameters& params) {
-    double width = 0.0, length = 0.0;
-    for (const Vec3& q : params.petal.control_points.p) {
-        width = std::max(width, std::abs(q.x()));
-        length = std::max(length, std::abs(q.z()));
-    }
-    const PetalGrowthParams& g = params.petal.growth;
-    const double grown = (2.0 * width * g[PetalChannel::Width].final_value) /
-                         std::max(1e-9, length * g[PetalChannel::Length].final_value);
-    VenationParams v;
-    v.seed = params.seed;
-    v.aspect = std::clamp(std::isfinite(grown) ? grown : 0.35, 0.1, 1.2);
-    return v;
-}
-
-// Grows the vein map and gives it to the renderer when the petal's shape or the seed
-// changed since the last call (a pattern costs some 10 ms).
+// Grows the vein and spot maps and gives them to the renderer when the petal's shape, the
+// seed or the spots changed since the last call (a pattern costs some 10 ms).
 class VeinUpload {
   public:
-    void update(Renderer& renderer, const Parameters& params) {
+    // True when it uploaded new maps (the view is drawn again).
+    bool update(Renderer& renderer, const Parameters& params) {
         const VenationParams v = venation_for(params);
-        if (uploaded_ && v.seed == last_.seed && v.aspect == last_.aspect) {
-            return;
+        const PetalSpots& spots = params.look.petal.spots;
+        if (uploaded_ && v.seed == last_.seed && v.aspect == last_.aspect && spots == last_spots_) {
+            return false;
         }
-        const Venation veins = grow_venation(v);
-        renderer.set_veins(veins.map.width, veins.map.height, veins.map.value);
+        const PetalMarks marks = petal_marks(params);
+        renderer.set_veins(marks.veins.map.width, marks.veins.map.height, marks.veins.map.value,
+                           marks.spots.value);
         last_ = v;
+        last_spots_ = spots;
         uploaded_ = true;
+        return true;
     }
 
   private:
     VenationParams last_;
+    PetalSpots last_spots_;
     bool uploaded_ = false;
 };
 
@@ -231,6 +263,10 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
     n.translucency = static_cast<float>(p.translucency);
     n.back = static_cast<float>(p.back);
     n.hue_variation = static_cast<float>(p.hue_variation);
+    n.midrib = c(p.midrib.colour);
+    n.midrib_width = static_cast<float>(p.midrib.width);
+    n.midrib_length = static_cast<float>(p.midrib.length);
+    n.spot = c(p.spots.colour);
     n.variation_seed = static_cast<unsigned>(params.seed);
     n.floret_bud = c(params.look.florets.bud);
     n.floret_open = c(params.look.florets.open);
@@ -252,6 +288,7 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
 inline RenderOptions options_from(const Parameters& params) {
     RenderOptions options = options_from(params.render);
     apply_preset_look(options.natural, params);
+    options.petaloid_sepals = params.look.petaloid_sepals;
     return options;
 }
 

@@ -79,6 +79,37 @@ void stamen_controls(AppState& state) {
     }
 }
 
+// What is drawn on the petals beyond their colour map (MODEL.md §20.4): spots, the band
+// along the midrib, and the sepals drawn as petals (tepals). Drawing only.
+void petal_mark_controls(AppState& state) {
+    PetalLook& p = state.params.look.petal;
+    bool changed = false;
+    int spots = p.spots.count;
+    if (ImGui::SliderInt("Spots", &spots, ranges::kSpots.lo, 400)) {
+        p.spots.count = std::clamp(spots, ranges::kSpots.lo, ranges::kSpots.hi);
+        changed = true;
+    }
+    tooltip(
+        "Seeded dark spots on the petals' inner face, as a lily's tepals carry them, thinning "
+        "out towards the tip and the margins (0: none)");
+    if (p.spots.count > 0) {
+        changed |= slider("Spot size", p.spots.size, ranges::kSpotSize, "%.3f", false,
+                          "The largest spot's radius, of the petal's length");
+    }
+    changed |= slider("Midrib band", p.midrib.width, ranges::kMidribWidth, "%.2f", false,
+                      "A band of the midrib colour from the base along the midline, this share "
+                      "of the half-width at the base (0: none; a lily's green nectary furrow)");
+    if (state.params.sepals.enabled) {
+        changed |= ImGui::Checkbox("Sepals as petals", &state.params.look.petaloid_sepals);
+        tooltip(
+            "Draw the sepal whorl with the petals' colours, midrib and spots (tepals, as a "
+            "lily's outer three) instead of the bracts' green");
+    }
+    if (changed) {
+        state.commit();
+    }
+}
+
 // The petal's outline and its seeded variation (MODEL.md §20), under the shape.
 void outline_controls(AppState& state) {
     PetalOutline& o = state.params.petal.outline;
@@ -571,6 +602,7 @@ void draw_panel(AppState& state) {
                 "How high the sun stands above the horizon: low light glows through "
                 "the petals seen against it.");
             stamen_controls(state);
+            petal_mark_controls(state);
         }
         if (ImGui::Checkbox("Bicubic patch", &state.params.render.control_net)) {
             state.options.control_net = state.params.render.control_net;
