@@ -21,7 +21,7 @@ done
 montage "$TMP"/seq_{0,80,120,160,239}.png -tile 5x1 -geometry +0+0 "$OUT/sequence.png"
 
 step "species.png: the species presets at bud, half-open and open (frames 0, 120, 160)"
-for p in sunflower daisy-13 rudbeckia head-21 cosmos anemone; do
+for p in sunflower daisy-13 rudbeckia head-21 cosmos anemone lily; do
     for f in 0 120 160; do
         "$R" --preset "$P/$p.json" --frame "$f" --png "$TMP/species_${p}_$f.png" --size 320x240
     done
@@ -29,7 +29,7 @@ done
 montage "$TMP"/species_sunflower_{0,120,160}.png "$TMP"/species_daisy-13_{0,120,160}.png \
     "$TMP"/species_rudbeckia_{0,120,160}.png "$TMP"/species_head-21_{0,120,160}.png \
     "$TMP"/species_cosmos_{0,120,160}.png "$TMP"/species_anemone_{0,120,160}.png \
-    -tile 3x6 -geometry +0+0 "$OUT/species.png"
+    "$TMP"/species_lily_{0,120,160}.png -tile 3x7 -geometry +0+0 "$OUT/species.png"
 
 step "flower.png: the open default flower"
 "$R" --frame last --png "$OUT/flower.png" --size 480x400

@@ -103,7 +103,7 @@ stop() {  # Ctrl+Q, as a user quits
 
 # The panel's section headers, top to bottom (src/app/panel.cpp), and those open at start.
 headers=("File" "Render, Display, GIF" "Animation frames" "Petal growth rates" "Petal options"
-    "Flower centre growth" "Physics" "Collision avoidance (GA)" "Growth curves" "Display"
+    "Sepals" "Flower centre growth" "Physics" "Collision avoidance (GA)" "Growth curves" "Display"
     "Control points (cm)" "Controls")
 default_open=("File" "Animation frames" "Petal growth rates" "Petal options" "Display")
 index_of() {

@@ -6,6 +6,7 @@
 #include "anthesis/solid_mesh.hpp"
 #include "anthesis/stamens.hpp"
 #include "anthesis/stem.hpp"
+#include "io/preset.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 // A named namespace: this file shares a unity file with tests/phyllotaxis.cpp and others.
@@ -520,6 +522,47 @@ TEST_CASE("organs: the receptacle closes the head's underside and grows with it"
     // And the same every time.
     CHECK(anthesis::receptacle_mesh(open, params.stem, 12.0, 8, 24).vertices ==
           anthesis::receptacle_mesh(open, params.stem, 12.0, 8, 24).vertices);
+}
+
+TEST_CASE("organs: a rayed head's receptacle reaches under the rays' bases, below them",
+          "[organs]") {
+    // The skirt (stem.hpp kSkirt): out to 1.3 times the disc's rim, falling away beyond the
+    // outermost seed, and under every ray, the drooping rudbeckia's too, bud to open.
+    for (const char* name : {"sunflower", "rudbeckia", "daisy-13"}) {
+        const Parameters params =
+            anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json");
+        for (double t : {0.0, 4.0, 12.0}) {
+            INFO(name << " at " << t << " s");
+            const Flower f = grown_at(params, t);
+            const double neck = anthesis::kStemFlare * anthesis::stem_radius(params.stem, t);
+            const anthesis::ReceptacleShape shape = anthesis::receptacle_shape(f, neck);
+            double reach = 0.0;
+            for (const anthesis::Seed& seed : f.seeds) {
+                reach = std::max(reach, radial(seed.position) + seed.radius);
+            }
+            CHECK(shape.rim_radius >= anthesis::kSkirt * reach - 1e-12);
+            CHECK(shape.fall >= anthesis::kSkirtFall);
+            CHECK(shape.top(shape.rim_radius) < shape.top(shape.shoulder));
+            // Every point of every ray over the skirt lies above its top.
+            int over = 0;
+            for (const auto& petal : f.petals) {
+                if (petal.whorl != 0) {
+                    continue;
+                }
+                for (int i = 0; i <= 16; ++i) {
+                    for (int j = 0; j <= 8; ++j) {
+                        const Vec3 q = petal.patch.evaluate(i / 16.0, j / 8.0);
+                        const double r = radial(q);
+                        if (r > shape.shoulder && r < shape.rim_radius) {
+                            ++over;
+                            CHECK(q.z() > shape.top(r));
+                        }
+                    }
+                }
+            }
+            CHECK(over > 0);
+        }
+    }
 }
 
 TEST_CASE("organs: stamens stand in their ring, lean out and lengthen as the flower opens",

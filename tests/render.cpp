@@ -3,6 +3,7 @@
 #include "anthesis/simulation.hpp"
 #include "cli/offscreen.hpp"
 #include "io/preset.hpp"
+#include "io/scene.hpp"
 #include "render/view_setup.hpp"
 
 #include <catch2/catch.hpp>
@@ -639,17 +640,14 @@ TEST_CASE("render: natural look: a lowered picture takes coarser florets and sha
     CHECK(renderer.shadow_renders() == shadows + 2);  // from the fine ones again
 }
 
-// Not met yet (issue 20): the sunflower's lanceolate rays, merged to a point at the base,
-// leave wedges of ground between them next to the disc (2,498 of the 4,780 pixels round
-// the rim). The ligulate shape's strap base closes them (this case passes with it), but
-// 34 overlapping straps keep collision avoidance (K) holding rays back, so the preset
-// keeps its lanceolate rays. Its 21 narrow involucral bracts, bent back under the head,
-// close few of the wedges (2,066 of 4,960 pixels are ground with them): a second, broader
-// row of bracts or rays that layer in two rows is what is left.
-// Hidden ([.]: the suite leaves it out) until then; run it with "[ray-bases]".
+// The sunflower's lanceolate rays, merged to a point at the base, leave wedges between them
+// next to the disc. Without the receptacle's skirt (stem.hpp kSkirt) the ground showed in
+// them: 2,066 of the 4,960 pixels round the rim (2,498 before the bracts). The ligulate
+// shape's strap bases closed them too, but 34 overlapping straps kept collision avoidance
+// (K) holding rays back. The skirt, the rim that carries the rays and the inner bracts,
+// reaches out under the rays' bases: what shows between them is its green.
 TEST_CASE(
-    "render: natural look: seen from above, no ground shows between the sunflower's ray bases",
-    "[.][ray-bases]") {
+    "render: natural look: seen from above, no ground shows between the sunflower's ray bases") {
     const anthesis::Parameters params =
         anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/sunflower.json");
     anthesis::Simulation sim(params);
@@ -1018,4 +1016,55 @@ TEST_CASE("render: natural look: the lily's tepals carry spots and a green midri
     CHECK(lily.band > 2 * unbanded.band);
     CHECK(bracts.green > 3000);
     CHECK(bracts.green > 5 * (lily.green + 50));
+}
+
+TEST_CASE(
+    "render: a scene's flowers each get their florets, stem and receptacle where they stand") {
+    // bed-3x3's nine flowers: the organs of each, from its own parameters, moved to its
+    // place; so its receptacle's centre lies over its offset and its florets round it.
+    anthesis::SceneParams bed = anthesis::io::load_scene(
+        std::string(ANTHESIS_SCENE_DIR) + "/bed-3x3.json", {"animation.frames=40"});
+    bed.collision = false;
+    REQUIRE(bed.flowers.size() == 9);
+    anthesis::SceneSimulation sim(bed);
+    const anthesis::SceneFrame& frame = sim.frame(30);
+    REQUIRE(frame.frame == 30);
+    const anthesis::render::Organs all = anthesis::render::scene_organs(sim.parameters(), frame);
+    std::size_t stem = 0, receptacle = 0, florets = 0;
+    for (std::size_t i = 0; i < frame.flowers.size(); ++i) {
+        const anthesis::SceneFlower& f = sim.parameters().flowers[i];
+        const anthesis::render::Organs one =
+            anthesis::render::organs_of(frame.flowers[i], f.params);
+        REQUIRE_FALSE(one.receptacle.vertices.empty());
+        REQUIRE_FALSE(one.florets.empty());
+        // This flower's receptacle, where the merged mesh holds it: centred over its offset.
+        anthesis::Vec3 centre = anthesis::Vec3::Zero();
+        for (std::size_t k = 0; k < one.receptacle.vertices.size(); ++k) {
+            centre += all.receptacle.vertices[receptacle + k];
+        }
+        centre /= static_cast<double>(one.receptacle.vertices.size());
+        INFO("flower " << i << " at " << f.placement.offset.transpose() << ", its receptacle at "
+                       << centre.transpose());
+        CHECK(std::hypot(centre.x() - f.placement.offset.x(), centre.y() - f.placement.offset.y()) <
+              1e-6);
+        // Its florets within its head's reach of it, facing up.
+        for (std::size_t k = 0; k < one.florets.size(); ++k) {
+            const anthesis::Floret& fl = all.florets[florets + k];
+            CHECK(std::hypot(fl.position.x() - f.placement.offset.x(),
+                             fl.position.y() - f.placement.offset.y()) < 3.0 * f.placement.scale);
+            CHECK(fl.axis.z() > 0.5);
+            CHECK(fl.radius == Approx(one.florets[k].radius * f.placement.scale));
+        }
+        stem += one.stem.vertices.size();
+        receptacle += one.receptacle.vertices.size();
+        florets += one.florets.size();
+    }
+    CHECK(all.stem.vertices.size() == stem);
+    CHECK(all.receptacle.vertices.size() == receptacle);
+    CHECK(all.florets.size() == florets);
+    for (const auto& t : all.stem.triangles) {
+        for (std::uint32_t v : t) {
+            CHECK(v < all.stem.vertices.size());
+        }
+    }
 }

@@ -45,6 +45,13 @@ inline constexpr double kStemFlareRadii = 6.0;
 
 // ---- the receptacle's shape -----------------------------------------------------------------
 
+// A rayed head's receptacle reaches this many times the disc's rim (or the rays' ring)
+// from the axis, its top falling away beyond the outermost seed by kSkirtFall per cm, or
+// 1.25 times as steeply as the steepest ray leaves its base (at most kSkirtSteepest).
+inline constexpr double kSkirt = 1.3;
+inline constexpr double kSkirtFall = 0.35;
+inline constexpr double kSkirtSteepest = 3.0;
+
 // The receptacle in the (r, z) half-plane: its neck (where the stem joins, at the bottom),
 // the cup rising to the rim, a rounded lip, and the top surface inwards to the axis.
 struct ReceptacleShape {
@@ -56,6 +63,10 @@ struct ReceptacleShape {
     double lip = 0.0;          // the rim's thickness
     double depth = 0.0;        // the cup's, from the lip's underside to the neck
     double lower = 0.0;        // how far the top surface lies below the seeds' centres
+    // A head's rim beyond the disc (its skirt): the top falls away by `fall` per cm from
+    // `shoulder` (the outermost seed's distance) out to the rim.
+    double shoulder = 0.0;
+    double fall = 0.0;
 
     // The top surface's height at distance r from the axis: the head's cone (flat beyond
     // the outermost seed) a little below the seeds; with no seeds, a low dome under the
@@ -65,7 +76,8 @@ struct ReceptacleShape {
             const double x = std::min(1.0, r / rim_radius);
             return rim_z + 0.25 * rim_radius * (1.0 - x * x);
         }
-        const double z = head.height(std::min(r, head.outer_radius)) - lower;
+        const double z = head.height(std::min(r, head.outer_radius)) - lower -
+                         fall * std::max(0.0, r - shoulder);
         return std::max(z, bottom_z + 0.5 * depth);
     }
 };
@@ -86,13 +98,35 @@ inline ReceptacleShape receptacle_shape(const Flower& flower, double neck_radius
         }
     }
     s.rim_radius = std::max({1.03 * s.head.rim, petal_ring, 1.6 * neck_radius});
+    const bool rayed = s.head.seeds > 0 && petal_ring > 0.0;
+    if (rayed) {
+        // A head with rays: the receptacle reaches out under the rays' bases, falling away
+        // beneath them — the rim that carries the rays and the inner bracts — so that no
+        // ground shows between the rays' narrow bases next to the disc (MODEL.md §19.3).
+        s.rim_radius = std::max(s.rim_radius, kSkirt * std::max(s.head.rim, petal_ring));
+        s.shoulder = s.head.outer_radius;
+        s.fall = kSkirtFall;
+        for (const PetalState& petal : flower.petals) {  // steeper under drooping rays
+            if (petal.detached || petal.whorl != 0) {
+                continue;
+            }
+            const Vec3 base = 0.5 * (petal.patch(0, 1) + petal.patch(0, 2));
+            const Vec3 next = 0.5 * (petal.patch(1, 1) + petal.patch(1, 2));
+            const double out = std::hypot(next.x(), next.y()) - std::hypot(base.x(), base.y());
+            if (out > 1e-6) {
+                s.fall = std::max(s.fall, 1.25 * (base.z() - next.z()) / out);
+            }
+        }
+        s.fall = std::min(s.fall, kSkirtSteepest);
+    }
     s.lip = 0.04 * s.rim_radius;
     s.depth = 0.3 * s.rim_radius + 0.5 * neck_radius;
     if (s.head.seeds == 0) {
         s.rim_z = -0.25 * s.rim_radius;  // the knob's top at the petals' bases (z = 0)
     } else {
         s.lower = 0.1 * s.head.seed_radius;
-        s.rim_z = std::min(0.0, s.head.height(s.head.outer_radius) - s.lower);
+        s.rim_z = std::min(0.0, s.head.height(s.head.outer_radius) - s.lower) -
+                  s.fall * std::max(0.0, s.rim_radius - s.shoulder);
     }
     s.bottom_z = s.rim_z - s.lip - s.depth;
     return s;

@@ -41,9 +41,9 @@ bool step_job(AppState& state, render::Renderer& renderer, render::ImageTarget& 
             const Flower flower = merged(shot.setting->scene, *shot.frame);
             renderer.set_flower(flower, tessellate(flower, state.params.render.tessellation),
                                 snapshot_forces(shot));
-            if (!state.is_scene()) {
-                renderer.set_organs(render::organs_of(flower, state.params));
-            }
+            renderer.set_organs(state.is_scene()
+                                    ? render::scene_organs(shot.setting->scene, *shot.frame)
+                                    : render::organs_of(flower, state.params));
             const io::Image image =
                 target.render(renderer, camera, state.options, job.width, job.height);
             if (job.kind == Kind::Gif) {
@@ -101,14 +101,15 @@ void start_render(AppState& state) {
     camera.lens_shift_x = 0.0f;
     try {
         const render::PetalMarks marks = render::petal_marks(state.params);
-        io::write_pov(
-            base + ".pov", state.shown(),
-            render::pov_camera(camera, state.export_width, state.export_height),
-            render::pov_colours(state.options), state.scene().obstacles,
-            render::pov_natural(state.options,
-                                state.is_scene() ? render::Organs{}
-                                                 : render::organs_of(state.shown(), state.params),
-                                &marks, state.scene().ground));
+        io::write_pov(base + ".pov", state.shown(),
+                      render::pov_camera(camera, state.export_width, state.export_height),
+                      render::pov_colours(state.options), state.scene().obstacles,
+                      render::pov_natural(state.options,
+                                          state.is_scene() && state.snapshot
+                                              ? render::scene_organs(state.snapshot.setting->scene,
+                                                                     *state.snapshot.frame)
+                                              : render::organs_of(state.shown(), state.params),
+                                          &marks, state.scene().ground));
     } catch (const io::IoError& e) {
         state.say(e.what(), true);
         return;

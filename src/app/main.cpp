@@ -431,9 +431,10 @@ int main(int argc, char** argv) {
             state.triangle_count = mesh.indices.size() / 3;
             const auto t1 = Clock::now();
             renderer.set_flower(flower, mesh, anthesis::app::snapshot_forces(state.snapshot));
-            if (!state.is_scene()) {
-                renderer.set_organs(anthesis::render::organs_of(flower, state.params));
-            }
+            renderer.set_organs(state.is_scene() && state.snapshot
+                                    ? anthesis::render::scene_organs(state.snapshot.setting->scene,
+                                                                     *state.snapshot.frame)
+                                    : anthesis::render::organs_of(flower, state.params));
             at(times, Stage::Upload) += ms_since(t1);
             state.geometry_dirty = false;
             view_changed = true;

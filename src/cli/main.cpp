@@ -346,9 +346,10 @@ int main(int argc, char** argv) {
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
             if (context) {
                 context->renderer().set_flower(flower, mesh, forces_of(flower, scene_frame));
-                if (!scene) {  // (a scene's flowers stand each in its own place: petals only)
-                    context->renderer().set_organs(anthesis::render::organs_of(flower, *params));
-                }
+                context->renderer().set_organs(
+                    scene_frame != nullptr
+                        ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
+                        : anthesis::render::organs_of(flower, *params));
                 const anthesis::io::Image image =
                     context->render(camera, options, size.width, size.height, antialiasing);
                 if (!png_path.empty()) {
@@ -380,8 +381,9 @@ int main(int argc, char** argv) {
                     obstacles,
                     anthesis::render::pov_natural(
                         options,
-                        scene ? anthesis::render::Organs{}
-                              : anthesis::render::organs_of(flower, *params),
+                        scene_frame != nullptr
+                            ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
+                            : anthesis::render::organs_of(flower, *params),
                         &pov_marks, scene ? scene->ground : anthesis::Ground{}));
             }
             if (progress) {

@@ -16,7 +16,10 @@
 #include "render/camera.hpp"
 #include "render/renderer.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <utility>
+#include <vector>
 
 namespace anthesis::render {
 
@@ -114,6 +117,70 @@ inline Organs organs_of(const Flower& flower, const Parameters& params) {
         organs.pistil = std::move(stamens.pistil);
     }
     return organs;
+}
+
+// A solid moved to where a scene's flower stands.
+inline SolidMesh placed(SolidMesh mesh, const Placement& at) {
+    const Eigen::Matrix3d turn = at.rotation();
+    for (Vec3& v : mesh.vertices) {
+        v = at.apply(v);
+    }
+    for (Vec3& n : mesh.normals) {
+        n = turn * n;
+    }
+    return mesh;
+}
+
+// `more` appended to `all`, its triangles' indices moved past all's vertices.
+inline void append_solid_mesh(SolidMesh& all, const SolidMesh& more) {
+    const auto first = static_cast<std::uint32_t>(all.vertices.size());
+    if (!more.part.empty() || !all.part.empty()) {
+        all.part.resize(all.vertices.size(), 0);
+    }
+    all.vertices.insert(all.vertices.end(), more.vertices.begin(), more.vertices.end());
+    all.normals.insert(all.normals.end(), more.normals.begin(), more.normals.end());
+    if (!all.part.empty()) {
+        if (more.part.empty()) {
+            all.part.resize(all.vertices.size(), 0);
+        } else {
+            all.part.insert(all.part.end(), more.part.begin(), more.part.end());
+        }
+    }
+    for (const auto& t : more.triangles) {
+        all.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
+    }
+}
+
+// A scene frame's organs: every flower's (organs_of, from its own parameters and in its
+// own frame) moved to where it stands, in the order of the merged flower. The heads are
+// drawn as florets only where every flower with seeds has them (the renderer draws either
+// florets or seeds).
+inline Organs scene_organs(const SceneParams& scene, const SceneFrame& frame) {
+    Organs all;
+    bool florets = true;
+    for (std::size_t i = 0; i < frame.flowers.size() && i < scene.flowers.size(); ++i) {
+        florets = florets && (frame.flowers[i].seeds.empty() ||
+                              scene.flowers[i].params.centre.florets.enabled);
+    }
+    for (std::size_t i = 0; i < frame.flowers.size() && i < scene.flowers.size(); ++i) {
+        const Placement& at = scene.flowers[i].placement;
+        const Organs one = organs_of(frame.flowers[i], scene.flowers[i].params);
+        if (florets) {
+            const Eigen::Matrix3d turn = at.rotation();
+            for (Floret f : one.florets) {
+                f.position = at.apply(f.position);
+                f.axis = turn * f.axis;
+                f.radius *= at.scale;
+                all.florets.push_back(f);
+            }
+        }
+        append_solid_mesh(all.stem, placed(one.stem, at));
+        append_solid_mesh(all.receptacle, placed(one.receptacle, at));
+        append_solid_mesh(all.filaments, placed(one.filaments, at));
+        append_solid_mesh(all.anthers, placed(one.anthers, at));
+        append_solid_mesh(all.pistil, placed(one.pistil, at));
+    }
+    return all;
 }
 
 // The vein pattern of a flower's open petal (MODEL.md §17): grown in a blade of the open
