@@ -168,7 +168,7 @@ TEST_CASE(
 
 TEST_CASE(
     "pov: the lily's tepals: spots from a map beside the scene, the midrib band, sepals "
-    "as petals; POV-Ray renders the spots") {
+    "as petals, and POV-Ray renders the spots") {
     if (std::system("command -v povray > /dev/null 2>&1") != 0) {
         FAIL("povray is not installed (scripts/install-deps.sh installs it)");
     }
