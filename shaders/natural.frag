@@ -96,8 +96,13 @@ void main() {
         return;
     }
 
-    // (A floret is a few pixels across: one tap of the 2×2 filter shades it as well as four.)
+    // (A floret is a few pixels across: one tap of the 2×2 filter shades it as well as four;
+    // a lowered picture, moving and scaled up, takes one tap everywhere.)
+#ifdef ONE_SHADOW_TAP
+    float sun = sun_visibility(v_world, 0.0);
+#else
     float sun = sun_visibility(v_world, kMaterial == 3 ? 0.0 : 1.5);
+#endif
     float occlusion = v_occlusion;
     if (kMaterial == 3) {  // a floret: matte, thin lobes let a little light through
         float nl = dot(n, l);
@@ -129,7 +134,8 @@ void main() {
     float diffuse = max((nl + 0.2) / 1.2, 0.0);
     float translucency = v_sepal > 0.5 ? 0.3 * u_translucency : u_translucency;  // sepals: thicker
     float through = max(-nl, 0.0) * translucency * thin;
-    float grazing = pow(1.0 - max(dot(n, v), 0.0), 3.0);
+    float facing = 1.0 - max(dot(n, v), 0.0);
+    float grazing = facing * facing * facing;  // (pow() costs llvmpipe an exp2 and a log2)
     vec3 transmitted = sqrt(albedo) * albedo;  // light through a petal is more saturated
     vec3 sky = ambient(n) * occlusion;
     vec3 lit = albedo * (u_sun_colour * diffuse * sun + sky * (1.0 + 0.25 * grazing)) +

@@ -463,3 +463,22 @@ TEST_CASE("view quality: a smaller picture tessellates its petals as much coarse
     CHECK(kViewLevels[3].petal_steps(6) == 4);  // never under 4
     CHECK(kViewLevels[3].petal_steps(3) == 3);  // nor over the full picture's
 }
+
+TEST_CASE("view quality: a smaller picture of a flower small on screen takes fewer steps still",
+          "[app-core]") {
+    using anthesis::app::kLoweredStepPixels;
+    using anthesis::app::kViewLevels;
+    // The longest petal 230 pixels of the full view: 115 at half size, 12 steps of 10 pixels.
+    CHECK(kViewLevels[3].petal_steps(32, 230.0f) == 12);
+    CHECK(kViewLevels[2].petal_steps(32, 230.0f) == 18);  // 75%: 172.5 pixels
+    // Large on screen: no more than the picture's size allows.
+    CHECK(kViewLevels[3].petal_steps(32, 2000.0f) == 16);
+    CHECK(kViewLevels[3].petal_steps(32, 32.0f * kLoweredStepPixels) == 16);
+    // Tiny, or far off: at least 4 (and no more than the full picture's).
+    CHECK(kViewLevels[3].petal_steps(32, 5.0f) == 4);
+    CHECK(kViewLevels[3].petal_steps(3, 5.0f) == 3);
+    // The full-size levels keep the preset's steps; an unknown size changes nothing.
+    CHECK(kViewLevels[0].petal_steps(32, 50.0f) == 32);
+    CHECK(kViewLevels[1].petal_steps(32, 50.0f) == 32);
+    CHECK(kViewLevels[3].petal_steps(32, 0.0f) == 16);
+}

@@ -627,16 +627,62 @@ TEST_CASE("render: natural look: a lowered picture takes coarser florets and sha
     const int full = renderer.floret_detail(), shadows = renderer.shadow_renders();
     INFO("florets " << renderer.floret_pixels() << " px, level " << full);
     CHECK(full < 2);
+    CHECK(renderer.shadow_map_size() == options.natural.shadow_size);
     options.lowered_surface = true;
     context.render(camera, options, 640, 480);
     CHECK(renderer.floret_detail() == std::min(full + 2, anthesis::render::kFloretDetails - 1));
     CHECK(renderer.shadow_renders() == shadows + 1);  // from the coarser petals
+    CHECK(renderer.shadow_map_size() == options.natural.shadow_size / 2);  // and half the side
     context.render(camera, options, 640, 480);
     CHECK(renderer.shadow_renders() == shadows + 1);  // kept while nothing changes
     options.lowered_surface = false;
     context.render(camera, options, 640, 480);
     CHECK(renderer.floret_detail() == full);
     CHECK(renderer.shadow_renders() == shadows + 2);  // from the fine ones again
+    CHECK(renderer.shadow_map_size() == options.natural.shadow_size);
+}
+
+// The lowered picture's shadow (a map of half the side, one tap of its filter) still falls
+// where the full picture's does: the ground under the flower as dark, the lit ground as lit.
+TEST_CASE("render: natural look: a lowered picture keeps the flower's shadow on the ground") {
+    anthesis::Simulation sim(anthesis::io::load_preset(""));
+    const anthesis::Flower& open = sim.frame(239);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    anthesis::render::RenderOptions options;  // natural, with shadows
+    const float ground = options.natural.ground_height;
+    const anthesis::Vec3 c = open.bounds().center();
+    const glm::vec3 sun = anthesis::render::sun_direction(options.natural);
+    const double drop = (c.z() - ground) / sun.z;
+    const anthesis::Vec3 shade(c.x() - sun.x * drop, c.y() - sun.y * drop, ground);
+    const anthesis::Vec3 lit(shade.x() + 0.6 * (shade.x() - c.x()),
+                             shade.y() + 0.6 * (shade.y() - c.y()), ground);
+    anthesis::render::Camera camera;
+    camera.frame(anthesis::Box3(
+        anthesis::Vec3(std::min(c.x(), lit.x()) - 3, std::min(c.y(), lit.y()) - 3, ground),
+        anthesis::Vec3(std::max(c.x(), lit.x()) + 3, std::max(c.y(), lit.y()) + 3, c.z())));
+    camera.pitch_deg = 70.0f;
+    const int w = 320, h = 240;
+    const glm::vec2 at_shade = to_pixel(camera, shade, w, h), at_lit = to_pixel(camera, lit, w, h);
+    REQUIRE(at_shade.x > 10);
+    REQUIRE(at_shade.x < w - 10);
+    REQUIRE(at_shade.y > 10);
+    REQUIRE(at_shade.y < h - 10);
+
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    renderer.set_lowered_surface(anthesis::tessellate(open, 8));
+    const anthesis::io::Image full = context.render(camera, options, w, h, 1);
+    options.lowered_surface = true;
+    const anthesis::io::Image lowered = context.render(camera, options, w, h, 1);
+    CHECK(renderer.shadow_map_size() == options.natural.shadow_size / 2);
+    const double full_shade = mean_luminance(full, at_shade, 4.0);
+    const double lowered_shade = mean_luminance(lowered, at_shade, 4.0);
+    const double lowered_lit = mean_luminance(lowered, at_lit, 4.0);
+    INFO("luminance in the shadow: full " << full_shade << ", lowered " << lowered_shade
+                                          << "; lit ground, lowered " << lowered_lit);
+    CHECK(lowered_shade < 0.8 * lowered_lit);
+    CHECK(lowered_shade == Approx(full_shade).epsilon(0.1));
+    CHECK(lowered_lit == Approx(mean_luminance(full, at_lit, 4.0)).epsilon(0.05));
 }
 
 // Not met yet (issue 20): the sunflower's lanceolate rays, merged to a point at the base,

@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <ctime>
@@ -43,6 +44,33 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// How many pixels of a view `height` pixels high the longest petal of the flower spans (the
+// diagonal of its control points' box, at the distance of the flower's centre): what a
+// lowered view's petal steps go by (ViewLevel::petal_steps).
+float longest_petal_pixels(const anthesis::Flower& flower, const anthesis::render::Camera& camera,
+                           int height) {
+    double longest = 0.0;
+    for (const anthesis::PetalState& petal : flower.petals) {
+        anthesis::Box3 box;
+        for (const anthesis::Vec3& p : petal.patch.p) {
+            box.extend(p);
+        }
+        longest = std::max(longest, box.diagonal().norm());
+    }
+    const anthesis::Box3 all = flower.bounds();
+    if (longest <= 0.0 || all.isEmpty()) {
+        return 0.0f;
+    }
+    const anthesis::Vec3 c = all.center();
+    const float distance =
+        glm::length(camera.eye() - glm::vec3(static_cast<float>(c.x()), static_cast<float>(c.y()),
+                                             static_cast<float>(c.z())));
+    const float per_cm =
+        0.5f * static_cast<float>(height) /
+        (std::tan(0.5f * glm::radians(camera.fov_deg)) * std::max(distance, 1e-3f));
+    return static_cast<float>(longest) * per_cm;
+}
 
 std::string g_glfw_error;
 
@@ -438,11 +466,13 @@ int main(int argc, char** argv) {
             view_changed = true;
             lowered_steps = 0;  // set_flower let the coarser petals go
         }
-        // The petals of a lowered view, with as many fewer steps as its picture is smaller.
+        // The petals of a lowered view, with as many fewer steps as its picture is smaller,
+        // and fewer still where the petals are small on screen.
         if (const int full = state.params.render.tessellation,
             steps = anthesis::app::kViewLevels[static_cast<std::size_t>(
                                                    view_target.quality().moving_level())]
-                        .petal_steps(full);
+                        .petal_steps(full,
+                                     longest_petal_pixels(state.shown(), state.camera, fb_height));
             steps != full && steps != lowered_steps) {
             const auto t0 = Clock::now();
             renderer.set_lowered_surface(anthesis::tessellate(state.shown(), steps));

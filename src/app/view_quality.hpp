@@ -36,7 +36,30 @@ struct ViewLevel {
                    : std::min(steps, std::max(4, static_cast<int>(std::lround(
                                                      scale * static_cast<float>(steps)))));
     }
+    // The same, where the longest petal spans `petal_pixels` pixels of the full-size view:
+    // a smaller picture also takes no more than one step to kLoweredStepPixels of its own
+    // pixels along that petal (and at least 4), so a flower small on screen costs fewer
+    // triangles. On llvmpipe the moving picture's cost goes by its triangles as much as by
+    // its pixels (each is drawn three times: the shadow map, the ground's shadow, the view).
+    int petal_steps(int steps, float petal_pixels) const;
 };
+
+// A lowered picture's petal step along the longest petal, in its own pixels: a moving
+// picture scaled up from half the size shows no facet of a step that long (the sunflower at
+// the default view, its longest petal's box 115 pixels across at half size, takes 12 steps
+// instead of 16; the picture looks the same and draws in some 4 ms less).
+inline constexpr float kLoweredStepPixels = 10.0f;
+
+inline int ViewLevel::petal_steps(int steps, float petal_pixels) const {
+    const int by_scale = petal_steps(steps);
+    if (scale >= 1.0f || !(petal_pixels > 0.0f)) {
+        return by_scale;
+    }
+    const float along = scale * petal_pixels / kLoweredStepPixels;
+    const int by_size =
+        along < static_cast<float>(by_scale) ? static_cast<int>(std::ceil(along)) : by_scale;
+    return std::min(by_scale, std::max(std::min(4, steps), by_size));
+}
 
 // Finest first: level 0 is the full picture.
 inline constexpr std::array<ViewLevel, 4> kViewLevels{

@@ -36,6 +36,7 @@ constexpr int kVeinUnit = 2;
 constexpr int kGroundPatternUnit = 3;
 constexpr int kGroundShadowUnit = 4;
 constexpr int kGroundShadowSize = 512;
+constexpr int kGroundShadowLevels = 3;  // the finest read (level 2.5 in natural.frag) and one more
 constexpr int kGroundPatternSize = 256;
 // Where the ground starts to fade into the haze and where it is all haze: so many flower
 // sizes away, and at least so many cm (so a bud, small, sees the same garden round it as
@@ -48,9 +49,11 @@ enum Material { kPetal = 0, kSolid = 1, kGround = 2, kFloret = 3 };
 
 // A fragment shader of the natural look: the version, the material it shades (natural.frag),
 // common.glsl, then its own text.
-std::string natural_fragment(const char* body, Material material = kPetal) {
+// `one_tap`: the sun's shadow in one tap of the 2×2 filter (a lowered picture's petals and
+// solids, as a floret always has it).
+std::string natural_fragment(const char* body, Material material = kPetal, bool one_tap = false) {
     return std::string("#version 330 core\n#define MATERIAL ") + std::to_string(material) + "\n" +
-           anthesis_shader_common_glsl + "\n" + body;
+           (one_tap ? "#define ONE_SHADOW_TAP\n" : "") + anthesis_shader_common_glsl + "\n" + body;
 }
 
 glm::vec3 srgb_to_linear(const glm::vec3& c) {
@@ -223,6 +226,8 @@ void Renderer::init_natural() {
     glBindTexture(GL_TEXTURE_2D, ground_shadow_texture_);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kGroundShadowSize, kGroundShadowSize, 0, GL_RED,
                  GL_UNSIGNED_BYTE, nullptr);
+    // The ground reads it at level 2.5 only: no levels past 3 to make again with each map.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, kGroundShadowLevels);
     glGenerateMipmap(GL_TEXTURE_2D);
     texture_filters(GL_LINEAR_MIPMAP_LINEAR, GL_CLAMP_TO_EDGE);
     glGenFramebuffers(1, &ground_shadow_fbo_);
@@ -260,13 +265,14 @@ void Renderer::init_natural() {
 }
 
 void Renderer::shutdown_natural() {
-    for (GLuint program :
-         {natural_program_, solid_program_, ground_program_, natural_seed_program_, sky_program_,
-          shadow_program_, ground_shadow_program_, floret_program_}) {
+    for (GLuint program : {natural_program_, solid_program_, ground_program_, natural_seed_program_,
+                           sky_program_, shadow_program_, ground_shadow_program_, floret_program_,
+                           lowered_petal_program_, lowered_solid_program_}) {
         glDeleteProgram(program);
     }
     natural_program_ = solid_program_ = ground_program_ = natural_seed_program_ = sky_program_ =
-        shadow_program_ = ground_shadow_program_ = floret_program_ = 0;
+        shadow_program_ = ground_shadow_program_ = floret_program_ = lowered_petal_program_ =
+            lowered_solid_program_ = 0;
     glDeleteVertexArrays(1, &empty_vao_);
     glDeleteFramebuffers(1, &shadow_fbo_);
     const GLuint textures[] = {shadow_texture_, veins_texture_};
@@ -386,10 +392,14 @@ float Renderer::ground_height(const RenderOptions& options) const {
     return ground_.enabled ? static_cast<float>(ground_.height) : options.natural.ground_height;
 }
 
-void Renderer::render_shadow_map(const NaturalLook& look, float ground, bool lowered) {
+void Renderer::render_shadow_map(const NaturalLook& look, float ground, bool lowered_picture) {
     const glm::vec3 sun = sun_direction(look);
-    const int size = std::clamp(look.shadow_size, 64, 4096);
-    lowered = lowered && lowered_index_count_ > 0;
+    // A lowered picture, drawn at half the size or less while the view changes, takes a map
+    // of half the side: a texel covers as many of its pixels as in the full picture, and on
+    // llvmpipe the map's depth fill is a quarter (the flower covers much of the map).
+    const int size =
+        std::clamp(lowered_picture ? look.shadow_size / 2 : look.shadow_size, 64, 4096);
+    const bool lowered = lowered_picture && lowered_index_count_ > 0;  // the coarser petals
     if (!shadow_dirty_ && sun == shadow_sun_ && ground == shadow_ground_ &&
         size == shadow_texture_size_ && lowered == shadow_lowered_) {
         return;
@@ -566,46 +576,62 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
         glUniform1f(uniform(program, "u_shadow_texel"), shadow_texel_);
     };
 
+    // A lowered picture's petals and solids take the sun's shadow in one tap (programs of
+    // their own, compiled when the first is drawn): a quarter of the shadow map's reads, in
+    // a picture that is moving and scaled up.
+    const bool lowered_picture = options.lowered_surface;
+    if (lowered_picture && lowered_petal_program_ == 0) {
+        lowered_petal_program_ =
+            compile_program(anthesis_shader_natural_vert,
+                            natural_fragment(anthesis_shader_natural_frag, kPetal, true).c_str(),
+                            "lowered natural");
+        lowered_solid_program_ = compile_program(
+            anthesis_shader_natural_vert,
+            natural_fragment(anthesis_shader_natural_frag, kSolid, true).c_str(), "lowered solid");
+    }
+    const GLuint petal_program = lowered_picture ? lowered_petal_program_ : natural_program_;
+    const GLuint solid_program = lowered_picture ? lowered_solid_program_ : solid_program_;
+
     if (options.surface) {
         glVertexAttrib1f(3, 1.0f);  // no occlusion given: open to the sky
-        use(natural_program_);
-        glUniform1i(uniform(natural_program_, "u_vertices_per_petal"), 0);
+        use(petal_program);
+        glUniform1i(uniform(petal_program, "u_vertices_per_petal"), 0);
 
         // The petals first: nearest the eye, they hide most of what is drawn after.
         if (index_count_ > 0) {
             const bool lowered = options.lowered_surface && lowered_index_count_ > 0;
-            glUniform1i(uniform(natural_program_, "u_vertices_per_petal"),
+            glUniform1i(uniform(petal_program, "u_vertices_per_petal"),
                         lowered ? lowered_vertices_per_petal_ : vertices_per_petal_);
-            set_vec3(natural_program_, "u_petal_base", srgb_to_linear(look.petal_base));
-            set_vec3(natural_program_, "u_petal_middle", srgb_to_linear(look.petal_middle));
-            set_vec3(natural_program_, "u_petal_tip", srgb_to_linear(look.petal_tip));
-            set_vec3(natural_program_, "u_petal_margin", srgb_to_linear(look.petal_margin));
-            set_vec3(natural_program_, "u_petal_eye", srgb_to_linear(look.petal_eye));
-            glUniform1f(uniform(natural_program_, "u_eye_size"), look.eye_size);
-            glUniform1f(uniform(natural_program_, "u_margin_width"), look.margin_width);
-            glUniform1f(uniform(natural_program_, "u_vein_contrast"), look.veins);
-            glUniform1f(uniform(natural_program_, "u_translucency"), look.translucency);
-            glUniform1f(uniform(natural_program_, "u_back_paler"), look.back);
-            glUniform1f(uniform(natural_program_, "u_hue_variation"), look.hue_variation);
-            glUniform1i(uniform(natural_program_, "u_variation_seed"),
+            set_vec3(petal_program, "u_petal_base", srgb_to_linear(look.petal_base));
+            set_vec3(petal_program, "u_petal_middle", srgb_to_linear(look.petal_middle));
+            set_vec3(petal_program, "u_petal_tip", srgb_to_linear(look.petal_tip));
+            set_vec3(petal_program, "u_petal_margin", srgb_to_linear(look.petal_margin));
+            set_vec3(petal_program, "u_petal_eye", srgb_to_linear(look.petal_eye));
+            glUniform1f(uniform(petal_program, "u_eye_size"), look.eye_size);
+            glUniform1f(uniform(petal_program, "u_margin_width"), look.margin_width);
+            glUniform1f(uniform(petal_program, "u_vein_contrast"), look.veins);
+            glUniform1f(uniform(petal_program, "u_translucency"), look.translucency);
+            glUniform1f(uniform(petal_program, "u_back_paler"), look.back);
+            glUniform1f(uniform(petal_program, "u_hue_variation"), look.hue_variation);
+            glUniform1i(uniform(petal_program, "u_variation_seed"),
                         static_cast<GLint>(look.variation_seed % 65536u));
             // The sepals: the bract colour, no eye, their own paler back.
-            set_vec3(natural_program_, "u_bract", srgb_to_linear(look.bract));
+            set_vec3(petal_program, "u_bract", srgb_to_linear(look.bract));
             glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + kWhorlUnit));
             glBindTexture(GL_TEXTURE_2D, whorl_texture_);
             glActiveTexture(GL_TEXTURE0);
-            glUniform1i(uniform(natural_program_, "u_whorls"), kWhorlUnit);
+            glUniform1i(uniform(petal_program, "u_whorls"), kWhorlUnit);
             draw_surface(options.lowered_surface);
-            glUniform1i(uniform(natural_program_, "u_vertices_per_petal"), 0);
+            glUniform1i(uniform(petal_program, "u_vertices_per_petal"), 0);
         }
 
         // Obstacles: grey solids.
-        use(solid_program_);
-        glUniform1i(uniform(solid_program_, "u_vertices_per_petal"), 0);
+        use(solid_program);
+        glUniform1i(uniform(solid_program, "u_vertices_per_petal"), 0);
         if (obstacle_index_count_ > 0) {
             glBindVertexArray(obstacle_vao_);
             for (std::size_t k = 0; k < obstacle_indices_.size(); ++k) {
-                set_vec3(solid_program_, "u_albedo",
+                set_vec3(solid_program, "u_albedo",
                          srgb_to_linear(static_cast<int>(k) == options.highlight_obstacle
                                             ? options.highlight_obstacle_colour
                                             : options.obstacle_colour));
@@ -624,7 +650,7 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             const std::pair<int, int>& range = organ_indices_[k];
             const glm::vec3& colour = colours[k];
             if (range.second > 0) {
-                set_vec3(solid_program_, "u_albedo", srgb_to_linear(colour));
+                set_vec3(solid_program, "u_albedo", srgb_to_linear(colour));
                 glDrawElements(
                     GL_TRIANGLES, range.second, GL_UNSIGNED_INT,
                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(range.first) *

@@ -250,6 +250,9 @@ class Renderer {
     // geometry or the sun changes, or a lowered picture follows a full one or the other way
     // round: a lowered picture's shadow is cast by its coarser petals).
     int shadow_renders() const { return shadow_renders_; }
+    // The side of the sun's shadow map last drawn, texels: NaturalLook::shadow_size, half
+    // that for a lowered picture (RenderOptions::lowered_surface); 0 before the first.
+    int shadow_map_size() const { return shadow_texture_size_; }
 
   private:
     void init_natural();
@@ -261,8 +264,9 @@ class Renderer {
     void draw_natural(const Camera& camera, int width, int height, const RenderOptions& options);
     void draw_plain(const Camera& camera, int width, int height, const RenderOptions& options);
     void draw_overlays(const glm::mat4& view_projection, const RenderOptions& options);
-    // `lowered`: from the coarser petals of set_lowered_surface (a lowered picture's shadow).
-    void render_shadow_map(const NaturalLook& look, float ground_height, bool lowered);
+    // `lowered_picture`: for a lowered picture (RenderOptions::lowered_surface), so a map of
+    // half the side, from the coarser petals of set_lowered_surface where there are some.
+    void render_shadow_map(const NaturalLook& look, float ground_height, bool lowered_picture);
     // The seeds' level of detail for this camera (kSeedDetails), also kept in seed_detail_.
     int choose_seed_detail(const Camera& camera, int height);
     void draw_seeds(int level);
@@ -274,6 +278,9 @@ class Renderer {
 
     // The natural look's programs: one a material (natural.frag), so each shades only its own.
     unsigned natural_program_ = 0, solid_program_ = 0, ground_program_ = 0;
+    // The petals and solids of a lowered picture: one tap of the shadow map (made when first
+    // needed).
+    unsigned lowered_petal_program_ = 0, lowered_solid_program_ = 0;
     unsigned natural_seed_program_ = 0, sky_program_ = 0;
     unsigned shadow_program_ = 0, ground_shadow_program_ = 0;
     unsigned empty_vao_ = 0;
