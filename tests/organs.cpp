@@ -526,8 +526,9 @@ TEST_CASE("organs: the receptacle closes the head's underside and grows with it"
 
 TEST_CASE("organs: a rayed head's receptacle reaches under the rays' bases, below them",
           "[organs]") {
-    // The skirt (stem.hpp kSkirt): out to 1.3 times the disc's rim, falling away beyond the
-    // outermost seed, and under every ray, the drooping rudbeckia's too, bud to open.
+    // The skirt (stem.hpp kSkirt) of a head of 13 rays or more: out to 1.3 times the disc's
+    // rim, falling away beyond the outermost seed, and under every ray, the drooping
+    // rudbeckia's too, bud to open.
     for (const char* name : {"sunflower", "rudbeckia", "daisy-13"}) {
         const Parameters params =
             anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json");
@@ -563,6 +564,12 @@ TEST_CASE("organs: a rayed head's receptacle reaches under the rays' bases, belo
             CHECK(over > 0);
         }
     }
+    // A flower of few broad petals keeps its rim at the disc: no skirt to show between them.
+    const Parameters five;
+    const Flower f = grown_at(five, 12.0);
+    const anthesis::ReceptacleShape shape = anthesis::receptacle_shape(f, 0.2);
+    CHECK(shape.fall == 0.0);
+    CHECK(shape.rim_radius < anthesis::kSkirt * shape.head.rim);
 }
 
 TEST_CASE("organs: stamens stand in their ring, lean out and lengthen as the flower opens",

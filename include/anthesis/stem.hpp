@@ -45,9 +45,11 @@ inline constexpr double kStemFlareRadii = 6.0;
 
 // ---- the receptacle's shape -----------------------------------------------------------------
 
-// A rayed head's receptacle reaches this many times the disc's rim (or the rays' ring)
-// from the axis, its top falling away beyond the outermost seed by kSkirtFall per cm, or
-// 1.25 times as steeply as the steepest ray leaves its base (at most kSkirtSteepest).
+// A rayed head's (seeds and at least kSkirtRays petals) receptacle reaches this many times the
+// disc's rim (or the rays' ring) from the axis, its top falling away beyond the outermost seed by
+// kSkirtFall per cm, or 1.25 times as steeply as the steepest ray leaves its base (at most
+// kSkirtSteepest).
+inline constexpr int kSkirtRays = 13;  // a head with at least so many rays (a composite's)
 inline constexpr double kSkirt = 1.3;
 inline constexpr double kSkirtFall = 0.35;
 inline constexpr double kSkirtSteepest = 3.0;
@@ -88,17 +90,19 @@ inline ReceptacleShape receptacle_shape(const Flower& flower, double neck_radius
     s.head = head_shape(flower);
     s.neck_radius = neck_radius;
     double petal_ring = 0.0;
+    int rays = 0;
     for (const PetalState& petal : flower.petals) {
         if (petal.detached) {
             continue;
         }
+        rays += petal.whorl == 0 ? 1 : 0;
         for (int j = 0; j < 4; ++j) {
             const Vec3& q = petal.patch(0, j);
             petal_ring = std::max(petal_ring, std::hypot(q.x(), q.y()));
         }
     }
     s.rim_radius = std::max({1.03 * s.head.rim, petal_ring, 1.6 * neck_radius});
-    const bool rayed = s.head.seeds > 0 && petal_ring > 0.0;
+    const bool rayed = s.head.seeds > 0 && rays >= kSkirtRays;
     if (rayed) {
         // A head with rays: the receptacle reaches out under the rays' bases, falling away
         // beneath them — the rim that carries the rays and the inner bracts — so that no
