@@ -46,7 +46,7 @@ label() {  # label FILE TEXT
     convert "$1" -fill '#e0e0e0' -font DejaVu-Sans -pointsize 14 -gravity north \
         -annotate +0+8 "$2" "$1"
 }
-net=(--set render.control_net=true --set render.control_points=true --frame 150 --size 400x380)
+net=(--look plain --set render.control_net=true --set render.control_points=true --frame 150 --size 400x380)
 "$R" --preset "$P/fig-7-4.json" --set collision.enabled=true --set collision.response=detect \
     "${net[@]}" --png "$TMP/fig-7-4.png" --state "$TMP/fig-7-4.json"
 "$R" --preset "$P/fig-7-5.json" "${net[@]}" --png "$TMP/fig-7-5.png"

@@ -102,9 +102,9 @@ stop() {  # Ctrl+Q, as a user quits
 }
 
 # The panel's section headers, top to bottom (src/app/panel.cpp), and those open at start.
-headers=("File" "Render, Display, GIF" "Animation frames" "Petal growth rates" "Petal options"
-    "Sepals" "Flower centre growth" "Physics" "Collision avoidance (GA)" "Growth curves" "Display"
-    "Control points (cm)" "Controls")
+headers=("File" "Render, Display, GIF" "Animation frames" "Scene" "Petal growth rates"
+    "Petal options" "Sepals" "Flower centre growth" "Physics" "Collision avoidance (GA)"
+    "Growth curves" "Display" "Control points (cm)" "Controls")
 default_open=("File" "Animation frames" "Petal growth rates" "Petal options" "Display")
 index_of() {
     for k in "${!headers[@]}"; do
@@ -112,12 +112,14 @@ index_of() {
     done
     die "no section header '$1' known"
 }
-# The y of the middle of each header row: the header colour (#1F3959, unhovered) in the
-# column x = 419, where only headers reach across the panel.
+# The y of the middle of each header row: the header colour (about #213C59, unhovered; the
+# panel is a little transparent over the view) in the column x = 419, where only headers
+# reach across the panel.
 header_rows() {
     shot rows
     convert "$tmp/rows.png" -crop 1x770+419+20 +repage txt:- |
-        awk -F'[,: ]+' 'NR > 1 && /#1F3959/ { print $2 + 20 }' |
+        awk -F'[,:() ]+' 'NR > 1 { r = $3; g = $4; b = $5
+             if (r >= 29 && r <= 37 && g >= 56 && g <= 64 && b >= 85 && b <= 93) print $2 + 20 }' |
         awk 'NR == 1 { s = $1; p = $1; next }
              $1 != p + 1 { if (p - s >= 14) print int((s + p) / 2); s = $1 }
              { p = $1 }
