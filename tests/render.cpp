@@ -480,6 +480,50 @@ double mean_luminance(const anthesis::io::Image& image, glm::vec2 at, float radi
 
 }  // namespace
 
+namespace {
+
+// The natural look on a blue ground and sky, and no shadows: what the cases count (an
+// organ's green, a petal's colours) is then only the flower's.
+void blue_setting(anthesis::render::RenderOptions& options) {
+    options.natural.shadow_size = 0;
+    options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);
+    options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
+    options.natural.sky_zenith = glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+// A view of the ground round the open flower's shadow: where the sun casts the flower's
+// centre c onto the ground, q = c − sun·(c.z − g)/sun.z, and a lit point farther out, both
+// well inside a 320×240 picture seen from 70° up.
+struct ShadowView {
+    static constexpr int w = 320, h = 240;
+    anthesis::render::Camera camera;
+    glm::vec2 at_shade, at_lit;  // their pixels
+
+    ShadowView(const anthesis::Flower& open, const anthesis::render::RenderOptions& options) {
+        const float ground = options.natural.ground_height;
+        const anthesis::Vec3 c = open.bounds().center();
+        const glm::vec3 sun = anthesis::render::sun_direction(options.natural);
+        const double drop = (c.z() - ground) / sun.z;
+        const anthesis::Vec3 shade(c.x() - sun.x * drop, c.y() - sun.y * drop, ground);
+        const anthesis::Vec3 lit(shade.x() + 0.6 * (shade.x() - c.x()),
+                                 shade.y() + 0.6 * (shade.y() - c.y()), ground);
+        camera.frame(anthesis::Box3(
+            anthesis::Vec3(std::min(c.x(), lit.x()) - 3, std::min(c.y(), lit.y()) - 3, ground),
+            anthesis::Vec3(std::max(c.x(), lit.x()) + 3, std::max(c.y(), lit.y()) + 3, c.z())));
+        camera.pitch_deg = 70.0f;
+        at_shade = to_pixel(camera, shade, w, h);
+        at_lit = to_pixel(camera, lit, w, h);
+        INFO("shadow at pixel " << at_shade.x << ", " << at_shade.y << "; lit ground at "
+                                << at_lit.x << ", " << at_lit.y);
+        REQUIRE(at_shade.x > 10);
+        REQUIRE(at_shade.x < w - 10);
+        REQUIRE(at_shade.y > 10);
+        REQUIRE(at_shade.y < h - 10);
+    }
+};
+
+}  // namespace
+
 TEST_CASE("render: natural look: the ground in the flower's shadow is darker than the lit ground") {
     anthesis::Simulation sim(anthesis::io::load_preset(""));
     const anthesis::Flower& open = sim.frame(239);
@@ -487,27 +531,9 @@ TEST_CASE("render: natural look: the ground in the flower's shadow is darker tha
     anthesis::render::Renderer& renderer = context.renderer();
     const anthesis::render::RenderOptions options;  // natural, with shadows
     REQUIRE(options.look == anthesis::render::Look::Natural);
-    const float ground = options.natural.ground_height;
-    // Where the sun casts the flower's centre onto the ground: q = c − sun·(c.z − g)/sun.z.
-    const anthesis::Vec3 c = open.bounds().center();
-    const glm::vec3 sun = anthesis::render::sun_direction(options.natural);
-    const double drop = (c.z() - ground) / sun.z;
-    const anthesis::Vec3 shade(c.x() - sun.x * drop, c.y() - sun.y * drop, ground);
-    const anthesis::Vec3 lit(shade.x() + 0.6 * (shade.x() - c.x()),
-                             shade.y() + 0.6 * (shade.y() - c.y()), ground);  // farther out
-    anthesis::render::Camera camera;
-    camera.frame(anthesis::Box3(
-        anthesis::Vec3(std::min(c.x(), lit.x()) - 3, std::min(c.y(), lit.y()) - 3, ground),
-        anthesis::Vec3(std::max(c.x(), lit.x()) + 3, std::max(c.y(), lit.y()) + 3, c.z())));
-    camera.pitch_deg = 70.0f;
-    const int w = 320, h = 240;
-    const glm::vec2 at_shade = to_pixel(camera, shade, w, h), at_lit = to_pixel(camera, lit, w, h);
-    INFO("shadow at pixel " << at_shade.x << ", " << at_shade.y << "; lit ground at " << at_lit.x
-                            << ", " << at_lit.y);
-    REQUIRE(at_shade.x > 10);
-    REQUIRE(at_shade.x < w - 10);
-    REQUIRE(at_shade.y > 10);
-    REQUIRE(at_shade.y < h - 10);
+    const ShadowView view(open, options);
+    const auto& [camera, at_shade, at_lit] = view;
+    const int w = ShadowView::w, h = ShadowView::h;
 
     renderer.set_flower(open, anthesis::tessellate(open, 16));
     const anthesis::io::Image with = context.render(camera, options, w, h);
@@ -651,24 +677,9 @@ TEST_CASE("render: natural look: a lowered picture keeps the flower's shadow on 
     anthesis::render::OffscreenContext context;
     anthesis::render::Renderer& renderer = context.renderer();
     anthesis::render::RenderOptions options;  // natural, with shadows
-    const float ground = options.natural.ground_height;
-    const anthesis::Vec3 c = open.bounds().center();
-    const glm::vec3 sun = anthesis::render::sun_direction(options.natural);
-    const double drop = (c.z() - ground) / sun.z;
-    const anthesis::Vec3 shade(c.x() - sun.x * drop, c.y() - sun.y * drop, ground);
-    const anthesis::Vec3 lit(shade.x() + 0.6 * (shade.x() - c.x()),
-                             shade.y() + 0.6 * (shade.y() - c.y()), ground);
-    anthesis::render::Camera camera;
-    camera.frame(anthesis::Box3(
-        anthesis::Vec3(std::min(c.x(), lit.x()) - 3, std::min(c.y(), lit.y()) - 3, ground),
-        anthesis::Vec3(std::max(c.x(), lit.x()) + 3, std::max(c.y(), lit.y()) + 3, c.z())));
-    camera.pitch_deg = 70.0f;
-    const int w = 320, h = 240;
-    const glm::vec2 at_shade = to_pixel(camera, shade, w, h), at_lit = to_pixel(camera, lit, w, h);
-    REQUIRE(at_shade.x > 10);
-    REQUIRE(at_shade.x < w - 10);
-    REQUIRE(at_shade.y > 10);
-    REQUIRE(at_shade.y < h - 10);
+    const ShadowView view(open, options);
+    const auto& [camera, at_shade, at_lit] = view;
+    const int w = ShadowView::w, h = ShadowView::h;
 
     renderer.set_flower(open, anthesis::tessellate(open, 16));
     renderer.set_lowered_surface(anthesis::tessellate(open, 8));
@@ -705,9 +716,7 @@ TEST_CASE(
     REQUIRE(organs.florets.size() == open.seeds.size());
     renderer.set_organs(organs);
     anthesis::render::RenderOptions options = anthesis::render::options_from(params);
-    options.natural.shadow_size = 0;
-    options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);  // a blue ground: nothing else is
-    options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
+    blue_setting(options);
     anthesis::render::Camera camera = anthesis::render::default_camera(open);
     camera.pitch_deg = 89.5f;
     const int w = 480, h = 480;
@@ -969,10 +978,7 @@ TEST_CASE("render: natural look: the daisy's bracts show green under the head") 
         renderer.set_flower(open, anthesis::tessellate(open, 16));
         renderer.set_organs(anthesis::render::organs_of(open, params));
         anthesis::render::RenderOptions options = anthesis::render::options_from(params);
-        options.natural.shadow_size = 0;
-        options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);  // blue: nothing green but organs
-        options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
-        options.natural.sky_zenith = glm::vec3(0.0f, 0.0f, 1.0f);
+        blue_setting(options);
         anthesis::render::Camera camera = anthesis::render::default_camera(open);
         camera.target = glm::vec3(0.0f, 0.0f, 0.0f);
         camera.pitch_deg = -12.0f;
@@ -1026,10 +1032,7 @@ TEST_CASE("render: natural look: the lily's tepals carry spots and a green midri
     auto count = [&](const anthesis::Parameters& p) {
         anthesis::render::VeinUpload().update(renderer, p);
         anthesis::render::RenderOptions options = anthesis::render::options_from(p);
-        options.natural.shadow_size = 0;
-        options.natural.ground = glm::vec3(0.0f, 0.0f, 1.0f);
-        options.natural.sky_horizon = glm::vec3(0.0f, 0.0f, 1.0f);
-        options.natural.sky_zenith = glm::vec3(0.0f, 0.0f, 1.0f);
+        blue_setting(options);
         const anthesis::io::Image image = context.render(camera, options, w, h);
         Pixels n;
         for (int y = 0; y < h; ++y) {

@@ -134,16 +134,15 @@ std::string natural_setting(const PovCamera& camera, const PovNatural& n,
     out += "    [0.5 srgb " + vec(n.middle) + "] [1 srgb " + vec(n.tip) + "] } }\n";
     out += "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
            " specular 0 }\n}\n";
-    const double w = std::clamp(2.0 * n.margin_width, 0.001, 0.49);
-    out += "texture { pigment { uv_mapping gradient x color_map {\n    [0 srgbt <" +
-           vec(n.margin).substr(1, vec(n.margin).size() - 2) + ", 0>] [" + std::to_string(w) +
-           " rgbt 1]\n    [" + std::to_string(1.0 - w) + " rgbt 1] [1 srgbt <" +
-           vec(n.margin).substr(1, vec(n.margin).size() - 2) + ", 0>] } }\n" +
-           "  finish { ambient 0.05 diffuse 0.65, " + std::to_string(0.6 * n.translucency) +
-           " specular 0 } }\n";
+    // Each layer over the colour map: its pigment, then this finish.
     const std::string petal_finish = "  finish { ambient 0.05 diffuse 0.65, " +
                                      std::to_string(0.6 * n.translucency) + " specular 0 } }\n";
     auto rgb_of = [](const Vec3& c) { return vec(c).substr(1, vec(c).size() - 2); };
+    const double w = std::clamp(2.0 * n.margin_width, 0.001, 0.49);
+    out += "texture { pigment { uv_mapping gradient x color_map {\n    [0 srgbt <" +
+           rgb_of(n.margin) + ", 0>] [" + std::to_string(w) + " rgbt 1]\n    [" +
+           std::to_string(1.0 - w) + " rgbt 1] [1 srgbt <" + rgb_of(n.margin) + ", 0>] } }\n" +
+           petal_finish;
     if (n.midrib_width > 0.0) {
         // The midrib's band: b = width·(1 − s/length) about t = ½, its edge a ramp over the
         // outer 40 % (u = t, v = s under uv_mapping).
@@ -157,8 +156,8 @@ std::string natural_setting(const PovCamera& camera, const PovNatural& n,
     if (!veins_file.empty() && n.veins > 0.0) {
         out += "texture { pigment { uv_mapping pigment_pattern { image_map { png \"" + veins_file +
                "\" interpolate 2 } }\n    color_map { [0 rgbt 1] [1 rgbt <" +
-               vec(0.45 * n.middle).substr(1, vec(0.45 * n.middle).size() - 2) + ", " +
-               std::to_string(1.0 - n.veins) + ">] } }\n" + petal_finish;
+               rgb_of(0.45 * n.middle) + ", " + std::to_string(1.0 - n.veins) + ">] } }\n" +
+               petal_finish;
     }
     if (!spots_file.empty()) {
         out += "texture { pigment { uv_mapping pigment_pattern { image_map { png \"" + spots_file +

@@ -131,20 +131,17 @@ inline SolidMesh placed(SolidMesh mesh, const Placement& at) {
     return mesh;
 }
 
-// `more` appended to `all`, its triangles' indices moved past all's vertices.
+// `more` appended to `all`, its triangles' indices moved past all's vertices, and its
+// parts kept (0 where either side has none).
 inline void append_solid_mesh(SolidMesh& all, const SolidMesh& more) {
     const auto first = static_cast<std::uint32_t>(all.vertices.size());
-    if (!more.part.empty() || !all.part.empty()) {
-        all.part.resize(all.vertices.size(), 0);
-    }
+    const bool parts = !all.part.empty() || !more.part.empty();
     all.vertices.insert(all.vertices.end(), more.vertices.begin(), more.vertices.end());
     all.normals.insert(all.normals.end(), more.normals.begin(), more.normals.end());
-    if (!all.part.empty()) {
-        if (more.part.empty()) {
-            all.part.resize(all.vertices.size(), 0);
-        } else {
-            all.part.insert(all.part.end(), more.part.begin(), more.part.end());
-        }
+    if (parts) {
+        all.part.resize(first, 0);
+        all.part.insert(all.part.end(), more.part.begin(), more.part.end());
+        all.part.resize(all.vertices.size(), 0);
     }
     for (const auto& t : more.triangles) {
         all.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
