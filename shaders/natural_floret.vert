@@ -5,8 +5,11 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_part;  // 0 tube and lobes, 1 the style with its pollen
+                                       // (a cap's colour runs from 1 to 0)
+layout(location = 3) in float a_shade;  // 1, or a cap's darkening (natural_look.cpp)
 layout(location = 4) in vec4 a_place;  // per instance: foot xyz, radius w
 layout(location = 5) in vec4 a_axis;   // per instance: axis xyz, openness w
+layout(location = 6) in float a_brightness;  // per instance: 0.88..1.12, no two florets alike
 
 uniform mat4 u_view_projection;
 uniform vec3 u_floret_bud, u_floret_open, u_floret_spent, u_floret_pollen;  // linear
@@ -35,7 +38,7 @@ void main() {
     vec3 body = o < 1.0 ? mix(u_floret_bud, u_floret_open, smoothstep(0.3, 0.9, o))
                         : mix(u_floret_open, u_floret_spent, smoothstep(1.1, 1.8, o));
     float pollen = smoothstep(0.6, 0.9, o) * (1.0 - smoothstep(1.3, 1.7, o));
-    v_colour = a_part > 0.5 ? mix(body, u_floret_pollen, pollen) : body;
+    v_colour = a_brightness * a_shade * mix(body, u_floret_pollen, pollen * a_part);
     v_tint = mat3(1.0);
     v_sepal = 0.0;
     gl_Position = u_view_projection * vec4(v_world, 1.0);

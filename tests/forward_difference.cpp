@@ -204,7 +204,9 @@ void check_against_scalar(const BezierPatch& p, int steps_s, int steps_t,
 
 TEST_CASE("forward_difference: the SIMD paths equal the scalar walk at odd step counts") {
     std::mt19937_64 rng(25);
-    std::vector<BezierPatch> patches = {anthesis::testing::lanceolate_base_patch()};
+    std::vector<BezierPatch> patches;
+    patches.reserve(8);  // (GCC 12's -Warray-bounds misreads the growth from one patch)
+    patches.push_back(anthesis::testing::lanceolate_base_patch());
     BezierPatch tip = anthesis::testing::lanceolate_base_patch();  // merged base and tip
     for (int j = 0; j < 4; ++j) {
         tip(3, j) = Vec3(0.1, 0.2, 3.2);

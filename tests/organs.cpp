@@ -250,6 +250,52 @@ TEST_CASE("organs: florets stand on the seeds, upright on a flat head, tilted ou
     }
 }
 
+// A head as seeds_at grows it is the same spiral at every frame, scaled by its spacing:
+// its radii are worked out once per seed count and scaled; any other arrangement of seeds
+// has its own cells worked out.
+TEST_CASE("organs: the floret radii scale with the head, and other heads get their own",
+          "[organs]") {
+    Parameters params;
+    params.centre.seeds = 300;
+    const Flower early = grown_at(params, 4.0), late = grown_at(params, 12.0);
+    auto spacing = [](const Flower& f) {
+        return radial(f.seeds.back().position) / std::sqrt(static_cast<double>(f.seeds.size()));
+    };
+    auto direct = [&](const Flower& f) {  // the cells worked out from these seeds
+        std::vector<anthesis::detail::Point2> xy;
+        for (const anthesis::Seed& s : f.seeds) {
+            xy.emplace_back(s.position.x() / spacing(f), s.position.y() / spacing(f));
+        }
+        std::vector<double> r = anthesis::detail::unit_floret_radii(xy);
+        for (double& x : r) {
+            x *= spacing(f);
+        }
+        return r;
+    };
+    REQUIRE(spacing(late) > 1.2 * spacing(early));
+    const std::vector<double> a = anthesis::floret_flat_radii(early);
+    const std::vector<double> b = anthesis::floret_flat_radii(late);
+    const std::vector<double> da = direct(early), db = direct(late);
+    REQUIRE(a.size() == 300);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i] == Approx(da[i]).epsilon(1e-9));
+        CHECK(b[i] == Approx(db[i]).epsilon(1e-9));
+        CHECK(b[i] / a[i] == Approx(spacing(late) / spacing(early)).epsilon(1e-9));
+    }
+    // Seed 100 moved a third of a spacing: not the spiral, so its cells are its own.
+    Flower moved = late;
+    moved.seeds[99].position.x() += spacing(late) / 3.0;
+    const std::vector<double> c = anthesis::floret_flat_radii(moved);
+    const std::vector<double> dc = direct(moved);
+    int changed = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        CHECK(c[i] == Approx(dc[i]).epsilon(1e-9));
+        changed += std::fabs(c[i] - b[i]) > 1e-6 * b[i] ? 1 : 0;
+    }
+    CHECK(changed >= 3);  // the moved seed and its neighbours
+    CHECK(std::fabs(c[99] - b[99]) > 0.01 * b[99]);
+}
+
 TEST_CASE("organs: seen from above, the florets' mouths cover the disc", "[organs]") {
     for (const double cone : {0.0, 0.002, 0.008}) {
         for (const int seeds : {2, 5, 13, 20, 34, 40, 150, 800}) {
@@ -339,9 +385,11 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
     };
     for (int detail = 0; detail <= 3; ++detail) {
         INFO("detail " << detail);
-        // Open (from 0.8): the lobes' tips at radius 1.
+        // Open (from 0.8): the lobes' tips at radius 1 (at level 3, five sides, the pentagon
+        // about that circle).
         for (const double o : {0.8, 1.0, 1.2}) {
-            CHECK(reach(anthesis::floret_mesh(o, detail)) == Approx(1.0).epsilon(1e-9));
+            CHECK(reach(anthesis::floret_mesh(o, detail)) ==
+                  Approx(detail == 3 ? 1.0 / std::cos(anthesis::kPi / 5.0) : 1.0).epsilon(1e-9));
         }
         // The bud is closed: nothing beyond the tube, and its top a point on the axis.
         const SolidMesh bud = anthesis::floret_mesh(0.0, detail);
@@ -377,7 +425,55 @@ TEST_CASE("organs: the floret mesh at each detail and stage", "[organs]") {
     CHECK(a.vertices == b.vertices);
     CHECK(a.triangles == b.triangles);
     CHECK(anthesis::floret_mesh(-1.0, -3).vertices == anthesis::floret_mesh(0.0, 0).vertices);
-    CHECK(anthesis::floret_mesh(5.0, 9).vertices == anthesis::floret_mesh(2.0, 3).vertices);
+    CHECK(anthesis::floret_mesh(5.0, 9).vertices ==
+          anthesis::floret_mesh(2.0, anthesis::kFloretCapDetail).vertices);
+}
+
+// The cap a floret a pixel or two across is drawn as: one triangle facing up about the
+// circle of the floret's widest ring, half way up to the floret's top, all of it the pollen's
+// share.
+TEST_CASE("organs: the floret cap spans the floret's width and height", "[organs]") {
+    for (const double o : {0.0, 0.5, 1.0, 1.5, 2.0}) {
+        INFO("openness " << o);
+        const SolidMesh cap = anthesis::floret_mesh(o, anthesis::kFloretCapDetail);
+        const SolidMesh two = anthesis::floret_mesh(o, 2);  // its lobes' tips on the circle
+        check_mesh(cap);
+        REQUIRE(cap.vertices.size() == 3);
+        REQUIRE(cap.triangles.size() == 1);
+        double top = 0.0, widest = 0.0, widest_z = 0.0;
+        for (const Vec3& v : two.vertices) {
+            top = std::max(top, v.z());
+            if (radial(v) > widest) {
+                widest = radial(v);
+                widest_z = v.z();
+            }
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+            CHECK(cap.part[k] == anthesis::kFloretPollen);
+            CHECK(cap.normals[k] == Vec3::UnitZ());
+            CHECK(radial(cap.vertices[k]) == Approx(2.0 * widest).epsilon(1e-9));
+            CHECK(cap.vertices[k].z() == Approx(0.5 * (top + widest_z)).epsilon(1e-9));
+        }
+        // Its inscribed circle is the ring's: the distance from the centre to each side.
+        const auto& t = cap.triangles[0];
+        for (int e = 0; e < 3; ++e) {
+            const Vec3 a = cap.vertices[t[e]], b = cap.vertices[t[(e + 1) % 3]];
+            const Vec3 d = (b - a).normalized();
+            const Vec3 foot = a - a.dot(d) * d;  // the nearest point of the side's line to the axis
+            CHECK(radial(foot) == Approx(widest).epsilon(1e-9));
+        }
+        const Vec3 n = (cap.vertices[t[1]] - cap.vertices[t[0]])
+                           .cross(cap.vertices[t[2]] - cap.vertices[t[0]]);
+        CHECK(n.z() > 0.0);  // facing up
+        // The pollen's share: its column's of the disc (the shader gives the bud none).
+        const double share = anthesis::floret_cap_pollen(o);
+        CHECK(share >= 0.0);
+        CHECK(share < 0.1);
+    }
+    const double open = anthesis::floret_cap_pollen(1.0);
+    CHECK(open == Approx(anthesis::floret_pose(1.0).pollen_radius *
+                         anthesis::floret_pose(1.0).pollen_radius)
+                      .epsilon(1e-9));  // the lobes' tips at radius 1
 }
 
 TEST_CASE("organs: the floret basis turns +z onto the axis", "[organs]") {

@@ -657,7 +657,8 @@ TEST_CASE("render: natural look: a lowered picture takes coarser florets and sha
     CHECK(renderer.shadow_map_size() == options.natural.shadow_size);
     options.lowered_surface = true;
     context.render(camera, options, 640, 480);
-    CHECK(renderer.floret_detail() == std::min(full + 2, anthesis::render::kFloretDetails - 1));
+    CHECK(renderer.floret_pixels() >= 3.0f);  // (smaller ones are caps: the next case)
+    CHECK(renderer.floret_detail() == std::min(full + 2, anthesis::kFloretCapDetail - 1));
     CHECK(renderer.shadow_renders() == shadows + 1);  // from the coarser petals
     CHECK(renderer.shadow_map_size() == options.natural.shadow_size / 2);  // and half the side
     context.render(camera, options, 640, 480);
@@ -695,6 +696,66 @@ TEST_CASE("render: natural look: a lowered picture keeps the flower's shadow on 
     CHECK(lowered_shade < 0.8 * lowered_lit);
     CHECK(lowered_shade == Approx(full_shade).epsilon(0.1));
     CHECK(lowered_lit == Approx(mean_luminance(full, at_lit, 4.0)).epsilon(0.05));
+}
+
+// A lowered picture's florets under 3 pixels across their radius are drawn as caps (one
+// triangle each, not 30): the sunflower's and the daisy's discs seen from above in a small
+// picture, where the caps keep the disc's colour (the pollen among the lobes, their shade)
+// within 8 % of the full picture's.
+TEST_CASE("render: natural look: a lowered picture draws florets of a pixel or two as caps") {
+    for (const char* name : {"sunflower", "daisy-13"}) {
+        INFO(name);
+        const anthesis::Parameters params =
+            anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/" + name + ".json");
+        anthesis::Simulation sim(params);
+        const anthesis::Flower& open = sim.frame(params.animation.frames * 3 / 4);
+        anthesis::render::OffscreenContext context;
+        anthesis::render::Renderer& renderer = context.renderer();
+        renderer.set_flower(open, anthesis::tessellate(open, 16));
+        renderer.set_lowered_surface(anthesis::tessellate(open, 8));
+        renderer.set_organs(anthesis::render::organs_of(open, params));
+        anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+        anthesis::render::Camera camera = anthesis::render::default_camera(open);
+        camera.pitch_deg = 89.5f;
+        const int w = 160, h = 160;
+        const anthesis::io::Image full = context.render(camera, options, w, h, 1);
+        const int full_detail = renderer.floret_detail();
+        options.lowered_surface = true;
+        const anthesis::io::Image lowered = context.render(camera, options, w, h, 1);
+        INFO("florets " << renderer.floret_pixels() << " px");
+        REQUIRE(renderer.floret_pixels() < 3.0f);
+        CHECK(full_detail == 2);
+        CHECK(renderer.floret_detail() == anthesis::kFloretCapDetail);
+        // The disc inside 0.8 of the outermost seed: its mean colour in both pictures.
+        const anthesis::Vec3 last = open.seeds.back().position;
+        const glm::vec2 centre = to_pixel(camera, anthesis::Vec3(0, 0, 0), w, h);
+        const float disc =
+            0.8f *
+            glm::length(
+                to_pixel(camera, anthesis::Vec3(std::hypot(last.x(), last.y()), 0, 0), w, h) -
+                centre);
+        REQUIRE(disc > 8.0f);
+        auto mean = [&](const anthesis::io::Image& image) {
+            glm::dvec3 sum(0.0);
+            int n = 0;
+            for (int y = 0; y < h; ++y) {
+                for (int x = 0; x < w; ++x) {
+                    if (glm::length(glm::vec2(x + 0.5f, y + 0.5f) - centre) < disc) {
+                        const std::uint8_t* px = image.pixel(x, y);
+                        sum += glm::dvec3(px[0], px[1], px[2]);
+                        ++n;
+                    }
+                }
+            }
+            return sum / static_cast<double>(n);
+        };
+        const glm::dvec3 a = mean(full), b = mean(lowered);
+        INFO("disc colour full " << a.r << " " << a.g << " " << a.b << ", caps " << b.r << " "
+                                 << b.g << " " << b.b);
+        for (int c = 0; c < 3; ++c) {
+            CHECK(std::fabs(a[c] - b[c]) < 0.08 * std::max(a[c], 40.0));
+        }
+    }
 }
 
 // The sunflower's lanceolate rays, merged to a point at the base, leave wedges between them

@@ -214,14 +214,83 @@ inline std::vector<std::size_t> spiral_neighbours(std::size_t i, std::size_t n) 
     return near;
 }
 
+// Each seed's floret radius, in units of the spacing, on a flat head whose seeds `xy` are
+// also in units of the spacing (seed N at √N): its cell's reach (detail::cell_reach) past
+// by kFloretOverlap, and no less than the hexagon's. The cells are cut off half a spacing
+// inside the outermost seed (but no further in than 0.9 of its radius): the spiral ends at
+// seed N, so seeds a little inside it have no neighbours outwards, and cells reaching the
+// outermost seed's circle made their florets 1.9·D wide; the outermost seeds' own florets
+// cover that last half spacing.
+inline std::vector<double> unit_floret_radii(const std::vector<Point2>& xy) {
+    const double outer = xy.empty() ? 0.0 : xy.back().norm();
+    const double clip = std::max(0.9 * outer, outer - 0.5);
+    std::vector<double> radii(xy.size());
+    for (std::size_t i = 0; i < xy.size(); ++i) {
+        const double reach = cell_reach(xy, i, spiral_neighbours(i, xy.size()), clip);
+        radii[i] = std::max(kHexCellRadius, kFloretOverlap * reach);
+    }
+    return radii;
+}
+
+// The seeds of a Vogel head of n seeds in units of the spacing, as seeds_at places them.
+inline std::vector<Point2> unit_vogel_head(int n) {
+    SpiralParams unit;
+    unit.D = 1.0;
+    std::vector<Point2> xy;
+    xy.reserve(static_cast<std::size_t>(std::max(n, 0)));
+    for (int k = 1; k <= n; ++k) {
+        const Vec3 p = organ_position(SpiralModel::Vogel, k, unit);
+        xy.emplace_back(p.x(), p.y());
+    }
+    return xy;
+}
+
+// Whether `xy`, over `spacing`, is the Vogel head `unit` within 1e-7 of a spacing.
+inline bool is_scaled_head(const std::vector<Point2>& xy, double spacing,
+                           const std::vector<Point2>& unit) {
+    if (!(spacing > 0.0) || !std::isfinite(spacing) || xy.size() != unit.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < xy.size(); ++i) {
+        if (!((xy[i] / spacing - unit[i]).squaredNorm() <= 1e-14)) {
+            return false;
+        }
+    }
+    return true;
+}
+
+// The unit radii of the Vogel head of n seeds, worked out once per thread and per seed
+// count (the last kHeads counts kept): every frame of a growing head is the same spiral
+// scaled by its spacing, so its florets' radii scale with it.
+struct UnitHead {
+    std::vector<Point2> seeds;
+    std::vector<double> radii;
+};
+inline const UnitHead& unit_head(int n) {
+    constexpr std::size_t kHeads = 4;
+    thread_local std::vector<std::pair<int, UnitHead>> heads;
+    for (auto& [count, head] : heads) {
+        if (count == n) {
+            return head;
+        }
+    }
+    UnitHead head;
+    head.seeds = unit_vogel_head(n);
+    head.radii = unit_floret_radii(head.seeds);
+    if (heads.size() == kHeads) {
+        heads.erase(heads.begin());
+    }
+    heads.emplace_back(n, std::move(head));
+    return heads.back().second;
+}
+
 }  // namespace detail
 
-// Each seed's floret radius on a flat head (seen from above), cm: its cell's reach
-// (detail::cell_reach) past by kFloretOverlap, and no less than the hexagon's. The cells
-// are cut off half a spacing inside the outermost seed (but no further in than 0.9 of its
-// radius): the spiral ends at seed N, so seeds a little inside it have no neighbours
-// outwards, and cells reaching the outermost seed's circle made their florets 1.9·D wide;
-// the outermost seeds' own florets cover that last half spacing.
+// Each seed's floret radius on a flat head (seen from above), cm: detail::unit_floret_radii
+// of the seeds in units of the spacing D, times D. A head as seeds_at grows it is Vogel's
+// spiral scaled by D at every frame, so its unit radii are worked out once per seed count
+// (detail::unit_head) and the same for every frame; any other arrangement of seeds has its
+// own cells worked out.
 inline std::vector<double> floret_flat_radii(const Flower& flower) {
     const HeadShape head = head_shape(flower);
     std::vector<detail::Point2> xy;
@@ -229,12 +298,21 @@ inline std::vector<double> floret_flat_radii(const Flower& flower) {
     for (const Seed& s : flower.seeds) {
         xy.emplace_back(s.position.x(), s.position.y());
     }
-    const double clip = std::max(0.9 * head.outer_radius, head.outer_radius - 0.5 * head.spacing);
-    std::vector<double> radii(xy.size());
-    for (std::size_t i = 0; i < xy.size(); ++i) {
-        const double reach =
-            detail::cell_reach(xy, i, detail::spiral_neighbours(i, xy.size()), clip);
-        radii[i] = std::max(kHexCellRadius * head.spacing, kFloretOverlap * reach);
+    const int n = static_cast<int>(xy.size());
+    const detail::UnitHead* vogel = &detail::unit_head(n);
+    std::vector<double> radii;
+    if (detail::is_scaled_head(xy, head.spacing, vogel->seeds)) {
+        radii = vogel->radii;
+    } else if (head.spacing > 0.0 && std::isfinite(head.spacing)) {
+        for (detail::Point2& p : xy) {
+            p /= head.spacing;
+        }
+        radii = detail::unit_floret_radii(xy);
+    } else {
+        return std::vector<double>(xy.size(), 0.0);
+    }
+    for (double& r : radii) {
+        r *= head.spacing;
     }
     return radii;
 }
@@ -365,12 +443,19 @@ inline FloretPose floret_pose(double openness) {
 // The floret at `openness` (0..2) in its own frame: axis +z, foot at the origin, height
 // about 1 and, open, the lobes' tips at radius 1 (Floret::radius is the unit). At
 // lobes_detail 0 (the finest) 20 sides, two rings along each lobe, 145 triangles; at 1,
-// 10 sides, 80; at 2, 10 sides and one ring, 50; at 3, 5 sides (each lobe's middle) and
-// one ring, 30 (a floret a few pixels across in a picture drawn while the view changes). Triangles
-// that close to a point (the bud's tip) are left out. Normals point out of the floret (the lobes'
-// outer face, which is underneath once they open): draw it two-sided, as the petals.
+// 10 sides, 80; at 2, 10 sides and one ring, 50; at 3, 5 sides (each lobe's middle, the tips'
+// pentagon about the circle) and one ring, 30 (a floret a few pixels across in a picture drawn
+// while the view changes); at
+// kFloretCapDetail, a cap of one triangle (floret_cap). Triangles that close to a point (the
+// bud's tip) are left out. Normals point out of the floret (the lobes' outer face, which is
+// underneath once they open): draw it two-sided, as the petals.
+inline constexpr int kFloretCapDetail = 4;
+inline SolidMesh floret_cap(double openness);
 inline SolidMesh floret_mesh(double openness, int lobes_detail) {
-    const int detail_level = std::clamp(lobes_detail, 0, 3);
+    const int detail_level = std::clamp(lobes_detail, 0, kFloretCapDetail);
+    if (detail_level == kFloretCapDetail) {
+        return floret_cap(openness);
+    }
     const FloretPose pose = floret_pose(openness);
     const int sides = detail_level == 0   ? 4 * kFloretLobes
                       : detail_level == 3 ? kFloretLobes
@@ -421,7 +506,12 @@ inline SolidMesh floret_mesh(double openness, int lobes_detail) {
             if (i == 1) {  // shared by the tube and the lobe: the mean of the two
                 normal = (normal + tube_n[0] * e_r(phi) + tube_n[1] * e_z).normalized();
             }
-            mesh.add(at, normal);
+            // Five sides: the lobes' tips make a pentagon, which would leave the corners
+            // between neighbouring florets' circles open (the receptacle showing through in
+            // specks); out to the pentagon about the circle instead.
+            const double out =
+                detail_level == 3 && i == rings - 1 ? 1.0 / std::cos(kPi / sides) : 1.0;
+            mesh.add(Vec3(out * at.x(), out * at.y(), at.z()), normal);
         }
     }
     auto area_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
@@ -486,6 +576,56 @@ inline SolidMesh floret_mesh(double openness, int lobes_detail) {
     }
     mesh.set_part_from(pollen_first, kFloretPollen);
     return mesh;
+}
+
+// The floret as it shows when it is a pixel or two across: one triangle facing up, about the
+// circle of its widest ring (the lobes' tips once open, the throat in the bud; so it covers
+// what the floret covers, its corners where neighbours overlap anyway), half way up from that
+// ring to the floret's top. A software rasteriser pays for each triangle however small, so a
+// head of 5,000 florets drawn as pyramids of 5 triangles cost as much as its whole picture.
+// Its vertices have `part` kFloretPollen: the renderer gives them floret_cap_pollen() of the
+// pollen's colour.
+inline SolidMesh floret_cap(double openness) {
+    const SolidMesh full = floret_mesh(openness, 3);
+    double top = 0.0;
+    for (const Vec3& v : full.vertices) {
+        top = std::max(top, v.z());
+    }
+    // Level 3's widest ring of the three (foot, throat, lobes' tips), 5 vertices each: the
+    // tips once the lobes open, the throat in the bud, whose lobes close over the axis.
+    const std::size_t sides = kFloretLobes;
+    std::size_t widest = 0;
+    for (std::size_t ring = 1; ring < 3; ++ring) {
+        const Vec3& a = full.vertices[ring * sides];
+        const Vec3& b = full.vertices[widest];
+        if (std::hypot(a.x(), a.y()) >= std::hypot(b.x(), b.y())) {
+            widest = ring * sides;
+        }
+    }
+    const Vec3& ring = full.vertices[widest];
+    // (Level 3's tips lie on the pentagon about their circle.)
+    const double circle =
+        std::hypot(ring.x(), ring.y()) * (widest == 2 * sides ? std::cos(kPi / sides) : 1.0);
+    const double r = 2.0 * circle;  // the triangle's corners: twice its inscribed circle
+    const double z = 0.5 * (ring.z() + top);
+    SolidMesh cap;
+    for (int j = 0; j < 3; ++j) {
+        const double phi = kPi / 2.0 + 2.0 * kPi * j / 3.0;
+        cap.add(Vec3(r * std::cos(phi), r * std::sin(phi), z), Vec3::UnitZ());
+    }
+    cap.add_triangle(0, 1, 2);
+    cap.set_part_from(0, kFloretPollen);
+    return cap;
+}
+
+// How much of its pollen's colour a cap takes, so that it shows as much of it as the floret
+// does from above: its pollen column, of radius ρ, covers ρ²/R² of the disc its widest ring
+// reaches (R).
+inline double floret_cap_pollen(double openness) {
+    const SolidMesh cap = floret_cap(openness);
+    const double rim = 0.5 * std::hypot(cap.vertices[0].x(), cap.vertices[0].y());
+    const double rho = floret_pose(openness).pollen_radius;
+    return rim > 0.0 ? std::min(1.0, rho * rho / (rim * rim)) : 0.0;
 }
 
 }  // namespace anthesis

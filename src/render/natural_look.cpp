@@ -106,6 +106,24 @@ std::vector<std::uint8_t> ground_pattern() {
     return texels;
 }
 
+// A floret drawn as a cap (florets.hpp floret_cap) is one flat pyramid where the floret
+// is lobes sloping every way round a throat: seen from above, the lobes take less of the
+// sun and the sky. Measured on the sunflower's disc (tests/render.cpp, the caps' case),
+// level 2's florets show 0.82 of the caps' brightness.
+constexpr float kFloretCapShade = 0.82f;
+
+// Each floret instance: foot xyz and radius, axis xyz and openness, brightness.
+constexpr int kFloretInstance = 9;
+
+// No two florets alike: floret i of the flower (its seed, the same at every frame) a little
+// lighter or darker, 0.88 to 1.12, from a hash of i (the same integer hash as the shaders').
+float floret_brightness(std::size_t i) {
+    auto x = static_cast<std::uint32_t>(i) * 747796405u + 2891336453u;
+    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+    x = (x >> 22u) ^ x;
+    return 0.88f + 0.24f * static_cast<float>(x & 0xffffu) / 65535.0f;
+}
+
 // A floret's stage index (openness 0, 0.25, …, 2).
 int floret_stage_index(double openness) {
     return std::clamp(static_cast<int>(std::lround(openness * 4.0)), 0, kFloretStages - 1);
@@ -157,7 +175,7 @@ void Renderer::init_natural() {
     petal_vertex_layout();
 
     // The florets: every stage at every level of detail in one buffer (position, normal,
-    // part), and the instances (foot and radius, axis and openness) beside it.
+    // part, shade), and the instances (foot and radius, axis and openness) beside it.
     floret_program_ = compile_program(
         anthesis_shader_natural_floret_vert,
         natural_fragment(anthesis_shader_natural_frag, kFloret).c_str(), "natural floret");
@@ -166,14 +184,20 @@ void Renderer::init_natural() {
     for (int detail = 0; detail < kFloretDetails; ++detail) {
         for (int stage = 0; stage < kFloretStages; ++stage) {
             const SolidMesh mesh = floret_mesh(0.25 * stage, detail);
-            const auto first_vertex = static_cast<std::uint32_t>(floret_vertices.size() / 7);
+            const auto first_vertex = static_cast<std::uint32_t>(floret_vertices.size() / 8);
             for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
                 for (const Vec3* v : {&mesh.vertices[k], &mesh.normals[k]}) {
                     floret_vertices.push_back(static_cast<float>(v->x()));
                     floret_vertices.push_back(static_cast<float>(v->y()));
                     floret_vertices.push_back(static_cast<float>(v->z()));
                 }
-                floret_vertices.push_back(k < mesh.part.size() ? mesh.part[k] : 0.0f);
+                // (A cap's apex takes as much of the pollen's colour as the floret shows,
+                // and the cap the floret's shade.)
+                const float part = k < mesh.part.size() ? mesh.part[k] : 0.0f;
+                const bool cap = detail == kFloretCapDetail;
+                floret_vertices.push_back(
+                    cap ? part * static_cast<float>(floret_cap_pollen(0.25 * stage)) : part);
+                floret_vertices.push_back(cap ? kFloretCapShade : 1.0f);
             }
             const int first = static_cast<int>(floret_indices.size());
             for (const auto& t : mesh.triangles) {
@@ -195,18 +219,20 @@ void Renderer::init_natural() {
                  floret_vertices.data(), GL_STATIC_DRAW);
     for (GLuint a : {0u, 1u}) {
         glEnableVertexAttribArray(a);
-        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+        glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
                               reinterpret_cast<const void*>(3 * a * sizeof(float)));
     }
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
-                          reinterpret_cast<const void*>(6 * sizeof(float)));
+    for (GLuint a : {2u, 3u}) {  // part, shade
+        glEnableVertexAttribArray(a);
+        glVertexAttribPointer(a, 1, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                              reinterpret_cast<const void*>((4 + a) * sizeof(float)));
+    }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, floret_ebo_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(floret_indices.size() * sizeof(std::uint32_t)),
                  floret_indices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
-    for (GLuint a : {4u, 5u}) {
+    for (GLuint a : {4u, 5u, 6u}) {
         glEnableVertexAttribArray(a);
         glVertexAttribDivisor(a, 1);
     }
@@ -327,13 +353,15 @@ void Renderer::set_organs(const Organs& organs) {
     std::array<std::vector<float>, kFloretStages> by_stage;
     largest_floret_ = 0.0f;
     floret_feet_.clear();
-    for (const Floret& f : organs.florets) {
+    for (std::size_t i = 0; i < organs.florets.size(); ++i) {
+        const Floret& f = organs.florets[i];
         std::vector<float>& out =
             by_stage[static_cast<std::size_t>(floret_stage_index(f.openness))];
         for (double v : {f.position.x(), f.position.y(), f.position.z(), f.radius, f.axis.x(),
                          f.axis.y(), f.axis.z(), f.openness}) {
             out.push_back(static_cast<float>(v));
         }
+        out.push_back(floret_brightness(i));
         largest_floret_ = std::max(largest_floret_, static_cast<float>(f.radius));
         floret_feet_.emplace_back(static_cast<float>(f.position.x()),
                                   static_cast<float>(f.position.y()),
@@ -343,7 +371,8 @@ void Renderer::set_organs(const Organs& organs) {
     for (int k = 0; k < kFloretStages; ++k) {
         const auto& stage = by_stage[static_cast<std::size_t>(k)];
         floret_stage_instances_[static_cast<std::size_t>(k)] = {
-            static_cast<int>(instances.size() / 8), static_cast<int>(stage.size() / 8)};
+            static_cast<int>(instances.size() / kFloretInstance),
+            static_cast<int>(stage.size() / kFloretInstance)};
         instances.insert(instances.end(), stage.begin(), stage.end());
     }
     glBindBuffer(GL_ARRAY_BUFFER, floret_instances_);
@@ -365,7 +394,8 @@ void Renderer::draw_organs_depth() {
 void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
     // The level of detail by the nearest floret's radius on screen: under 4 pixels level 2,
     // under 10 level 1, else the finest; a lowered picture (drawn smaller while the view
-    // changes, and scaled up) two levels coarser, down to level 3 (five sides, only there).
+    // changes, and scaled up) two levels coarser, down to level 3 (five sides, only there),
+    // and its florets under 3 pixels (6 across: their lobes a pixel or two) as caps.
     const glm::mat4 to_view = camera.view();
     float nearest = std::numeric_limits<float>::infinity();
     for (const glm::vec3& foot : floret_feet_) {
@@ -376,7 +406,9 @@ void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
                                    (std::tan(0.5f * glm::radians(camera.fov_deg)) * nearest)
                              : std::numeric_limits<float>::infinity();
     const int by_size = pixels < 4.0f ? 2 : pixels < 10.0f ? 1 : 0;
-    const int detail = std::min(kFloretDetails - 1, by_size + (coarser ? 2 : 0));
+    const int detail = !coarser        ? by_size
+                       : pixels < 3.0f ? kFloretCapDetail
+                                       : std::min(kFloretCapDetail - 1, by_size + 2);
     floret_detail_ = detail;
     floret_pixels_ = pixels;
     glBindVertexArray(floret_vao_);
@@ -386,11 +418,14 @@ void Renderer::draw_florets(const Camera& camera, int height, bool coarser) {
         if (count == 0) {
             continue;
         }
-        const auto offset = static_cast<std::uintptr_t>(first) * 8 * sizeof(float);
-        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+        const auto offset = static_cast<std::uintptr_t>(first) * kFloretInstance * sizeof(float);
+        constexpr GLsizei stride = kFloretInstance * sizeof(float);
+        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride,
                               reinterpret_cast<const void*>(offset));
-        glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+        glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride,
                               reinterpret_cast<const void*>(offset + 4 * sizeof(float)));
+        glVertexAttribPointer(6, 1, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<const void*>(offset + 8 * sizeof(float)));
         const auto [index, indices] =
             floret_meshes_[static_cast<std::size_t>(detail)][static_cast<std::size_t>(k)];
         glDrawElementsInstanced(GL_TRIANGLES, indices, GL_UNSIGNED_INT,

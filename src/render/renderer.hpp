@@ -102,7 +102,7 @@ inline constexpr std::size_t kWhorlRow = 256;
 inline constexpr int kWhorlUnit = 5;
 
 inline constexpr int kFloretStages = 9;
-inline constexpr int kFloretDetails = 4;
+inline constexpr int kFloretDetails = kFloretCapDetail + 1;  // florets.hpp's levels
 
 // The direction towards the natural look's sun.
 glm::vec3 sun_direction(const NaturalLook& look);
