@@ -14,6 +14,7 @@ in float v_occlusion;
 in vec3 v_colour;  // a floret's colour (its stage and part)
 flat in mat3 v_tint;  // the petal's own turn of hue (identity elsewhere)
 flat in float v_sepal;  // 1 on a sepal (or bract), 0 elsewhere
+flat in float v_bud;    // how much of the bud's green a petal shows
 
 uniform vec3 u_eye;
 const int kMaterial = MATERIAL;  // 0 petal, 1 solid, 2 ground, 3 floret
@@ -22,6 +23,7 @@ const int kMaterial = MATERIAL;  // 0 petal, 1 solid, 2 ground, 3 floret
 uniform vec3 u_petal_base, u_petal_middle, u_petal_tip, u_petal_margin, u_petal_eye;
 uniform float u_eye_size, u_margin_width, u_vein_contrast, u_translucency, u_back_paler;
 uniform vec3 u_midrib, u_spot;  // the band along the midrib from the base, the spots
+uniform vec3 u_bud;             // the petals' green in the bud
 uniform float u_midrib_width, u_midrib_length;
 uniform sampler2D u_veins;  // over (t, s): r the veins' strength, g the spots'
 uniform vec3 u_bract;       // the sepals' green
@@ -78,7 +80,8 @@ vec3 petal_albedo(vec2 st, bool outer) {
     } else {
         c = mix(c, u_spot, marks.g);  // the spots are on the inner face only
     }
-    return c;
+    // Green while it is closed, on both faces (its veins a little darker).
+    return mix(c, u_bud * (1.0 - 0.3 * vein), v_bud);
 }
 
 void main() {

@@ -13,6 +13,7 @@ uniform float u_hue_variation;     // the largest turn of a petal's hue, of the 
 uniform int u_variation_seed;
 uniform sampler2D u_whorls;  // per petal number: 1 for a sepal (Renderer::upload_whorls)
 uniform float u_petaloid;  // 1: the sepals are tepals, drawn as the petals
+uniform float u_bud_amount;  // how green a closed petal is (PetalBud), 0..1
 
 out vec3 v_world;
 out vec3 v_normal;
@@ -21,6 +22,7 @@ out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
 flat out float v_sepal;
+flat out float v_bud;  // how much of the bud's green the petal shows
 
 float hash(int n) {
     uint x = uint(n) * 747796405u + 2891336453u;
@@ -47,9 +49,10 @@ void main() {
     v_occlusion = a_occlusion;
     int petal = u_vertices_per_petal > 0 ? gl_VertexID / u_vertices_per_petal : -1;
     v_tint = petal >= 0 ? petal_tint(petal) : mat3(1.0);
-    v_sepal = petal >= 0
-                  ? (1.0 - u_petaloid) * texelFetch(u_whorls, ivec2(petal % 256, petal / 256), 0).r
-                  : 0.0;
+    vec2 whorl = petal >= 0 ? texelFetch(u_whorls, ivec2(petal % 256, petal / 256), 0).rg
+                            : vec2(0.0);
+    v_sepal = (1.0 - u_petaloid) * whorl.r;
+    v_bud = u_bud_amount * whorl.g;
     v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(a_position, 1.0);
 }

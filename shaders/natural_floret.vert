@@ -21,6 +21,7 @@ out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
 flat out float v_sepal;
+flat out float v_bud;
 
 void main() {
     // The floret's frame, as floret_basis() builds it.
@@ -41,5 +42,6 @@ void main() {
     v_colour = a_brightness * a_shade * mix(body, u_floret_pollen, pollen * a_part);
     v_tint = mat3(1.0);
     v_sepal = 0.0;
+    v_bud = 0.0;
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

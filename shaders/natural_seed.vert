@@ -12,6 +12,7 @@ out float v_occlusion;
 out vec3 v_colour;
 flat out mat3 v_tint;
 flat out float v_sepal;
+flat out float v_bud;
 
 void main() {
     v_normal = a_position;
@@ -21,6 +22,7 @@ void main() {
     v_occlusion = 0.45 + 0.55 * smoothstep(-0.6, 0.7, a_position.z);
     v_tint = mat3(1.0);
     v_sepal = 0.0;
+    v_bud = 0.0;
     v_colour = vec3(1.0);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 }

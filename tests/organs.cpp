@@ -620,6 +620,62 @@ TEST_CASE("organs: the receptacle closes the head's underside and grows with it"
           anthesis::receptacle_mesh(open, params.stem, 12.0, 8, 24).vertices);
 }
 
+// The receptacle's top under the disc's florets, and on under the petals' bases, is its
+// floor (kReceptacleFloor), drawn in the florets' shade; the rest, and all of a head with no
+// seeds, is its green.
+TEST_CASE("organs: the receptacle's floor is its top out to the seeds or the petals' bases",
+          "[organs]") {
+    Parameters params;
+    for (const double t : {0.0, 12.0}) {
+        INFO("t " << t);
+        const Flower f = grown_at(params, t);
+        const SolidMesh m = anthesis::receptacle_mesh(f, params.stem, t, 8, 24);
+        REQUIRE(m.part.size() == m.vertices.size());
+        const anthesis::ReceptacleShape shape = anthesis::receptacle_shape(
+            f, anthesis::kStemFlare * anthesis::stem_radius(params.stem, t));
+        // The floor's edge: the outermost seed, or the petals' bases beyond it.
+        double ring = 0.0;
+        for (const auto& petal : f.petals) {
+            for (int j = 0; j < 4; ++j) {
+                ring = std::max(ring, radial(petal.patch(0, j)));
+            }
+        }
+        const double outer = std::max(radial(f.seeds.back().position), ring);
+        CHECK(shape.floor == Approx(std::min(outer, shape.rim_radius)).epsilon(1e-12));
+        int floor = 0, at_outer = 0;
+        for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+            const Vec3& v = m.vertices[k];
+            if (m.part[k] == anthesis::kReceptacleFloor) {
+                ++floor;
+                CHECK(radial(v) <= shape.floor * (1.0 + 1e-9));
+                // On the top (its outermost ring at the rim's height).
+                const bool rim = std::fabs(radial(v) - shape.rim_radius) < 1e-9;
+                CHECK(v.z() == Approx(rim ? shape.rim_z : shape.top(radial(v))).margin(1e-9));
+                at_outer += std::fabs(radial(v) - shape.floor) < 1e-9 * shape.floor ? 1 : 0;
+            } else {
+                CHECK(m.part[k] == 0);
+                // Inside the floor's edge only the cup and the neck (below the top).
+                if (radial(v) < shape.floor * (1.0 - 1e-9)) {
+                    CHECK(v.z() < shape.top(radial(v)) - 1e-9);
+                }
+            }
+        }
+        CHECK(at_outer == 24);  // a ring at the floor's edge
+        CHECK(floor > 24 * 3);
+        // Split by part, the two halves hold every triangle once.
+        const SolidMesh in = anthesis::triangles_of_part(m, anthesis::kReceptacleFloor);
+        const SolidMesh out = anthesis::triangles_of_part(m, anthesis::kReceptacleFloor, false);
+        CHECK(in.triangles.size() + out.triangles.size() == m.triangles.size());
+        CHECK(in.triangles.size() >= 24 * 5);
+        CHECK(in.vertices == m.vertices);
+    }
+    params.centre.seeds = 0;  // no head: no floor
+    const Flower knob = grown_at(params, 12.0);
+    const SolidMesh m = anthesis::receptacle_mesh(knob, params.stem, 12.0, 6, 16);
+    CHECK(std::count(m.part.begin(), m.part.end(), anthesis::kReceptacleFloor) == 0);
+    CHECK(anthesis::triangles_of_part(m, anthesis::kReceptacleFloor).triangles.empty());
+}
+
 TEST_CASE("organs: a rayed head's receptacle reaches under the rays' bases, below them",
           "[organs]") {
     // The skirt (stem.hpp kSkirt) of a head of 13 rays or more: out to 1.3 times the disc's

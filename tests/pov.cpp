@@ -227,3 +227,70 @@ TEST_CASE(
     CHECK(spotted > 3 * plain);
     std::filesystem::remove_all(dir);
 }
+
+// The lily's green bud (look.petal.bud) in POV-Ray: a layer of the bud's green over each
+// tepal by how closed it is, none once open; POV-Ray renders it, its tepals less pink.
+TEST_CASE("pov: the lily's bud carries its green as a layer, and the open flower none") {
+    if (std::system("command -v povray > /dev/null 2>&1") != 0) {
+        FAIL("povray is not installed (scripts/install-deps.sh installs it)");
+    }
+    const anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/lily.json");
+    anthesis::Simulation sim(params);
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("anthesis-pov-b-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const int w = 160, h = 160;
+    auto layers = [](const std::string& text) {
+        std::size_t n = 0;
+        for (std::size_t at = text.find("PetalTexture }\n  texture { pigment { srgbt");
+             at != std::string::npos;
+             at = text.find("PetalTexture }\n  texture { pigment { srgbt", at + 1)) {
+            ++n;
+        }
+        return n;
+    };
+    // Pink pixels (the tepals' crimson) in POV-Ray's picture of frame `frame` from `p`.
+    auto pink = [&](const anthesis::Parameters& p, int frame, const std::string& name,
+                    std::string& text) {
+        const anthesis::Flower& f = sim.frame(frame);
+        anthesis::render::Camera camera;
+        camera.frame(f.bounds());
+        const anthesis::render::RenderOptions options = anthesis::render::options_from(p);
+        const anthesis::io::PovNatural natural = anthesis::render::pov_natural(
+            options, anthesis::render::organs_of(f, p), nullptr, anthesis::Ground{});
+        const std::string scene = (dir / (name + ".pov")).string();
+        anthesis::io::write_pov(scene, f, anthesis::render::pov_camera(camera, w, h),
+                                anthesis::render::pov_colours(options), {}, natural);
+        text = anthesis::io::read_file(scene);
+        const std::string command = "cd " + dir.string() + " && povray +W" + std::to_string(w) +
+                                    " +H" + std::to_string(h) + " -D +O" + name + ".png " + name +
+                                    ".pov > " + scene + ".log 2>&1";
+        INFO(command);
+        REQUIRE(std::system(command.c_str()) == 0);
+        int pw = 0, ph = 0, channels = 0;
+        std::uint8_t* pixels =
+            stbi_load((dir / (name + ".png")).string().c_str(), &pw, &ph, &channels, 3);
+        REQUIRE(pixels != nullptr);
+        int n = 0;
+        for (int k = 0; k < pw * ph; ++k) {
+            const std::uint8_t* px = pixels + 3 * k;
+            n += px[0] > px[1] + 60 && px[0] > px[2] + 10;
+        }
+        stbi_image_free(pixels);
+        return n;
+    };
+    anthesis::Parameters no_green = params;
+    no_green.look.petal.bud.amount = 0.0;
+    std::string green_text, plain_text, open_text;
+    const int green = pink(params, 0, "bud", green_text);
+    const int plain = pink(no_green, 0, "plain", plain_text);
+    CHECK(layers(green_text) == sim.frame(0).petals.size());  // all six tepals
+    CHECK(layers(plain_text) == 0);
+    INFO(green << " pink pixels in the green bud, " << plain << " without its green");
+    CHECK(plain > 200);
+    CHECK(green * 3 < plain);
+    pink(params, params.animation.frames - 1, "open", open_text);
+    CHECK(layers(open_text) == 0);
+    std::filesystem::remove_all(dir);
+}

@@ -665,6 +665,8 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
                                        "look.petal.midrib.colour=#00ff00",
                                        "look.petal.midrib.width=0.25",
                                        "look.petal.midrib.length=0.75",
+                                       "look.petal.bud.colour=#336600",
+                                       "look.petal.bud.amount=0.6",
                                        "look.petaloid_sepals=true"});
     CHECK_FALSE(p.centre.florets.enabled);
     CHECK(p.centre.florets.start == 1.5);
@@ -708,6 +710,7 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(p.look.petal.spots.to == 0.9);
     CHECK(p.look.petal.spots.spread == 0.4);
     CHECK(p.look.petal.midrib == anthesis::PetalMidrib{Colour{0.0, 1.0, 0.0}, 0.25, 0.75});
+    CHECK(p.look.petal.bud == anthesis::PetalBud{Colour{0x33 / 255.0, 0x66 / 255.0, 0.0}, 0.6});
     CHECK(p.look.petaloid_sepals);
     CHECK(anthesis::io::parameters_to_json(q) == saved);
     // A colour that is not a k/255 is saved as the nearest, which then loads and saves as
@@ -781,6 +784,12 @@ TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key
          "test.json: 'look.petal.midrib.width': expected a number in [0, 1], got 1.5"},
         {"midrib length 0", [](json& d) { d["look"]["petal"]["midrib"]["length"] = 0; },
          "test.json: 'look.petal.midrib.length': expected a number in [0.01, 1], got 0"},
+        {"bud too green", [](json& d) { d["look"]["petal"]["bud"]["amount"] = 1.5; },
+         "test.json: 'look.petal.bud.amount': expected a number in [0, 1], got 1.5"},
+        {"bud colour a name", [](json& d) { d["look"]["petal"]["bud"]["colour"] = "green"; },
+         "test.json: 'look.petal.bud.colour': expected a colour '#rrggbb', got \"green\""},
+        {"unknown bud key", [](json& d) { d["look"]["petal"]["bud"]["fade"] = 0.5; },
+         "test.json: 'look.petal.bud.fade': unknown key"},
         {"petaloid a string", [](json& d) { d["look"]["petaloid_sepals"] = "yes"; },
          "test.json: 'look.petaloid_sepals': expected true or false, got \"yes\""},
         {"unknown petal look", [](json& d) { d["look"]["petal"]["colour"] = "#000000"; },

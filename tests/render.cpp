@@ -758,6 +758,55 @@ TEST_CASE("render: natural look: a lowered picture draws florets of a pixel or t
     }
 }
 
+// Seen at a slant, the flat sunflower disc shows the receptacle's top between its florets'
+// mouths: the floor (stem.hpp kReceptacleFloor), in the florets' shade, where the
+// receptacle's green showed as green lines along the spirals.
+TEST_CASE("render: natural look: the sunflower's disc shows no green between its florets") {
+    const anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/sunflower.json");
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    renderer.set_flower(open, anthesis::tessellate(open, 16));
+    const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
+    const anthesis::render::Camera camera = anthesis::render::default_camera(open);
+    const int w = 640, h = 480;
+    anthesis::render::Organs organs = anthesis::render::organs_of(open, params);
+    const double outer = std::hypot(open.seeds.back().position.x(), open.seeds.back().position.y());
+    // The disc's pixels: points of the head inside 0.85 of the outermost seed.
+    std::vector<std::pair<int, int>> disc;
+    for (int i = -40; i <= 40; ++i) {
+        for (int j = -40; j <= 40; ++j) {
+            const double x = 0.85 * outer * i / 40.0, y = 0.85 * outer * j / 40.0;
+            if (std::hypot(x, y) <= 0.85 * outer) {
+                const glm::vec2 at = to_pixel(camera, anthesis::Vec3(x, y, 0.0), w, h);
+                disc.emplace_back(static_cast<int>(at.x), static_cast<int>(at.y));
+            }
+        }
+    }
+    std::sort(disc.begin(), disc.end());
+    disc.erase(std::unique(disc.begin(), disc.end()), disc.end());
+    REQUIRE(disc.size() > 2000);
+    auto green = [&](const anthesis::render::Organs& shown) {
+        renderer.set_organs(shown);
+        const anthesis::io::Image image = context.render(camera, options, w, h);
+        int n = 0;
+        for (const auto& [x, y] : disc) {
+            const std::uint8_t* px = image.pixel(x, y);
+            n += px[1] > px[0] + 12 && px[1] > px[2] + 12 ? 1 : 0;
+        }
+        return n;
+    };
+    const int with_floor = green(organs);
+    organs.receptacle.part.clear();  // all of it the receptacle's green
+    const int without = green(organs);
+    INFO(disc.size() << " disc pixels: green " << with_floor << " with the floor, " << without
+                     << " without");
+    CHECK(with_floor * 100 < static_cast<int>(disc.size()));
+    CHECK(without > 4 * with_floor + 20);
+}
+
 // The sunflower's lanceolate rays, merged to a point at the base, leave wedges between them
 // next to the disc. Without the receptacle's skirt (stem.hpp kSkirt) the ground showed in
 // them: 2,066 of the 4,960 pixels round the rim (2,498 before the bracts). The ligulate
@@ -1126,6 +1175,61 @@ TEST_CASE("render: natural look: the lily's tepals carry spots and a green midri
     CHECK(lily.band > 2 * unbanded.band);
     CHECK(bracts.green > 3000);
     CHECK(bracts.green > 5 * (lily.green + 50));
+}
+
+// The lily's bud is green (look.petal.bud) and its tepals colour as they open: at frame 0
+// its pixels are greener than without the bud's green; open, the picture is the same.
+TEST_CASE("render: natural look: the lily's bud is green, and the open flower is not") {
+    anthesis::Parameters params =
+        anthesis::io::load_preset(std::string(ANTHESIS_PRESET_DIR) + "/lily.json");
+    REQUIRE(params.look.petal.bud.amount > 0.5);
+    anthesis::Simulation sim(params);
+    const anthesis::Flower& bud = sim.frame(0);
+    const anthesis::Flower& open = sim.frame(params.animation.frames - 1);
+    for (const auto& petal : bud.petals) {
+        CHECK(anthesis::petal_bud_fade(petal) == Approx(1.0));
+    }
+    for (const auto& petal : open.petals) {
+        CHECK(anthesis::petal_bud_fade(petal) == Approx(0.0).margin(1e-12));
+    }
+    anthesis::render::OffscreenContext context;
+    anthesis::render::Renderer& renderer = context.renderer();
+    anthesis::Parameters pink = params;
+    pink.look.petal.bud.amount = 0.0;
+    struct Shown {
+        double green = 0.0;  // the mean of g − r over the flower's pixels
+        int pixels = 0;
+        anthesis::io::Image image;
+    };
+    auto shown = [&](const anthesis::Flower& f, const anthesis::Parameters& p) {
+        renderer.set_flower(f, anthesis::tessellate(f, 16));
+        anthesis::render::VeinUpload().update(renderer, p);
+        anthesis::render::RenderOptions options = anthesis::render::options_from(p);
+        blue_setting(options);
+        anthesis::render::Camera camera;
+        camera.frame(f.bounds());
+        Shown out;
+        out.image = context.render(camera, options, 200, 200);
+        for (int y = 0; y < 200; ++y) {
+            for (int x = 0; x < 200; ++x) {
+                const std::uint8_t* px = out.image.pixel(x, y);
+                if (!(px[2] > px[0] + 40 && px[2] > px[1] + 40)) {  // not the blue setting
+                    out.green += px[1] - px[0];
+                    ++out.pixels;
+                }
+            }
+        }
+        out.green /= std::max(out.pixels, 1);
+        return out;
+    };
+    const Shown green_bud = shown(bud, params), pink_bud = shown(bud, pink);
+    INFO("bud: g - r " << green_bud.green << " over " << green_bud.pixels << " pixels, "
+                       << pink_bud.green << " without the bud's green");
+    REQUIRE(green_bud.pixels > 500);
+    CHECK(green_bud.green > pink_bud.green + 40.0);
+    CHECK(pink_bud.green < -40.0);  // crimson-pink without it
+    const Shown a = shown(open, params), b = shown(open, pink);
+    CHECK(a.image.rgba == b.image.rgba);
 }
 
 TEST_CASE(

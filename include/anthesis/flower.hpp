@@ -3,10 +3,12 @@
 #pragma once
 
 #include "anthesis/bezier_patch.hpp"
+#include "anthesis/parameters.hpp"
 #include "anthesis/petal_outline.hpp"
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -50,6 +52,15 @@ struct PetalState {
     std::array<bool, kPatchPoints> colliding{};
     std::vector<double> ga_best, ga_mean;
 };
+
+// How much of its bud green (PetalBud) a petal still shows, 1 closed to 0 open: 1 − the
+// smoothstep of its opening's progress from 0.05 to 0.6 (its colour comes through as it
+// opens, before it is fully open).
+inline double petal_bud_fade(const PetalState& petal) {
+    const double p = petal.progress[static_cast<std::size_t>(PetalChannel::Opening)];
+    const double x = std::clamp((p - 0.05) / 0.55, 0.0, 1.0);
+    return 1.0 - x * x * (3.0 - 2.0 * x);
+}
 
 // A genome (PetalState::genome): one bit per control point and growing channel (length,
 // width, curvature, opening), point k's channel c at k · kGenomeChannels + c.

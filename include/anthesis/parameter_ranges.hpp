@@ -100,6 +100,7 @@ inline constexpr Range kBackPaler{0.0, 1.0};
 inline constexpr Range kHueVariation{0.0, 0.5};
 inline constexpr IntRange kSpots{0, 2000};
 inline constexpr Range kSpotSize{0.001, 0.1};     // of the petal's length
+inline constexpr Range kBudAmount{0.0, 1.0};      // look.petal.bud.amount
 inline constexpr Range kSpotExtent{0.0, 1.0};     // from, to (of the length), spread
 inline constexpr Range kMidribWidth{0.0, 1.0};    // of the half-width
 inline constexpr Range kMidribLength{0.01, 1.0};  // of the length

@@ -265,6 +265,15 @@ struct PetalMidrib {
     bool operator==(const PetalMidrib&) const = default;
 };
 
+// A petal's green while it is in the bud (MODEL.md §20.5): mixed over its colour map by
+// `amount` (0 none, 1 all green) while it is closed, fading as it opens (petal_bud_fade in
+// flower.hpp), as a lily's or an anemone's bud is green before it colours.
+struct PetalBud {
+    Colour colour = srgb(0.47, 0.60, 0.26);
+    double amount = 0.0;
+    bool operator==(const PetalBud&) const = default;
+};
+
 struct PetalLook {
     Colour base = srgb(0.9529, 0.9059, 0.6353);    // at the petal's base
     Colour middle = srgb(0.9490, 0.6431, 0.7686);  // half way along
@@ -279,6 +288,7 @@ struct PetalLook {
     double hue_variation = 0.02;                   // seeded hue spread between petals, 0..0.5
     PetalMidrib midrib;
     PetalSpots spots;
+    PetalBud bud;
     bool operator==(const PetalLook&) const = default;
 };
 

@@ -18,7 +18,8 @@ struct SolidMesh {
     std::vector<Vec3> normals;                            // one per vertex, unit, outwards
     std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
     // Per vertex, which part of the organ it belongs to, for its colour: empty where the
-    // mesh is all one part (0). A floret's: kFloretBody, kFloretPollen (florets.hpp).
+    // mesh is all one part (0). A floret's: kFloretBody, kFloretPollen (florets.hpp); the
+    // receptacle's: kReceptacleFloor under the disc (stem.hpp).
     std::vector<std::uint8_t> part;
 
     std::uint32_t add(const Vec3& position, const Vec3& normal) {
@@ -40,5 +41,22 @@ struct SolidMesh {
         triangles.push_back({a, b, c});
     }
 };
+
+// The triangles of `mesh` whose three vertices all have part `value` (`of` true), or the
+// others (false), with every vertex kept: one part of an organ to colour on its own.
+inline SolidMesh triangles_of_part(const SolidMesh& mesh, std::uint8_t value, bool of = true) {
+    SolidMesh out = mesh;
+    out.triangles.clear();
+    for (const auto& t : mesh.triangles) {
+        bool all = true;
+        for (const std::uint32_t i : t) {
+            all = all && (i < mesh.part.size() ? mesh.part[i] : 0) == value;
+        }
+        if (all == of) {
+            out.triangles.push_back(t);
+        }
+    }
+    return out;
+}
 
 }  // namespace anthesis

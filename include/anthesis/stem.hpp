@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace anthesis {
@@ -49,6 +50,9 @@ inline constexpr double kStemFlareRadii = 6.0;
 // disc's rim (or the rays' ring) from the axis, its top falling away beyond the outermost seed by
 // kSkirtFall per cm, or 1.25 times as steeply as the steepest ray leaves its base (at most
 // kSkirtSteepest).
+// The receptacle's top under the disc's florets (SolidMesh::part): the floor between the
+// florets, drawn in their shadow's colour; the rest (part 0) is the receptacle's green.
+inline constexpr std::uint8_t kReceptacleFloor = 1;
 inline constexpr int kSkirtRays = 13;  // a head with at least so many rays (a composite's)
 inline constexpr double kSkirt = 1.3;
 inline constexpr double kSkirtFall = 0.35;
@@ -69,6 +73,9 @@ struct ReceptacleShape {
     // `shoulder` (the outermost seed's distance) out to the rim.
     double shoulder = 0.0;
     double fall = 0.0;
+    // The floor's edge (kReceptacleFloor): the top from here in lies between the disc's
+    // florets, or under the petals' bases beyond them; 0 with no seeds.
+    double floor = 0.0;
 
     // The top surface's height at distance r from the axis: the head's cone (flat beyond
     // the outermost seed) a little below the seeds; with no seeds, a low dome under the
@@ -122,6 +129,9 @@ inline ReceptacleShape receptacle_shape(const Flower& flower, double neck_radius
             }
         }
         s.fall = std::min(s.fall, kSkirtSteepest);
+    }
+    if (s.head.seeds > 0) {
+        s.floor = std::max(s.head.outer_radius, std::min(petal_ring, s.rim_radius));
     }
     s.lip = 0.04 * s.rim_radius;
     s.depth = 0.3 * s.rim_radius + 0.5 * neck_radius;
@@ -270,7 +280,8 @@ inline SolidMesh stem_mesh(const Flower& flower, const StemParams& params, doubl
 
 // The receptacle under `flower`, its neck meeting the stem of `params` at time t: a
 // surface of revolution of `sides` sides, `rings` segments up the cup and as many across
-// the top, closed at both poles.
+// the top (and one more at the floor's edge), closed at both poles. Under a head's seeds and
+// out to its petals' bases its top is the floor (`part` kReceptacleFloor), the rest part 0.
 inline SolidMesh receptacle_mesh(const Flower& flower, const StemParams& params, double time,
                                  int rings, int sides) {
     rings = std::max(rings, 2);
@@ -298,8 +309,24 @@ inline SolidMesh receptacle_mesh(const Flower& flower, const StemParams& params,
         profile.push_back({rim + half * std::cos(a), cup_top + half + half * std::sin(a),
                            std::cos(a), std::sin(a)});
     }
-    for (int i = 0; i < rings; ++i) {  // the top, from the rim inwards (the axis is a pole)
-        const double r = rim * (1.0 - static_cast<double>(i) / rings);
+    // The top, from the rim inwards (the axis is a pole), with a ring at the floor's edge:
+    // the disc's florets stand inside it, on the floor (kReceptacleFloor), which runs on
+    // under the petals' bases where they stand beyond the outermost seed.
+    std::vector<double> radii;
+    for (int i = 0; i < rings; ++i) {
+        radii.push_back(rim * (1.0 - static_cast<double>(i) / rings));
+    }
+    const double disc = shape.floor;
+    if (disc > 0.0 && disc < rim) {
+        radii.push_back(disc);
+        std::sort(radii.begin(), radii.end(), std::greater<>());
+        radii.erase(std::unique(radii.begin(), radii.end(),
+                                [&](double a, double b) { return a - b < 1e-6 * rim; }),
+                    radii.end());
+    }
+    const std::size_t first_top = profile.size();
+    for (std::size_t i = 0; i < radii.size(); ++i) {
+        const double r = radii[i];
         const double h = 1e-4 * rim;
         const double slope =
             (shape.top(r + h) - shape.top(std::max(0.0, r - h))) / (r + h - std::max(0.0, r - h));
@@ -328,6 +355,18 @@ inline SolidMesh receptacle_mesh(const Flower& flower, const StemParams& params,
     detail::join_rings(mesh, first, n_rings, sides);
     const std::uint32_t pole = mesh.add(Vec3(0.0, 0.0, shape.top(0.0)), Vec3::UnitZ());
     detail::fan(mesh, pole, first + static_cast<std::uint32_t>((n_rings - 1) * sides), sides, true);
+    if (disc > 0.0) {  // the floor: the top's rings from the outermost seed in, and the pole
+        mesh.part.assign(mesh.vertices.size(), 0);
+        for (std::size_t i = first_top; i < profile.size(); ++i) {
+            if (profile[i].r <= disc * (1.0 + 1e-9)) {
+                for (int j = 0; j < sides; ++j) {
+                    mesh.part[first + i * static_cast<std::size_t>(sides) +
+                              static_cast<std::size_t>(j)] = kReceptacleFloor;
+                }
+            }
+        }
+        mesh.part[pole] = kReceptacleFloor;
+    }
     return mesh;
 }
 

@@ -221,13 +221,30 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
         "    [0 srgb " +
         vec(0.7 * bract) + "] [0.8 srgb " + vec(1.1 * bract) + "] [1 srgb " + vec(1.1 * bract) +
         "] } }\n  finish { ambient 0.05 diffuse 0.65, 0.12 specular 0 }\n}\n";
+    // A petal's texture: the colour map, and over it the bud's green while it is closed.
+    auto petal_texture = [&](const PetalState& petal, bool sepal) {
+        const double bud =
+            natural.enabled && !sepal ? natural.bud_amount * petal_bud_fade(petal) : 0.0;
+        if (sepal) {
+            return std::string("SepalTexture");
+        }
+        if (bud < 0.004) {
+            return std::string("PetalTexture");
+        }
+        char layer[256];
+        std::snprintf(layer, sizeof layer,
+                      "PetalTexture }\n  texture { pigment { srgbt <%.6g, %.6g, %.6g, %.6g> } "
+                      "finish { ambient 0.05 diffuse 0.65 specular 0 }",
+                      natural.bud.x(), natural.bud.y(), natural.bud.z(), 1.0 - bud);
+        return std::string(layer);
+    };
     for (const PetalState& petal : flower.petals) {
         const bool sepal = petal.whorl == 1 && !natural.petaloid_sepals;
         out += std::string(petal.whorl == 1 ? "// sepal " : "// petal ") +
                std::to_string(petal.index) + ", base at " + std::to_string(petal.base_angle_deg) +
                " deg\n";
         if (petal.outline.trims()) {
-            out += trimmed_petal(petal, sepal ? "SepalTexture" : "PetalTexture");
+            out += trimmed_petal(petal, petal_texture(petal, sepal));
             continue;
         }
         out += "bicubic_patch {\n  type 1 flatness 0.001 u_steps 4 v_steps 4\n";
@@ -242,7 +259,7 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
             }
         }
         // default uv: u along a row, v across rows
-        out += sepal ? "  texture { SepalTexture }\n}\n" : "  texture { PetalTexture }\n}\n";
+        out += "  texture { " + petal_texture(petal, sepal) + " }\n}\n";
     }
     if (natural.enabled && !natural.florets.empty()) {
         // The disc florets: one mesh per stage (openness 0, 0.25, …, 2), each floret an
@@ -290,6 +307,7 @@ std::string pov_text(const Flower& flower, const PovCamera& camera, const PovCol
         for (const auto& [mesh, colour] :
              {std::pair{&natural.stem, natural.stem_colour},
               std::pair{&natural.receptacle, natural.receptacle_colour},
+              std::pair{&natural.receptacle_floor, natural.receptacle_floor_colour},
               std::pair{&natural.filaments, natural.filament_colour},
               std::pair{&natural.anthers, natural.anther_colour},
               std::pair{&natural.pistil, natural.pistil_colour}}) {

@@ -55,13 +55,17 @@ struct PovNatural {
     // size, written beside the scene as <scene>.spots.png (none when empty).
     Vec3 midrib{0.72, 0.80, 0.35}, spot{0.42, 0.05, 0.12};
     double midrib_width = 0.0, midrib_length = 0.5;
+    // The petals' green in the bud (PetalBud): a layer of it over each petal by its
+    // amount times petal_bud_fade (none at 0).
+    Vec3 bud{0.47, 0.60, 0.26};
+    double bud_amount = 0.0;
     std::vector<float> spot_values;
     bool petaloid_sepals = false;  // the sepals take the petals' texture (tepals)
     // The other organs: florets (each a floret_mesh of its stage), stem and receptacle.
     std::vector<Floret> florets;
     Vec3 floret_bud, floret_open, floret_pollen, floret_spent;
-    SolidMesh stem, receptacle;
-    Vec3 stem_colour, receptacle_colour;
+    SolidMesh stem, receptacle, receptacle_floor;  // (the floor under the disc's florets)
+    Vec3 stem_colour, receptacle_colour, receptacle_floor_colour;
     SolidMesh filaments, anthers, pistil;  // stamens.hpp, when the preset has them
     Vec3 filament_colour, anther_colour, pistil_colour;
     Vec3 bract{0.30, 0.45, 0.16};  // the sepals (or bracts)

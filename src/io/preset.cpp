@@ -411,6 +411,12 @@ void read_look(const json& look_json, const std::string& source, LookParams& out
             read_range_field(mf, "length", source, ranges::kMidribLength, midrib.length);
             mf.finish();
         }
+        if (const json* b = p.optional("bud")) {
+            Fields bf(*b, p.key("bud"), source);
+            read_colour_field(bf, "colour", source, out.petal.bud.colour);
+            read_range_field(bf, "amount", source, ranges::kBudAmount, out.petal.bud.amount);
+            bf.finish();
+        }
         if (const json* sp = p.optional("spots")) {
             Fields sf(*sp, p.key("spots"), source);
             PetalSpots& spots = out.petal.spots;
@@ -565,6 +571,7 @@ json look_json(const LookParams& l) {
                {{"colour", colour_hex(p.midrib.colour)},
                 {"width", p.midrib.width},
                 {"length", p.midrib.length}}},
+              {"bud", {{"colour", colour_hex(p.bud.colour)}, {"amount", p.bud.amount}}},
               {"spots",
                {{"count", p.spots.count},
                 {"colour", colour_hex(p.spots.colour)},

@@ -1,5 +1,6 @@
 // The natural look (MODEL.md §18): the sky, the ground, the sun's soft shadow and the
 // petals' colour map, veins and translucency, in linear light with a filmic tone curve.
+#include "anthesis/stem.hpp"
 #include "render/gl.hpp"
 #include "render/gl_helpers.hpp"
 #include "render/renderer.hpp"
@@ -106,11 +107,12 @@ std::vector<std::uint8_t> ground_pattern() {
     return texels;
 }
 
-// A floret drawn as a cap (florets.hpp floret_cap) is one flat pyramid where the floret
+// A floret drawn as a cap (florets.hpp floret_cap) is one flat triangle where the floret
 // is lobes sloping every way round a throat: seen from above, the lobes take less of the
 // sun and the sky. Measured on the sunflower's disc (tests/render.cpp, the caps' case),
-// level 2's florets show 0.82 of the caps' brightness.
-constexpr float kFloretCapShade = 0.82f;
+// level 2's florets, with the receptacle's dark floor between them, show 0.75 of the
+// caps' brightness.
+constexpr float kFloretCapShade = 0.75f;
 
 // Each floret instance: foot xyz and radius, axis xyz and openness, brightness.
 constexpr int kFloretInstance = 9;
@@ -334,8 +336,11 @@ void Renderer::set_veins(int width, int height, const std::vector<float>& values
 void Renderer::set_organs(const Organs& organs) {
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
-    const std::array<const SolidMesh*, 5> solids{
-        &organs.stem, &organs.receptacle, &organs.filaments, &organs.anthers, &organs.pistil};
+    // (The receptacle in two: its green, and the floor under the disc's florets.)
+    const SolidMesh receptacle = triangles_of_part(organs.receptacle, kReceptacleFloor, false);
+    const SolidMesh floor = triangles_of_part(organs.receptacle, kReceptacleFloor);
+    const std::array<const SolidMesh*, kOrganParts> solids{
+        &organs.stem, &receptacle, &organs.filaments, &organs.anthers, &organs.pistil, &floor};
     for (std::size_t k = 0; k < solids.size(); ++k) {
         const int first = static_cast<int>(indices.size());
         append_solid(*solids[k], vertices, indices);
@@ -667,6 +672,8 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
             glUniform1f(uniform(petal_program, "u_midrib_length"),
                         std::max(look.midrib_length, 0.01f));
             set_vec3(petal_program, "u_spot", srgb_to_linear(look.spot));
+            set_vec3(petal_program, "u_bud", srgb_to_linear(look.bud));
+            glUniform1f(uniform(petal_program, "u_bud_amount"), look.bud_amount);
             // The sepals: the bract colour, no eye, their own paler back; or as petals.
             set_vec3(petal_program, "u_bract", srgb_to_linear(look.bract));
             glUniform1f(uniform(petal_program, "u_petaloid"),
@@ -698,8 +705,9 @@ void Renderer::draw_natural(const Camera& camera, int width, int height,
 
         // The stem, the receptacle, and the stamens and pistil.
         glBindVertexArray(organ_vao_);
-        const std::array<glm::vec3, 5> colours{look.stem, look.receptacle, look.filament,
-                                               look.anther, look.pistil};
+        const std::array<glm::vec3, kOrganParts> colours{
+            look.stem,   look.receptacle, look.filament,
+            look.anther, look.pistil,     receptacle_floor(look, floret_count_ > 0)};
         for (std::size_t k = 0; k < organ_indices_.size(); ++k) {
             const std::pair<int, int>& range = organ_indices_[k];
             const glm::vec3& colour = colours[k];

@@ -345,16 +345,19 @@ Box3 Renderer::bounds() const {
 void Renderer::upload_whorls(const Flower& flower) {
     const std::size_t n = std::max<std::size_t>(1, flower.petals.size());
     const std::size_t rows = (n + kWhorlRow - 1) / kWhorlRow;
-    std::vector<unsigned char> whorl(rows * kWhorlRow, 0);
+    // r: 1 on a sepal; g: how much of its bud green it still shows (petal_bud_fade).
+    std::vector<unsigned char> whorl(2 * rows * kWhorlRow, 0);
     for (std::size_t q = 0; q < flower.petals.size(); ++q) {
-        whorl[q] = flower.petals[q].whorl == 1 ? 255 : 0;
+        whorl[2 * q] = flower.petals[q].whorl == 1 ? 255 : 0;
+        whorl[2 * q + 1] =
+            static_cast<unsigned char>(std::lround(255.0 * petal_bud_fade(flower.petals[q])));
     }
     if (whorl_texture_ == 0) {
         glGenTextures(1, &whorl_texture_);
     }
     glBindTexture(GL_TEXTURE_2D, whorl_texture_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, kWhorlRow, static_cast<GLsizei>(rows), 0, GL_RED,
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RG8, kWhorlRow, static_cast<GLsizei>(rows), 0, GL_RG,
                  GL_UNSIGNED_BYTE, whorl.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);

@@ -60,6 +60,8 @@ struct NaturalLook {
     float midrib_width = 0.0f;   // of the half-width at the base
     float midrib_length = 0.5f;  // of the length
     glm::vec3 spot{0.42f, 0.05f, 0.12f};
+    glm::vec3 bud{0.47f, 0.60f, 0.26f};  // the petals' green in the bud (PetalBud)
+    float bud_amount = 0.0f;
     unsigned variation_seed = 1;
     glm::vec3 seed{0.40f, 0.26f, 0.08f};  // seeds drawn as spheres (no florets)
     glm::vec3 floret_bud{0.36f, 0.48f, 0.16f};
@@ -87,6 +89,13 @@ struct NaturalLook {
     float ground_height = -14.0f;
 };
 
+// The receptacle's floor between the disc's florets (stem.hpp kReceptacleFloor), sRGB: deep
+// in their shade, it takes their open colour (or the seeds', drawn as spheres) at 0.62 of
+// its value, about a third of its light.
+inline glm::vec3 receptacle_floor(const NaturalLook& look, bool florets) {
+    return 0.62f * (florets ? look.floret_open : look.seed);
+}
+
 // The flower's other organs as the natural look draws them (MODEL.md §19): the disc
 // florets, instanced over the seeds instead of spheres, the stem and the receptacle.
 struct Organs {
@@ -100,6 +109,10 @@ struct Organs {
 // The whorl texture (Renderer::upload_whorls): petals a row, and the unit it is read from.
 inline constexpr std::size_t kWhorlRow = 256;
 inline constexpr int kWhorlUnit = 5;
+
+// The organs drawn as solids, each in its own colour: stem, receptacle, filaments, anthers,
+// pistil, and the receptacle's floor under the disc (stem.hpp kReceptacleFloor).
+inline constexpr std::size_t kOrganParts = 6;
 
 inline constexpr int kFloretStages = 9;
 inline constexpr int kFloretDetails = kFloretCapDetail + 1;  // florets.hpp's levels
@@ -319,7 +332,7 @@ class Renderer {
     unsigned organ_vao_ = 0, organ_vbo_ = 0, organ_ebo_ = 0;
     // first, count of each solid organ's triangles' indices: the stem, the receptacle, the
     // filaments, the anthers and the pistil (Organs' order).
-    std::array<std::pair<int, int>, 5> organ_indices_{};
+    std::array<std::pair<int, int>, kOrganParts> organ_indices_{};
     unsigned floret_program_ = 0, floret_vao_ = 0, floret_vbo_ = 0, floret_ebo_ = 0;
     unsigned floret_instances_ = 0;
     std::array<std::array<std::pair<int, int>, kFloretStages>, kFloretDetails> floret_meshes_{};

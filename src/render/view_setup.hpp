@@ -248,6 +248,8 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.midrib_width = l.midrib_width;
     n.midrib_length = l.midrib_length;
     n.spot = v(l.spot);
+    n.bud = v(l.bud);
+    n.bud_amount = l.bud_amount;
     n.petaloid_sepals = o.petaloid_sepals;
     if (marks != nullptr) {
         n.vein_width = marks->veins.map.width;
@@ -261,7 +263,9 @@ inline io::PovNatural pov_natural(const RenderOptions& o, const Organs& organs,
     n.floret_pollen = v(l.floret_pollen);
     n.floret_spent = v(l.floret_spent);
     n.stem = organs.stem;
-    n.receptacle = organs.receptacle;
+    n.receptacle = triangles_of_part(organs.receptacle, kReceptacleFloor, false);
+    n.receptacle_floor = triangles_of_part(organs.receptacle, kReceptacleFloor);
+    n.receptacle_floor_colour = v(receptacle_floor(l, !organs.florets.empty()));
     n.stem_colour = v(l.stem);
     n.receptacle_colour = v(l.receptacle);
     n.filaments = organs.filaments;
@@ -331,6 +335,8 @@ inline void apply_preset_look(NaturalLook& n, const Parameters& params) {
     n.midrib_width = static_cast<float>(p.midrib.width);
     n.midrib_length = static_cast<float>(p.midrib.length);
     n.spot = c(p.spots.colour);
+    n.bud = c(p.bud.colour);
+    n.bud_amount = static_cast<float>(p.bud.amount);
     n.variation_seed = static_cast<unsigned>(params.seed);
     n.floret_bud = c(params.look.florets.bud);
     n.floret_open = c(params.look.florets.open);

@@ -79,8 +79,9 @@ void stamen_controls(AppState& state) {
     }
 }
 
-// What is drawn on the petals beyond their colour map (MODEL.md §20.4): spots, the band
-// along the midrib, and the sepals drawn as petals (tepals). Drawing only.
+// What is drawn on the petals beyond their colour map (MODEL.md §20.4–20.5): spots, the
+// bud's green, the band along the midrib, and the sepals drawn as petals (tepals). Drawing
+// only.
 void petal_mark_controls(AppState& state) {
     PetalLook& p = state.params.look.petal;
     bool changed = false;
@@ -96,6 +97,9 @@ void petal_mark_controls(AppState& state) {
         changed |= slider("Spot size", p.spots.size, ranges::kSpotSize, "%.3f", false,
                           "The largest spot's radius, of the petal's length");
     }
+    changed |= slider("Bud green", p.bud.amount, ranges::kBudAmount, "%.2f", false,
+                      "How green the petals are while the flower is closed, fading as they "
+                      "open (0: they have their colours from the start)");
     changed |= slider("Midrib band", p.midrib.width, ranges::kMidribWidth, "%.2f", false,
                       "A band of the midrib colour from the base along the midline, this share "
                       "of the half-width at the base (0: none; a lily's green nectary furrow)");
