@@ -770,6 +770,29 @@ TEST_CASE("organs: stamens stand in their ring, lean out and lengthen as the flo
     for (const Vec3& n : m.anthers.normals) {
         CHECK(std::abs(n.norm() - 1.0) < 1e-9);
     }
+    // Versatile anthers (a lily's): each hinged at its middle across its filament's tip,
+    // its long axis square to the filament; else along it, beyond the tip.
+    anthesis::StamenParams hinged = p.stamens;
+    hinged.versatile = true;
+    const anthesis::StamenMeshes v = anthesis::stamen_meshes(open, hinged, p.seed);
+    CHECK(closed(v.anthers));
+    const std::size_t per = v.anthers.vertices.size() / at_open.size();
+    const std::size_t per_along = m.anthers.vertices.size() / at_open.size();
+    REQUIRE(per * at_open.size() == v.anthers.vertices.size());
+    for (std::size_t k = 0; k < at_open.size(); ++k) {
+        INFO("stamen " << k);
+        const anthesis::Stamen& s = at_open[k];
+        // Each anther's poles are its first and last vertex (add_ellipsoid).
+        const Vec3 a = v.anthers.vertices[k * per], b = v.anthers.vertices[k * per + per - 1];
+        const Vec3 axis = (b - a).normalized();
+        CHECK(std::abs(axis.dot(s.direction)) < 1e-9);  // across the filament
+        CHECK((b - a).norm() == Approx(2.0 * hinged.anther).epsilon(1e-9));
+        const Vec3 middle = 0.5 * (a + b);
+        CHECK((middle - s.tip).norm() == Approx(0.5 * hinged.anther).epsilon(1e-9));
+        const Vec3 c = m.anthers.vertices[k * per_along];
+        const Vec3 d = m.anthers.vertices[k * per_along + per_along - 1];
+        CHECK(std::abs((d - c).normalized().dot(s.direction)) == Approx(1.0).epsilon(1e-9));
+    }
     // Off: nothing drawn.
     p.stamens.enabled = false;
     CHECK(anthesis::stamen_meshes(open, p.stamens, p.seed).anthers.triangles.empty());

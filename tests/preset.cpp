@@ -655,6 +655,7 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
                                        "stamens.enabled=true",
                                        "stamens.count=33",
                                        "stamens.pistil=0",
+                                       "stamens.versatile=true",
                                        "look.anther=#aa5500",
                                        "look.petal.spots.count=77",
                                        "look.petal.spots.colour=#200010",
@@ -701,6 +702,7 @@ TEST_CASE("preset: the florets, the stem and the look default, round-trip and ta
     CHECK(p.stamens.enabled);
     CHECK(p.stamens.count == 33);
     CHECK(p.stamens.pistil == 0.0);
+    CHECK(p.stamens.versatile);
     CHECK(q.stamens == p.stamens);
     CHECK(p.look.anther == Colour{0xaa / 255.0, 0x55 / 255.0, 0.0});
     CHECK(p.look.petal.spots.count == 77);
@@ -790,6 +792,8 @@ TEST_CASE("preset: bad florets, stem and look fields are refused, naming the key
          "test.json: 'look.petal.bud.colour': expected a colour '#rrggbb', got \"green\""},
         {"unknown bud key", [](json& d) { d["look"]["petal"]["bud"]["fade"] = 0.5; },
          "test.json: 'look.petal.bud.fade': unknown key"},
+        {"versatile a number", [](json& d) { d["stamens"]["versatile"] = 1; },
+         "test.json: 'stamens.versatile': expected true or false, got 1"},
         {"petaloid a string", [](json& d) { d["look"]["petaloid_sepals"] = "yes"; },
          "test.json: 'look.petaloid_sepals': expected true or false, got \"yes\""},
         {"unknown petal look", [](json& d) { d["look"]["petal"]["colour"] = "#000000"; },

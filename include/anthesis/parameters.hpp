@@ -227,6 +227,9 @@ struct StamenParams {
     double filament = 0.012;   // cm, a filament's radius, 0.001..0.5
     double anther = 0.05;      // cm, an anther's half-length, 0.001..1
     double pistil = 0.5;       // cm, the pistil's height (0: none), 0..20
+    // Each anther hinged at its middle across the filament's tip (a lily's), instead of
+    // standing on it along the filament.
+    bool versatile = false;
     bool operator==(const StamenParams&) const = default;
 };
 

@@ -156,8 +156,20 @@ inline StamenMeshes stamen_meshes(const Flower& flower, const StamenParams& para
             detail::add_ring(out.filaments, at, along, radius * (1.0 - 0.4 * u), sides);
         }
         detail::join_rings(out.filaments, first, segments + 1, sides);
-        detail::add_ellipsoid(out.anthers, s.tip + 0.8 * params.anther * s.direction, s.direction,
-                              params.anther, 0.55 * params.anther, 4, 6);
+        if (params.versatile) {
+            // Hinged at its middle across the tip: along the ring's tangent there, made
+            // square to the filament, its side resting on the tip.
+            const Vec3 tangent = Vec3::UnitZ().cross(Vec3(s.tip.x(), s.tip.y(), 0.0));
+            Vec3 across = tangent - tangent.dot(s.direction) * s.direction;
+            if (!(across.norm() > 1e-9)) {
+                across = s.direction.unitOrthogonal();
+            }
+            detail::add_ellipsoid(out.anthers, s.tip + 0.5 * params.anther * s.direction,
+                                  across.normalized(), params.anther, 0.45 * params.anther, 6, 6);
+        } else {
+            detail::add_ellipsoid(out.anthers, s.tip + 0.8 * params.anther * s.direction,
+                                  s.direction, params.anther, 0.55 * params.anther, 4, 6);
+        }
     }
     if (params.pistil > 0.0) {
         // The style: a column from the receptacle, and the stigma on it.

@@ -299,13 +299,15 @@ void read_stamens(const json& stamens_json, const std::string& source, StamenPar
     read_range_field(f, "filament", source, ranges::kFilamentRadius, out.filament);
     read_range_field(f, "anther", source, ranges::kAntherSize, out.anther);
     read_range_field(f, "pistil", source, ranges::kPistilHeight, out.pistil);
+    read_bool_field(f, "versatile", source, out.versatile);
     f.finish();
 }
 
 json stamens_json(const StamenParams& s) {
-    return {{"enabled", s.enabled},   {"count", s.count},   {"inner", s.inner},
-            {"outer", s.outer},       {"length", s.length}, {"spread", s.spread_deg},
-            {"filament", s.filament}, {"anther", s.anther}, {"pistil", s.pistil}};
+    return {{"enabled", s.enabled},    {"count", s.count},   {"inner", s.inner},
+            {"outer", s.outer},        {"length", s.length}, {"spread", s.spread_deg},
+            {"filament", s.filament},  {"anther", s.anther}, {"pistil", s.pistil},
+            {"versatile", s.versatile}};
 }
 
 void read_outline(Fields& petals, const std::string& source, PetalOutline& out) {

@@ -73,6 +73,10 @@ void stamen_controls(AppState& state) {
                           false, "How far the outer stamens lean out once the flower is open");
         changed |= slider("Pistil (cm)", st.pistil, 0.0, 2.0, "%.2f", false,
                           "The pistil's height in the middle (0: none)");
+        changed |= ImGui::Checkbox("Versatile anthers", &st.versatile);
+        tooltip(
+            "Each anther hinged at its middle across the filament's tip, as a lily's, "
+            "instead of standing on it");
     }
     if (changed) {
         state.commit();
