@@ -298,6 +298,9 @@ foreach(target fuzz_preset fuzz_scene fuzz_set)
 endforeach()
 add_test(NAME fuzz_regress COMMAND anthesis-fuzz-regress ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz)
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/format.sh)
+# No test case's name has a ';' (ctest would split it and run nothing).
+add_test(NAME test_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_names.sh
+         ${CMAKE_CURRENT_BINARY_DIR})
 # Every library header compiles on its own, with the compiler and Eigen of this build (in
 # the Release build only: what a header includes is the same under the sanitizers).
 if(NOT ANTHESIS_SANITIZE)
@@ -325,7 +328,7 @@ set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # Labels (see catch_discover_tests above): the command-line scripts and the file checks are
 # quick; the app's tests drive a window under Xvfb one at a time, and are left out of
 # `make test-quick`.
-set_tests_properties(cli failures fuzz_regress format determinism
+set_tests_properties(cli failures fuzz_regress format determinism test_names
                      PROPERTIES LABELS "quick;script")
 add_test(NAME app_recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_recovery.sh
          ${CMAKE_CURRENT_BINARY_DIR})

@@ -150,7 +150,7 @@ TEST_CASE("genetic_algorithm: the crossover probability is obeyed") {
     }
 }
 
-TEST_CASE("genetic_algorithm: the same seed gives the same run; another seed another") {
+TEST_CASE("genetic_algorithm: the same seed gives the same run, another seed another") {
     GaParams p;
     p.population = 16;
     p.generations = 30;

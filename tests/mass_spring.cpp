@@ -90,7 +90,7 @@ TEST_CASE("mass_spring: spring Jacobians match finite differences") {
 }
 
 TEST_CASE(
-    "mass_spring: a compressed spring's exact Jacobian is indefinite; the clamped one is not") {
+    "mass_spring: a compressed spring's exact Jacobian is indefinite, the clamped one is not") {
     const anthesis::Spring s{0, 1, anthesis::SpringType::Structural, 1.0, 100.0, 0.0};
     const auto sf =
         anthesis::spring_force(s, Vec3::Zero(), Vec3(0.5, 0, 0), Vec3::Zero(), Vec3::Zero());

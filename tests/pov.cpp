@@ -100,7 +100,7 @@ TEST_CASE("pov: POV-Ray renders the scene and its silhouette matches the OSMesa 
 
 TEST_CASE(
     "pov: the natural look: sky, ground, an area sun, veined translucent petals, florets, "
-    "stem; POV-Ray renders it") {
+    "stem, and POV-Ray renders it") {
     if (std::system("command -v povray > /dev/null 2>&1") != 0) {
         FAIL("povray is not installed (scripts/install-deps.sh installs it)");
     }

@@ -334,7 +334,7 @@ TEST_CASE("render: a sphere obstacle is a grey disc where it stands, and is fram
     CHECK(grey_left < 0.02 * inside);
 }
 
-TEST_CASE("render: a box obstacle turns by its yaw; the ground is a grey square under all") {
+TEST_CASE("render: a box obstacle turns by its yaw, the ground a grey square under all") {
     anthesis::render::OffscreenContext context;
     anthesis::render::Renderer& renderer = context.renderer();
     renderer.set_flower(anthesis::Flower{}, anthesis::FlowerMesh{});

@@ -561,7 +561,7 @@ TEST_CASE(
 
 TEST_CASE(
     "scene history: a scene of one flower diverges where its Simulation does, and says so "
-    "in its words; the kinematic model alike",
+    "in its words, and the kinematic model alike",
     "[scene][history]") {
     const Parameters p = testing::preset(
         "default", {"physics.integrator=symplectic", "physics.springs.structural.stiffness=1000000",
@@ -611,8 +611,8 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "scene history: a push on one flower of two pulls that flower alone, in its own frame; "
-    "scene_forces draws it",
+    "scene history: a push on one flower of two pulls that flower alone, in its own frame, "
+    "and scene_forces draws it",
     "[scene][history]") {
     // Two default flowers far apart, the second placed, turned and scaled: pushed, it
     // grows as its Simulation pushed the same way in its own frame; the other as its
