@@ -41,6 +41,7 @@ find_package(ccd REQUIRED)
 find_package(fcl REQUIRED)  # tests only: the exact checker is compared with FCL
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TinyGLTF 2.7 REQUIRED)  # the animated glTF export (libtinygltf-dev)
 target_link_libraries(anthesis_sim INTERFACE Threads::Threads)  # scenes run flowers in parallel
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
@@ -123,18 +124,19 @@ add_library(anthesis_assets STATIC ${ANTHESIS_EMBEDDED})
 
 # ---- presets and exporters (files live here, not in the library) --------------------------
 add_library(anthesis_io STATIC src/io/atomic_file.cpp src/io/preset.cpp src/io/exporters.cpp
-            src/io/gif_writer.cpp src/io/pov_writer.cpp src/io/scene.cpp src/io/obstacle_mesh.cpp)
+            src/io/gif_writer.cpp src/io/pov_writer.cpp src/io/scene.cpp src/io/obstacle_mesh.cpp
+            src/io/gltf_writer.cpp)
 target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # One unity file: the readers and writers all instantiate nlohmann/json and the library.
 set_target_properties(anthesis_io PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
                       UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
-                      PRIVATE anthesis_assets PkgConfig::STB GIF::GIF anthesis_warnings)
+                      PRIVATE anthesis_assets PkgConfig::STB GIF::GIF TinyGLTF::TinyGLTF anthesis_warnings)
 
 # ---- the renderer: GL calls, but linked to no GL library ----------------------------------
 add_library(anthesis_render STATIC src/render/renderer.cpp src/render/natural_look.cpp
             src/render/camera.cpp
-            src/render/image_target.cpp)
+            src/render/image_target.cpp src/render/gltf_export.cpp)
 target_include_directories(anthesis_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(anthesis_render SYSTEM PUBLIC ${OPENGL_INCLUDE_DIR})
 target_link_libraries(anthesis_render PUBLIC anthesis::sim anthesis_io glm::glm

@@ -27,6 +27,9 @@ packages=(
     python3
     # an independent renderer of the POV-Ray export, in tests and behind the app's Render button
     povray
+    # the animated glTF export (tinygltf writes it), and its consumers in the suite: Blender
+    # imports it headless, Chromium shows it through three.js (scripts/view-gltf.sh)
+    libtinygltf-dev blender chromium
 )
 
 missing=()
@@ -35,19 +38,23 @@ for p in "${packages[@]}"; do
         missing+=("$p")
     fi
 done
-
-if ((${#missing[@]} == 0)); then
-    echo "install-deps: all ${#packages[@]} packages present"
-    exit 0
+# Node.js and npm (the glTF validator, three.js for the browser view): a machine that has
+# them from elsewhere keeps its own; Debian's otherwise.
+if ! command -v npm >/dev/null; then
+    missing+=(nodejs npm)
 fi
 
 sudo=()
 if [[ $(id -u) -ne 0 ]]; then
     sudo=(sudo)
 fi
-echo "install-deps: installing ${missing[*]}"
-"${sudo[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages present"
+else
+    echo "install-deps: installing ${missing[*]}"
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
 
 # Dear ImGui's GLFW and OpenGL3 backends are compiled from the sources that libimgui-dev
 # ships under /usr/share/doc; images that drop /usr/share/doc lose them.
@@ -55,4 +62,12 @@ if [[ ! -f /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_glfw.cpp ]];
     echo "install-deps: /usr/share/doc/libimgui-dev/examples/backends is missing;" \
         "reinstall libimgui-dev with /usr/share/doc kept (check /etc/dpkg/dpkg.cfg.d for path-exclude)" >&2
     exit 1
+fi
+
+# The npm packages of scripts/web (package-lock.json pins them), into scripts/web/node_modules:
+# again only when the lock file changed since they were installed.
+web="$(cd "$(dirname "$0")" && pwd)/web"
+if [[ ! -f "$web/node_modules/.package-lock.json" || "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]]; then
+    echo "install-deps: npm packages of scripts/web (gltf-validator, three)"
+    npm ci --prefix "$web" --no-audit --no-fund --loglevel=error
 fi

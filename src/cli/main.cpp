@@ -6,7 +6,9 @@
 #include "io/exporters.hpp"
 #include "io/frame_pattern.hpp"
 #include "io/gif_writer.hpp"
+#include "io/gltf_writer.hpp"
 #include "io/scene.hpp"
+#include "render/gltf_export.hpp"
 #include "render/view_setup.hpp"
 
 #include <CLI/CLI.hpp>
@@ -138,6 +140,14 @@ int main(int argc, char** argv) {
     app.add_option("--gif", gif_path, "write the frames as one animated GIF (FILE)");
     app.add_option("--pov", pov_path,
                    "write a POV-Ray 3.7 scene per frame (PATTERN), framed for --size");
+    std::string gltf_path;
+    app.add_option("--gltf", gltf_path,
+                   "write the growth as one animated binary glTF 2.0 file (FILE.glb): every organ, "
+                   "its materials and the camera; the whole animation unless --frames says");
+    int gltf_step = 1;
+    auto* gltf_step_opt = app.add_option(
+        "--gltf-step", gltf_step,
+        "with --gltf, keep every Nth frame as a keyframe (and the last; default 1, every frame)");
     std::string view_text;
     app.add_option("--view", view_text,
                    "camera direction YAW,PITCH in degrees (default 55,32; 0,0 looks along -x "
@@ -165,9 +175,16 @@ int main(int argc, char** argv) {
         }
     }
     if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty() &&
-        pov_path.empty() && !print_hash) {
-        return fail(
-            "nothing to write: give --png, --gif, --pov, --obj, --state or --hash (see --help)");
+        pov_path.empty() && gltf_path.empty() && !print_hash) {
+        return fail("nothing to write: give --png, --gif, --gltf, --pov, --obj, --state or --hash "
+                    "(see --help)");
+    }
+    if (gltf_step_opt->count() > 0 && gltf_path.empty()) {
+        return fail("--gltf-step: needs --gltf FILE.glb");
+    }
+    if (gltf_step < 1) {
+        return fail("--gltf-step " + std::to_string(gltf_step) +
+                    ": expected a whole number of frames, 1 or more");
     }
     if (!anthesis::render::valid_antialiasing(antialiasing)) {
         return fail("--aa " + std::to_string(antialiasing) +
@@ -213,20 +230,27 @@ int main(int argc, char** argv) {
     }
 
     int first = 0, last = 0;
+    std::string frames_option = "--frame";
     if (!frames_text.empty()) {
+        frames_option = "--frames " + frames_text;
         const std::string error = parse_frames(frames_text, first, last);
         if (!error.empty()) {
             return fail(error);
         }
     } else if (!single_frame.empty()) {
+        frames_option = "--frame " + single_frame;
         std::string error;
         first = last = anthesis::io::parse_frame(single_frame, frame_count, error);
         if (!error.empty()) {
             return fail(error);
         }
+    } else if (!gltf_path.empty()) {  // the growth: the whole animation
+        last = frame_count - 1;
+        frames_option = "--gltf";
     }
     if (last >= frame_count) {
-        return fail("frame " + std::to_string(last) + " is past the animation's last frame " +
+        return fail(frames_option + ": frame " + std::to_string(last) +
+                    " is past the animation's last frame " +
                     std::to_string(frame_count - 1) + " (set animation.frames to have more)");
     }
     const bool several = last > first;
@@ -270,7 +294,21 @@ int main(int argc, char** argv) {
         pov_path.empty()
             ? anthesis::render::PetalMarks{}
             : anthesis::render::petal_marks(scene ? scene->flowers.front().params : *params);
+    if (!gltf_path.empty() && (gltf_path.size() < 5 || gltf_path.substr(gltf_path.size() - 4) != ".glb")) {
+        return fail("--gltf '" + gltf_path + "': expected a binary glTF file name ending in .glb");
+    }
     try {
+        // The glTF file is opened first (an unwritable path fails before any frame is
+        // computed) under a temporary name, and renamed only once it is whole.
+        std::unique_ptr<anthesis::io::AtomicFile> gltf_file;
+        std::unique_ptr<anthesis::render::GltfRecorder> gltf;
+        if (!gltf_path.empty()) {
+            gltf_file = std::make_unique<anthesis::io::AtomicFile>(gltf_path);
+            gltf = std::make_unique<anthesis::render::GltfRecorder>(
+                options,
+                anthesis::render::petal_marks(scene ? scene->flowers.front().params : *params),
+                obstacles);
+        }
         std::unique_ptr<anthesis::render::OffscreenContext> context;
         if (!png_path.empty() || !gif_path.empty()) {
             context = std::make_unique<anthesis::render::OffscreenContext>();
@@ -344,12 +382,20 @@ int main(int argc, char** argv) {
             }
             const anthesis::Flower& flower = *shown;
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
+            const bool keyframe =
+                gltf && ((frame - first) % gltf_step == 0 || frame == last);
+            const anthesis::render::Organs organs =
+                context || !pov_path.empty() || keyframe
+                    ? (scene_frame != nullptr
+                           ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
+                           : anthesis::render::organs_of(flower, *params))
+                    : anthesis::render::Organs{};
+            if (keyframe) {
+                gltf->add(flower, mesh, organs, (frame - first) * interval, petal_names);
+            }
             if (context) {
                 context->renderer().set_flower(flower, mesh, forces_of(flower, scene_frame));
-                context->renderer().set_organs(
-                    scene_frame != nullptr
-                        ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
-                        : anthesis::render::organs_of(flower, *params));
+                context->renderer().set_organs(organs);
                 const anthesis::io::Image image =
                     context->render(camera, options, size.width, size.height, antialiasing);
                 if (!png_path.empty()) {
@@ -379,12 +425,8 @@ int main(int argc, char** argv) {
                     anthesis::io::frame_path(pov_path, frame), flower,
                     anthesis::render::pov_camera(camera, size.width, size.height), colours,
                     obstacles,
-                    anthesis::render::pov_natural(
-                        options,
-                        scene_frame != nullptr
-                            ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
-                            : anthesis::render::organs_of(flower, *params),
-                        &pov_marks, scene ? scene->ground : anthesis::Ground{}));
+                    anthesis::render::pov_natural(options, organs, &pov_marks,
+                                                  scene ? scene->ground : anthesis::Ground{}));
             }
             if (progress) {
                 std::fprintf(stderr, "\ranthesis-render: frame %d (%d of %d)", frame,
@@ -397,6 +439,30 @@ int main(int argc, char** argv) {
         if (progress) {
             std::fprintf(stderr, "\n");
         }
+        if (gltf) {
+            const std::size_t keyframes = gltf->keyframes();
+            const anthesis::io::GltfModel growth =
+                gltf->finish(anthesis::render::gltf_camera(camera, size.width, size.height));
+            anthesis::io::GltfReport report;
+            const std::string bytes = anthesis::io::gltf_bytes(
+                growth, &report, [&](std::size_t done, std::size_t of) {
+                    if (is_terminal()) {
+                        std::fprintf(stderr, "\ranthesis-render: %s: organ %zu of %zu", gltf_path.c_str(),
+                                     done, of);
+                    }
+                    return g_interrupted == 0;
+                });
+            gltf_file->write(bytes);
+            gltf_file->commit();
+            std::fprintf(stderr,
+                         "%santhesis-render: wrote %s: %zu keyframes, %zu organs, %zu morph targets, "
+                         "%.1f MB\n",
+                         is_terminal() ? "\n" : "", gltf_path.c_str(), keyframes, growth.parts.size(),
+                         report.targets, static_cast<double>(report.bytes) / 1e6);
+        }
+    } catch (const anthesis::io::Cancelled&) {
+        std::fprintf(stderr, "\nanthesis-render: cancelled; no partial file left\n");
+        return 130;
     } catch (const anthesis::io::IoError& e) {
         return fail(e.what());
     } catch (const anthesis::render::RenderError& e) {

@@ -57,12 +57,6 @@ std::string natural_fragment(const char* body, Material material = kPetal, bool 
            (one_tap ? "#define ONE_SHADOW_TAP\n" : "") + anthesis_shader_common_glsl + "\n" + body;
 }
 
-glm::vec3 srgb_to_linear(const glm::vec3& c) {
-    auto one = [](float x) {
-        return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-    };
-    return {one(c.r), one(c.g), one(c.b)};
-}
 
 // Value noise on a lattice of `period` cells that wraps round the unit square, so the
 // pattern tiles; smooth (cubic) between the lattice's hashed values.
@@ -117,14 +111,6 @@ constexpr float kFloretCapShade = 0.75f;
 // Each floret instance: foot xyz and radius, axis xyz and openness, brightness.
 constexpr int kFloretInstance = 9;
 
-// No two florets alike: floret i of the flower (its seed, the same at every frame) a little
-// lighter or darker, 0.88 to 1.12, from a hash of i (the same integer hash as the shaders').
-float floret_brightness(std::size_t i) {
-    auto x = static_cast<std::uint32_t>(i) * 747796405u + 2891336453u;
-    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
-    x = (x >> 22u) ^ x;
-    return 0.88f + 0.24f * static_cast<float>(x & 0xffffu) / 65535.0f;
-}
 
 // A floret's stage index (openness 0, 0.25, …, 2).
 int floret_stage_index(double openness) {
@@ -139,6 +125,20 @@ void texture_filters(GLint min_filter, GLint wrap) {
 }
 
 }  // namespace
+
+glm::vec3 srgb_to_linear(const glm::vec3& c) {
+    auto one = [](float x) {
+        return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+    };
+    return {one(c.r), one(c.g), one(c.b)};
+}
+
+float floret_brightness(std::size_t i) {
+    auto x = static_cast<std::uint32_t>(i) * 747796405u + 2891336453u;
+    x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+    x = (x >> 22u) ^ x;
+    return 0.88f + 0.24f * static_cast<float>(x & 0xffffu) / 65535.0f;
+}
 
 glm::vec3 sun_direction(const NaturalLook& look) {
     const float az = glm::radians(look.sun_azimuth_deg);

@@ -117,6 +117,13 @@ inline constexpr std::size_t kOrganParts = 6;
 inline constexpr int kFloretStages = 9;
 inline constexpr int kFloretDetails = kFloretCapDetail + 1;  // florets.hpp's levels
 
+// An sRGB colour (0..1) in linear light.
+glm::vec3 srgb_to_linear(const glm::vec3& c);
+
+// No two florets alike: floret i of the flower (its seed, the same at every frame) a little
+// lighter or darker, 0.88 to 1.12, from a hash of i (the same integer hash as the shaders').
+float floret_brightness(std::size_t i);
+
 // The direction towards the natural look's sun.
 glm::vec3 sun_direction(const NaturalLook& look);
 
