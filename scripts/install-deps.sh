@@ -28,8 +28,9 @@ packages=(
     # an independent renderer of the POV-Ray export, in tests and behind the app's Render button
     povray
     # the animated glTF export (tinygltf writes it), and its consumers in the suite: Blender
-    # imports it headless, Chromium shows it through three.js (scripts/view-gltf.sh)
-    libtinygltf-dev blender chromium
+    # imports it headless (its glTF importer needs numpy), Chromium shows it through three.js
+    # (scripts/view-gltf.sh)
+    libtinygltf-dev blender python3-numpy chromium
 )
 
 missing=()

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -293,8 +294,13 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             const std::size_t n = part.frames[run.first].vertex_count();
             const std::size_t count = run.end - run.first;
             const bool colours = !part.frames.front().colours.empty();
-            const MorphBasis pos = morph_basis(attribute(part, run.first, run.end, &GltfFrame::positions),
-                                               tolerance.position * in.size, count);
+            // The positions' weights in 0..1, so that Blender's shape keys take them whole
+            // (the normals and colours, which Blender works out for itself or leaves alone,
+            // keep the first frame as their base: a NORMAL must be of unit length).
+            const std::vector<std::vector<float>> positions =
+                attribute(part, run.first, run.end, &GltfFrame::positions);
+            MorphBasis pos = morph_basis(positions, tolerance.position * in.size, count);
+            unit_weights(pos, positions);
             const MorphBasis nrm = morph_basis(attribute(part, run.first, run.end, &GltfFrame::normals),
                                                tolerance.normal, count);
             const MorphBasis col =
@@ -351,7 +357,12 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             tinygltf::Mesh mesh;
             mesh.name = name;
             mesh.primitives.push_back(prim);
-            mesh.weights.assign(targets, 0.0);
+            for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {  // the run's first keyframe
+                if (!b->targets.empty()) {
+                    mesh.weights.insert(mesh.weights.end(), b->weights.front().begin(),
+                                        b->weights.front().end());
+                }
+            }
             out.meshes.push_back(mesh);
             tinygltf::Node node;
             node.name = name;
@@ -375,7 +386,7 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
                 std::vector<float> weights;
                 weights.reserve(count * targets);
                 for (std::size_t k = 0; k < count; ++k) {
-                    for (const MorphBasis* b : {&pos, &nrm, &col}) {
+                    for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {
                         if (!b->targets.empty()) {
                             weights.insert(weights.end(), b->weights[k].begin(), b->weights[k].end());
                         }

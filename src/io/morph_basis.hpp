@@ -23,6 +23,47 @@ struct MorphBasis {
     double max_error = 0.0;                   // the largest |reconstruction − frame| of any value
 };
 
+// The largest |base + Σ w_k target_k − frame| of any value of any frame: what a reader
+// reconstructs from the floats written.
+inline double reconstruction_error(const std::vector<std::vector<float>>& frames,
+                                   const MorphBasis& basis) {
+    double err = 0.0;
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        for (std::size_t i = 0; i < basis.base.size(); ++i) {
+            double value = basis.base[i];
+            for (std::size_t k = 0; k < basis.targets.size(); ++k) {
+                value += static_cast<double>(basis.weights[f][k]) * basis.targets[k][i];
+            }
+            err = std::max(err, std::abs(value - static_cast<double>(frames[f][i])));
+        }
+    }
+    return err;
+}
+
+// The same reconstruction with every weight in 0..1 (Blender keeps a shape key's value
+// within its slider's range, 0..1 unless its importer widens it): target k scaled by its
+// weights' range, and the base moved by the least of them (so the first frame's weights are
+// no longer 0). max_error is measured again.
+inline void unit_weights(MorphBasis& basis, const std::vector<std::vector<float>>& frames) {
+    for (std::size_t k = 0; k < basis.targets.size(); ++k) {
+        double lo = basis.weights.front()[k], hi = lo;
+        for (const std::vector<float>& w : basis.weights) {
+            lo = std::min(lo, static_cast<double>(w[k]));
+            hi = std::max(hi, static_cast<double>(w[k]));
+        }
+        const double range = std::max(hi - lo, 1e-30);
+        std::vector<float>& target = basis.targets[k];
+        for (std::size_t i = 0; i < target.size(); ++i) {
+            basis.base[i] = static_cast<float>(basis.base[i] + lo * target[i]);
+            target[i] = static_cast<float>(target[i] * range);
+        }
+        for (std::vector<float>& w : basis.weights) {
+            w[k] = static_cast<float>((w[k] - lo) / range);
+        }
+    }
+    basis.max_error = reconstruction_error(frames, basis);
+}
+
 // `frames`: F ≥ 1 frames of n values each. Keeps the fewest principal directions of the
 // frames' displacements from the first whose reconstruction base + Σ w_k target_k is
 // within `tolerance` of every value of every frame (checked, not estimated), at most
@@ -88,18 +129,7 @@ inline MorphBasis morph_basis(const std::vector<std::vector<float>>& frames, dou
             break;
         }
     }
-    // What a reader reconstructs: from the floats written, not the doubles above.
-    double err = 0.0;
-    for (std::size_t f = 0; f < frames.size(); ++f) {
-        for (std::size_t i = 0; i < n; ++i) {
-            double value = out.base[i];
-            for (std::size_t k = 0; k < out.targets.size(); ++k) {
-                value += static_cast<double>(out.weights[f][k]) * out.targets[k][i];
-            }
-            err = std::max(err, std::abs(value - static_cast<double>(frames[f][i])));
-        }
-    }
-    out.max_error = err;
+    out.max_error = reconstruction_error(frames, out);
     return out;
 }
 
