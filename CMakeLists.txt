@@ -192,7 +192,7 @@ include(Catch)
 set(ANTHESIS_TEST_GROUPS
     "geometry:tests/bezier_patch.cpp tests/forward_difference.cpp tests/opensubdiv.cpp tests/phyllotaxis.cpp tests/organs.cpp tests/growth_function.cpp tests/genetic_algorithm.cpp tests/mass_spring.cpp tests/venation.cpp tests/petal_spots.cpp"
     "growth:tests/kinematic_growth.cpp tests/bud.cpp tests/petal_physics.cpp tests/collision.cpp tests/collision_avoidance.cpp tests/obstacle.cpp tests/sepals.cpp"
-    "files:tests/preset.cpp tests/exporters.cpp tests/render.cpp tests/pov.cpp tests/failures.cpp"
+    "files:tests/preset.cpp tests/exporters.cpp tests/render.cpp tests/pov.cpp tests/failures.cpp tests/gltf.cpp"
     "scenes:tests/scene.cpp tests/scene_io.cpp tests/scene_history.cpp"
     "lives:tests/determinism.cpp tests/properties.cpp tests/soak.cpp")
 set(ANTHESIS_TEST_SOURCES tests/main.cpp)
@@ -232,7 +232,7 @@ target_compile_definitions(anthesis-tests PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets"
                            ANTHESIS_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/scenes")
 target_link_libraries(anthesis-tests PRIVATE fcl anthesis_offscreen Catch2::Catch2 GIF::GIF PkgConfig::STB
-                      OpenSubdiv::osdCPU anthesis_warnings)
+                      OpenSubdiv::osdCPU TinyGLTF::TinyGLTF anthesis_warnings)
 # The app's core without a window (tests/app_core.cpp): its own runner, so the
 # ThreadSanitizer build (ANTHESIS_TSAN, make test-tsan) compiles it alone.
 add_executable(anthesis-app-tests tests/main.cpp tests/app_core.cpp)
