@@ -332,6 +332,13 @@ set_tests_properties(determinism PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 # `make test-quick`.
 set_tests_properties(cli failures fuzz_regress format determinism test_names
                      PROPERTIES LABELS "quick;script")
+# The glTF export in Blender, the Khronos validator and Chromium (tests/gltf/consumers.sh):
+# the Release build only (each consumer reads the file, not our instrumented code).
+if(NOT ANTHESIS_SANITIZE AND NOT ANTHESIS_TSAN)
+    add_test(NAME gltf_consumers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gltf/consumers.sh
+             ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(gltf_consumers PROPERTIES TIMEOUT 600 COST 900 LABELS "script")
+endif()
 add_test(NAME app_recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_recovery.sh
          ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(app_recovery PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77)

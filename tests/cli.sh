@@ -106,6 +106,46 @@ check "Ctrl+C cancels with status 130" test $rc -eq 130
 check "a cancelled GIF leaves no file" bash -c "! ls '$tmp'/cancel.gif* >/dev/null 2>&1"
 check "the cancel is reported" grep -q "cancelled at frame" "$tmp/cancel.err"
 
+# The growth as one glTF file: refusals name the option, nothing half-written is left.
+err=$("$bin/anthesis-render" --gltf "$tmp/g.gltf" 2>&1)
+check "--gltf needs .glb: exits 2" test $? -eq 2
+check "--gltf needs .glb: says so" grep -q "ending in .glb" <<<"$err"
+err=$("$bin/anthesis-render" --gltf "$tmp/g.glb" --gltf-step 0 2>&1)
+check "--gltf-step 0 exits 2" test $? -eq 2
+check "--gltf-step 0 named" grep -q "^anthesis-render: --gltf-step 0: expected a whole number" <<<"$err"
+err=$("$bin/anthesis-render" --png "$tmp/p.png" --gltf-step 2 2>&1)
+check "--gltf-step without --gltf exits 2" test $? -eq 2
+err=$("$bin/anthesis-render" --gltf "$tmp/g.glb" --frames 0:300 2>&1)
+check "--gltf past the end exits 2" test $? -eq 2
+check "--gltf past the end names --frames" grep -q "\-\-frames 0:300: frame 300 is past the animation's last frame 239" <<<"$err"
+err=$("$bin/anthesis-render" --gltf "$tmp/no-dir/g.glb" --frames 0:4 2>&1)
+check "unwritable glTF exits 2" test $? -eq 2
+check "unwritable glTF named" grep -q "no-dir/g.glb: cannot write" <<<"$err"
+check "no glTF written for a bad run" test ! -e "$tmp/g.glb"
+err=$("$bin/anthesis-render" --gltf "$tmp/g.glb" --frames 0:20 --gltf-step 5 2>&1)
+check "glTF exits 0" test $? -eq 0
+check "glTF is binary glTF" bash -c "head -c 4 '$tmp/g.glb' | grep -q glTF"
+check "glTF keyframes every 5th frame" grep -q "wrote $tmp/g.glb: 5 keyframes" <<<"$err"
+printf previous >"$tmp/keep.glb"
+ANTHESIS_INJECT_WRITE_FAILURE=ENOSPC:1000 "$bin/anthesis-render" --gltf "$tmp/keep.glb" \
+    --frames 0:10 >/dev/null 2>"$tmp/full.err"
+check "a full disk fails the glTF" test $? -ne 0
+check "a full disk is named" grep -q "keep.glb: cannot write" "$tmp/full.err"
+check "a full disk keeps the previous glTF" test "$(cat "$tmp/keep.glb")" = previous
+check "a full disk leaves no temporary glTF" bash -c "! ls '$tmp'/keep.glb.tmp-* >/dev/null 2>&1"
+"$bin/anthesis-render" --gltf "$tmp/keep.glb" 2>"$tmp/gcancel.err" &
+pid=$!
+for i in $(seq 1 200); do  # the file is opened before the first frame
+    ls "$tmp"/keep.glb.tmp-* >/dev/null 2>&1 && break
+    sleep 0.05
+done
+kill -INT $pid
+wait $pid
+rc=$?
+check "Ctrl+C cancels the glTF with status 130" test $rc -eq 130
+check "a cancelled glTF keeps the previous file" test "$(cat "$tmp/keep.glb")" = previous
+check "a cancelled glTF leaves no temporary file" bash -c "! ls '$tmp'/keep.glb.tmp-* >/dev/null 2>&1"
+
 # Physics: the state carries velocities, masses and forces; the kinematic model stays.
 "$bin/anthesis-render" --frame 60 --state "$tmp/phys.json"
 check "physics state written" test -s "$tmp/phys.json"
