@@ -338,6 +338,10 @@ if(NOT ANTHESIS_SANITIZE AND NOT ANTHESIS_TSAN)
     add_test(NAME gltf_consumers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/gltf/consumers.sh
              ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(gltf_consumers PROPERTIES TIMEOUT 600 COST 900 LABELS "script")
+    add_test(NAME app_gltf COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_gltf.sh
+             ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(app_gltf PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 SKIP_RETURN_CODE 77
+                         LABELS "app")
 endif()
 add_test(NAME app_recovery COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/app_recovery.sh
          ${CMAKE_CURRENT_BINARY_DIR})

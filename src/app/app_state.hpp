@@ -14,14 +14,19 @@
 #include "app/povray_render.hpp"
 #include "app/recovery.hpp"
 #include "app/settings.hpp"
+#include "io/atomic_file.hpp"
 #include "io/gif_writer.hpp"
+#include "io/gltf_writer.hpp"
 #include "render/camera.hpp"
+#include "render/gltf_export.hpp"
 #include "render/renderer.hpp"
 #include "render/view_setup.hpp"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,14 +37,37 @@ namespace anthesis::app {
 
 // A long piece of work done a frame at a time, so the window stays live: it shows its
 // progress and can be cancelled. Each frame waits until the worker has computed it.
+// The glTF file's last step, on a thread of its own so the window stays live: the keyframes
+// encoded as morph targets (io::gltf_bytes), organ by organ, until done or cancelled.
+struct GltfEncoding {
+    std::atomic<std::size_t> done{0}, of{0};
+    std::atomic<bool> cancel{false};
+    io::GltfReport report;
+    std::size_t keyframes = 0, organs = 0;
+    std::future<std::string> bytes;  // empty when cancelled
+
+    ~GltfEncoding() {
+        cancel = true;
+        if (bytes.valid()) {
+            bytes.wait();
+        }
+    }
+};
+
 struct Job {
-    enum class Kind { GenerateFrames, Gif, PngSequence };
+    enum class Kind { GenerateFrames, Gif, PngSequence, Gltf };
     Kind kind = Kind::GenerateFrames;
-    std::string path;  // the GIF file, or the PNG pattern
+    std::string path;  // the GIF or glTF file, or the PNG pattern
     int next = 0;      // the next frame to do
     int last = 0;
     int width = 640, height = 480;
     std::unique_ptr<io::GifWriter> gif;
+    // glTF: every gltf_step-th frame (and the last) recorded, then encoded; the file is
+    // open from the start (under a temporary name, removed if the job ends unfinished).
+    int gltf_step = 1;
+    std::unique_ptr<io::AtomicFile> gltf_file;
+    std::unique_ptr<render::GltfRecorder> gltf;
+    std::unique_ptr<GltfEncoding> encoding;
 };
 
 // "1 flower", "3 flowers".
@@ -120,6 +148,8 @@ struct AppState {
     // Exports.
     std::string gif_path = "anthesis.gif";
     std::string png_pattern = "frames/f_%04d.png";
+    std::string gltf_path = "anthesis.glb";
+    int gltf_step = 1;  // keyframes: every frame
     int export_width = 640, export_height = 480;
     std::unique_ptr<Job> job;
 
@@ -172,6 +202,7 @@ struct AppState {
     int cost_from = 0;            // frames from here on were computed since the last take_cost()
     bool obstacles_dirty = true;  // upload the scene's obstacles and ground before drawing
     bool open_scene_dialog = false, save_scene_dialog = false, add_flower_dialog = false;
+    bool gltf_dialog = false;  // Export glTF… (Ctrl+E) asked for this frame
 
     explicit AppState(Document d) : editor(d), doc(std::move(d)) {
         if (!doc.scene.flowers.empty()) {  // the view's settings start as the flower's

@@ -19,7 +19,7 @@ struct KeyEvents {
     bool toggle_collision = false, toggle_look = false;
     bool quit = false;
     bool play = false, home = false, end = false;
-    bool save = false, open = false, screenshot = false;
+    bool save = false, open = false, screenshot = false, export_gltf = false;
     bool undo = false, redo = false;
     int step = 0;  // frames to step: ←/→
 } g_keys;
@@ -58,6 +58,7 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
         g_keys.quit = g_keys.quit || key == GLFW_KEY_Q;
         g_keys.save = g_keys.save || key == GLFW_KEY_S;
         g_keys.open = g_keys.open || key == GLFW_KEY_O;
+        g_keys.export_gltf = g_keys.export_gltf || key == GLFW_KEY_E;
         return;
     }
     switch (key) {
@@ -167,6 +168,7 @@ void apply_input(AppState& state, GLFWwindow* window) {
     }
     state.save_requested = state.save_requested || keys.save;
     state.open_dialog = state.open_dialog || keys.open;
+    state.gltf_dialog = state.gltf_dialog || (keys.export_gltf && !state.job);
     state.screenshot_requested = state.screenshot_requested || keys.screenshot;
     if (keys.quit) {
         ask_to_quit(state);

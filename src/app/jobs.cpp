@@ -8,6 +8,7 @@
 
 #include <stb/stb_image.h>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,69 @@ std::vector<PetalForces> snapshot_forces(const FrameSnapshot& snapshot) {
     const RunSetting& s = *snapshot.setting;
     return scene_forces(s.runs, s.growth, s.push, *snapshot.frame);
 }
+
+namespace {
+
+// The glTF job: each frame recorded as the worker publishes it (as many as fit in a slice of
+// the window's frame), then the file encoded on a thread of its own and written whole.
+bool step_gltf(AppState& state, Job& job, const render::Camera& camera) {
+    SimWorker& worker = state.editor.worker();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(25);
+    while (job.next <= job.last && worker.ready(job.next) &&
+           std::chrono::steady_clock::now() < until) {
+        if (job.next % job.gltf_step == 0 || job.next == job.last) {
+            const FrameSnapshot shot = worker.frame(job.next);
+            const Flower flower = merged(shot.setting->scene, *shot.frame);
+            std::vector<std::string> names;
+            if (state.is_scene()) {
+                for (std::size_t i = 0; i < shot.frame->flowers.size(); ++i) {
+                    for (const PetalState& p : shot.frame->flowers[i].petals) {
+                        names.push_back("flower_" + std::to_string(i) + "_petal_" +
+                                        std::to_string(p.index));
+                    }
+                }
+            }
+            job.gltf->add(flower, tessellate(flower, state.params.render.tessellation),
+                          state.is_scene() ? render::scene_organs(shot.setting->scene, *shot.frame)
+                                           : render::organs_of(flower, state.params),
+                          job.next * state.scene().interval, names);
+        }
+        ++job.next;
+    }
+    if (job.next <= job.last) {
+        return false;
+    }
+    if (!job.encoding) {
+        job.encoding = std::make_unique<GltfEncoding>();
+        GltfEncoding* e = job.encoding.get();
+        e->keyframes = job.gltf->keyframes();
+        io::GltfModel model = job.gltf->finish(render::gltf_camera(camera, job.width, job.height));
+        e->organs = model.parts.size();
+        e->bytes = std::async(std::launch::async, [e, model = std::move(model)] {
+            return io::gltf_bytes(model, &e->report, [e](std::size_t done, std::size_t of) {
+                e->done = done;
+                e->of = of;
+                return !e->cancel;
+            });
+        });
+        return false;
+    }
+    if (job.encoding->bytes.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        return false;
+    }
+    const std::string bytes = job.encoding->bytes.get();  // throws what the encoding threw
+    job.gltf_file->write(bytes);
+    job.gltf_file->commit();
+    char line[200];
+    std::snprintf(line, sizeof line, ": %zu keyframes, %zu organs, %.1f MB", job.encoding->keyframes,
+                  job.encoding->organs, static_cast<double>(bytes.size()) / 1e6);
+    const std::string path = job.path;
+    state.job.reset();
+    state.say("Wrote " + path + line);
+    return false;
+}
+
+}  // namespace
 
 bool step_job(AppState& state, render::Renderer& renderer, render::ImageTarget& target,
               const render::Camera& camera) {
@@ -36,6 +100,8 @@ bool step_job(AppState& state, render::Renderer& renderer, render::ImageTarget& 
             while (job.next <= job.last && worker.ready(job.next)) {
                 ++job.next;
             }
+        } else if (job.kind == Kind::Gltf) {
+            drew = step_gltf(state, job, camera);
         } else if (worker.ready(job.next)) {
             const FrameSnapshot shot = worker.frame(job.next);
             const Flower flower = merged(shot.setting->scene, *shot.frame);
@@ -69,7 +135,7 @@ bool step_job(AppState& state, render::Renderer& renderer, render::ImageTarget& 
             throw std::runtime_error("stopped at frame " + std::to_string(job.next) + ": " +
                                      state.sim_error());
         }
-        if (job.next > job.last) {
+        if (job.next > job.last && job.kind != Kind::Gltf) {
             if (job.gif) {
                 job.gif->finish();
             }

@@ -161,6 +161,74 @@ void start_job(AppState& state, Job::Kind kind, const std::string& path) {
     state.job = std::move(job);
 }
 
+// Export glTF…: the whole growth as one .glb, every gltf_step-th frame a keyframe. The file
+// is opened at once, so a path that cannot be written is refused before any frame.
+void start_gltf_job(AppState& state, const std::string& path) {
+    if (path.size() < 5 || path.substr(path.size() - 4) != ".glb") {
+        state.say("Export glTF: '" + path + "': expected a binary glTF file name ending in .glb",
+                  true);
+        return;
+    }
+    if (state.gltf_step < 1) {
+        state.say("Export glTF: keyframe every " + std::to_string(state.gltf_step) +
+                      " frames: expected 1 or more",
+                  true);
+        return;
+    }
+    try {
+        auto file = std::make_unique<io::AtomicFile>(path);
+        start_job(state, Job::Kind::Gltf, path);
+        state.job->gltf_step = state.gltf_step;
+        state.job->gltf_file = std::move(file);
+        state.job->gltf = std::make_unique<render::GltfRecorder>(
+            state.options,
+            render::petal_marks(state.is_scene() ? state.scene().flowers.front().params
+                                                 : state.params),
+            state.scene().obstacles);
+        state.gltf_path = path;
+    } catch (const io::IoError& e) {
+        state.job.reset();
+        state.say(std::string("Export glTF: ") + e.what(), true);
+    }
+}
+
+namespace {
+
+void gltf_dialog(AppState& state) {
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal("Export glTF", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        return;
+    }
+    ImGui::TextUnformatted("The whole growth as one binary glTF file (.glb):");
+    ImGui::SetNextItemWidth(420.0f);
+    if (ImGui::IsWindowAppearing()) {
+        ImGui::SetKeyboardFocusHere();
+    }
+    const bool enter =
+        ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SetNextItemWidth(120.0f);
+    ImGui::InputInt("Keyframe every N frames", &state.gltf_step);
+    state.gltf_step = std::clamp(state.gltf_step, 1, std::max(1, state.frame_count() - 1));
+    ImGui::TextDisabled("%d frames: %d keyframes at %.3g s; Blender, three.js and glTF viewers "
+                        "play it",
+                        state.frame_count(), (state.frame_count() - 1) / state.gltf_step + 1 +
+                                                 ((state.frame_count() - 1) % state.gltf_step != 0),
+                        state.scene().interval * state.gltf_step);
+    // Enter exports from either field (the default button).
+    if (ImGui::Button("Export") || enter || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+        start_gltf_job(state, state.path_input);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace
+
 void draw_dialogs(AppState& state) {
     if (state.open_dialog) {
         ImGui::OpenPopup("Open preset");
@@ -183,6 +251,11 @@ void draw_dialogs(AppState& state) {
             state.is_scene() && !state.doc.path.empty() ? state.doc.path : "my-scene.json";
         state.save_scene_dialog = false;
     }
+    if (state.gltf_dialog) {
+        ImGui::OpenPopup("Export glTF");
+        state.path_input = state.gltf_path;
+        state.gltf_dialog = false;
+    }
     if (state.add_flower_dialog) {
         ImGui::OpenPopup("Add flower from preset");
         state.path_input.clear();
@@ -201,6 +274,7 @@ void draw_dialogs(AppState& state) {
                     unless_unsaved(s, "open scene " + path, [&s, path] { open_scene(s, path); });
                 });
     unsaved_dialog(state);
+    gltf_dialog(state);
     recovery_dialog(state);
     path_dialog(state, "Save scene as",
                 state.is_scene() ? "Save the scene, every flower whole, to (JSON):"
@@ -242,10 +316,17 @@ void draw_dialogs(AppState& state) {
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
         const char* what = job.kind == Job::Kind::Gif           ? "Writing the GIF"
                            : job.kind == Job::Kind::PngSequence ? "Writing PNG frames"
+                           : job.kind == Job::Kind::Gltf        ? "Recording the glTF"
                                                                 : "Generating all frames";
-        ImGui::Text("%s: frame %d of %d", what, job.next, job.last + 1);
-        ImGui::ProgressBar(static_cast<float>(job.next) / static_cast<float>(job.last + 1),
-                           ImVec2(320.0f, 0.0f));
+        if (job.encoding) {
+            const std::size_t done = job.encoding->done, of = std::max<std::size_t>(job.encoding->of, 1);
+            ImGui::Text("Writing %s: organ %zu of %zu", job.path.c_str(), done, job.encoding->organs);
+            ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(of), ImVec2(320.0f, 0.0f));
+        } else {
+            ImGui::Text("%s: frame %d of %d", what, job.next, job.last + 1);
+            ImGui::ProgressBar(static_cast<float>(job.next) / static_cast<float>(job.last + 1),
+                               ImVec2(320.0f, 0.0f));
+        }
         if (ImGui::Button("Cancel")) {
             state.job.reset();  // a GIF in progress removes its temporary file
             state.say("Cancelled; nothing half-written was left");

@@ -374,6 +374,17 @@ void edit_menu(AppState& state) {
     if (!ImGui::BeginMenuBar()) {
         return;
     }
+    if (ImGui::BeginMenu("Export")) {
+        if (ImGui::MenuItem("Export glTF...", "Ctrl+E", false, state.job == nullptr)) {
+            state.gltf_dialog = true;
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("The whole growth as one animated binary glTF file (.glb): every "
+                              "organ, its materials and the camera, for Blender, game engines "
+                              "and the browser");
+        }
+        ImGui::EndMenu();
+    }
     if (ImGui::BeginMenu("Edit")) {
         const std::vector<std::string> undo = state.editor.undo_labels();
         const std::vector<std::string> redo = state.editor.redo_labels();

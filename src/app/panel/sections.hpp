@@ -68,5 +68,6 @@ void scene_section(AppState& state);
 // ---- dialogs.cpp -------------------------------------------------------------------------
 // Starts an export (or generating every frame) as a job the window steps through.
 void start_job(AppState& state, Job::Kind kind, const std::string& path);
+void start_gltf_job(AppState& state, const std::string& path);
 
 }  // namespace anthesis::app
