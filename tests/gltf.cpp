@@ -1,8 +1,8 @@
 // The animated glTF export (MODEL.md §21): the morph basis, and the file read back with
 // tinygltf's own loader against the geometry it was made from.
-#include "io/gltf_writer.hpp"
 #include "anthesis/simulation.hpp"
 #include "io/atomic_file.hpp"
+#include "io/gltf_writer.hpp"
 #include "io/morph_basis.hpp"
 #include "render/gltf_export.hpp"
 #include "render/view_setup.hpp"
@@ -45,7 +45,9 @@ tinygltf::Model load(const std::string& bytes) {
 
 std::vector<float> floats(const tinygltf::Model& m, int accessor) {
     const tinygltf::Accessor& a = m.accessors.at(static_cast<std::size_t>(accessor));
-    const std::size_t width = a.type == TINYGLTF_TYPE_SCALAR ? 1 : a.type == TINYGLTF_TYPE_VEC2 ? 2 : 3;
+    const std::size_t width = a.type == TINYGLTF_TYPE_SCALAR ? 1
+                              : a.type == TINYGLTF_TYPE_VEC2 ? 2
+                                                             : 3;
     std::vector<float> out(a.count * width, 0.0f);
     if (a.bufferView < 0) {
         return out;  // zeros
@@ -68,8 +70,10 @@ const tinygltf::Node& node_named(const tinygltf::Model& m, const std::string& na
 
 // The POSITION values of `node`'s mesh at keyframe k: its base plus each target times its
 // weight in the animation (LINEAR keys at the keyframes' times).
-std::vector<float> positions_at(const tinygltf::Model& m, const tinygltf::Node& node, std::size_t k) {
-    const tinygltf::Primitive& prim = m.meshes.at(static_cast<std::size_t>(node.mesh)).primitives[0];
+std::vector<float> positions_at(const tinygltf::Model& m, const tinygltf::Node& node,
+                                std::size_t k) {
+    const tinygltf::Primitive& prim =
+        m.meshes.at(static_cast<std::size_t>(node.mesh)).primitives[0];
     std::vector<float> out = floats(m, prim.attributes.at("POSITION"));
     const std::size_t targets = prim.targets.size();
     std::vector<float> weights(m.meshes[static_cast<std::size_t>(node.mesh)].weights.begin(),
@@ -119,8 +123,10 @@ std::vector<std::vector<float>> family(std::size_t n, std::size_t frames, std::s
 
 }  // namespace
 
-TEST_CASE("morph basis: frames moving along k fields need k targets, and give them back within the tolerance",
-          "[gltf]") {
+TEST_CASE(
+    "morph basis: frames moving along k fields need k targets, and give them back within the "
+    "tolerance",
+    "[gltf]") {
     const auto frames = family(300, 40, 5, 7);
     const anthesis::io::MorphBasis b = anthesis::io::morph_basis(frames, 1e-4, 40);
     CHECK(b.targets.size() == 5);
@@ -156,8 +162,10 @@ TEST_CASE("morph basis: unit weights lie in 0..1 and reconstruct the same frames
     }
 }
 
-TEST_CASE("glTF of the default flower: every organ a node, each petal's keyframes within 1e-5 of its size",
-          "[gltf]") {
+TEST_CASE(
+    "glTF of the default flower: every organ a node, each petal's keyframes within 1e-5 of its "
+    "size",
+    "[gltf]") {
     anthesis::Parameters params = anthesis::testing::preset("default");
     anthesis::Simulation sim(params);
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
@@ -205,17 +213,19 @@ TEST_CASE("glTF of the default flower: every organ a node, each petal's keyframe
     // Each petal at each keyframe, from the file, against the tessellation it was made of.
     for (std::size_t p = 0; p < 5; ++p) {
         const tinygltf::Node& node = node_named(m, "petal_" + std::to_string(p));
-        const tinygltf::Primitive& prim = m.meshes[static_cast<std::size_t>(node.mesh)].primitives[0];
+        const tinygltf::Primitive& prim =
+            m.meshes[static_cast<std::size_t>(node.mesh)].primitives[0];
         CHECK(prim.targets.size() <= 48 + 48);  // a patch's positions span 48 at most
         for (std::size_t k = 0; k < kept.size(); ++k) {
             const std::vector<float> got = positions_at(m, node, k);
             const anthesis::FlowerMesh& mesh = meshes[k];
             double worst = 0.0;
             for (std::size_t v = 0; v < got.size() / 3; ++v) {
-                const float* want =
-                    mesh.vertices.data() + (mesh.petal_first_vertex[p] + v) * anthesis::kFloatsPerVertex;
+                const float* want = mesh.vertices.data() +
+                                    (mesh.petal_first_vertex[p] + v) * anthesis::kFloatsPerVertex;
                 for (int c = 0; c < 3; ++c) {
-                    worst = std::max(worst, static_cast<double>(std::abs(got[v * 3 + c] - want[c])));
+                    worst =
+                        std::max(worst, static_cast<double>(std::abs(got[v * 3 + c] - want[c])));
                 }
             }
             INFO("petal " << p << " keyframe " << k);
@@ -249,7 +259,8 @@ TEST_CASE("glTF: a part whose vertices change is a node per run, each shown duri
         anthesis::io::GltfFrame f;
         const std::size_t n = k < 2 ? 3 : 4;  // a vertex more from keyframe 2
         for (std::size_t v = 0; v < n; ++v) {
-            f.positions.insert(f.positions.end(), {static_cast<float>(v), static_cast<float>(k), 0.0f});
+            f.positions.insert(f.positions.end(),
+                               {static_cast<float>(v), static_cast<float>(k), 0.0f});
             f.normals.insert(f.normals.end(), {0.0f, 0.0f, 1.0f});
         }
         if (k == 0) {
@@ -268,7 +279,8 @@ TEST_CASE("glTF: a part whose vertices change is a node per run, each shown duri
     int steps = 0;
     for (const tinygltf::AnimationChannel& c : m.animations.at(0).channels) {
         if (c.target_path == "scale") {
-            const tinygltf::AnimationSampler& s = m.animations[0].samplers[static_cast<std::size_t>(c.sampler)];
+            const tinygltf::AnimationSampler& s =
+                m.animations[0].samplers[static_cast<std::size_t>(c.sampler)];
             CHECK(s.interpolation == "STEP");
             const std::vector<float> at = floats(m, s.input);
             CHECK(std::find(at.begin(), at.end(), 0.2f) != at.end());  // the switch
@@ -302,10 +314,12 @@ TEST_CASE("glTF: a model that cannot be written is refused naming the part, and 
     CHECK_THROWS_WITH(anthesis::io::gltf_bytes(model), Catch::Contains("past its vertices"));
     model.parts[0].frames[1].indices.clear();
     CHECK_NOTHROW(anthesis::io::gltf_bytes(model));
-    CHECK_THROWS_AS(anthesis::io::gltf_bytes(model, nullptr, [](std::size_t, std::size_t) { return false; }),
-                    anthesis::io::Cancelled);
+    CHECK_THROWS_AS(
+        anthesis::io::gltf_bytes(model, nullptr, [](std::size_t, std::size_t) { return false; }),
+        anthesis::io::Cancelled);
     // A full disk leaves the previous file as it was, and no temporary one.
-    const fs::path dir = fs::temp_directory_path() / ("anthesis-gltf-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("anthesis-gltf-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const std::string path = (dir / "kept.glb").string();
     anthesis::io::write_file_atomically(path, "previous");
@@ -322,7 +336,8 @@ TEST_CASE("glTF: the petal's baked colour map runs from base to tip, with its ey
     anthesis::Parameters params = anthesis::testing::preset("rudbeckia");
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
     const anthesis::render::PetalMarks marks = anthesis::render::petal_marks(params);
-    const anthesis::io::Image map = anthesis::render::petal_colour_map(options.natural, marks, false);
+    const anthesis::io::Image map =
+        anthesis::render::petal_colour_map(options.natural, marks, false);
     REQUIRE(map.width == marks.veins.map.width);
     REQUIRE(map.height == marks.veins.map.height);
     auto luma = [&](int x, int y) {

@@ -44,10 +44,15 @@ bool step_gltf(AppState& state, Job& job, const render::Camera& camera) {
                     }
                 }
             }
-            job.gltf->add(flower, tessellate(flower, state.params.render.tessellation),
-                          state.is_scene() ? render::scene_organs(shot.setting->scene, *shot.frame)
-                                           : render::organs_of(flower, state.params),
-                          job.next * state.scene().interval, names);
+            const FlowerMesh mesh = tessellate(flower, state.params.render.tessellation);
+            const double time = job.next * state.scene().interval;
+            if (state.is_scene()) {  // each flower's organs apart
+                job.gltf->add(flower, mesh,
+                              render::scene_organs_each(shot.setting->scene, *shot.frame), time,
+                              names);
+            } else {
+                job.gltf->add(flower, mesh, render::organs_of(flower, state.params), time, names);
+            }
         }
         ++job.next;
     }
@@ -76,8 +81,9 @@ bool step_gltf(AppState& state, Job& job, const render::Camera& camera) {
     job.gltf_file->write(bytes);
     job.gltf_file->commit();
     char line[200];
-    std::snprintf(line, sizeof line, ": %zu keyframes, %zu organs, %.1f MB", job.encoding->keyframes,
-                  job.encoding->organs, static_cast<double>(bytes.size()) / 1e6);
+    std::snprintf(line, sizeof line, ": %zu keyframes, %zu organs, %.1f MB",
+                  job.encoding->keyframes, job.encoding->organs,
+                  static_cast<double>(bytes.size()) / 1e6);
     const std::string path = job.path;
     state.job.reset();
     state.say("Wrote " + path + line);

@@ -176,8 +176,9 @@ int main(int argc, char** argv) {
     }
     if (png_path.empty() && obj_path.empty() && state_path.empty() && gif_path.empty() &&
         pov_path.empty() && gltf_path.empty() && !print_hash) {
-        return fail("nothing to write: give --png, --gif, --gltf, --pov, --obj, --state or --hash "
-                    "(see --help)");
+        return fail(
+            "nothing to write: give --png, --gif, --gltf, --pov, --obj, --state or --hash "
+            "(see --help)");
     }
     if (gltf_step_opt->count() > 0 && gltf_path.empty()) {
         return fail("--gltf-step: needs --gltf FILE.glb");
@@ -250,8 +251,8 @@ int main(int argc, char** argv) {
     }
     if (last >= frame_count) {
         return fail(frames_option + ": frame " + std::to_string(last) +
-                    " is past the animation's last frame " +
-                    std::to_string(frame_count - 1) + " (set animation.frames to have more)");
+                    " is past the animation's last frame " + std::to_string(frame_count - 1) +
+                    " (set animation.frames to have more)");
     }
     const bool several = last > first;
     for (const auto& [option, pattern] :
@@ -294,7 +295,8 @@ int main(int argc, char** argv) {
         pov_path.empty()
             ? anthesis::render::PetalMarks{}
             : anthesis::render::petal_marks(scene ? scene->flowers.front().params : *params);
-    if (!gltf_path.empty() && (gltf_path.size() < 5 || gltf_path.substr(gltf_path.size() - 4) != ".glb")) {
+    if (!gltf_path.empty() &&
+        (gltf_path.size() < 5 || gltf_path.substr(gltf_path.size() - 4) != ".glb")) {
         return fail("--gltf '" + gltf_path + "': expected a binary glTF file name ending in .glb");
     }
     try {
@@ -382,15 +384,19 @@ int main(int argc, char** argv) {
             }
             const anthesis::Flower& flower = *shown;
             const anthesis::FlowerMesh mesh = anthesis::tessellate(flower, tessellation);
-            const bool keyframe =
-                gltf && ((frame - first) % gltf_step == 0 || frame == last);
+            const bool keyframe = gltf && ((frame - first) % gltf_step == 0 || frame == last);
             const anthesis::render::Organs organs =
                 context || !pov_path.empty() || keyframe
                     ? (scene_frame != nullptr
                            ? anthesis::render::scene_organs(scene_sim->parameters(), *scene_frame)
                            : anthesis::render::organs_of(flower, *params))
                     : anthesis::render::Organs{};
-            if (keyframe) {
+            if (keyframe && scene_frame != nullptr) {  // each flower's organs apart
+                gltf->add(
+                    flower, mesh,
+                    anthesis::render::scene_organs_each(scene_sim->parameters(), *scene_frame),
+                    (frame - first) * interval, petal_names);
+            } else if (keyframe) {
                 gltf->add(flower, mesh, organs, (frame - first) * interval, petal_names);
             }
             if (context) {
@@ -444,21 +450,22 @@ int main(int argc, char** argv) {
             const anthesis::io::GltfModel growth =
                 gltf->finish(anthesis::render::gltf_camera(camera, size.width, size.height));
             anthesis::io::GltfReport report;
-            const std::string bytes = anthesis::io::gltf_bytes(
-                growth, &report, [&](std::size_t done, std::size_t of) {
+            const std::string bytes =
+                anthesis::io::gltf_bytes(growth, &report, [&](std::size_t done, std::size_t of) {
                     if (is_terminal()) {
-                        std::fprintf(stderr, "\ranthesis-render: %s: organ %zu of %zu", gltf_path.c_str(),
-                                     done, of);
+                        std::fprintf(stderr, "\ranthesis-render: %s: organ %zu of %zu",
+                                     gltf_path.c_str(), done, of);
                     }
                     return g_interrupted == 0;
                 });
             gltf_file->write(bytes);
             gltf_file->commit();
-            std::fprintf(stderr,
-                         "%santhesis-render: wrote %s: %zu keyframes, %zu organs, %zu morph targets, "
-                         "%.1f MB\n",
-                         is_terminal() ? "\n" : "", gltf_path.c_str(), keyframes, growth.parts.size(),
-                         report.targets, static_cast<double>(report.bytes) / 1e6);
+            std::fprintf(
+                stderr,
+                "%santhesis-render: wrote %s: %zu keyframes, %zu organs, %zu morph targets, "
+                "%.1f MB\n",
+                is_terminal() ? "\n" : "", gltf_path.c_str(), keyframes, growth.parts.size(),
+                report.targets, static_cast<double>(report.bytes) / 1e6);
         }
     } catch (const anthesis::io::Cancelled&) {
         std::fprintf(stderr, "\nanthesis-render: cancelled; no partial file left\n");

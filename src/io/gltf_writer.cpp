@@ -46,10 +46,13 @@ class Builder {
         a.bufferView = view(values.data(), values.size() * sizeof(float), target);
         a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
         a.count = values.size() / static_cast<std::size_t>(width);
-        a.type = width == 1 ? TINYGLTF_TYPE_SCALAR : width == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
+        a.type = width == 1   ? TINYGLTF_TYPE_SCALAR
+                 : width == 2 ? TINYGLTF_TYPE_VEC2
+                              : TINYGLTF_TYPE_VEC3;
         if (bounds) {
             a.minValues.assign(static_cast<std::size_t>(width), std::numeric_limits<double>::max());
-            a.maxValues.assign(static_cast<std::size_t>(width), std::numeric_limits<double>::lowest());
+            a.maxValues.assign(static_cast<std::size_t>(width),
+                               std::numeric_limits<double>::lowest());
             for (std::size_t i = 0; i < values.size(); ++i) {
                 const std::size_t c = i % static_cast<std::size_t>(width);
                 a.minValues[c] = std::min(a.minValues[c], static_cast<double>(values[i]));
@@ -80,7 +83,8 @@ class Builder {
         a.type = TINYGLTF_TYPE_SCALAR;
         if (vertices <= 65535) {
             std::vector<std::uint16_t> small(values.begin(), values.end());
-            a.bufferView = view(small.data(), small.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+            a.bufferView =
+                view(small.data(), small.size() * 2, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
             a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
         } else {
             a.bufferView =
@@ -112,8 +116,8 @@ tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygl
 }
 
 tinygltf::Value triple(const Vec3& c) {
-    return tinygltf::Value(
-        tinygltf::Value::Array{tinygltf::Value(c.x()), tinygltf::Value(c.y()), tinygltf::Value(c.z())});
+    return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(c.x()), tinygltf::Value(c.y()),
+                                                  tinygltf::Value(c.z())});
 }
 
 void add_materials(const GltfModel& in, tinygltf::Model& out, Builder& build) {
@@ -198,8 +202,8 @@ void add_camera(const GltfCamera& c, tinygltf::Model& out) {
     out.nodes.push_back(node);
 }
 
-std::vector<std::vector<float>> attribute(const GltfPart& part, std::size_t first,
-                                          std::size_t end, std::vector<float> GltfFrame::*member) {
+std::vector<std::vector<float>> attribute(const GltfPart& part, std::size_t first, std::size_t end,
+                                          std::vector<float> GltfFrame::*member) {
     std::vector<std::vector<float>> frames;
     frames.reserve(end - first);
     for (std::size_t k = first; k < end; ++k) {
@@ -227,8 +231,8 @@ std::vector<Run> runs_of(const GltfPart& part, std::size_t keyframes) {
         const bool coloured = !part.frames.front().colours.empty();
         if (f.positions.size() != 3 * n || f.normals.size() != 3 * n ||
             f.colours.size() != (coloured ? 3 * n : 0)) {
-            throw IoError("glTF: " + part.name + " has attributes of different lengths at keyframe " +
-                          std::to_string(k));
+            throw IoError("glTF: " + part.name +
+                          " has attributes of different lengths at keyframe " + std::to_string(k));
         }
         if (k > 0) {
             const bool resized = n != part.frames[k - 1].vertex_count();
@@ -250,7 +254,8 @@ std::vector<Run> runs_of(const GltfPart& part, std::size_t keyframes) {
     }
     run.end = part.frames.size();
     runs.push_back(run);
-    if (!part.texcoords.empty() && part.texcoords.size() != 2 * part.frames.front().vertex_count()) {
+    if (!part.texcoords.empty() &&
+        part.texcoords.size() != 2 * part.frames.front().vertex_count()) {
         throw IoError("glTF: " + part.name + " has texture coordinates for " +
                       std::to_string(part.texcoords.size() / 2) + " of its " +
                       std::to_string(part.frames.front().vertex_count()) + " vertices");
@@ -301,20 +306,29 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
                 attribute(part, run.first, run.end, &GltfFrame::positions);
             MorphBasis pos = morph_basis(positions, tolerance.position * in.size, count);
             unit_weights(pos, positions);
-            const MorphBasis nrm = morph_basis(attribute(part, run.first, run.end, &GltfFrame::normals),
-                                               tolerance.normal, count);
-            const MorphBasis col =
-                colours ? morph_basis(attribute(part, run.first, run.end, &GltfFrame::colours),
-                                      tolerance.colour, count)
-                        : MorphBasis{};
+            const MorphBasis nrm = morph_basis(
+                attribute(part, run.first, run.end, &GltfFrame::normals), tolerance.normal, count);
+            // The colours from the last keyframe back: Blender does not morph them and shows
+            // their base, which is then the open flower's (its florets' pollen, not the bud's
+            // green); three.js plays them.
+            MorphBasis col;
+            if (colours) {
+                std::vector<std::vector<float>> backwards =
+                    attribute(part, run.first, run.end, &GltfFrame::colours);
+                std::reverse(backwards.begin(), backwards.end());
+                col = morph_basis(backwards, tolerance.colour, count);
+                std::reverse(col.weights.begin(), col.weights.end());
+            }
             result.position_error = std::max(result.position_error, pos.max_error);
             result.normal_error = std::max(result.normal_error, nrm.max_error);
 
             tinygltf::Primitive prim;
             prim.mode = TINYGLTF_MODE_TRIANGLES;
             prim.material = part.material;
-            prim.attributes["POSITION"] = build.floats(pos.base, 3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
-            prim.attributes["NORMAL"] = build.floats(nrm.base, 3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
+            prim.attributes["POSITION"] =
+                build.floats(pos.base, 3, true, TINYGLTF_TARGET_ARRAY_BUFFER);
+            prim.attributes["NORMAL"] =
+                build.floats(nrm.base, 3, false, TINYGLTF_TARGET_ARRAY_BUFFER);
             if (!part.texcoords.empty() && part.texcoords.size() == 2 * n) {
                 prim.attributes["TEXCOORD_0"] =
                     build.floats(part.texcoords, 2, false, TINYGLTF_TARGET_ARRAY_BUFFER);
@@ -326,7 +340,8 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             prim.indices = build.indices(*run.indices, n);
             // Every target names each attribute it could move (one that it leaves reads as
             // zeros and costs nothing), so every importer sees the same attributes in each.
-            const std::size_t targets = pos.targets.size() + nrm.targets.size() + col.targets.size();
+            const std::size_t targets =
+                pos.targets.size() + nrm.targets.size() + col.targets.size();
             if (targets > 0) {
                 const int zero_position = pos.targets.size() < targets ? build.zeros(n, true) : -1;
                 const int zero_normal = nrm.targets.size() < targets ? build.zeros(n, false) : -1;
@@ -357,7 +372,8 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             tinygltf::Mesh mesh;
             mesh.name = name;
             mesh.primitives.push_back(prim);
-            for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {  // the run's first keyframe
+            for (const MorphBasis* b :
+                 std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {  // the run's first keyframe
                 if (!b->targets.empty()) {
                     mesh.weights.insert(mesh.weights.end(), b->weights.front().begin(),
                                         b->weights.front().end());
@@ -375,20 +391,23 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             out.nodes.front().children.push_back(node_index);
 
             // Its run's times: the animation's own where the run is all of it.
-            const int input = count == keyframes
-                                  ? time_accessor
-                                  : (count > 1 ? build.floats(std::vector<float>(
-                                                                  times.begin() + static_cast<std::ptrdiff_t>(run.first),
-                                                                  times.begin() + static_cast<std::ptrdiff_t>(run.end)),
-                                                              1, true)
-                                               : -1);
+            const int input =
+                count == keyframes
+                    ? time_accessor
+                    : (count > 1 ? build.floats(
+                                       std::vector<float>(
+                                           times.begin() + static_cast<std::ptrdiff_t>(run.first),
+                                           times.begin() + static_cast<std::ptrdiff_t>(run.end)),
+                                       1, true)
+                                 : -1);
             if (targets > 0 && count > 1) {
                 std::vector<float> weights;
                 weights.reserve(count * targets);
                 for (std::size_t k = 0; k < count; ++k) {
                     for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {
                         if (!b->targets.empty()) {
-                            weights.insert(weights.end(), b->weights[k].begin(), b->weights[k].end());
+                            weights.insert(weights.end(), b->weights[k].begin(),
+                                           b->weights[k].end());
                         }
                     }
                 }

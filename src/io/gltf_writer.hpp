@@ -79,7 +79,7 @@ struct GltfTolerance {
 // What writing it found: its size, each attribute's targets and the largest error.
 struct GltfReport {
     std::size_t bytes = 0;
-    std::size_t targets = 0;  // over every part
+    std::size_t targets = 0;                          // over every part
     double position_error = 0.0, normal_error = 0.0;  // cm, unit
 };
 

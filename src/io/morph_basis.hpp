@@ -95,7 +95,9 @@ inline MorphBasis morph_basis(const std::vector<std::vector<float>>& frames, dou
         }
     }
     Eigen::MatrixXd residual = d;
-    auto worst = [&residual] { return residual.size() == 0 ? 0.0 : residual.cwiseAbs().maxCoeff(); };
+    auto worst = [&residual] {
+        return residual.size() == 0 ? 0.0 : residual.cwiseAbs().maxCoeff();
+    };
     out.max_error = worst();
     if (out.max_error <= tolerance || count < 2) {
         return out;
@@ -121,8 +123,8 @@ inline MorphBasis morph_basis(const std::vector<std::vector<float>>& frames, dou
         out.targets.push_back(std::move(target));
         // The first frame's displacement is zero, so its weight is too (σ v₀ is rounding).
         for (Eigen::Index f = 0; f < count; ++f) {
-            out.weights[static_cast<std::size_t>(f)].push_back(
-                f == 0 ? 0.0f : static_cast<float>(w(f)));
+            out.weights[static_cast<std::size_t>(f)].push_back(f == 0 ? 0.0f
+                                                                      : static_cast<float>(w(f)));
         }
         out.max_error = worst();
         if (out.max_error <= tolerance) {

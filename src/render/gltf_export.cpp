@@ -66,8 +66,10 @@ io::Image petal_colour_map(const NaturalLook& look, const PetalMarks& marks, boo
     image.width = std::max(veins.width, 1);
     image.height = std::max(veins.height, 1);
     image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-    const glm::vec3 base = srgb_to_linear(look.petal_base), middle = srgb_to_linear(look.petal_middle),
-                    tip = srgb_to_linear(look.petal_tip), margin = srgb_to_linear(look.petal_margin),
+    const glm::vec3 base = srgb_to_linear(look.petal_base),
+                    middle = srgb_to_linear(look.petal_middle),
+                    tip = srgb_to_linear(look.petal_tip),
+                    margin = srgb_to_linear(look.petal_margin),
                     eye = srgb_to_linear(look.petal_eye), midrib = srgb_to_linear(look.midrib),
                     spot = srgb_to_linear(look.spot), bract = srgb_to_linear(look.bract);
     for (int i = 0; i < image.height; ++i) {
@@ -86,13 +88,15 @@ io::Image petal_colour_map(const NaturalLook& look, const PetalMarks& marks, boo
                 const float across = std::abs(2.0f * t - 1.0f);
                 c = glm::mix(base, middle, smoothstep(0.0f, 0.5f, s));
                 c = glm::mix(c, tip, smoothstep(0.5f, 1.0f, s));
-                const float edge = std::max(smoothstep(1.0f - 2.0f * look.margin_width, 1.0f, across),
-                                            smoothstep(1.0f - look.margin_width, 1.0f, s));
+                const float edge =
+                    std::max(smoothstep(1.0f - 2.0f * look.margin_width, 1.0f, across),
+                             smoothstep(1.0f - look.margin_width, 1.0f, s));
                 c = glm::mix(c, margin, edge);
                 if (look.eye_size > 0.0f) {
                     c = glm::mix(eye, c, smoothstep(0.6f * look.eye_size, look.eye_size, s));
                 }
-                const float band = look.midrib_width * std::max(1.0f - s / look.midrib_length, 0.0f);
+                const float band =
+                    look.midrib_width * std::max(1.0f - s / look.midrib_length, 0.0f);
                 if (band > 0.0f) {
                     c = glm::mix(c, midrib, 1.0f - smoothstep(0.6f * band, band, across));
                 }
@@ -183,7 +187,8 @@ void GltfRecorder::add_part(std::size_t& next, const std::string& name,
         indices_.emplace_back();
     }
     if (next >= model_.parts.size() || model_.parts[next].name != name) {
-        throw io::IoError("glTF: " + name + " is not in the first frame exported (every keyframe "
+        throw io::IoError("glTF: " + name +
+                          " is not in the first frame exported (every keyframe "
                           "must hold the same organs)");
     }
     if (model_.parts[next].frames.empty() || indices != indices_[next]) {
@@ -216,17 +221,15 @@ void GltfRecorder::add_solid(std::size_t& next, const std::string& name,
     add_part(next, name, material_name, std::move(frame), solid_indices(mesh));
 }
 
-void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organs& organs,
-                       double time, const std::vector<std::string>& names) {
-    model_.times.push_back(time);
-    std::size_t next = 0;
+void GltfRecorder::add_petals(std::size_t& next, const Flower& flower, const FlowerMesh& mesh,
+                              const std::vector<std::string>& names) {
     // The petals and sepals, each its own node, with the colour map's (s, t).
     for (std::size_t k = 0; k < flower.petals.size(); ++k) {
         const PetalState& petal = flower.petals[k];
         const bool sepal = petal.whorl == 1;
         const std::size_t first = mesh.petal_first_vertex[k];
-        const std::size_t end = k + 1 < flower.petals.size() ? mesh.petal_first_vertex[k + 1]
-                                                             : mesh.vertex_count();
+        const std::size_t end =
+            k + 1 < flower.petals.size() ? mesh.petal_first_vertex[k + 1] : mesh.vertex_count();
         io::GltfFrame frame;
         std::vector<float> texcoords;
         for (std::size_t v = first; v < end; ++v) {
@@ -243,21 +246,27 @@ void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organ
         for (std::size_t i = i0; i < i1; ++i) {
             indices.push_back(mesh.indices[i] - static_cast<std::uint32_t>(first));
         }
-        const std::string name =
-            k < names.size() ? names[k]
-                             : (sepal ? "sepal_" : "petal_") + std::to_string(petal.index);
+        const std::string name = k < names.size()
+                                     ? names[k]
+                                     : (sepal ? "sepal_" : "petal_") + std::to_string(petal.index);
         const bool petal_texture = !sepal || options_.petaloid_sepals;
         add_part(next, name, petal_texture ? "petal" : "sepal", std::move(frame), indices,
                  std::move(texcoords));
     }
-    add_solid(next, "stem", "stem", organs.stem);
-    add_solid(next, "receptacle", "receptacle",
+}
+
+// One flower's organs (all of a scene's flowers' seeds when `flower` is their merge and
+// `organs` has no florets).
+void GltfRecorder::add_organs(std::size_t& next, const Flower& flower, const Organs& organs,
+                              const std::string& prefix, std::size_t floret_first) {
+    add_solid(next, prefix + "stem", "stem", organs.stem);
+    add_solid(next, prefix + "receptacle", "receptacle",
               triangles_of_part(organs.receptacle, kReceptacleFloor, false));
-    add_solid(next, "receptacle_floor", "receptacle_floor",
+    add_solid(next, prefix + "receptacle_floor", "receptacle_floor",
               triangles_of_part(organs.receptacle, kReceptacleFloor));
-    add_solid(next, "filaments", "filament", organs.filaments);
-    add_solid(next, "anthers", "anther", organs.anthers);
-    add_solid(next, "pistil", "pistil", organs.pistil);
+    add_solid(next, prefix + "filaments", "filament", organs.filaments);
+    add_solid(next, prefix + "anthers", "anther", organs.anthers);
+    add_solid(next, prefix + "pistil", "pistil", organs.pistil);
     // The florets in rings from the centre out, a mesh each: the opening wave runs from the
     // rim inwards, so the florets of a ring open together and their ring's morph targets
     // follow them with few (docs/MODEL.md §21.2). Each floret has the same floret_mesh
@@ -267,7 +276,8 @@ void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organ
         static const SolidMesh open = floret_mesh(1.0, kGltfFloretDetail);
         const NaturalLook& l = options_.natural;
         const std::size_t count = organs.florets.size();
-        const std::size_t rings = std::clamp<std::size_t>(count / kGltfFloretsPerRing, 1, kGltfFloretRings);
+        const std::size_t rings =
+            std::clamp<std::size_t>(count / kGltfFloretsPerRing, 1, kGltfFloretRings);
         for (std::size_t ring = 0; ring < rings; ++ring) {
             SolidMesh all;
             std::vector<float> colours;
@@ -277,7 +287,7 @@ void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organ
                 const Eigen::Matrix3d basis = floret_basis(f.axis);
                 const auto first = static_cast<std::uint32_t>(all.vertices.size());
                 const auto o = static_cast<float>(f.openness);
-                const float bright = floret_brightness(i);
+                const float bright = floret_brightness(floret_first + i);
                 const Vec3 body = vec(floret_body(l, o) * bright);
                 const Vec3 with_pollen = vec(
                     glm::mix(floret_body(l, o), srgb_to_linear(l.floret_pollen), floret_pollen(o)) *
@@ -286,14 +296,15 @@ void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organ
                     all.vertices.push_back(f.position + basis * one.vertices[v] * f.radius);
                     all.normals.push_back(basis * one.normals[v]);
                     const bool is_pollen = v < one.part.size() && one.part[v] == kFloretPollen;
-                    push(colours, is_pollen ? with_pollen : body);
+                    // (glTF's COLOR_0 lies in 0..1: a bright floret's pollen is clamped.)
+                    push(colours, (is_pollen ? with_pollen : body).cwiseMin(1.0));
                 }
                 for (const auto& t : open.triangles) {
                     all.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
                 }
             }
-            add_solid(next, rings == 1 ? "florets" : "florets_" + std::to_string(ring + 1), "florets",
-                      all, &colours);
+            add_solid(next, rings == 1 ? "florets" : "florets_" + std::to_string(ring + 1),
+                      "florets", all, &colours);
         }
     } else if (!flower.seeds.empty()) {
         SolidMesh seeds;
@@ -310,11 +321,48 @@ void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organ
                 seeds.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
             }
         }
-        add_solid(next, "seeds", "seed", seeds);
+        add_solid(next, prefix + "seeds", "seed", seeds);
     }
+}
+
+void GltfRecorder::add_obstacles(std::size_t& next) {
     for (std::size_t k = 0; k < obstacles_.size(); ++k) {
-        add_solid(next, "obstacle_" + std::to_string(k), "obstacle", io::obstacle_mesh(obstacles_[k]));
+        add_solid(next, "obstacle_" + std::to_string(k), "obstacle",
+                  io::obstacle_mesh(obstacles_[k]));
     }
+}
+
+void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh, const Organs& organs,
+                       double time, const std::vector<std::string>& names) {
+    model_.times.push_back(time);
+    std::size_t next = 0;
+    add_petals(next, flower, mesh, names);
+    add_organs(next, flower, organs, "", 0);
+    add_obstacles(next);
+    if (next != model_.parts.size()) {
+        throw io::IoError("glTF: the keyframe at " + std::to_string(time) +
+                          " s has fewer organs than the first");
+    }
+}
+
+void GltfRecorder::add(const Flower& flower, const FlowerMesh& mesh,
+                       const std::vector<Organs>& each, double time,
+                       const std::vector<std::string>& names) {
+    model_.times.push_back(time);
+    std::size_t next = 0;
+    add_petals(next, flower, mesh, names);
+    std::size_t florets = 0;
+    bool any_florets = false;
+    for (const Organs& o : each) {
+        any_florets = any_florets || !o.florets.empty();
+    }
+    for (std::size_t i = 0; i < each.size(); ++i) {
+        // The seeds (where there are no florets) go once, for every flower.
+        add_organs(next, any_florets ? Flower{} : (i == 0 ? flower : Flower{}), each[i],
+                   each.size() == 1 ? "" : "flower_" + std::to_string(i) + "_", florets);
+        florets += each[i].florets.size();
+    }
+    add_obstacles(next);
     if (next != model_.parts.size()) {
         throw io::IoError("glTF: the keyframe at " + std::to_string(time) +
                           " s has fewer organs than the first");

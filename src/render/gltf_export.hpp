@@ -39,6 +39,10 @@ class GltfRecorder {
     // organs (a flower's do; their vertices may change): IoError names what changed.
     void add(const Flower& flower, const FlowerMesh& mesh, const Organs& organs, double time,
              const std::vector<std::string>& names = {});
+    // A scene's keyframe: its flowers' organs each on their own (scene_organs_each), named
+    // flower_<i>_stem, flower_<i>_florets_<ring>, …
+    void add(const Flower& flower, const FlowerMesh& mesh, const std::vector<Organs>& each,
+             double time, const std::vector<std::string>& names);
 
     std::size_t keyframes() const { return model_.times.size(); }
 
@@ -53,6 +57,11 @@ class GltfRecorder {
                   std::vector<float> texcoords = {});
     void add_solid(std::size_t& next, const std::string& name, const std::string& material,
                    const SolidMesh& mesh, const std::vector<float>* colours = nullptr);
+    void add_organs(std::size_t& next, const Flower& flower, const Organs& organs,
+                    const std::string& prefix, std::size_t floret_first);
+    void add_petals(std::size_t& next, const Flower& flower, const FlowerMesh& mesh,
+                    const std::vector<std::string>& names);
+    void add_obstacles(std::size_t& next);
 
     RenderOptions options_;
     PetalMarks marks_;

@@ -57,7 +57,6 @@ std::string natural_fragment(const char* body, Material material = kPetal, bool 
            (one_tap ? "#define ONE_SHADOW_TAP\n" : "") + anthesis_shader_common_glsl + "\n" + body;
 }
 
-
 // Value noise on a lattice of `period` cells that wraps round the unit square, so the
 // pattern tiles; smooth (cubic) between the lattice's hashed values.
 float tiling_noise(float u, float v, int period, std::uint32_t salt) {
@@ -110,7 +109,6 @@ constexpr float kFloretCapShade = 0.75f;
 
 // Each floret instance: foot xyz and radius, axis xyz and openness, brightness.
 constexpr int kFloretInstance = 9;
-
 
 // A floret's stage index (openness 0, 0.25, …, 2).
 int floret_stage_index(double openness) {

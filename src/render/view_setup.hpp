@@ -148,34 +148,50 @@ inline void append_solid_mesh(SolidMesh& all, const SolidMesh& more) {
     }
 }
 
-// A scene frame's organs: every flower's (organs_of, from its own parameters and in its
-// own frame) moved to where it stands, in the order of the merged flower. The heads are
-// drawn as florets only where every flower with seeds has them (the renderer draws either
-// florets or seeds).
-inline Organs scene_organs(const SceneParams& scene, const SceneFrame& frame) {
-    Organs all;
+// A scene frame's organs flower by flower: each flower's (organs_of, from its own
+// parameters and in its own frame) moved to where it stands, in the order of the merged
+// flower. The heads keep their florets only where every flower with seeds has them (the
+// renderer draws either florets or seeds).
+inline std::vector<Organs> scene_organs_each(const SceneParams& scene, const SceneFrame& frame) {
     bool florets = true;
     for (std::size_t i = 0; i < frame.flowers.size() && i < scene.flowers.size(); ++i) {
         florets = florets && (frame.flowers[i].seeds.empty() ||
                               scene.flowers[i].params.centre.florets.enabled);
     }
+    std::vector<Organs> each;
     for (std::size_t i = 0; i < frame.flowers.size() && i < scene.flowers.size(); ++i) {
         const Placement& at = scene.flowers[i].placement;
         const Organs one = organs_of(frame.flowers[i], scene.flowers[i].params);
+        Organs placed_one;
         if (florets) {
             const Eigen::Matrix3d turn = at.rotation();
             for (Floret f : one.florets) {
                 f.position = at.apply(f.position);
                 f.axis = turn * f.axis;
                 f.radius *= at.scale;
-                all.florets.push_back(f);
+                placed_one.florets.push_back(f);
             }
         }
-        append_solid_mesh(all.stem, placed(one.stem, at));
-        append_solid_mesh(all.receptacle, placed(one.receptacle, at));
-        append_solid_mesh(all.filaments, placed(one.filaments, at));
-        append_solid_mesh(all.anthers, placed(one.anthers, at));
-        append_solid_mesh(all.pistil, placed(one.pistil, at));
+        placed_one.stem = placed(one.stem, at);
+        placed_one.receptacle = placed(one.receptacle, at);
+        placed_one.filaments = placed(one.filaments, at);
+        placed_one.anthers = placed(one.anthers, at);
+        placed_one.pistil = placed(one.pistil, at);
+        each.push_back(std::move(placed_one));
+    }
+    return each;
+}
+
+// A scene frame's organs as one (scene_organs_each joined), what the renderer draws.
+inline Organs scene_organs(const SceneParams& scene, const SceneFrame& frame) {
+    Organs all;
+    for (const Organs& one : scene_organs_each(scene, frame)) {
+        all.florets.insert(all.florets.end(), one.florets.begin(), one.florets.end());
+        append_solid_mesh(all.stem, one.stem);
+        append_solid_mesh(all.receptacle, one.receptacle);
+        append_solid_mesh(all.filaments, one.filaments);
+        append_solid_mesh(all.anthers, one.anthers);
+        append_solid_mesh(all.pistil, one.pistil);
     }
     return all;
 }

@@ -210,13 +210,16 @@ void gltf_dialog(AppState& state) {
     ImGui::SetNextItemWidth(120.0f);
     ImGui::InputInt("Keyframe every N frames", &state.gltf_step);
     state.gltf_step = std::clamp(state.gltf_step, 1, std::max(1, state.frame_count() - 1));
-    ImGui::TextDisabled("%d frames: %d keyframes at %.3g s; Blender, three.js and glTF viewers "
-                        "play it",
-                        state.frame_count(), (state.frame_count() - 1) / state.gltf_step + 1 +
-                                                 ((state.frame_count() - 1) % state.gltf_step != 0),
-                        state.scene().interval * state.gltf_step);
+    ImGui::TextDisabled(
+        "%d frames: %d keyframes at %.3g s; Blender, three.js and glTF viewers "
+        "play it",
+        state.frame_count(),
+        (state.frame_count() - 1) / state.gltf_step + 1 +
+            ((state.frame_count() - 1) % state.gltf_step != 0),
+        state.scene().interval * state.gltf_step);
     // Enter exports from either field (the default button).
-    if (ImGui::Button("Export") || enter || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
+    if (ImGui::Button("Export") || enter ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
         start_gltf_job(state, state.path_input);
         ImGui::CloseCurrentPopup();
     }
@@ -319,9 +322,12 @@ void draw_dialogs(AppState& state) {
                            : job.kind == Job::Kind::Gltf        ? "Recording the glTF"
                                                                 : "Generating all frames";
         if (job.encoding) {
-            const std::size_t done = job.encoding->done, of = std::max<std::size_t>(job.encoding->of, 1);
-            ImGui::Text("Writing %s: organ %zu of %zu", job.path.c_str(), done, job.encoding->organs);
-            ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(of), ImVec2(320.0f, 0.0f));
+            const std::size_t done = job.encoding->done,
+                              of = std::max<std::size_t>(job.encoding->of, 1);
+            ImGui::Text("Writing %s: organ %zu of %zu", job.path.c_str(), done,
+                        job.encoding->organs);
+            ImGui::ProgressBar(static_cast<float>(done) / static_cast<float>(of),
+                               ImVec2(320.0f, 0.0f));
         } else {
             ImGui::Text("%s: frame %d of %d", what, job.next, job.last + 1);
             ImGui::ProgressBar(static_cast<float>(job.next) / static_cast<float>(job.last + 1),

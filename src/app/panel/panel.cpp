@@ -379,9 +379,10 @@ void edit_menu(AppState& state) {
             state.gltf_dialog = true;
         }
         if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("The whole growth as one animated binary glTF file (.glb): every "
-                              "organ, its materials and the camera, for Blender, game engines "
-                              "and the browser");
+            ImGui::SetTooltip(
+                "The whole growth as one animated binary glTF file (.glb): every "
+                "organ, its materials and the camera, for Blender, game engines "
+                "and the browser");
         }
         ImGui::EndMenu();
     }
