@@ -75,4 +75,19 @@ if command -v blender >/dev/null; then
     blender -b --python scripts/blender-render-obj.py -- "$TMP/flower.obj" "$OUT/blender-obj.png" \
         2>&1 | grep ANTHESIS || true
 fi
+if command -v blender >/dev/null && command -v chromium >/dev/null; then
+    step "gltf-blender.png, gltf-browser.png: the default growth's glTF in Blender and in Chromium"
+    "$R" --gltf "$TMP/grow.glb"
+    "$R" --frame last --state "$TMP/last.json"
+    blender -b --factory-startup -noaudio -P tests/gltf/blender_check.py -- "$TMP/grow.glb" \
+        239="$TMP/last.json" --render "$OUT/gltf-blender.png" 2>&1 | grep ANTHESIS || true
+    scripts/view-gltf.sh "$TMP/grow.glb" --out "$TMP/view" --no-open >/dev/null
+    python3 -m http.server 8797 --bind 127.0.0.1 --directory "$TMP/view" >/dev/null 2>&1 &
+    server=$!
+    sleep 0.5
+    chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+        --user-data-dir="$TMP/chromium" --window-size=640,480 --virtual-time-budget=20000 \
+        --screenshot="$OUT/gltf-browser.png" "http://127.0.0.1:8797/index.html?t=9" >/dev/null 2>&1
+    kill $server
+fi
 step "done: $OUT"

@@ -7,7 +7,7 @@
 set -u
 bin=$1
 . "$(dirname "$0")/support/app_harness.sh"
-[ "${2:-}" = "--inside" ] || run_in_xvfb app_gltf "" "$0" "$bin"
+[ "${2:-}" = "--inside" ] || run_in_xvfb app_gltf "${APP_GLTF_SHOTS:-}" "$0" "$bin"
 
 # ---- inside Xvfb ---------------------------------------------------------------------------
 tmp=$3
@@ -19,19 +19,23 @@ wait_flower 120
 export_to() { # path
     press ctrl+e
     sleep 0.5
-    xdotool key ctrl+a
+    press ctrl+a
     xdotool type --delay 20 "$1"
-    xdotool key Return
+    sleep 0.3
+    press Return
 }
 export_to "$tmp/flower.gltf"
 sleep 1
+shot refused
 [ ! -e "$tmp/flower.gltf" ] || fail "a .gltf path was written"
 export_to "$tmp/flower.glb"
+sleep 1
+shot exporting
 for i in $(seq 1 240); do
     [ -s "$tmp/flower.glb" ] && break
     sleep 0.5
 done
-[ -s "$tmp/flower.glb" ] || fail "no $tmp/flower.glb after two minutes"
+[ -s "$tmp/flower.glb" ] || { shot failed; fail "no $tmp/flower.glb after two minutes"; }
 node "$(dirname "$0")/gltf/validate.js" "$tmp/flower.glb" || fail "the validator found errors"
 ls "$tmp"/flower.glb.tmp-* >/dev/null 2>&1 && fail "a temporary file was left"
 node -e "

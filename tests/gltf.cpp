@@ -7,6 +7,7 @@
 #include "render/gltf_export.hpp"
 #include "render/view_setup.hpp"
 #include "support/presets.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -170,10 +171,13 @@ TEST_CASE(
     anthesis::Simulation sim(params);
     const anthesis::render::RenderOptions options = anthesis::render::options_from(params);
     anthesis::render::GltfRecorder recorder(options, anthesis::render::petal_marks(params));
-    const int step = 24;
+    // Every 24th frame of the whole growth; under the sanitizers (where the simulation is
+    // 20-60 times slower) every 12th of its first 61 frames.
+    const int step = anthesis::testing::sample_size(24, 12);
+    const int frames = anthesis::testing::sample_size(sim.frame_count(), 61);
     std::vector<int> kept;
     std::vector<anthesis::FlowerMesh> meshes;
-    for (int f = 0; f < sim.frame_count(); f += step) {
+    for (int f = 0; f < frames; f += step) {
         const anthesis::Flower& flower = sim.frame(f);
         meshes.push_back(anthesis::tessellate(flower, params.render.tessellation));
         recorder.add(flower, meshes.back(), anthesis::render::organs_of(flower, params),
