@@ -265,7 +265,7 @@ catch_discover_tests(anthesis-tests TEST_SPEC "[slow]${ANTHESIS_SPEC_SUFFIX}"
 # ---- benchmarks --------------------------------------------------------------------------
 add_executable(anthesis-bench bench/main.cpp bench/common.cpp bench/tessellate.cpp
                bench/physics.cpp bench/collision.cpp bench/frame.cpp bench/lifecycle.cpp
-               bench/garden.cpp bench/memory.cpp bench/render.cpp)
+               bench/garden.cpp bench/memory.cpp bench/render.cpp bench/gltf.cpp)
 target_include_directories(anthesis-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 target_compile_definitions(anthesis-bench PRIVATE
                            ANTHESIS_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets/presets")
