@@ -4,7 +4,8 @@
 # bed-3x3 scene; Blender's own importer, headless, on the default flower and the life cycle
 # (every petal vertex at the first, middle and last keyframe within 1e-4 of the flower's size
 # of the state file's surface); and headless Chromium showing scripts/view-gltf.sh's page
-# (three.js) at the first and the last time, the flower drawn and grown between them.
+# (three.js) at the first and the last time, the flower drawn and grown between them, and
+# playing by itself from its start.
 # tests/gltf/consumers.sh BUILD_DIR
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -65,14 +66,15 @@ port=$((20000 + RANDOM % 20000))
 python3 -m http.server "$port" --bind 127.0.0.1 --directory "$tmp/view" >/dev/null 2>&1 &
 server=$!
 sleep 0.5
-shot() { # time, png
+shot() { # png, query, virtual ms (Chromium's clock runs only while the page is idle)
     timeout 120 chromium --headless=new --no-sandbox --use-angle=swiftshader \
         --enable-unsafe-swiftshader --user-data-dir="$tmp/chromium" --window-size=480,360 \
-        --virtual-time-budget=30000 --screenshot="$2" \
-        "http://127.0.0.1:$port/index.html?bare&t=$1" >/dev/null 2>&1
+        --virtual-time-budget="$3" --screenshot="$1" \
+        "http://127.0.0.1:$port/index.html?$2" >/dev/null 2>&1
 }
-shot 0 "$tmp/first.png"
-shot 11.95 "$tmp/last.png"
+shot "$tmp/first.png" "bare&t=0" 30000
+shot "$tmp/last.png" "bare&t=11.95" 30000
+shot "$tmp/playing.png" "bare" 7000 # played from its start for some 7 s of the page's clock
 check "Chromium screenshot at the first time" test -s "$tmp/first.png"
 check "Chromium screenshot at the last time" test -s "$tmp/last.png"
 flower() { # pixels far from the sky's #9fb6cf
@@ -84,6 +86,10 @@ last=$(flower "$tmp/last.png")
 echo "Chromium: the flower covers $first pixels at 0 s and $last at 11.95 s"
 check "the browser draws the bud" test "${first:-0}" -gt 200
 check "the flower grows between the two times (3x the pixels)" test "${last:-0}" -gt $((3 * ${first:-0}))
+playing=$(flower "$tmp/playing.png")
+echo "Chromium: playing by itself, $playing pixels after some 7 s"
+check "the page plays the growth: part-grown after 7 s" \
+    test "${playing:-0}" -gt $((3 * ${first:-0} / 2)) -a "${playing:-0}" -lt "${last:-0}"
 
 echo "gltf consumers: $passes passed, $fails failed"
 test $fails -eq 0
