@@ -130,6 +130,9 @@ target_include_directories(anthesis_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # One unity file: the readers and writers all instantiate nlohmann/json and the library.
 set_target_properties(anthesis_io PROPERTIES UNITY_BUILD ${ANTHESIS_UNITY_BUILD}
                       UNITY_BUILD_BATCH_SIZE 0)
+# The glTF writer (tinygltf, Eigen's eigensolver) compiles beside that unity file, on the
+# other core, rather than after it.
+set_source_files_properties(src/io/gltf_writer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(anthesis_io PUBLIC anthesis::sim nlohmann_json::nlohmann_json
                       PRIVATE anthesis_assets PkgConfig::STB GIF::GIF TinyGLTF::TinyGLTF anthesis_warnings)
 

@@ -9,6 +9,7 @@
 #include "io/exporters.hpp"
 #include "io/preset.hpp"
 #include "support/presets.hpp"
+#include "support/sanitizer.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -190,7 +191,10 @@ TEST_CASE("sepals: with avoidance on, no petal crosses a sepal over the whole an
     const Parameters p = with_sepals({"collision.enabled=true"});
     Simulation sim(p);
     int crossing = 0, petal_sepal = 0;
-    for (int f = 0; f < sim.frame_count(); ++f) {
+    // Every frame checked in Release; under the sanitizers (20-60 times slower) every 3rd,
+    // and the detecting run's first 100 frames.
+    const int every = anthesis::testing::sample_size(1, 3);
+    for (int f = 0; f < sim.frame_count(); f += every) {
         crossing += anthesis::exact_collisions(sim.frame(f)).empty() ? 0 : 1;
         petal_sepal += petal_sepal_pairs(sim.frame(f));
     }
@@ -199,7 +203,8 @@ TEST_CASE("sepals: with avoidance on, no petal crosses a sepal over the whole an
     // Without it, in the same flower, their nets alone: detection still names any pair by
     // the flower's indices.
     Simulation loose(with_sepals({"collision.enabled=true", "collision.response=\"detect\""}));
-    for (int f = 0; f < loose.frame_count(); f += 20) {
+    const int detecting = anthesis::testing::sample_size(loose.frame_count(), 100);
+    for (int f = 0; f < detecting; f += 20) {
         for (const auto& [a, b] : loose.frame(f).collisions) {
             CHECK(a >= 0);
             CHECK(b < 10);

@@ -17,19 +17,16 @@ server=""
 trap '[[ -n "$server" ]] && kill $server 2>/dev/null; rm -rf "$tmp"' EXIT
 render() { "$bin/anthesis-render" "$@" 2>>"$tmp/render.err"; }
 
-# The four files, and the state files of the frames Blender is checked at.
-render --gltf "$tmp/default.glb" --frames 0:239
+# The four files, and (in the same runs) the state files of the frames Blender is checked at.
+render --gltf "$tmp/default.glb" --frames 0:239 --state "$tmp/default_%d.json"
 check "default flower exported" test -s "$tmp/default.glb"
 render --preset "$root/assets/presets/fig-7-5.json" --gltf "$tmp/fig-7-5.glb" --gltf-step 4
 check "fig. 7.5 exported" test -s "$tmp/fig-7-5.glb"
-render --preset "$root/assets/presets/life-cycle.json" --gltf "$tmp/life.glb" --gltf-step 3
+render --preset "$root/assets/presets/life-cycle.json" --gltf "$tmp/life.glb" --gltf-step 3 \
+    --frames 0:599 --state "$tmp/life_%d.json"
 check "life cycle exported" test -s "$tmp/life.glb"
 render --scene "$root/assets/scenes/bed-3x3.json" --gltf "$tmp/bed.glb" --gltf-step 12
 check "bed-3x3 exported" test -s "$tmp/bed.glb"
-for f in 0 120 239; do render --frame $f --state "$tmp/default_$f.json"; done
-for f in 0 300 599; do
-    render --preset "$root/assets/presets/life-cycle.json" --frame $f --state "$tmp/life_$f.json"
-done
 check "the life cycle's petals have fallen at its last frame" \
     grep -q '"detached": true' "$tmp/life_599.json"
 cat "$tmp/render.err"
