@@ -93,15 +93,23 @@ check "POV exits 0" test $? -eq 0
 check "one POV scene per frame" test -s "$tmp/seq/f_10.pov" -a -s "$tmp/seq/f_12.pov"
 check "POV uses bicubic_patch" test "$(grep -c bicubic_patch "$tmp/seq/f_11.pov")" -eq 5
 
-"$bin/anthesis-render" --frames 0:239 --gif "$tmp/cancel.gif" --size 640x480 2>"$tmp/cancel.err" &
-pid=$!
-for i in $(seq 1 200); do  # wait until the GIF is being written, then interrupt
-    ls "$tmp"/cancel.gif.tmp-* >/dev/null 2>&1 && break
-    sleep 0.1
-done
-kill -INT $pid
-wait $pid
-rc=$?
+# Ctrl+C (SIGINT) to a background run once its temporary file $1.tmp-* is being written;
+# sets rc to its exit status.
+interrupt_once_writing() { # file, anthesis-render's options...
+    local file=$1
+    shift
+    "$bin/anthesis-render" "$@" &
+    local pid=$!
+    for i in $(seq 1 200); do
+        ls "$file".tmp-* >/dev/null 2>&1 && break
+        sleep 0.05
+    done
+    kill -INT $pid
+    wait $pid
+    rc=$?
+}
+interrupt_once_writing "$tmp/cancel.gif" --frames 0:239 --gif "$tmp/cancel.gif" --size 640x480 \
+    2>"$tmp/cancel.err"
 check "Ctrl+C cancels with status 130" test $rc -eq 130
 check "a cancelled GIF leaves no file" bash -c "! ls '$tmp'/cancel.gif* >/dev/null 2>&1"
 check "the cancel is reported" grep -q "cancelled at frame" "$tmp/cancel.err"
@@ -133,15 +141,7 @@ check "a full disk fails the glTF" test $? -ne 0
 check "a full disk is named" grep -q "keep.glb: cannot write" "$tmp/full.err"
 check "a full disk keeps the previous glTF" test "$(cat "$tmp/keep.glb")" = previous
 check "a full disk leaves no temporary glTF" bash -c "! ls '$tmp'/keep.glb.tmp-* >/dev/null 2>&1"
-"$bin/anthesis-render" --gltf "$tmp/keep.glb" 2>"$tmp/gcancel.err" &
-pid=$!
-for i in $(seq 1 200); do  # the file is opened before the first frame
-    ls "$tmp"/keep.glb.tmp-* >/dev/null 2>&1 && break
-    sleep 0.05
-done
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt_once_writing "$tmp/keep.glb" --gltf "$tmp/keep.glb" 2>"$tmp/gcancel.err" # opened first
 check "Ctrl+C cancels the glTF with status 130" test $rc -eq 130
 check "a cancelled glTF keeps the previous file" test "$(cat "$tmp/keep.glb")" = previous
 check "a cancelled glTF leaves no temporary file" bash -c "! ls '$tmp'/keep.glb.tmp-* >/dev/null 2>&1"

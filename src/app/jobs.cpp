@@ -35,15 +35,9 @@ bool step_gltf(AppState& state, Job& job, const render::Camera& camera) {
         if (job.next % job.gltf_step == 0 || job.next == job.last) {
             const FrameSnapshot shot = worker.frame(job.next);
             const Flower flower = merged(shot.setting->scene, *shot.frame);
-            std::vector<std::string> names;
-            if (state.is_scene()) {
-                for (std::size_t i = 0; i < shot.frame->flowers.size(); ++i) {
-                    for (const PetalState& p : shot.frame->flowers[i].petals) {
-                        names.push_back("flower_" + std::to_string(i) + "_petal_" +
-                                        std::to_string(p.index));
-                    }
-                }
-            }
+            const std::vector<std::string> names = state.is_scene()
+                                                       ? render::scene_petal_names(*shot.frame)
+                                                       : std::vector<std::string>{};
             const FlowerMesh mesh = tessellate(flower, state.params.render.tessellation);
             const double time = job.next * state.scene().interval;
             if (state.is_scene()) {  // each flower's organs apart

@@ -359,12 +359,7 @@ int main(int argc, char** argv) {
                 computed = scene_frame->frame;
                 all = anthesis::merged(scene_sim->parameters(), *scene_frame);
                 shown = &all;
-                for (std::size_t i = 0; i < scene_frame->flowers.size(); ++i) {
-                    for (const anthesis::PetalState& p : scene_frame->flowers[i].petals) {
-                        petal_names.push_back("flower_" + std::to_string(i) + "_petal_" +
-                                              std::to_string(p.index));
-                    }
-                }
+                petal_names = anthesis::render::scene_petal_names(*scene_frame);
             } else {
                 shown = &sim->frame(frame);
                 computed = shown->frame;

@@ -111,6 +111,21 @@ Vec3 to_gltf(const Vec3& p) {
     return Vec3(p.x(), p.z(), -p.y()) * 0.01;
 }
 
+// A channel of `animation` moving `node`'s `path` by the keys input → output.
+void add_channel(tinygltf::Animation& animation, int input, int output, const char* interpolation,
+                 int node, const char* path) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = output;
+    sampler.interpolation = interpolation;
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size() - 1);
+    channel.target_node = node;
+    channel.target_path = path;
+    animation.channels.push_back(channel);
+}
+
 tinygltf::Value object(std::initializer_list<std::pair<const std::string, tinygltf::Value>> items) {
     return tinygltf::Value(tinygltf::Value::Object(items));
 }
@@ -372,13 +387,15 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
             tinygltf::Mesh mesh;
             mesh.name = name;
             mesh.primitives.push_back(prim);
-            for (const MorphBasis* b :
-                 std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {  // the run's first keyframe
-                if (!b->targets.empty()) {
-                    mesh.weights.insert(mesh.weights.end(), b->weights.front().begin(),
-                                        b->weights.front().end());
+            // Keyframe k's weights, the targets' order: positions, normals, colours.
+            auto weights_at = [&](std::size_t k, std::vector<double>& into) {
+                for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {
+                    if (!b->targets.empty()) {
+                        into.insert(into.end(), b->weights[k].begin(), b->weights[k].end());
+                    }
                 }
-            }
+            };
+            weights_at(0, mesh.weights);  // the run's first keyframe: the bud without animation
             out.meshes.push_back(mesh);
             tinygltf::Node node;
             node.name = name;
@@ -401,26 +418,14 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
                                        1, true)
                                  : -1);
             if (targets > 0 && count > 1) {
-                std::vector<float> weights;
-                weights.reserve(count * targets);
+                std::vector<double> keyed;
+                keyed.reserve(count * targets);
                 for (std::size_t k = 0; k < count; ++k) {
-                    for (const MorphBasis* b : std::array<const MorphBasis*, 3>{&pos, &nrm, &col}) {
-                        if (!b->targets.empty()) {
-                            weights.insert(weights.end(), b->weights[k].begin(),
-                                           b->weights[k].end());
-                        }
-                    }
+                    weights_at(k, keyed);
                 }
-                tinygltf::AnimationSampler sampler;
-                sampler.input = input;
-                sampler.output = build.floats(weights, 1, false);
-                sampler.interpolation = "LINEAR";
-                animation.samplers.push_back(sampler);
-                tinygltf::AnimationChannel channel;
-                channel.sampler = static_cast<int>(animation.samplers.size() - 1);
-                channel.target_node = node_index;
-                channel.target_path = "weights";
-                animation.channels.push_back(channel);
+                const std::vector<float> weights(keyed.begin(), keyed.end());
+                add_channel(animation, input, build.floats(weights, 1, false), "LINEAR", node_index,
+                            "weights");
             }
             if (runs.size() > 1) {  // shown during its run only: a step of its scale
                 std::vector<float> at, scale;
@@ -434,16 +439,8 @@ std::string gltf_bytes(const GltfModel& in, GltfReport* report,
                     at.push_back(times[run.end]);
                     scale.insert(scale.end(), {0.0f, 0.0f, 0.0f});
                 }
-                tinygltf::AnimationSampler sampler;
-                sampler.input = build.floats(at, 1, true);
-                sampler.output = build.floats(scale, 3, false);
-                sampler.interpolation = "STEP";
-                animation.samplers.push_back(sampler);
-                tinygltf::AnimationChannel channel;
-                channel.sampler = static_cast<int>(animation.samplers.size() - 1);
-                channel.target_node = node_index;
-                channel.target_path = "scale";
-                animation.channels.push_back(channel);
+                add_channel(animation, build.floats(at, 1, true), build.floats(scale, 3, false),
+                            "STEP", node_index, "scale");
             }
             result.targets += targets;
         }

@@ -145,27 +145,22 @@ int GltfRecorder::material(const std::string& name) {
         m.tint = tint;
         m.sheen = sepal ? 0.0 : 0.5;  // velvet
         m.diffuse_transmission = (sepal ? 0.3 : 1.0) * l.translucency;
-    } else if (name == "florets" || name == "seeds_coloured") {
+    } else if (name == "florets") {
         m.vertex_colours = true;
         m.roughness = 0.85;
-    } else if (name == "stem") {
-        m.colour = linear(l.stem);
-    } else if (name == "receptacle") {
-        m.colour = linear(l.receptacle);
-    } else if (name == "receptacle_floor") {
-        m.colour = linear(receptacle_floor(l, true));
-    } else if (name == "filament") {
-        m.colour = linear(l.filament);
-    } else if (name == "anther") {
-        m.colour = linear(l.anther);
-        m.roughness = 0.9;
-    } else if (name == "pistil") {
-        m.colour = linear(l.pistil);
-    } else if (name == "seed") {
-        m.colour = linear(l.seed);
-    } else if (name == "obstacle") {
-        m.colour = linear(options_.obstacle_colour);
-        m.roughness = 0.6;
+    } else {  // one colour from the look, and how rough
+        const std::map<std::string, std::pair<glm::vec3, double>> plain{
+            {"stem", {l.stem, 0.75}},
+            {"receptacle", {l.receptacle, 0.75}},
+            {"receptacle_floor", {receptacle_floor(l, true), 0.75}},
+            {"filament", {l.filament, 0.75}},
+            {"anther", {l.anther, 0.9}},
+            {"pistil", {l.pistil, 0.75}},
+            {"seed", {l.seed, 0.75}},
+            {"obstacle", {options_.obstacle_colour, 0.6}}};
+        const auto& [colour, roughness] = plain.at(name);
+        m.colour = linear(colour);
+        m.roughness = roughness;
     }
     model_.materials.push_back(std::move(m));
     const int index = static_cast<int>(model_.materials.size() - 1);

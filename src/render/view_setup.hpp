@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -146,6 +147,18 @@ inline void append_solid_mesh(SolidMesh& all, const SolidMesh& more) {
     for (const auto& t : more.triangles) {
         all.triangles.push_back({t[0] + first, t[1] + first, t[2] + first});
     }
+}
+
+// A scene frame's petals' names in the merged flower's order, as the OBJ and the glTF name
+// them: flower_<i>_petal_<index>.
+inline std::vector<std::string> scene_petal_names(const SceneFrame& frame) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < frame.flowers.size(); ++i) {
+        for (const PetalState& p : frame.flowers[i].petals) {
+            names.push_back("flower_" + std::to_string(i) + "_petal_" + std::to_string(p.index));
+        }
+    }
+    return names;
 }
 
 // A scene frame's organs flower by flower: each flower's (organs_of, from its own

@@ -19,7 +19,8 @@ namespace {
 // A modal asking for a file path (Enter accepts, Escape cancels), optionally listing the
 // recent presets to pick from.
 void path_dialog(AppState& state, const char* title, const char* prompt, const char* accept,
-                 bool show_recent, void (*action)(AppState&, const std::string&)) {
+                 bool show_recent, void (*action)(AppState&, const std::string&),
+                 void (*options)(AppState&) = nullptr) {
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
                             ImVec2(0.5f, 0.5f));
     if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -30,8 +31,12 @@ void path_dialog(AppState& state, const char* title, const char* prompt, const c
     if (ImGui::IsWindowAppearing()) {
         ImGui::SetKeyboardFocusHere();
     }
-    const bool enter =
+    bool enter =
         ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (options != nullptr) {  // more fields under the path; Enter in any of them accepts
+        options(state);
+        enter = enter || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter));
+    }
     if (show_recent && !state.recent.paths().empty()) {
         ImGui::TextDisabled("Recent:");
         for (const std::string& p : state.recent.paths()) {
@@ -194,19 +199,8 @@ void start_gltf_job(AppState& state, const std::string& path) {
 
 namespace {
 
-void gltf_dialog(AppState& state) {
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
-                            ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal("Export glTF", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        return;
-    }
-    ImGui::TextUnformatted("The whole growth as one binary glTF file (.glb):");
-    ImGui::SetNextItemWidth(420.0f);
-    if (ImGui::IsWindowAppearing()) {
-        ImGui::SetKeyboardFocusHere();
-    }
-    const bool enter =
-        ImGui::InputText("##path", &state.path_input, ImGuiInputTextFlags_EnterReturnsTrue);
+// Export glTF…'s field under the path: how many frames apart the keyframes are.
+void gltf_options(AppState& state) {
     ImGui::SetNextItemWidth(120.0f);
     ImGui::InputInt("Keyframe every N frames", &state.gltf_step);
     state.gltf_step = std::clamp(state.gltf_step, 1, std::max(1, state.frame_count() - 1));
@@ -217,17 +211,6 @@ void gltf_dialog(AppState& state) {
         (state.frame_count() - 1) / state.gltf_step + 1 +
             ((state.frame_count() - 1) % state.gltf_step != 0),
         state.scene().interval * state.gltf_step);
-    // Enter exports from either field (the default button).
-    if (ImGui::Button("Export") || enter ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
-        start_gltf_job(state, state.path_input);
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-        ImGui::CloseCurrentPopup();
-    }
-    ImGui::EndPopup();
 }
 
 }  // namespace
@@ -277,7 +260,8 @@ void draw_dialogs(AppState& state) {
                     unless_unsaved(s, "open scene " + path, [&s, path] { open_scene(s, path); });
                 });
     unsaved_dialog(state);
-    gltf_dialog(state);
+    path_dialog(state, "Export glTF", "The whole growth as one binary glTF file (.glb):", "Export",
+                false, start_gltf_job, gltf_options);
     recovery_dialog(state);
     path_dialog(state, "Save scene as",
                 state.is_scene() ? "Save the scene, every flower whole, to (JSON):"
